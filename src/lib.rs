@@ -1,0 +1,13 @@
+//! veer: Dubins path planning around obstacles for fixed-wing UAVs, drawn with wgpu in the browser.
+//!
+//! The crate is layered one way: the planning core (pure geometry, no web or GPU types, tested
+//! natively) → `render` (wgpu) → `web` (the page). See ARCHITECTURE.md.
+
+// --- planning core (no web or GPU types) -------------------------------------------------
+// (planning modules are declared here)
+
+// --- browser-only layers ------------------------------------------------------------------
+#[cfg(target_arch = "wasm32")]
+pub mod render;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
