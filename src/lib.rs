@@ -6,6 +6,8 @@
 // --- planning core (no web or GPU types) -------------------------------------------------
 // (planning modules are declared here)
 
+pub mod theme;
+
 // --- browser-only layers ------------------------------------------------------------------
 #[cfg(target_arch = "wasm32")]
 pub mod render;

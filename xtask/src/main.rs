@@ -1,1 +1,93 @@
-fn main() {}
+//! veer's developer tasks, run as `cargo xtask <task>` (alias in `.cargo/config.toml`).
+//!
+//! Every task installs what it needs first, and only what is missing.
+
+mod serve;
+mod setup;
+mod test;
+mod util;
+mod wasm;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(name = "cargo xtask", about = "veer's setup, build, serve and test tasks")]
+struct Cli {
+    #[command(subcommand)]
+    task: Task,
+}
+
+#[derive(Subcommand)]
+enum Task {
+    /// Install everything the build and tests need (wasm32 target, wasm-bindgen-cli, Chromium, npm packages).
+    Setup,
+    /// Build the web app (release) into www/pkg/.
+    Build,
+    /// Build the web app and serve www/ on http://HOST:PORT.
+    Serve {
+        #[arg(long, default_value_t = 8080)]
+        port: u16,
+        #[arg(long, default_value = "127.0.0.1")]
+        host: String,
+    },
+    /// Run every test: native, wasm in Node, wasm in Chromium, end-to-end.
+    Test,
+    /// Build both wasm variants (WebGPU only; WebGPU + WebGL2) and print their sizes.
+    Size,
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let result = match cli.task {
+        Task::Setup => setup_all(),
+        Task::Build => build().map(|_| ()),
+        Task::Serve { port, host } => serve(&host, port),
+        Task::Test => test::run(),
+        Task::Size => size(),
+    };
+    if let Err(e) = result {
+        eprintln!("xtask: error: {e}");
+        std::process::exit(1);
+    }
+}
+
+fn setup_all() -> util::Result {
+    setup::wasm_toolchain()?;
+    setup::wasm_bindgen_cli()?;
+    setup::chromium()?;
+    setup::npm_packages()
+}
+
+/// What the app build needs (not the browser).
+fn build() -> util::Result<std::path::PathBuf> {
+    let toolchain = setup::wasm_toolchain()?;
+    let wasm_bindgen = setup::wasm_bindgen_cli()?;
+    setup::npm_packages()?;
+    let out = util::root().join("www/pkg");
+    wasm::build(&toolchain, &wasm_bindgen, wasm::Variant::WebGpuAndWebGl2, &out)
+}
+
+fn serve(host: &str, port: u16) -> util::Result {
+    build()?;
+    let server = serve::Server::bind(&format!("{host}:{port}"), &util::root().join("www"))?;
+    println!("\nveer is served at http://{host}:{}/  (Ctrl-C stops it)", server.port());
+    server.run();
+    Ok(())
+}
+
+fn size() -> util::Result {
+    let toolchain = setup::wasm_toolchain()?;
+    let wasm_bindgen = setup::wasm_bindgen_cli()?;
+    setup::npm_packages()?;
+    let mut rows = Vec::new();
+    for (variant, dir) in [(wasm::Variant::WebGpuOnly, "webgpu"), (wasm::Variant::WebGpuAndWebGl2, "webgl")] {
+        let out = util::root().join("target/size").join(dir);
+        let file = wasm::build(&toolchain, &wasm_bindgen, variant, &out)?;
+        rows.push((variant, wasm::sizes(&file)?));
+    }
+    println!("\nrelease wasm (after wasm-bindgen and wasm-opt -Oz):");
+    for (variant, (raw, gz)) in rows {
+        println!("  {:<16} {:>9} bytes raw, {:>8} bytes gzip -9", variant.label(), raw, gz);
+    }
+    Ok(())
+}

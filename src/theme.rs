@@ -1,0 +1,102 @@
+//! Colours and widths of everything veer draws, in one place.
+//!
+//! Colours are 8-bit sRGB with straight alpha, as CSS writes them; the renderer converts them
+//! to whatever its target expects (see [`Srgba::to_linear`]).
+
+/// An 8-bit sRGB colour with straight (not premultiplied) alpha.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Srgba(pub [u8; 4]);
+
+impl Srgba {
+    /// An opaque colour from `0xRRGGBB`.
+    pub const fn hex(rgb: u32) -> Self {
+        Self([(rgb >> 16) as u8, (rgb >> 8) as u8, rgb as u8, 255])
+    }
+
+    /// The same colour with alpha `a`.
+    pub const fn with_alpha(self, a: u8) -> Self {
+        let [r, g, b, _] = self.0;
+        Self([r, g, b, a])
+    }
+
+    /// Channels scaled to 0..=1, still sRGB-encoded: what a non-sRGB render target stores as is.
+    pub fn to_unorm(self) -> [f32; 4] {
+        self.0.map(|c| f32::from(c) / 255.0)
+    }
+
+    /// Colour channels decoded to linear light (alpha unchanged): what an `*Srgb` render target
+    /// expects, since it encodes on write. IEC 61966-2-1 transfer function.
+    pub fn to_linear(self) -> [f32; 4] {
+        let [r, g, b, a] = self.to_unorm();
+        let decode = |c: f32| {
+            if c <= 0.04045 {
+                c / 12.92
+            } else {
+                ((c + 0.055) / 1.055).powf(2.4)
+            }
+        };
+        [decode(r), decode(g), decode(b), a]
+    }
+
+    /// `#rrggbb` (or `#rrggbbaa` when not opaque), for the page and SVG.
+    pub fn css(self) -> String {
+        let [r, g, b, a] = self.0;
+        if a == 255 {
+            format!("#{r:02x}{g:02x}{b:02x}")
+        } else {
+            format!("#{r:02x}{g:02x}{b:02x}{a:02x}")
+        }
+    }
+}
+
+/// The look of a veer picture.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Theme {
+    pub background: Srgba,
+    pub obstacle_fill: Srgba,
+    pub safety_ring: Srgba,
+    /// Width of the safety-circle ring, in CSS pixels.
+    pub safety_ring_px: f32,
+    pub start: Srgba,
+    pub goal: Srgba,
+    /// Radius of a pose marker, in CSS pixels.
+    pub pose_marker_px: f32,
+}
+
+impl Default for Theme {
+    fn default() -> Self {
+        Self {
+            background: Srgba::hex(0xf7f7f2),
+            obstacle_fill: Srgba::hex(0x5b6770),
+            safety_ring: Srgba::hex(0xd1495b),
+            safety_ring_px: 2.0,
+            start: Srgba::hex(0x2a7f62),
+            goal: Srgba::hex(0x1d4e89),
+            pose_marker_px: 6.0,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn hex_splits_channels_and_is_opaque() {
+        assert_eq!(Srgba::hex(0x123456).0, [0x12, 0x34, 0x56, 0xff]);
+        assert_eq!(Srgba::hex(0x123456).css(), "#123456");
+        assert_eq!(Srgba::hex(0x123456).with_alpha(0x80).css(), "#12345680");
+    }
+
+    #[test]
+    fn linear_decoding_matches_the_srgb_standard() {
+        // Black and white are fixed points; sRGB 0.5 (128/255) is 0.2158 linear.
+        assert_eq!(Srgba([0, 0, 0, 255]).to_linear(), [0.0, 0.0, 0.0, 1.0]);
+        assert_eq!(Srgba([255, 255, 255, 7]).to_linear()[..3], [1.0, 1.0, 1.0]);
+        let mid = Srgba([128, 128, 128, 255]).to_linear()[0];
+        assert!((mid - 0.21586).abs() < 1e-4, "{mid}");
+        // Below the knee the curve is linear: 10/255 / 12.92.
+        let low = Srgba([10, 0, 0, 255]).to_linear()[0];
+        assert!((low - 10.0 / 255.0 / 12.92).abs() < 1e-7);
+    }
+}

@@ -1,0 +1,176 @@
+//! `cargo xtask test`: every suite (native, wasm in Node, wasm in Chromium, end-to-end), then one
+//! summary line. Exits non-zero if anything failed.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use crate::setup::{self, WasmToolchain};
+use crate::util::{self, Result};
+use crate::{serve, wasm};
+
+/// The outcome of one suite.
+struct Suite {
+    name: &'static str,
+    passed: u64,
+    failed: u64,
+    /// The command itself succeeded (it compiled, ran and exited 0).
+    ok: bool,
+}
+
+/// Adds the counts a test runner prints on `line` to `passed` / `failed`.
+///
+/// libtest and wasm-bindgen-test-runner: `test result: ok. 12 passed; 0 failed; …`;
+/// node's test runner (spec reporter): `ℹ pass 3` / `ℹ fail 0`.
+fn count(line: &str, passed: &mut u64, failed: &mut u64) {
+    let line = line.trim();
+    if let Some(rest) = line.strip_prefix("test result: ") {
+        let number_before = |word: &str| {
+            rest.split(';')
+                .find_map(|part| part.trim().strip_suffix(word)?.trim().rsplit(' ').next()?.parse::<u64>().ok())
+        };
+        *passed += number_before("passed").unwrap_or(0);
+        *failed += number_before("failed").unwrap_or(0);
+    } else if let Some(n) = line.strip_prefix("ℹ pass ").and_then(|n| n.parse::<u64>().ok()) {
+        *passed += n;
+    } else if let Some(n) = line.strip_prefix("ℹ fail ").and_then(|n| n.parse::<u64>().ok()) {
+        *failed += n;
+    }
+}
+
+fn run_suite(name: &'static str, cmd: &mut Command) -> Suite {
+    println!("\nxtask: ===== {name} =====");
+    let (mut passed, mut failed) = (0, 0);
+    let ok = match util::run_tee(cmd, |l| count(l, &mut passed, &mut failed)) {
+        Ok(ok) => ok,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            false
+        }
+    };
+    Suite {
+        name,
+        passed,
+        failed,
+        ok,
+    }
+}
+
+/// Test files compiled for wasm32, by name prefix: `wasm_*` run in Node, `browser_*` in Chromium.
+fn wasm_tests(prefix: &str) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(util::root().join("tests"))
+        .into_iter()
+        .flatten()
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter_map(|f| Some(f.strip_suffix(".rs")?.to_owned()))
+        .filter(|f| f.starts_with(prefix))
+        .collect();
+    names.sort();
+    names
+}
+
+fn wasm_suite(name: &'static str, toolchain: &WasmToolchain, prefix: &str, browser: bool) -> Suite {
+    let tests = wasm_tests(prefix);
+    if tests.is_empty() {
+        eprintln!("xtask: no tests/{prefix}*.rs files");
+        return Suite { name, passed: 0, failed: 0, ok: false };
+    }
+    let mut cmd = toolchain.cargo("test");
+    cmd.current_dir(util::root()).args(["--package", "veer"]);
+    for t in &tests {
+        cmd.args(["--test", t]);
+    }
+    // Software WebGPU/WebGL (SwiftShader) is slow to start; the default is 20 s per test.
+    cmd.env("WASM_BINDGEN_TEST_TIMEOUT", "120");
+    if browser {
+        cmd.env("CHROMEDRIVER", setup::CHROMEDRIVER)
+            .env("WASM_BINDGEN_TEST_WEBDRIVER_JSON", util::root().join("webdriver.json"));
+    }
+    run_suite(name, &mut cmd)
+}
+
+fn e2e_suite(site: PathBuf) -> Result<Suite> {
+    let server = serve::Server::bind("127.0.0.1:0", &site)?;
+    let url = format!("http://127.0.0.1:{}/", server.port());
+    std::thread::spawn(move || server.run());
+    let root = util::root();
+    Ok(run_suite(
+        "end-to-end (Chromium + playwright-core)",
+        Command::new("node")
+            .args(["--test", "--test-reporter=spec", "--test-concurrency=1"])
+            .arg(root.join("tests/e2e"))
+            .current_dir(&root)
+            .env("VEER_URL", url)
+            .env("VEER_WEBDRIVER_JSON", root.join("webdriver.json")),
+    ))
+}
+
+pub fn run() -> Result {
+    let started = std::time::Instant::now();
+    let toolchain = setup::wasm_toolchain()?;
+    let wasm_bindgen = setup::wasm_bindgen_cli()?;
+    setup::chromium()?;
+    setup::npm_packages()?;
+
+    let mut suites = vec![run_suite(
+        "native (cargo test)",
+        util::cargo().current_dir(util::root()).args(["test", "--workspace"]),
+    )];
+    suites.push(wasm_suite("wasm in Node", &toolchain, "wasm_", false));
+    suites.push(wasm_suite("wasm in Chromium", &toolchain, "browser_", true));
+
+    println!("\nxtask: ===== release build for the end-to-end tests =====");
+    let site = util::root().join("www");
+    match wasm::build(&toolchain, &wasm_bindgen, wasm::Variant::WebGpuAndWebGl2, &site.join("pkg")) {
+        Ok(_) => suites.push(e2e_suite(site)?),
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            suites.push(Suite { name: "end-to-end (not run: build failed)", passed: 0, failed: 0, ok: false });
+        }
+    }
+
+    println!("\nxtask: ===== summary ({:.0} s) =====", started.elapsed().as_secs_f64());
+    for s in &suites {
+        let verdict = if s.ok && s.failed == 0 { "ok" } else { "FAILED" };
+        println!("xtask: {verdict:>6}  {:<45} {} passed, {} failed", s.name, s.passed, s.failed);
+    }
+    let passed: u64 = suites.iter().map(|s| s.passed).sum();
+    let failed: u64 = suites.iter().map(|s| s.failed).sum();
+    let broken = suites.iter().filter(|s| !s.ok && s.failed == 0).count() as u64;
+    // One extra failure per suite that broke without a failing test (did not build, crashed).
+    println!("summary: {passed} passed, {} failed", failed + broken);
+    if failed + broken > 0 {
+        Err("some tests failed".to_owned())
+    } else {
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::count;
+
+    fn counts(lines: &[&str]) -> (u64, u64) {
+        let (mut p, mut f) = (0, 0);
+        for l in lines {
+            count(l, &mut p, &mut f);
+        }
+        (p, f)
+    }
+
+    #[test]
+    fn reads_libtest_and_wasm_bindgen_test_result_lines() {
+        assert_eq!(
+            counts(&[
+                "test result: ok. 12 passed; 0 failed; 1 ignored; 0 measured; 0 filtered out; finished in 0.01s",
+                "test result: FAILED. 3 passed; 2 failed; 0 ignored; 0 measured; 0 filtered out",
+                "test something ... ok",
+            ]),
+            (15, 2)
+        );
+    }
+
+    #[test]
+    fn reads_node_spec_reporter_totals() {
+        assert_eq!(counts(&["ℹ tests 4", "ℹ pass 3", "ℹ fail 1", "ℹ cancelled 0"]), (3, 1));
+    }
+}
