@@ -43,9 +43,13 @@ function hex(color) {
   return [(n >> 16) & 255, (n >> 8) & 255, n & 255];
 }
 
-/** Screenshot of the canvas, decoded: what the user sees. */
+/** Screenshot of the canvas's content box (no border), decoded: what the user sees. */
 async function canvasPixels(page) {
-  return PNG.sync.read(await page.locator('#view').screenshot());
+  const clip = await page.locator('#view').evaluate((el) => {
+    const r = el.getBoundingClientRect();
+    return { x: r.left + el.clientLeft, y: r.top + el.clientTop, width: el.clientWidth, height: el.clientHeight };
+  });
+  return PNG.sync.read(await page.screenshot({ clip }));
 }
 
 function pixel(png, x, y) {
