@@ -18,7 +18,11 @@ const RING: Srgba = Srgba::hex(0x1d4e89);
 
 fn canvas() -> web_sys::HtmlCanvasElement {
     let document = web_sys::window().unwrap().document().unwrap();
-    let canvas: web_sys::HtmlCanvasElement = document.create_element("canvas").unwrap().dyn_into().unwrap();
+    let canvas: web_sys::HtmlCanvasElement = document
+        .create_element("canvas")
+        .unwrap()
+        .dyn_into()
+        .unwrap();
     canvas.set_width(SIZE);
     canvas.set_height(SIZE);
     document.body().unwrap().append_child(&canvas).unwrap();
@@ -28,7 +32,9 @@ fn canvas() -> web_sys::HtmlCanvasElement {
 /// Draws one disc of radius 10 m at the origin, 2 px per metre (radius 20 px at the centre of a
 /// 64×64 image), with a 4 px ring, and returns the RGBA pixels.
 async fn draw_disc(allow: Allow, expected: Backend) -> Vec<u8> {
-    let gpu = gpu::open(&canvas(), allow, SIZE, SIZE).await.expect("the GPU opens");
+    let gpu = gpu::open(&canvas(), allow, SIZE, SIZE)
+        .await
+        .expect("the GPU opens");
     assert_eq!(gpu.backend, expected);
     let target = OffscreenTarget::new(&gpu.device, SIZE, SIZE);
     let mut renderer = Renderer::new(&gpu.device, OffscreenTarget::FORMAT);
@@ -49,7 +55,10 @@ async fn draw_disc(allow: Allow, expected: Backend) -> Vec<u8> {
     };
     let commands = renderer.render(&gpu.device, &gpu.queue, &target.view, view, &frame);
     gpu.queue.submit([commands]);
-    target.read_rgba(&gpu.device, &gpu.queue).await.expect("pixels read back")
+    target
+        .read_rgba(&gpu.device, &gpu.queue)
+        .await
+        .expect("pixels read back")
 }
 
 fn at(pixels: &[u8], x: u32, y: u32) -> [u8; 4] {

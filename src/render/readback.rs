@@ -50,7 +50,11 @@ impl OffscreenTarget {
     }
 
     /// Copies the texture to the CPU: tightly packed RGBA8 rows, top row first.
-    pub async fn read_rgba(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Vec<u8>, ReadbackError> {
+    pub async fn read_rgba(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<Vec<u8>, ReadbackError> {
         let row = padded_row_bytes(self.width);
         let buffer = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("veer readback"),

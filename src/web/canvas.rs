@@ -16,13 +16,17 @@ impl CanvasSize {
             .filter(|r| r.is_finite() && *r > 0.0)
             .unwrap_or(1.0);
         Self {
-            css: [f64::from(canvas.client_width()), f64::from(canvas.client_height())],
+            css: [
+                f64::from(canvas.client_width()),
+                f64::from(canvas.client_height()),
+            ],
             pixel_ratio,
         }
     }
 
     /// Physical pixels, never 0×0 (a zero-sized surface is invalid).
     pub fn physical(self) -> [u32; 2] {
-        self.css.map(|c| ((c * self.pixel_ratio).round() as u32).max(1))
+        self.css
+            .map(|c| ((c * self.pixel_ratio).round() as u32).max(1))
     }
 }

@@ -35,12 +35,24 @@ impl DemoScene {
     /// A view that fits the scene with a margin into `viewport_px`.
     pub fn fit(&self, viewport_px: [u32; 2]) -> View {
         let (c, r, m) = self.obstacle;
-        let lo = [self.start[0].min(self.goal[0]).min(c[0] - r - m), self.start[1].min(self.goal[1]).min(c[1] - r - m)];
-        let hi = [self.start[0].max(self.goal[0]).max(c[0] + r + m), self.start[1].max(self.goal[1]).max(c[1] + r + m)];
-        let span = [(hi[0] - lo[0]).max(1.0) * 1.25, (hi[1] - lo[1]).max(1.0) * 1.25];
+        let lo = [
+            self.start[0].min(self.goal[0]).min(c[0] - r - m),
+            self.start[1].min(self.goal[1]).min(c[1] - r - m),
+        ];
+        let hi = [
+            self.start[0].max(self.goal[0]).max(c[0] + r + m),
+            self.start[1].max(self.goal[1]).max(c[1] + r + m),
+        ];
+        let span = [
+            (hi[0] - lo[0]).max(1.0) * 1.25,
+            (hi[1] - lo[1]).max(1.0) * 1.25,
+        ];
         let ppm = (f64::from(viewport_px[0]) / span[0]).min(f64::from(viewport_px[1]) / span[1]);
         View {
-            center: [((lo[0] + hi[0]) / 2.0) as f32, ((lo[1] + hi[1]) / 2.0) as f32],
+            center: [
+                ((lo[0] + hi[0]) / 2.0) as f32,
+                ((lo[1] + hi[1]) / 2.0) as f32,
+            ],
             pixels_per_metre: ppm as f32,
             viewport_px,
         }
@@ -85,11 +97,27 @@ impl DemoScene {
         let t = &self.theme;
         let (c, r, m) = self.obstacle;
         vec![
-            Probe { name: "obstacle", world: c, color: t.obstacle_fill },
+            Probe {
+                name: "obstacle",
+                world: c,
+                color: t.obstacle_fill,
+            },
             // Half-way between the obstacle's edge and its safety circle: background shows.
-            Probe { name: "margin", world: [c[0] + r + m / 2.0, c[1]], color: t.background },
-            Probe { name: "start", world: self.start, color: t.start },
-            Probe { name: "goal", world: self.goal, color: t.goal },
+            Probe {
+                name: "margin",
+                world: [c[0] + r + m / 2.0, c[1]],
+                color: t.background,
+            },
+            Probe {
+                name: "start",
+                world: self.start,
+                color: t.start,
+            },
+            Probe {
+                name: "goal",
+                world: self.goal,
+                color: t.goal,
+            },
         ]
     }
 }

@@ -51,7 +51,9 @@ pub enum GpuError {
     Adapter(#[from] wgpu::RequestAdapterError),
     #[error("the graphics device could not be opened: {0}")]
     Device(#[from] wgpu::RequestDeviceError),
-    #[error("this build of veer has none of the backends asked for (WebGL2 needs the `webgl` feature)")]
+    #[error(
+        "this build of veer has none of the backends asked for (WebGL2 needs the `webgl` feature)"
+    )]
     NoBackend,
 }
 
@@ -66,7 +68,12 @@ pub struct Gpu {
 }
 
 /// Opens the GPU for `canvas` with a `width`×`height` (physical pixels) surface.
-pub async fn open(canvas: &HtmlCanvasElement, allow: Allow, width: u32, height: u32) -> Result<Gpu, GpuError> {
+pub async fn open(
+    canvas: &HtmlCanvasElement,
+    allow: Allow,
+    width: u32,
+    height: u32,
+) -> Result<Gpu, GpuError> {
     let mut desc = wgpu::InstanceDescriptor::new_without_display_handle();
     desc.backends = allow.backends() & wgpu::Instance::enabled_backend_features();
     if desc.backends.is_empty() {
@@ -116,7 +123,11 @@ pub async fn open(canvas: &HtmlCanvasElement, allow: Allow, width: u32, height: 
         height: height.max(1),
         present_mode: wgpu::PresentMode::Fifo,
         desired_maximum_frame_latency: 2,
-        alpha_mode: caps.alpha_modes.first().copied().unwrap_or(wgpu::CompositeAlphaMode::Auto),
+        alpha_mode: caps
+            .alpha_modes
+            .first()
+            .copied()
+            .unwrap_or(wgpu::CompositeAlphaMode::Auto),
         view_formats: vec![],
         color_space: Default::default(),
     };

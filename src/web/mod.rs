@@ -46,16 +46,27 @@ impl State {
         self.view = self.scene.fit([config.width, config.height]);
         let frame = self.scene.frame(&self.view, self.size.pixel_ratio as f32);
         let texture = match self.gpu.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(t) | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
-            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => return Ok(()),
+            wgpu::CurrentSurfaceTexture::Success(t)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
+                return Ok(())
+            }
             wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
-                self.gpu.surface.configure(&self.gpu.device, &self.gpu.config);
+                self.gpu
+                    .surface
+                    .configure(&self.gpu.device, &self.gpu.config);
                 return Ok(());
             }
             other => return Err(format!("the canvas has no drawable surface ({other:?})")),
         };
         let target = texture.texture.create_view(&Default::default());
-        let commands = self.renderer.render(&self.gpu.device, &self.gpu.queue, &target, self.view, &frame);
+        let commands = self.renderer.render(
+            &self.gpu.device,
+            &self.gpu.queue,
+            &target,
+            self.view,
+            &frame,
+        );
         self.gpu.queue.submit([commands]);
         self.gpu.queue.present(texture);
         self.frames += 1;

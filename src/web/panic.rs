@@ -23,7 +23,9 @@ pub fn install_hook() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         std::panic::set_hook(Box::new(|info| {
-            show_error(&format!("veer stopped because of an internal error: {info}"));
+            show_error(&format!(
+                "veer stopped because of an internal error: {info}"
+            ));
         }));
     });
 }

@@ -11,7 +11,10 @@ mod wasm;
 use clap::{Parser, Subcommand};
 
 #[derive(Parser)]
-#[command(name = "cargo xtask", about = "veer's setup, build, serve and test tasks")]
+#[command(
+    name = "cargo xtask",
+    about = "veer's setup, build, serve and test tasks"
+)]
 struct Cli {
     #[command(subcommand)]
     task: Task,
@@ -64,13 +67,21 @@ fn build() -> util::Result<std::path::PathBuf> {
     let wasm_bindgen = setup::wasm_bindgen_cli()?;
     setup::npm_packages()?;
     let out = util::root().join("www/pkg");
-    wasm::build(&toolchain, &wasm_bindgen, wasm::Variant::WebGpuAndWebGl2, &out)
+    wasm::build(
+        &toolchain,
+        &wasm_bindgen,
+        wasm::Variant::WebGpuAndWebGl2,
+        &out,
+    )
 }
 
 fn serve(host: &str, port: u16) -> util::Result {
     build()?;
     let server = serve::Server::bind(&format!("{host}:{port}"), &util::root().join("www"))?;
-    println!("\nveer is served at http://{host}:{}/  (Ctrl-C stops it)", server.port());
+    println!(
+        "\nveer is served at http://{host}:{}/  (Ctrl-C stops it)",
+        server.port()
+    );
     server.run();
     Ok(())
 }
@@ -80,14 +91,22 @@ fn size() -> util::Result {
     let wasm_bindgen = setup::wasm_bindgen_cli()?;
     setup::npm_packages()?;
     let mut rows = Vec::new();
-    for (variant, dir) in [(wasm::Variant::WebGpuOnly, "webgpu"), (wasm::Variant::WebGpuAndWebGl2, "webgl")] {
+    for (variant, dir) in [
+        (wasm::Variant::WebGpuOnly, "webgpu"),
+        (wasm::Variant::WebGpuAndWebGl2, "webgl"),
+    ] {
         let out = util::root().join("target/size").join(dir);
         let file = wasm::build(&toolchain, &wasm_bindgen, variant, &out)?;
         rows.push((variant, wasm::sizes(&file)?));
     }
     println!("\nrelease wasm (after wasm-bindgen and wasm-opt -Oz):");
     for (variant, (raw, gz)) in rows {
-        println!("  {:<16} {:>9} bytes raw, {:>8} bytes gzip -9", variant.label(), raw, gz);
+        println!(
+            "  {:<16} {:>9} bytes raw, {:>8} bytes gzip -9",
+            variant.label(),
+            raw,
+            gz
+        );
     }
     Ok(())
 }

@@ -13,7 +13,8 @@ pub struct Server {
 impl Server {
     /// Binds `addr` (e.g. "127.0.0.1:8080"; port 0 picks a free one) to serve `root`.
     pub fn bind(addr: &str, root: &Path) -> Result<Self> {
-        let http = tiny_http::Server::http(addr).map_err(|e| format!("cannot listen on {addr}: {e}"))?;
+        let http =
+            tiny_http::Server::http(addr).map_err(|e| format!("cannot listen on {addr}: {e}"))?;
         Ok(Self {
             http,
             root: root.to_path_buf(),
@@ -105,7 +106,8 @@ pub fn content_type(file: &Path) -> &'static str {
 }
 
 fn header(name: &str, value: &str) -> tiny_http::Header {
-    tiny_http::Header::from_bytes(name.as_bytes(), value.as_bytes()).expect("static header is valid")
+    tiny_http::Header::from_bytes(name.as_bytes(), value.as_bytes())
+        .expect("static header is valid")
 }
 
 fn text(status: u16, body: &str) -> Response {
@@ -130,8 +132,14 @@ mod tests {
     fn resolves_files_and_directories_to_index() {
         let root = site();
         assert_eq!(resolve(&root, "/"), Some(root.join("index.html")));
-        assert_eq!(resolve(&root, "/index.html?x=1#s"), Some(root.join("index.html")));
-        assert_eq!(resolve(&root, "/pkg/veer%5Fbg.wasm"), Some(root.join("pkg/veer_bg.wasm")));
+        assert_eq!(
+            resolve(&root, "/index.html?x=1#s"),
+            Some(root.join("index.html"))
+        );
+        assert_eq!(
+            resolve(&root, "/pkg/veer%5Fbg.wasm"),
+            Some(root.join("pkg/veer_bg.wasm"))
+        );
         assert_eq!(resolve(&root, "/missing.js"), None);
     }
 
@@ -145,7 +153,13 @@ mod tests {
 
     #[test]
     fn wasm_is_served_as_application_wasm() {
-        assert_eq!(content_type(Path::new("a/veer_bg.wasm")), "application/wasm");
-        assert_eq!(content_type(Path::new("main.js")), "text/javascript; charset=utf-8");
+        assert_eq!(
+            content_type(Path::new("a/veer_bg.wasm")),
+            "application/wasm"
+        );
+        assert_eq!(
+            content_type(Path::new("main.js")),
+            "text/javascript; charset=utf-8"
+        );
     }
 }

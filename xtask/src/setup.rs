@@ -48,7 +48,10 @@ impl WasmToolchain {
 /// The wasm32 target: rustup first, Debian's packages where rustup cannot reach its server.
 pub fn wasm_toolchain() -> Result<WasmToolchain> {
     let installed = util::output(Command::new("rustup").args(["target", "list", "--installed"]));
-    if installed.as_deref().is_some_and(|t| t.lines().any(|l| l.trim() == WASM_TARGET)) {
+    if installed
+        .as_deref()
+        .is_some_and(|t| t.lines().any(|l| l.trim() == WASM_TARGET))
+    {
         println!("xtask: ✓ rustup target {WASM_TARGET}");
         return Ok(WasmToolchain::Rustup);
     }
@@ -83,10 +86,18 @@ pub fn wasm_bindgen_cli() -> Result<PathBuf> {
             println!("xtask: ✓ wasm-bindgen-cli {wanted}");
             return wasm_bindgen_path();
         }
-        eprintln!("xtask: wasm-bindgen-cli is {found} but the crate is {wanted}; installing {wanted}");
+        eprintln!(
+            "xtask: wasm-bindgen-cli is {found} but the crate is {wanted}; installing {wanted}"
+        );
     }
     // No --locked: the CLI's lockfile names a crate version this registry lacks.
-    util::run(util::cargo().args(["install", "wasm-bindgen-cli", "--force", "--version", &wanted]))?;
+    util::run(util::cargo().args([
+        "install",
+        "wasm-bindgen-cli",
+        "--force",
+        "--version",
+        &wanted,
+    ]))?;
     match wasm_bindgen_version() {
         Some(v) if v == wanted => wasm_bindgen_path(),
         other => Err(format!(
@@ -146,7 +157,11 @@ pub fn npm_packages() -> Result {
 fn apt_install(packages: &[&str]) -> Result {
     let sudo = !util::is_root();
     let apt = |args: &[&str]| {
-        let mut cmd = if sudo { Command::new("sudo") } else { Command::new("apt-get") };
+        let mut cmd = if sudo {
+            Command::new("sudo")
+        } else {
+            Command::new("apt-get")
+        };
         if sudo {
             cmd.arg("apt-get");
         }

@@ -25,14 +25,27 @@ fn count(line: &str, passed: &mut u64, failed: &mut u64) {
     let line = line.trim();
     if let Some(rest) = line.strip_prefix("test result: ") {
         let number_before = |word: &str| {
-            rest.split(';')
-                .find_map(|part| part.trim().strip_suffix(word)?.trim().rsplit(' ').next()?.parse::<u64>().ok())
+            rest.split(';').find_map(|part| {
+                part.trim()
+                    .strip_suffix(word)?
+                    .trim()
+                    .rsplit(' ')
+                    .next()?
+                    .parse::<u64>()
+                    .ok()
+            })
         };
         *passed += number_before("passed").unwrap_or(0);
         *failed += number_before("failed").unwrap_or(0);
-    } else if let Some(n) = line.strip_prefix("ℹ pass ").and_then(|n| n.parse::<u64>().ok()) {
+    } else if let Some(n) = line
+        .strip_prefix("ℹ pass ")
+        .and_then(|n| n.parse::<u64>().ok())
+    {
         *passed += n;
-    } else if let Some(n) = line.strip_prefix("ℹ fail ").and_then(|n| n.parse::<u64>().ok()) {
+    } else if let Some(n) = line
+        .strip_prefix("ℹ fail ")
+        .and_then(|n| n.parse::<u64>().ok())
+    {
         *failed += n;
     }
 }
@@ -72,7 +85,12 @@ fn wasm_suite(name: &'static str, toolchain: &WasmToolchain, prefix: &str, brows
     let tests = wasm_tests(prefix);
     if tests.is_empty() {
         eprintln!("xtask: no tests/{prefix}*.rs files");
-        return Suite { name, passed: 0, failed: 0, ok: false };
+        return Suite {
+            name,
+            passed: 0,
+            failed: 0,
+            ok: false,
+        };
     }
     let mut cmd = toolchain.cargo("test");
     cmd.current_dir(util::root()).args(["--package", "veer"]);
@@ -82,8 +100,10 @@ fn wasm_suite(name: &'static str, toolchain: &WasmToolchain, prefix: &str, brows
     // Software WebGPU/WebGL (SwiftShader) is slow to start; the default is 20 s per test.
     cmd.env("WASM_BINDGEN_TEST_TIMEOUT", "120");
     if browser {
-        cmd.env("CHROMEDRIVER", setup::CHROMEDRIVER)
-            .env("WASM_BINDGEN_TEST_WEBDRIVER_JSON", util::root().join("webdriver.json"));
+        cmd.env("CHROMEDRIVER", setup::CHROMEDRIVER).env(
+            "WASM_BINDGEN_TEST_WEBDRIVER_JSON",
+            util::root().join("webdriver.json"),
+        );
     }
     run_suite(name, &mut cmd)
 }
@@ -113,25 +133,47 @@ pub fn run() -> Result {
 
     let mut suites = vec![run_suite(
         "native (cargo test)",
-        util::cargo().current_dir(util::root()).args(["test", "--workspace"]),
+        util::cargo()
+            .current_dir(util::root())
+            .args(["test", "--workspace"]),
     )];
     suites.push(wasm_suite("wasm in Node", &toolchain, "wasm_", false));
     suites.push(wasm_suite("wasm in Chromium", &toolchain, "browser_", true));
 
     println!("\nxtask: ===== release build for the end-to-end tests =====");
     let site = util::root().join("www");
-    match wasm::build(&toolchain, &wasm_bindgen, wasm::Variant::WebGpuAndWebGl2, &site.join("pkg")) {
+    match wasm::build(
+        &toolchain,
+        &wasm_bindgen,
+        wasm::Variant::WebGpuAndWebGl2,
+        &site.join("pkg"),
+    ) {
         Ok(_) => suites.push(e2e_suite(site)?),
         Err(e) => {
             eprintln!("xtask: {e}");
-            suites.push(Suite { name: "end-to-end (not run: build failed)", passed: 0, failed: 0, ok: false });
+            suites.push(Suite {
+                name: "end-to-end (not run: build failed)",
+                passed: 0,
+                failed: 0,
+                ok: false,
+            });
         }
     }
 
-    println!("\nxtask: ===== summary ({:.0} s) =====", started.elapsed().as_secs_f64());
+    println!(
+        "\nxtask: ===== summary ({:.0} s) =====",
+        started.elapsed().as_secs_f64()
+    );
     for s in &suites {
-        let verdict = if s.ok && s.failed == 0 { "ok" } else { "FAILED" };
-        println!("xtask: {verdict:>6}  {:<45} {} passed, {} failed", s.name, s.passed, s.failed);
+        let verdict = if s.ok && s.failed == 0 {
+            "ok"
+        } else {
+            "FAILED"
+        };
+        println!(
+            "xtask: {verdict:>6}  {:<45} {} passed, {} failed",
+            s.name, s.passed, s.failed
+        );
     }
     let passed: u64 = suites.iter().map(|s| s.passed).sum();
     let failed: u64 = suites.iter().map(|s| s.failed).sum();
@@ -171,6 +213,9 @@ mod tests {
 
     #[test]
     fn reads_node_spec_reporter_totals() {
-        assert_eq!(counts(&["ℹ tests 4", "ℹ pass 3", "ℹ fail 1", "ℹ cancelled 0"]), (3, 1));
+        assert_eq!(
+            counts(&["ℹ tests 4", "ℹ pass 3", "ℹ fail 1", "ℹ cancelled 0"]),
+            (3, 1)
+        );
     }
 }

@@ -33,7 +33,9 @@ fn describe(cmd: &Command) -> String {
 pub fn run(cmd: &mut Command) -> Result {
     let line = describe(cmd);
     eprintln!("xtask: $ {line}");
-    let status = cmd.status().map_err(|e| format!("could not start `{line}`: {e}"))?;
+    let status = cmd
+        .status()
+        .map_err(|e| format!("could not start `{line}`: {e}"))?;
     if status.success() {
         Ok(())
     } else {
@@ -63,13 +65,19 @@ pub fn run_tee(cmd: &mut Command, mut on_line: impl FnMut(&str)) -> Result<bool>
     let (tx, rx) = std::sync::mpsc::channel::<String>();
     let tx2 = tx.clone();
     let err_thread = std::thread::spawn(move || {
-        for l in BufReader::new(stderr).lines().map_while(std::result::Result::ok) {
+        for l in BufReader::new(stderr)
+            .lines()
+            .map_while(std::result::Result::ok)
+        {
             let _ = tx2.send(l);
         }
     });
     let stdout = child.stdout.take().expect("stdout is piped");
     let out_thread = std::thread::spawn(move || {
-        for l in BufReader::new(stdout).lines().map_while(std::result::Result::ok) {
+        for l in BufReader::new(stdout)
+            .lines()
+            .map_while(std::result::Result::ok)
+        {
             let _ = tx.send(l);
         }
     });
@@ -90,7 +98,9 @@ pub fn find_program(program: &str) -> Option<PathBuf> {
         .map(|p| std::env::split_paths(&p).collect())
         .unwrap_or_default();
     dirs.push(cargo_bin_dir());
-    dirs.into_iter().map(|d| d.join(program)).find(|p| p.is_file())
+    dirs.into_iter()
+        .map(|d| d.join(program))
+        .find(|p| p.is_file())
 }
 
 /// `$CARGO_HOME/bin`, where `cargo install` puts programs.

@@ -26,9 +26,16 @@ impl Variant {
 
 /// Builds the release wasm of `variant` and writes the JS bindings and `veer_bg.wasm` to `out`.
 /// Returns the path of the final `.wasm`.
-pub fn build(toolchain: &WasmToolchain, wasm_bindgen: &Path, variant: Variant, out: &Path) -> Result<PathBuf> {
+pub fn build(
+    toolchain: &WasmToolchain,
+    wasm_bindgen: &Path,
+    variant: Variant,
+    out: &Path,
+) -> Result<PathBuf> {
     let mut cargo = toolchain.cargo("build");
-    cargo.current_dir(util::root()).args(["--release", "--lib", "--package", "veer"]);
+    cargo
+        .current_dir(util::root())
+        .args(["--release", "--lib", "--package", "veer"]);
     if variant == Variant::WebGpuOnly {
         cargo.arg("--no-default-features");
     }
