@@ -5,6 +5,10 @@
 
 // --- planning core (no web or GPU types) -------------------------------------------------
 // (planning modules are declared here)
+pub mod dubins;
+pub mod error;
+pub mod geom;
+pub mod path;
 
 pub mod theme;
 

@@ -1,0 +1,62 @@
+//! Angle reduction, with the snapping that keeps Dubins paths free of spurious full loops.
+
+use std::f64::consts::{PI, TAU};
+
+/// Turns closer than this to a full turn (radians) are taken to be no turn at all.
+///
+/// A turn that should be 0 but comes out of the arithmetic as −1e-16 would otherwise be reduced
+/// to 2π − 1e-16: a spurious full loop (AndrewWalker Dubins-Curves#15, pydubins PR #11). OMPL's
+/// `DubinsStateSpace` snaps within 5e-7; veer uses a tighter bound so that snapping moves an end
+/// point by at most 1e-10·ρ.
+pub const LOOP_EPS: f64 = 1e-10;
+
+/// `x` reduced to [0, 2π).
+#[inline]
+pub fn wrap_2pi(x: f64) -> f64 {
+    let r = x.rem_euclid(TAU);
+    // rem_euclid may round up to exactly 2π for tiny negative x.
+    if r >= TAU {
+        0.0
+    } else {
+        r
+    }
+}
+
+/// `x` reduced to (−π, π].
+#[inline]
+pub fn wrap_pi(x: f64) -> f64 {
+    let r = wrap_2pi(x);
+    if r > PI {
+        r - TAU
+    } else {
+        r
+    }
+}
+
+/// A turn angle reduced to [0, 2π), with values within [`LOOP_EPS`] of 2π snapped to 0.
+///
+/// Cheap for |x| < 4π (the range the Dubins formulas produce): no division.
+#[inline]
+pub fn turn_2pi(x: f64) -> f64 {
+    let mut r = x;
+    if !(-2.0 * TAU..2.0 * TAU).contains(&r) {
+        r = r.rem_euclid(TAU);
+    }
+    while r < 0.0 {
+        r += TAU;
+    }
+    while r >= TAU {
+        r -= TAU;
+    }
+    if r > TAU - LOOP_EPS {
+        0.0
+    } else {
+        r + 0.0 // −0 → +0
+    }
+}
+
+/// The signed difference `a − b` reduced to (−π, π]: how far apart two headings are.
+#[inline]
+pub fn diff(a: f64, b: f64) -> f64 {
+    wrap_pi(a - b)
+}
