@@ -9,6 +9,8 @@ pub mod dubins;
 pub mod error;
 pub mod geom;
 pub mod path;
+pub mod plan;
+pub mod scenario;
 
 pub mod theme;
 

@@ -1,0 +1,211 @@
+//! The scenario format: vehicles with start and goal poses, and obstacles (JSON, see
+//! docs/formats.md). Parsing names the offending field in every error; [`Scenario::validate`]
+//! checks the ranges the planner relies on.
+
+use std::collections::HashSet;
+
+use glam::DVec2;
+use serde::{Deserialize, Serialize};
+
+use crate::error::ScenarioError;
+use crate::geom::Pose;
+
+/// A planning problem: vehicles to route and obstacles to avoid.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// The vehicles, each planned on its own.
+    pub vehicles: Vec<Vehicle>,
+    /// The obstacles (parsed and validated; avoidance comes in a later version).
+    pub obstacles: Vec<Obstacle>,
+}
+
+/// A UAV: where it starts, where it must arrive, how tightly it can turn.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Vehicle {
+    /// Unique among the vehicles, non-empty.
+    pub id: String,
+    /// Start pose.
+    pub start: ScenarioPose,
+    /// Goal pose.
+    pub goal: ScenarioPose,
+    /// Minimum turn radius ρ (metres), > 0.
+    pub turn_radius: f64,
+    /// Airspeed (m/s), > 0; optional.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed: Option<f64>,
+}
+
+/// A pose as written in a scenario: metres, heading in degrees counter-clockwise from +x.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioPose {
+    /// x (metres).
+    pub x: f64,
+    /// y (metres, up).
+    pub y: f64,
+    /// Heading (degrees, counter-clockwise from +x).
+    pub heading: f64,
+}
+
+impl ScenarioPose {
+    /// The pose in the library's units (heading in radians).
+    pub fn to_pose(&self) -> Pose {
+        Pose::from_degrees(self.x, self.y, self.heading)
+    }
+}
+
+/// A circular obstacle, possibly moving at constant velocity.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Obstacle {
+    /// Unique among the obstacles, non-empty.
+    pub id: String,
+    /// Centre x (metres) at time 0.
+    pub x: f64,
+    /// Centre y (metres) at time 0.
+    pub y: f64,
+    /// Radius (metres), > 0.
+    pub radius: f64,
+    /// Extra clearance to keep (metres), ≥ 0.
+    pub margin: f64,
+    /// Velocity (m/s); optional, absent means at rest.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity: Option<Velocity>,
+}
+
+impl Obstacle {
+    /// Centre at time 0.
+    pub fn center(&self) -> DVec2 {
+        DVec2::new(self.x, self.y)
+    }
+
+    /// Radius plus margin: how close a path may come to the centre.
+    pub fn safety_radius(&self) -> f64 {
+        self.radius + self.margin
+    }
+
+    /// Velocity, zero when absent.
+    pub fn velocity(&self) -> DVec2 {
+        self.velocity.map_or(DVec2::ZERO, |v| DVec2::new(v.x, v.y))
+    }
+}
+
+/// A velocity (m/s).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Velocity {
+    /// x component.
+    pub x: f64,
+    /// y component.
+    pub y: f64,
+}
+
+impl Scenario {
+    /// Parses and validates a scenario. Errors name the field, e.g.
+    /// `vehicles[0].turn_radius: must be greater than 0, got -5`.
+    pub fn from_json(text: &str) -> Result<Self, ScenarioError> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let scenario: Scenario = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            ScenarioError::Parse {
+                path,
+                message: e.into_inner().to_string(),
+            }
+        })?;
+        scenario.validate()?;
+        Ok(scenario)
+    }
+
+    /// The scenario as JSON (pretty-printed).
+    pub fn to_json(&self) -> String {
+        // Plain data with string keys: serialising cannot fail.
+        serde_json::to_string_pretty(self).unwrap_or_default()
+    }
+
+    /// Checks that every number is finite and in range and that ids are unique and non-empty.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        let mut ids = HashSet::new();
+        for (i, v) in self.vehicles.iter().enumerate() {
+            let at = |f: &str| format!("vehicles[{i}].{f}");
+            check_id(&v.id, &mut ids, &at("id"))?;
+            for (name, pose) in [("start", &v.start), ("goal", &v.goal)] {
+                finite(pose.x, &at(&format!("{name}.x")))?;
+                finite(pose.y, &at(&format!("{name}.y")))?;
+                finite(pose.heading, &at(&format!("{name}.heading")))?;
+            }
+            positive(v.turn_radius, &at("turn_radius"))?;
+            if let Some(speed) = v.speed {
+                positive(speed, &at("speed"))?;
+            }
+        }
+        let mut ids = HashSet::new();
+        for (i, o) in self.obstacles.iter().enumerate() {
+            let at = |f: &str| format!("obstacles[{i}].{f}");
+            check_id(&o.id, &mut ids, &at("id"))?;
+            finite(o.x, &at("x"))?;
+            finite(o.y, &at("y"))?;
+            positive(o.radius, &at("radius"))?;
+            finite(o.margin, &at("margin"))?;
+            if o.margin < 0.0 {
+                return Err(invalid(
+                    &at("margin"),
+                    format!("must be at least 0, got {}", o.margin),
+                ));
+            }
+            if !(o.radius + o.margin).is_finite() {
+                return Err(invalid(&at("margin"), "radius + margin overflows".into()));
+            }
+            if let Some(vel) = o.velocity {
+                finite(vel.x, &at("velocity.x"))?;
+                finite(vel.y, &at("velocity.y"))?;
+            }
+        }
+        Ok(())
+    }
+}
+
+fn invalid(field: &str, reason: String) -> ScenarioError {
+    ScenarioError::Invalid {
+        field: field.to_owned(),
+        reason,
+    }
+}
+
+fn finite(value: f64, field: &str) -> Result<(), ScenarioError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(invalid(
+            field,
+            format!("must be a finite number, got {value}"),
+        ))
+    }
+}
+
+fn positive(value: f64, field: &str) -> Result<(), ScenarioError> {
+    finite(value, field)?;
+    if value > 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(
+            field,
+            format!("must be greater than 0, got {value}"),
+        ))
+    }
+}
+
+fn check_id<'a>(
+    id: &'a str,
+    seen: &mut HashSet<&'a str>,
+    field: &str,
+) -> Result<(), ScenarioError> {
+    if id.is_empty() {
+        return Err(invalid(field, "must not be empty".into()));
+    }
+    if !seen.insert(id) {
+        return Err(invalid(field, format!("duplicate id {id:?}")));
+    }
+    Ok(())
+}
