@@ -1,0 +1,109 @@
+//! The native CLI: `veer plan SCENARIO.json|-` and `veer dubins` (batch Dubins lengths).
+
+use std::io::{self, BufRead, BufWriter, Read, Write};
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+use veer::dubins;
+use veer::geom::Pose;
+use veer::plan;
+use veer::scenario::Scenario;
+
+#[derive(Parser)]
+#[command(
+    name = "veer",
+    version,
+    about = "Dubins path planning for fixed-wing UAVs"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Plan a scenario (JSON, see docs/formats.md) and print the plan as JSON.
+    Plan {
+        /// The scenario file, or `-` for standard input.
+        scenario: String,
+    },
+    /// Read lines `x0 y0 h0 x1 y1 h1 rho` (headings in degrees) from standard input and print
+    /// `length word` for the shortest Dubins path of each.
+    Dubins,
+}
+
+/// Runs the CLI: 0 on success, 1 on bad input (message on stderr), 2 on bad usage (clap).
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Plan { scenario } => run_plan(&scenario),
+        Command::Dubins => run_dubins(io::stdin().lock(), &mut io::stdout().lock()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("veer: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run_plan(source: &str) -> Result<(), String> {
+    let text = if source == "-" {
+        let mut s = String::new();
+        io::stdin()
+            .read_to_string(&mut s)
+            .map_err(|e| format!("reading standard input: {e}"))?;
+        s
+    } else {
+        std::fs::read_to_string(source).map_err(|e| format!("reading {source}: {e}"))?
+    };
+    let name = if source == "-" { "<stdin>" } else { source };
+    let scenario = Scenario::from_json(&text).map_err(|e| format!("{name}: {e}"))?;
+    let plan = plan::plan(&scenario).map_err(|e| format!("{name}: {e}"))?;
+    println!("{}", plan.to_json());
+    Ok(())
+}
+
+const FIELDS: [&str; 7] = ["x0", "y0", "h0", "x1", "y1", "h1", "rho"];
+
+/// One `length word` line per input line; stops at the first bad line, naming it.
+fn run_dubins(input: impl BufRead, out: &mut impl Write) -> Result<(), String> {
+    let mut out = BufWriter::new(out);
+    for (i, line) in input.lines().enumerate() {
+        let n = i + 1;
+        let line = line.map_err(|e| format!("line {n}: {e}"))?;
+        let text = line.trim();
+        if text.is_empty() || text.starts_with('#') {
+            continue;
+        }
+        let words: Vec<&str> = text.split_whitespace().collect();
+        if words.len() != FIELDS.len() {
+            return Err(format!(
+                "line {n}: expected 7 numbers `x0 y0 h0 x1 y1 h1 rho`, got {}",
+                words.len()
+            ));
+        }
+        let mut v = [0.0; 7];
+        for (k, w) in words.iter().enumerate() {
+            let x: f64 = w
+                .parse()
+                .map_err(|_| format!("line {n}: {} is not a number: {w:?}", FIELDS[k]))?;
+            if !x.is_finite() {
+                return Err(format!(
+                    "line {n}: {} must be a finite number, got {w}",
+                    FIELDS[k]
+                ));
+            }
+            v[k] = x;
+        }
+        let path = dubins::shortest(
+            Pose::from_degrees(v[0], v[1], v[2]),
+            Pose::from_degrees(v[3], v[4], v[5]),
+            v[6],
+        )
+        .map_err(|e| format!("line {n}: {e}"))?;
+        writeln!(out, "{} {}", path.length(), path.word()).map_err(|e| e.to_string())?;
+    }
+    out.flush().map_err(|e| e.to_string())
+}
