@@ -46,7 +46,13 @@ impl WasmToolchain {
 }
 
 /// The wasm32 target: rustup first, Debian's packages where rustup cannot reach its server.
+///
+/// `VEER_WASM_TOOLCHAIN=debian` skips rustup (to exercise the fallback on a machine that has
+/// rustup's target).
 pub fn wasm_toolchain() -> Result<WasmToolchain> {
+    if std::env::var("VEER_WASM_TOOLCHAIN").as_deref() == Ok("debian") {
+        return debian_toolchain();
+    }
     let installed = util::output(Command::new("rustup").args(["target", "list", "--installed"]));
     if installed
         .as_deref()
@@ -61,8 +67,14 @@ pub fn wasm_toolchain() -> Result<WasmToolchain> {
         return Ok(WasmToolchain::Rustup);
     }
     eprintln!("xtask: rustup could not add {WASM_TARGET}; falling back to Debian's rustc-web");
+    debian_toolchain()
+}
+
+fn debian_toolchain() -> Result<WasmToolchain> {
     if !Path::new("/usr/lib/rustlib/src/rust/library/std").is_dir() || !debian_has_wasm_target() {
         apt_install(&["rustc-web", "rust-web-src"])?;
+    } else {
+        println!("xtask: ✓ Debian rustc-web + rust-web-src");
     }
     let sysroot = util::output(Command::new("rustc").args(["--print", "sysroot"]))
         .ok_or("cannot ask rustup's rustc for its sysroot (needed for rust-lld)")?;
