@@ -189,6 +189,20 @@ impl Dubins {
     /// Sets up the query; errors on non-finite input, ρ ≤ 0, or a distance so large relative
     /// to ρ that it overflows.
     pub fn new(start: Pose, goal: Pose, radius: f64) -> Result<Self, GeomError> {
+        if start.is_finite() && goal.is_finite() && radius.is_finite() && radius > 0.0 {
+            let x = (goal.position - start.position) / radius;
+            if x.is_finite() {
+                return Ok(Self {
+                    start,
+                    goal,
+                    radius,
+                    x,
+                    n0: start.left(),
+                    n1: goal.left(),
+                });
+            }
+        }
+        // Slow path: say what is wrong.
         let start = start.check_finite("start")?;
         let goal = goal.check_finite("goal")?;
         if !radius.is_finite() {

@@ -134,8 +134,17 @@ proptest! {
         for p in d.all().iter().flatten() {
             prop_assert!(best.length() <= p.length(), "{} {} > {} {}", best.word(), best.length(), p.word(), p.length());
         }
-        // It is one of them, computed the same way, not merely a lower value.
+        // It is one of them, computed the same way, not merely a lower value: the first of
+        // the least long in Word::ALL order, exactly as computing all six and comparing gives
+        // (shortest() skips words by lower bounds; this checks the skipping loses nothing).
         prop_assert_eq!(Some(best), d.word(best.word()));
+        let mut first_least: Option<DubinsPath> = None;
+        for p in d.all().into_iter().flatten() {
+            if first_least.is_none_or(|f| p.length() < f.length()) {
+                first_least = Some(p);
+            }
+        }
+        prop_assert_eq!(Some(best), first_least);
         // And never shorter than the straight-line distance.
         prop_assert!(best.length() >= (goal.position - start.position).length() * (1.0 - 1e-12));
     }

@@ -60,3 +60,37 @@ pub fn turn_2pi(x: f64) -> f64 {
 pub fn diff(a: f64, b: f64) -> f64 {
     wrap_pi(a - b)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn turns_near_a_full_turn_snap_to_none() {
+        assert_eq!(turn_2pi(-1e-16), 0.0);
+        assert_eq!(turn_2pi(TAU - 1e-12), 0.0);
+        assert_eq!(turn_2pi(TAU), 0.0);
+        assert!((turn_2pi(TAU - 1e-9) - (TAU - 1e-9)).abs() < 1e-15);
+        assert!((turn_2pi(-1e-9) - (TAU - 1e-9)).abs() < 1e-15);
+        assert!((turn_2pi(100.0) - 100f64.rem_euclid(TAU)).abs() < 1e-12);
+        assert_eq!(turn_2pi(-0.0).to_bits(), 0.0f64.to_bits());
+    }
+
+    #[test]
+    fn wraps_land_in_their_ranges() {
+        for i in -4000..4000 {
+            let x = i as f64 * 0.0123;
+            assert!((0.0..TAU).contains(&wrap_2pi(x)), "{x}");
+            assert!(wrap_pi(x) > -PI && wrap_pi(x) <= PI, "{x}");
+            assert!(
+                (wrap_2pi(x) - x)
+                    .rem_euclid(TAU)
+                    .min((x - wrap_2pi(x)).rem_euclid(TAU))
+                    < 1e-9
+            );
+        }
+        // rem_euclid rounds this up to exactly 2π, which is not in [0, 2π).
+        assert_eq!(wrap_2pi(-1e-20), 0.0);
+        assert!((diff(0.1, TAU - 0.1) - 0.2).abs() < 1e-15);
+    }
+}
