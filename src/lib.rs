@@ -14,8 +14,9 @@ pub mod scenario;
 
 pub mod theme;
 
-// --- browser-only layers ------------------------------------------------------------------
-#[cfg(target_arch = "wasm32")]
+// --- drawing (wgpu; native for pixel tests, WebGPU/WebGL2 in the browser) ------------------
 pub mod render;
+
+// --- browser-only layer --------------------------------------------------------------------
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -61,6 +61,16 @@ pub struct Theme {
     pub goal: Srgba,
     /// Radius of a pose marker, in CSS pixels.
     pub pose_marker_px: f32,
+    /// The path passing the first obstacle on its left (clockwise round it), and on its right.
+    /// Okabe & Ito's blue and vermillion: distinguishable with every common colour-vision
+    /// deficiency; the two also differ in line pattern.
+    pub left_path: Srgba,
+    pub right_path: Srgba,
+    /// The direct Dubins path, ignoring obstacles.
+    pub direct_path: Srgba,
+    /// Half width of path strokes, in CSS pixels; the chosen path is drawn `chosen_scale` wider.
+    pub path_half_width_px: f32,
+    pub chosen_scale: f32,
 }
 
 impl Default for Theme {
@@ -73,6 +83,11 @@ impl Default for Theme {
             start: Srgba::hex(0x2a7f62),
             goal: Srgba::hex(0x1d4e89),
             pose_marker_px: 6.0,
+            left_path: Srgba::hex(0x0072b2),
+            right_path: Srgba::hex(0xd55e00),
+            direct_path: Srgba::hex(0x8a8a84),
+            path_half_width_px: 1.5,
+            chosen_scale: 2.0,
         }
     }
 }

@@ -11,6 +11,9 @@ use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
 
+#[path = "support/render_cases.rs"]
+mod render_cases;
+
 const SIZE: u32 = 64;
 const BACKGROUND: Srgba = Srgba::hex(0xf7f7f2);
 const FILL: Srgba = Srgba::hex(0xd1495b);
@@ -38,16 +41,15 @@ async fn draw_disc(allow: Allow, expected: Backend) -> Vec<u8> {
     assert_eq!(gpu.backend, expected);
     let target = OffscreenTarget::new(&gpu.device, SIZE, SIZE);
     let mut renderer = Renderer::new(&gpu.device, OffscreenTarget::FORMAT);
-    let frame = FrameData {
-        background: Some(BACKGROUND),
-        discs: vec![DiscInstance {
-            center: [0.0, 0.0],
-            radius: 10.0,
-            stroke_px: 4.0,
-            fill: FILL,
-            stroke: RING,
-        }],
-    };
+    let mut frame = FrameData::default();
+    frame.background = Some(BACKGROUND);
+    frame.discs.push(DiscInstance {
+        center: [0.0, 0.0],
+        radius: 10.0,
+        stroke_px: 4.0,
+        fill: FILL,
+        stroke: RING,
+    });
     let view = View {
         center: [0.0, 0.0],
         pixels_per_metre: 2.0,
@@ -88,4 +90,24 @@ async fn webgpu_draws_a_disc_that_reads_back_in_the_colours_asked_for() {
 #[wasm_bindgen_test]
 async fn webgl2_draws_the_same_disc() {
     assert_picture(&draw_disc(Allow::WebGl2, Backend::WebGl2).await);
+}
+
+/// The renderer's pixel cases (shared with the native test) on each browser backend.
+async fn render_cases_on(allow: Allow, expected: Backend) {
+    let gpu = gpu::open(&canvas(), allow, SIZE, SIZE)
+        .await
+        .expect("the GPU opens");
+    assert_eq!(gpu.backend, expected);
+    let failures = render_cases::run_all(&gpu.device, &gpu.queue, expected.label()).await;
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[wasm_bindgen_test]
+async fn render_cases_match_their_references_on_webgpu() {
+    render_cases_on(Allow::WebGpu, Backend::WebGpu).await;
+}
+
+#[wasm_bindgen_test]
+async fn render_cases_match_their_references_on_webgl2() {
+    render_cases_on(Allow::WebGl2, Backend::WebGl2).await;
 }

@@ -1,6 +1,6 @@
-//! Discs with an optional edge ring (`shaders/disc.wgsl`): obstacles, safety circles, markers.
+//! Discs with an optional edge ring (`shaders/disc.wgsl`): obstacles, markers, highlights.
 
-use super::{color_target, ColorSpace};
+use super::{color_target, ColorSpace, InstanceBuffer};
 use crate::theme::Srgba;
 
 /// One disc: centre and radius in metres, ring width in physical pixels (0 for none).
@@ -30,10 +30,7 @@ const ATTRIBUTES: [wgpu::VertexAttribute; 5] = wgpu::vertex_attr_array![
 
 pub(super) struct DiscPipeline {
     pipeline: wgpu::RenderPipeline,
-    instances: wgpu::Buffer,
-    capacity: usize,
-    count: u32,
-    staging: Vec<GpuDisc>,
+    instances: InstanceBuffer<GpuDisc>,
 }
 
 impl DiscPipeline {
@@ -46,54 +43,24 @@ impl DiscPipeline {
             label: Some("disc.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/disc.wgsl").into()),
         });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("veer discs"),
-            layout: Some(layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: std::mem::size_of::<GpuDisc>() as u64,
-                    step_mode: wgpu::VertexStepMode::Instance,
-                    attributes: &ATTRIBUTES,
-                })],
+        let pipeline = super::instanced_pipeline(
+            device,
+            layout,
+            &module,
+            "veer discs",
+            wgpu::VertexBufferLayout {
+                array_stride: std::mem::size_of::<GpuDisc>() as u64,
+                step_mode: wgpu::VertexStepMode::Instance,
+                attributes: &ATTRIBUTES,
             },
-            primitive: wgpu::PrimitiveState {
-                topology: wgpu::PrimitiveTopology::TriangleStrip,
-                ..Default::default()
-            },
-            depth_stencil: None,
-            multisample: wgpu::MultisampleState::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(color_target(format))],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
-        let capacity = 64;
+            color_target(format),
+        );
         Self {
-            instances: Self::buffer(device, capacity),
             pipeline,
-            capacity,
-            count: 0,
-            staging: Vec::with_capacity(capacity),
+            instances: InstanceBuffer::new(device, "veer disc instances"),
         }
     }
 
-    fn buffer(device: &wgpu::Device, capacity: usize) -> wgpu::Buffer {
-        device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("veer disc instances"),
-            size: (capacity * std::mem::size_of::<GpuDisc>()) as u64,
-            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        })
-    }
-
-    /// Writes this frame's discs, growing the buffer (doubling) only when they do not fit.
     pub(super) fn upload(
         &mut self,
         device: &wgpu::Device,
@@ -101,30 +68,24 @@ impl DiscPipeline {
         colors: ColorSpace,
         discs: &[DiscInstance],
     ) {
-        self.staging.clear();
-        self.staging.extend(discs.iter().map(|d| GpuDisc {
-            center: d.center,
-            radius: d.radius,
-            stroke_px: d.stroke_px,
-            fill: colors.convert(d.fill),
-            stroke: colors.convert(d.stroke),
-        }));
-        if self.staging.len() > self.capacity {
-            self.capacity = self.staging.len().next_power_of_two();
-            self.instances = Self::buffer(device, self.capacity);
-        }
-        if !self.staging.is_empty() {
-            queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(&self.staging));
-        }
-        self.count = self.staging.len() as u32;
+        self.instances.upload(
+            device,
+            queue,
+            discs.iter().map(|d| GpuDisc {
+                center: d.center,
+                radius: d.radius,
+                stroke_px: d.stroke_px,
+                fill: colors.convert(d.fill),
+                stroke: colors.convert(d.stroke),
+            }),
+        );
     }
 
-    pub(super) fn draw(&self, pass: &mut wgpu::RenderPass<'_>) {
-        if self.count == 0 {
-            return;
-        }
-        pass.set_pipeline(&self.pipeline);
-        pass.set_vertex_buffer(0, self.instances.slice(..));
-        pass.draw(0..4, 0..self.count);
+    pub(super) fn draw(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        range: std::ops::Range<u32>,
+    ) -> bool {
+        self.instances.draw(pass, &self.pipeline, range)
     }
 }

@@ -1,19 +1,24 @@
 //! Drawing with wgpu, split as in rerun's re_renderer: a long-lived [`Renderer`] owns the
-//! pipelines and GPU buffers; the caller hands it a fresh [`FrameData`] (what to draw) each frame.
+//! pipelines and GPU buffers; the caller hands it a [`FrameData`] (what to draw) each frame.
 //!
-//! Every primitive has its own file and one instanced draw call, so the number of draw calls per
-//! frame does not grow with the number of things drawn. Per-instance data travels in vertex
-//! buffers (WebGL2 has no storage buffers).
+//! Every primitive has its own file and shader, drawn as instanced quads with per-instance data
+//! in vertex buffers (WebGL2 has no storage buffers). A frame is a fixed, small number of
+//! layers; each layer costs at most one draw call per primitive, so the number of draw calls does
+//! not grow with the number of obstacles or segments.
 
 mod disc;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod headless;
 pub mod readback;
+mod stroke;
 
 pub use disc::DiscInstance;
+pub use stroke::{StrokeInstance, StrokeShape};
 
 use crate::theme::Srgba;
 
-/// The camera: which world point is at the viewport centre and how many physical pixels a metre
-/// spans. World y points up, as in the scenario format.
+/// The camera as the shaders see it: which world point is at the viewport centre and how many
+/// physical pixels a metre spans. World y points up, as in the scenario format.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct View {
     pub center: [f32; 2],
@@ -45,11 +50,53 @@ impl From<View> for Globals {
     }
 }
 
-/// Everything one frame draws, in painter's order by primitive.
+/// Everything one frame draws: instances of each primitive, grouped in layers drawn bottom to
+/// top (within a layer: discs, then strokes). Reuse one `FrameData` across frames: [`clear`]
+/// keeps the allocations.
+///
+/// [`clear`]: FrameData::clear
 #[derive(Clone, Debug, Default)]
 pub struct FrameData {
     pub background: Option<Srgba>,
     pub discs: Vec<DiscInstance>,
+    pub strokes: Vec<StrokeInstance>,
+    /// Start indices (discs, strokes) of each layer after the first.
+    layer_starts: Vec<[u32; 2]>,
+}
+
+impl FrameData {
+    /// Empties the frame, keeping its buffers.
+    pub fn clear(&mut self) {
+        self.background = None;
+        self.discs.clear();
+        self.strokes.clear();
+        self.layer_starts.clear();
+    }
+
+    /// Starts a new layer: everything pushed from now on is drawn above everything before.
+    pub fn new_layer(&mut self) {
+        self.layer_starts
+            .push([self.discs.len() as u32, self.strokes.len() as u32]);
+    }
+
+    /// The instance ranges (discs, strokes) of each layer, bottom first.
+    pub fn layers(&self) -> impl Iterator<Item = [std::ops::Range<u32>; 2]> + '_ {
+        let ends = [self.discs.len() as u32, self.strokes.len() as u32];
+        let starts = std::iter::once([0, 0]).chain(self.layer_starts.iter().copied());
+        let nexts = self
+            .layer_starts
+            .iter()
+            .copied()
+            .chain(std::iter::once(ends));
+        starts.zip(nexts).map(|(s, e)| [s[0]..e[0], s[1]..e[1]])
+    }
+
+    /// How many draw calls [`Renderer::render`] issues for this frame.
+    pub fn draw_calls(&self) -> usize {
+        self.layers()
+            .map(|[d, s]| usize::from(!d.is_empty()) + usize::from(!s.is_empty()))
+            .sum()
+    }
 }
 
 /// Converts theme colours into what the render target stores.
@@ -74,6 +121,7 @@ pub struct Renderer {
     globals: wgpu::Buffer,
     globals_bind_group: wgpu::BindGroup,
     disc: disc::DiscPipeline,
+    stroke: stroke::StrokePipeline,
 }
 
 impl Renderer {
@@ -116,6 +164,7 @@ impl Renderer {
             globals,
             globals_bind_group,
             disc: disc::DiscPipeline::new(device, &layout, format),
+            stroke: stroke::StrokePipeline::new(device, &layout, format),
         }
     }
 
@@ -142,6 +191,7 @@ impl Renderer {
         let colors = self.color_space();
         queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&Globals::from(view)));
         self.disc.upload(device, queue, colors, &frame.discs);
+        self.stroke.upload(device, queue, colors, &frame.strokes);
 
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("veer frame"),
@@ -168,7 +218,10 @@ impl Renderer {
                 multiview_mask: None,
             });
             pass.set_bind_group(0, &self.globals_bind_group, &[]);
-            self.disc.draw(&mut pass);
+            for [discs, strokes] in frame.layers() {
+                self.disc.draw(&mut pass, discs);
+                self.stroke.draw(&mut pass, strokes);
+            }
         }
         encoder.finish()
     }
@@ -180,5 +233,159 @@ pub(crate) fn color_target(format: wgpu::TextureFormat) -> wgpu::ColorTargetStat
         format,
         blend: Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING),
         write_mask: wgpu::ColorWrites::ALL,
+    }
+}
+
+/// A pipeline drawing a 4-vertex triangle strip per instance (`vs_main` / `fs_main`).
+pub(crate) fn instanced_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    module: &wgpu::ShaderModule,
+    label: &str,
+    instance: wgpu::VertexBufferLayout<'_>,
+    target: wgpu::ColorTargetState,
+) -> wgpu::RenderPipeline {
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some(label),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module,
+            entry_point: Some("vs_main"),
+            compilation_options: Default::default(),
+            buffers: &[Some(instance)],
+        },
+        primitive: wgpu::PrimitiveState {
+            topology: wgpu::PrimitiveTopology::TriangleStrip,
+            ..Default::default()
+        },
+        depth_stencil: None,
+        multisample: wgpu::MultisampleState::default(),
+        fragment: Some(wgpu::FragmentState {
+            module,
+            entry_point: Some("fs_main"),
+            compilation_options: Default::default(),
+            targets: &[Some(target)],
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
+/// A vertex buffer of per-instance data that grows (doubling) only when a frame needs more, with
+/// a CPU staging vector reused across frames.
+pub(crate) struct InstanceBuffer<T: bytemuck::Pod> {
+    label: &'static str,
+    buffer: wgpu::Buffer,
+    capacity: usize,
+    staging: Vec<T>,
+}
+
+impl<T: bytemuck::Pod> InstanceBuffer<T> {
+    const INITIAL: usize = 64;
+
+    pub(crate) fn new(device: &wgpu::Device, label: &'static str) -> Self {
+        Self {
+            label,
+            buffer: Self::allocate(device, label, Self::INITIAL),
+            capacity: Self::INITIAL,
+            staging: Vec::with_capacity(Self::INITIAL),
+        }
+    }
+
+    fn allocate(device: &wgpu::Device, label: &str, capacity: usize) -> wgpu::Buffer {
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size: (capacity * std::mem::size_of::<T>()) as u64,
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        })
+    }
+
+    pub(crate) fn upload(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        items: impl Iterator<Item = T>,
+    ) {
+        self.staging.clear();
+        self.staging.extend(items);
+        if self.staging.len() > self.capacity {
+            self.capacity = self.staging.len().next_power_of_two();
+            self.buffer = Self::allocate(device, self.label, self.capacity);
+        }
+        if !self.staging.is_empty() {
+            queue.write_buffer(&self.buffer, 0, bytemuck::cast_slice(&self.staging));
+        }
+    }
+
+    /// Draws instances `range` with `pipeline`; false (and no draw call) when it is empty.
+    pub(crate) fn draw(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        pipeline: &wgpu::RenderPipeline,
+        range: std::ops::Range<u32>,
+    ) -> bool {
+        if range.is_empty() || range.end as usize > self.staging.len() {
+            return false;
+        }
+        pass.set_pipeline(pipeline);
+        pass.set_vertex_buffer(0, self.buffer.slice(..));
+        pass.draw(0..4, range);
+        true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn disc() -> DiscInstance {
+        DiscInstance {
+            center: [0.0, 0.0],
+            radius: 1.0,
+            stroke_px: 0.0,
+            fill: Srgba::hex(0),
+            stroke: Srgba::hex(0),
+        }
+    }
+
+    fn line() -> StrokeInstance {
+        StrokeInstance {
+            shape: StrokeShape::Line {
+                start: [0.0, 0.0],
+                end: [1.0, 0.0],
+            },
+            half_width_px: 1.0,
+            dash_px: 0.0,
+            gap_px: 0.0,
+            s0: 0.0,
+            color: Srgba::hex(0),
+        }
+    }
+
+    #[test]
+    fn layers_partition_the_instances_in_push_order() {
+        let mut f = FrameData::default();
+        f.discs.push(disc());
+        f.new_layer();
+        f.strokes.extend([line(), line()]);
+        f.new_layer();
+        f.discs.push(disc());
+        f.strokes.push(line());
+        let layers: Vec<_> = f.layers().collect();
+        assert_eq!(layers, vec![[0..1, 0..0], [1..1, 0..2], [1..2, 2..3]]);
+        assert_eq!(f.draw_calls(), 4);
+    }
+
+    #[test]
+    fn draw_calls_do_not_grow_with_the_number_of_instances() {
+        let mut f = FrameData::default();
+        for n in [1, 10_000] {
+            f.clear();
+            f.discs.extend(std::iter::repeat_n(disc(), n));
+            f.new_layer();
+            f.strokes.extend(std::iter::repeat_n(line(), n));
+            assert_eq!(f.draw_calls(), 2);
+        }
     }
 }

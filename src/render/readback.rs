@@ -1,12 +1,10 @@
 //! Reading rendered pixels back to the CPU: for pixel tests and (later) PNG export.
 //!
-//! In the browser a buffer mapping completes only after the JS event loop turns (WebGL sync
-//! objects signal then), so we poll without blocking and yield to the event loop in between.
+//! Natively we block on the device. In the browser a buffer mapping completes only after the JS
+//! event loop turns (WebGL sync objects signal then), so we poll without blocking and yield to
+//! the event loop in between.
 
-use std::cell::Cell;
-use std::rc::Rc;
-
-use wasm_bindgen::JsCast;
+use std::sync::{Arc, Mutex};
 
 /// An offscreen RGBA8 image that can be rendered into and read back.
 pub struct OffscreenTarget {
@@ -81,16 +79,27 @@ impl OffscreenTarget {
         );
         queue.submit([encoder.finish()]);
 
-        let done: Rc<Cell<Option<Result<(), wgpu::BufferAsyncError>>>> = Rc::new(Cell::new(None));
+        type Outcome = Option<Result<(), wgpu::BufferAsyncError>>;
+        let done: Arc<Mutex<Outcome>> = Arc::new(Mutex::new(None));
         let signal = done.clone();
-        buffer.map_async(wgpu::MapMode::Read, .., move |r| signal.set(Some(r)));
+        buffer.map_async(wgpu::MapMode::Read, .., move |r| {
+            if let Ok(mut slot) = signal.lock() {
+                *slot = Some(r);
+            }
+        });
         let result = loop {
-            // Ignore poll errors here: a lost device also fails the mapping, reported below.
+            // Poll errors surface as a failed mapping below.
+            #[cfg(not(target_arch = "wasm32"))]
+            let _ = device.poll(wgpu::PollType::wait_indefinitely());
+            #[cfg(target_arch = "wasm32")]
             let _ = device.poll(wgpu::PollType::Poll);
-            if let Some(r) = done.take() {
+            if let Some(r) = done.lock().ok().and_then(|mut slot| slot.take()) {
                 break r;
             }
+            #[cfg(target_arch = "wasm32")]
             yield_to_event_loop().await;
+            #[cfg(not(target_arch = "wasm32"))]
+            return Err(ReadbackError::MapFailed);
         };
         result.map_err(|_| ReadbackError::MapFailed)?;
 
@@ -118,7 +127,9 @@ pub enum ReadbackError {
 }
 
 /// Resolves after a zero-delay `setTimeout`, letting the browser run its pending callbacks.
+#[cfg(target_arch = "wasm32")]
 async fn yield_to_event_loop() {
+    use wasm_bindgen::JsCast;
     let promise = js_sys::Promise::new(&mut |resolve, _reject| {
         let global = js_sys::global();
         let set_timeout = js_sys::Reflect::get(&global, &"setTimeout".into())

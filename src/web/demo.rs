@@ -69,28 +69,28 @@ impl DemoScene {
             fill: color,
             stroke: color,
         };
-        FrameData {
-            background: Some(t.background),
-            discs: vec![
-                // Safety circle: a ring of radius + margin with no fill.
-                DiscInstance {
-                    center: c.map(|v| v as f32),
-                    radius: (r + m) as f32,
-                    stroke_px: t.safety_ring_px * pixel_ratio,
-                    fill: t.background.with_alpha(0),
-                    stroke: t.safety_ring,
-                },
-                DiscInstance {
-                    center: c.map(|v| v as f32),
-                    radius: r as f32,
-                    stroke_px: 0.0,
-                    fill: t.obstacle_fill,
-                    stroke: t.obstacle_fill,
-                },
-                marker(self.start, t.start),
-                marker(self.goal, t.goal),
-            ],
-        }
+        let mut frame = FrameData::default();
+        frame.background = Some(t.background);
+        frame.discs.extend([
+            // Safety circle: a ring of radius + margin with no fill.
+            DiscInstance {
+                center: c.map(|v| v as f32),
+                radius: (r + m) as f32,
+                stroke_px: t.safety_ring_px * pixel_ratio,
+                fill: t.background.with_alpha(0),
+                stroke: t.safety_ring,
+            },
+            DiscInstance {
+                center: c.map(|v| v as f32),
+                radius: r as f32,
+                stroke_px: 0.0,
+                fill: t.obstacle_fill,
+                stroke: t.obstacle_fill,
+            },
+            marker(self.start, t.start),
+            marker(self.goal, t.goal),
+        ]);
+        frame
     }
 
     pub fn probes(&self) -> Vec<Probe> {

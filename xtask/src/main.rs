@@ -22,7 +22,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Task {
-    /// Install everything the build and tests need (wasm32 target, wasm-bindgen-cli, Chromium, npm packages).
+    /// Install everything the build and tests need (wasm32 target, wasm-bindgen-cli, Chromium, lavapipe, npm packages).
     Setup,
     /// Build the web app (release) into www/pkg/.
     Build,
@@ -58,6 +58,7 @@ fn setup_all() -> util::Result {
     setup::wasm_toolchain()?;
     setup::wasm_bindgen_cli()?;
     setup::chromium()?;
+    setup::vulkan_driver()?;
     setup::npm_packages()
 }
 

@@ -140,6 +140,21 @@ pub fn chromium() -> Result {
     apt_install(&["chromium", "chromium-driver"])
 }
 
+/// Mesa's software Vulkan driver (lavapipe), for the native pixel tests.
+pub fn vulkan_driver() -> Result {
+    let icd = Path::new("/usr/share/vulkan/icd.d");
+    let has_lavapipe = std::fs::read_dir(icd)
+        .into_iter()
+        .flatten()
+        .filter_map(|e| e.ok())
+        .any(|e| e.file_name().to_string_lossy().starts_with("lvp_icd"));
+    if has_lavapipe {
+        println!("xtask: ✓ mesa-vulkan-drivers (lavapipe)");
+        return Ok(());
+    }
+    apt_install(&["mesa-vulkan-drivers"])
+}
+
 pub const CHROMIUM: &str = "/usr/bin/chromium";
 pub const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
 

@@ -129,6 +129,7 @@ pub fn run() -> Result {
     let toolchain = setup::wasm_toolchain()?;
     let wasm_bindgen = setup::wasm_bindgen_cli()?;
     setup::chromium()?;
+    setup::vulkan_driver()?;
     setup::npm_packages()?;
 
     let mut suites = vec![run_suite(
