@@ -1,23 +1,58 @@
-// Loads the wasm build from pkg/ (written by `cargo xtask build`/`serve`) and starts veer on the
-// canvas. Failures, including a missing build, are shown in the page.
+// The loader: picks the wasm build for this browser and starts veer on the canvas.
+//
+// Two builds keep WebGPU users' download small: pkg/webgpu/ has only the WebGPU backend,
+// pkg/webgl/ adds the WebGL2 fallback (~700 KB gzipped more). WebGPU is chosen only where the
+// browser really hands out an adapter (navigator.gpu alone is not enough). If the WebGPU build
+// still fails to start, the canvas is replaced (a canvas keeps its first context type) and the
+// WebGL2 build tries. Failures are shown in the page.
 const status = document.getElementById('status');
 const error = document.getElementById('error');
 
-function fail(message) {
-  error.textContent = message;
-  error.hidden = false;
-  status.textContent = 'Not running';
+async function hasWebGpuAdapter() {
+  try {
+    return Boolean(navigator.gpu && (await navigator.gpu.requestAdapter()));
+  } catch {
+    return false;
+  }
 }
 
-try {
-  const veer = await import('./pkg/veer.js');
+async function startBuild(build, backend) {
+  const veer = await import(`./pkg/${build}/veer.js`);
   await veer.default();
-  const app = await veer.start(document.getElementById('view'));
-  status.textContent = `Backend: ${app.backend()}`;
-  // For tests and the console: the running app.
-  window.veer = app;
-} catch (e) {
-  const message = e instanceof Error ? e.message : String(e);
-  fail(`veer could not start: ${message}`);
-  console.error(e);
+  return veer.start(document.getElementById('view'), backend);
 }
+
+function freshCanvas() {
+  const old = document.getElementById('view');
+  const canvas = old.cloneNode(false);
+  old.replaceWith(canvas);
+}
+
+function message(e) {
+  return e instanceof Error ? e.message : String(e);
+}
+
+async function main() {
+  let app;
+  let build = (await hasWebGpuAdapter()) ? 'webgpu' : 'webgl';
+  try {
+    app = await startBuild(build);
+  } catch (e) {
+    if (build !== 'webgpu') throw e;
+    console.warn(`veer: the WebGPU build did not start (${message(e)}); trying WebGL2`);
+    freshCanvas();
+    build = 'webgl';
+    app = await startBuild(build, 'webgl2');
+  }
+  status.textContent = `Backend: ${app.backend()}`;
+  // For tests and the console: the running app and which build it is.
+  window.veer = app;
+  window.veerBuild = build;
+}
+
+main().catch((e) => {
+  error.textContent = `veer could not start: ${message(e)}`;
+  error.hidden = false;
+  status.textContent = 'Not running';
+  console.error(e);
+});

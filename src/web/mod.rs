@@ -89,16 +89,27 @@ pub struct App {
     state: Rc<RefCell<State>>,
 }
 
-/// Starts veer on `canvas`: opens the GPU (WebGPU, else WebGL2), draws the first frame, then
-/// redraws whenever the canvas's size or pixel ratio changes. Rejects with a readable message.
+/// Starts veer on `canvas`: opens the GPU, draws the first frame, then redraws whenever the
+/// canvas's size or pixel ratio changes. `backend` is `"webgpu"`, `"webgl2"`, or absent/`"auto"`
+/// for WebGPU where the browser offers an adapter, else WebGL2. Rejects with a readable message.
 #[wasm_bindgen]
-pub async fn start(canvas: HtmlCanvasElement) -> Result<App, JsError> {
+pub async fn start(canvas: HtmlCanvasElement, backend: Option<String>) -> Result<App, JsError> {
     panic::install_hook();
+    let allow = match backend.as_deref() {
+        None | Some("auto") => gpu::Allow::Any,
+        Some("webgpu") => gpu::Allow::WebGpu,
+        Some("webgl2") => gpu::Allow::WebGl2,
+        Some(other) => {
+            return Err(JsError::new(&format!(
+                "unknown backend {other:?}: expected \"webgpu\", \"webgl2\" or \"auto\""
+            )))
+        }
+    };
     let size = CanvasSize::read(&canvas);
     let [w, h] = size.physical();
     canvas.set_width(w);
     canvas.set_height(h);
-    let gpu = gpu::open(&canvas, gpu::Allow::Any, w, h)
+    let gpu = gpu::open(&canvas, allow, w, h)
         .await
         .map_err(|e| JsError::new(&e.to_string()))?;
     let renderer = Renderer::new(&gpu.device, gpu.config.format);

@@ -29,8 +29,10 @@ async function open({ init, scale = 1 } = {}) {
   const page = await context.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
+  const wasm = [];
+  page.on('request', (r) => r.url().endsWith('.wasm') && wasm.push(new URL(r.url()).pathname));
   await page.goto(url);
-  return { page, context, errors };
+  return { page, context, errors, wasm };
 }
 
 async function firstFrame(page) {
@@ -74,9 +76,11 @@ async function assertDrawsTheScene(page, state, scale) {
 }
 
 test('draws the scene with WebGPU where the browser offers an adapter', async () => {
-  const { page, context, errors } = await open();
+  const { page, context, errors, wasm } = await open();
   const state = await firstFrame(page);
   assert.equal(state.backend, 'WebGPU');
+  // WebGPU users download only the small build.
+  assert.deepEqual(wasm, ['/pkg/webgpu/veer_bg.wasm']);
   assert.equal(await page.locator('#status').textContent(), 'Backend: WebGPU');
   await assertDrawsTheScene(page, state, 1);
   assert.deepEqual(errors, []);
@@ -85,10 +89,27 @@ test('draws the scene with WebGPU where the browser offers an adapter', async ()
 });
 
 test('falls back to WebGL2 without WebGPU and draws the same picture', async () => {
-  const { page, context, errors } = await open({ init: () => delete Navigator.prototype.gpu });
+  const { page, context, errors, wasm } = await open({ init: () => delete Navigator.prototype.gpu });
   const state = await firstFrame(page);
   assert.equal(state.backend, 'WebGL2');
+  assert.deepEqual(wasm, ['/pkg/webgl/veer_bg.wasm']);
   assert.equal(await page.locator('#status').textContent(), 'Backend: WebGL2');
+  await assertDrawsTheScene(page, state, 1);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('falls back to the WebGL2 build when the WebGPU build cannot open a device', async () => {
+  const { page, context, errors, wasm } = await open({
+    init: () => {
+      // An adapter that refuses to open a device: the WebGPU build fails after detection.
+      GPUAdapter.prototype.requestDevice = () => Promise.reject(new Error('test: no device'));
+    },
+  });
+  const state = await firstFrame(page);
+  assert.equal(state.backend, 'WebGL2');
+  assert.equal(await page.evaluate(() => window.veerBuild), 'webgl');
+  assert.deepEqual(wasm, ['/pkg/webgpu/veer_bg.wasm', '/pkg/webgl/veer_bg.wasm']);
   await assertDrawsTheScene(page, state, 1);
   assert.deepEqual(errors, []);
   await context.close();

@@ -24,7 +24,8 @@ struct Cli {
 enum Task {
     /// Install everything the build and tests need (wasm32 target, wasm-bindgen-cli, Chromium, lavapipe, npm packages).
     Setup,
-    /// Build the web app (release) into www/pkg/.
+    /// Build the web app (release; WebGPU-only and WebGPU + WebGL2 variants) into www/pkg/ and
+    /// print their sizes against the budgets.
     Build,
     /// Build the web app and serve www/ on http://HOST:PORT.
     Serve {
@@ -35,18 +36,15 @@ enum Task {
     },
     /// Run every test: native, wasm in Node, wasm in Chromium, end-to-end.
     Test,
-    /// Build both wasm variants (WebGPU only; WebGPU + WebGL2) and print their sizes.
-    Size,
 }
 
 fn main() {
     let cli = Cli::parse();
     let result = match cli.task {
         Task::Setup => setup_all(),
-        Task::Build => build().map(|_| ()),
+        Task::Build => build(),
         Task::Serve { port, host } => serve(&host, port),
         Task::Test => test::run(),
-        Task::Size => size(),
     };
     if let Err(e) = result {
         eprintln!("xtask: error: {e}");
@@ -62,18 +60,18 @@ fn setup_all() -> util::Result {
     setup::npm_packages()
 }
 
-/// What the app build needs (not the browser).
-fn build() -> util::Result<std::path::PathBuf> {
+/// Builds both wasm variants into www/pkg/ and prints their sizes (what the app needs, not the
+/// browser).
+fn build() -> util::Result {
     let toolchain = setup::wasm_toolchain()?;
     let wasm_bindgen = setup::wasm_bindgen_cli()?;
     setup::npm_packages()?;
-    let out = util::root().join("www/pkg");
-    wasm::build(
-        &toolchain,
-        &wasm_bindgen,
-        wasm::Variant::WebGpuAndWebGl2,
-        &out,
-    )
+    let built = wasm::build_site(&toolchain, &wasm_bindgen, &util::root().join("www"))?;
+    println!("\nrelease wasm (after wasm-bindgen and wasm-opt -Oz):");
+    for b in &built {
+        println!("  {}", b.report());
+    }
+    Ok(())
 }
 
 fn serve(host: &str, port: u16) -> util::Result {
@@ -84,30 +82,5 @@ fn serve(host: &str, port: u16) -> util::Result {
         server.port()
     );
     server.run();
-    Ok(())
-}
-
-fn size() -> util::Result {
-    let toolchain = setup::wasm_toolchain()?;
-    let wasm_bindgen = setup::wasm_bindgen_cli()?;
-    setup::npm_packages()?;
-    let mut rows = Vec::new();
-    for (variant, dir) in [
-        (wasm::Variant::WebGpuOnly, "webgpu"),
-        (wasm::Variant::WebGpuAndWebGl2, "webgl"),
-    ] {
-        let out = util::root().join("target/size").join(dir);
-        let file = wasm::build(&toolchain, &wasm_bindgen, variant, &out)?;
-        rows.push((variant, wasm::sizes(&file)?));
-    }
-    println!("\nrelease wasm (after wasm-bindgen and wasm-opt -Oz):");
-    for (variant, (raw, gz)) in rows {
-        println!(
-            "  {:<16} {:>9} bytes raw, {:>8} bytes gzip -9",
-            variant.label(),
-            raw,
-            gz
-        );
-    }
     Ok(())
 }

@@ -141,15 +141,22 @@ pub fn run() -> Result {
     suites.push(wasm_suite("wasm in Node", &toolchain, "wasm_", false));
     suites.push(wasm_suite("wasm in Chromium", &toolchain, "browser_", true));
 
-    println!("\nxtask: ===== release build for the end-to-end tests =====");
+    println!("\nxtask: ===== release builds (size budgets, then the end-to-end tests) =====");
     let site = util::root().join("www");
-    match wasm::build(
-        &toolchain,
-        &wasm_bindgen,
-        wasm::Variant::WebGpuAndWebGl2,
-        &site.join("pkg"),
-    ) {
-        Ok(_) => suites.push(e2e_suite(site)?),
+    match wasm::build_site(&toolchain, &wasm_bindgen, &site) {
+        Ok(built) => {
+            for b in &built {
+                println!("xtask: {}", b.report());
+            }
+            let over = built.iter().filter(|b| !b.within_budget()).count() as u64;
+            suites.push(Suite {
+                name: "release wasm size budgets",
+                passed: built.len() as u64 - over,
+                failed: over,
+                ok: true,
+            });
+            suites.push(e2e_suite(site)?);
+        }
         Err(e) => {
             eprintln!("xtask: {e}");
             suites.push(Suite {

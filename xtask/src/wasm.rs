@@ -16,12 +16,67 @@ pub enum Variant {
 }
 
 impl Variant {
+    pub const ALL: [Variant; 2] = [Variant::WebGpuOnly, Variant::WebGpuAndWebGl2];
+
     pub fn label(self) -> &'static str {
         match self {
             Variant::WebGpuAndWebGl2 => "WebGPU + WebGL2",
             Variant::WebGpuOnly => "WebGPU only",
         }
     }
+
+    /// Its folder under `www/pkg/`; `www/main.js` loads `webgpu/` where the browser offers a
+    /// WebGPU adapter, else `webgl/`.
+    pub fn dir(self) -> &'static str {
+        match self {
+            Variant::WebGpuAndWebGl2 => "webgl",
+            Variant::WebGpuOnly => "webgpu",
+        }
+    }
+
+    /// Download budget of the `.wasm`, gzipped (issue 5: ≤ 150 KB WebGPU, ≤ 800 KB WebGL2).
+    pub fn budget_gz(self) -> u64 {
+        match self {
+            Variant::WebGpuAndWebGl2 => 800_000,
+            Variant::WebGpuOnly => 150_000,
+        }
+    }
+}
+
+/// Size of one built variant.
+pub struct Built {
+    pub variant: Variant,
+    pub raw: u64,
+    pub gz: u64,
+}
+
+impl Built {
+    pub fn within_budget(&self) -> bool {
+        self.gz <= self.variant.budget_gz()
+    }
+
+    pub fn report(&self) -> String {
+        format!(
+            "{:<16} {:>9} bytes raw, {:>8} bytes gzip -9 (budget {}): {}",
+            self.variant.label(),
+            self.raw,
+            self.gz,
+            self.variant.budget_gz(),
+            if self.within_budget() { "ok" } else { "OVER BUDGET" }
+        )
+    }
+}
+
+/// Builds both variants into `site/pkg/{webgpu,webgl}/` and returns their sizes.
+pub fn build_site(toolchain: &WasmToolchain, wasm_bindgen: &Path, site: &Path) -> Result<Vec<Built>> {
+    Variant::ALL
+        .into_iter()
+        .map(|variant| {
+            let wasm = build(toolchain, wasm_bindgen, variant, &site.join("pkg").join(variant.dir()))?;
+            let (raw, gz) = sizes(&wasm)?;
+            Ok(Built { variant, raw, gz })
+        })
+        .collect()
 }
 
 /// Builds the release wasm of `variant` and writes the JS bindings and `veer_bg.wasm` to `out`.
@@ -90,4 +145,28 @@ pub fn sizes(file: &Path) -> Result<(u64, u64)> {
     gz.write_all(&bytes).map_err(|e| e.to_string())?;
     let zipped = gz.finish().map_err(|e| e.to_string())?;
     Ok((bytes.len() as u64, zipped.len() as u64))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_build_over_its_gzipped_budget_fails_the_check() {
+        let at = |variant: Variant, gz| Built { variant, raw: 4 * gz, gz };
+        assert!(at(Variant::WebGpuOnly, 150_000).within_budget());
+        assert!(!at(Variant::WebGpuOnly, 150_001).within_budget());
+        assert!(at(Variant::WebGpuAndWebGl2, 800_000).within_budget());
+        assert!(!at(Variant::WebGpuAndWebGl2, 800_001).within_budget());
+        assert!(at(Variant::WebGpuOnly, 150_001).report().ends_with("OVER BUDGET"));
+    }
+
+    #[test]
+    fn gzip_sizes_are_measured_not_guessed() {
+        let file = std::env::temp_dir().join(format!("veer-size-{}", std::process::id()));
+        std::fs::write(&file, vec![b'a'; 10_000]).unwrap();
+        let (raw, gz) = sizes(&file).unwrap();
+        assert_eq!(raw, 10_000);
+        assert!(gz > 0 && gz < 200, "{gz}");
+    }
 }
