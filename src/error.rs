@@ -58,3 +58,85 @@ pub enum ScenarioError {
         reason: String,
     },
 }
+
+/// Why obstacle avoidance has no plan for a vehicle (see [`crate::avoid`]). Obstacles are named
+/// by their index in the obstacle list (`#3`); [`AvoidError::describe`] names them by id.
+#[derive(Clone, Debug, Error, PartialEq)]
+pub enum AvoidError {
+    /// The start, goal or turn radius cannot be planned with (non-finite, ρ ≤ 0, overflow).
+    #[error(transparent)]
+    Geom(#[from] GeomError),
+    /// An obstacle with a non-finite centre or a safety radius that is not a positive number.
+    #[error("obstacle #{index}: {field} must be a finite number greater than 0, got {value}")]
+    BadObstacle {
+        /// Index of the obstacle.
+        index: usize,
+        /// `"x"`, `"y"` or `"safety radius"`.
+        field: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// More obstacles than the planner accepts.
+    #[error("{count} obstacles is more than the limit of {max} the planner accepts")]
+    TooManyObstacles {
+        /// How many were given.
+        count: usize,
+        /// [`crate::avoid::MAX_OBSTACLES`].
+        max: usize,
+    },
+    /// The start position is strictly inside an obstacle's safety circle.
+    #[error("the start is inside the safety circle of obstacle #{obstacle} ({distance} m from its centre, safety radius {safety_radius} m)")]
+    StartInside {
+        /// Index of the obstacle.
+        obstacle: usize,
+        /// Distance from the obstacle's centre.
+        distance: f64,
+        /// Radius + margin.
+        safety_radius: f64,
+    },
+    /// The goal position is strictly inside an obstacle's safety circle.
+    #[error("the goal is inside the safety circle of obstacle #{obstacle} ({distance} m from its centre, safety radius {safety_radius} m)")]
+    GoalInside {
+        /// Index of the obstacle.
+        obstacle: usize,
+        /// Distance from the obstacle's centre.
+        distance: f64,
+        /// Radius + margin.
+        safety_radius: f64,
+    },
+    /// Every path from start to goal enters a safety circle (e.g. the start or the goal is
+    /// enclosed by a ring of overlapping obstacles); `obstacle` is the first one the direct
+    /// path hits.
+    #[error("no safe path: the direct path hits obstacle #{obstacle} and no path around it avoids every safety circle (start or goal enclosed?)")]
+    NoSafePath {
+        /// Index of the first obstacle the direct path hits.
+        obstacle: usize,
+    },
+    /// The search gave up after `limit` steps without a safe path.
+    #[error(
+        "no safe path found around obstacle #{obstacle} within the search limit of {limit} steps"
+    )]
+    SearchLimit {
+        /// Index of the first obstacle the direct path hits.
+        obstacle: usize,
+        /// The step limit.
+        limit: usize,
+    },
+}
+
+impl AvoidError {
+    /// The message with obstacles named by `name(index)` (e.g. their ids) instead of `#index`.
+    pub fn describe(&self, name: impl Fn(usize) -> String) -> String {
+        let text = self.to_string();
+        match self {
+            AvoidError::BadObstacle { index: i, .. }
+            | AvoidError::StartInside { obstacle: i, .. }
+            | AvoidError::GoalInside { obstacle: i, .. }
+            | AvoidError::NoSafePath { obstacle: i }
+            | AvoidError::SearchLimit { obstacle: i, .. } => {
+                text.replacen(&format!("#{i}"), &name(*i), 1)
+            }
+            AvoidError::Geom(_) | AvoidError::TooManyObstacles { .. } => text,
+        }
+    }
+}

@@ -5,6 +5,7 @@
 
 // --- planning core (no web or GPU types) -------------------------------------------------
 // (planning modules are declared here)
+pub mod avoid;
 pub mod dubins;
 pub mod error;
 pub mod geom;

@@ -1,15 +1,17 @@
-//! The plan format (JSON, see docs/formats.md) and the planner that fills it: for now each
-//! vehicle's direct path is its shortest Dubins path; obstacles are validated but not avoided.
+//! The plan format (JSON, see docs/formats.md) and the planner that fills it: each vehicle's
+//! direct (Dubins) path, the obstacles it hits, and the best safe paths passing the first of
+//! them on the left and on the right ([`crate::avoid`]).
 
 use serde::{Deserialize, Serialize};
 
-use crate::dubins;
+use crate::avoid::{Candidate, Obstacles, Planner, MAX_OBSTACLES};
+pub use crate::avoid::{Chosen, Rotation, Side};
 use crate::error::ScenarioError;
-use crate::geom::Turn;
+use crate::geom::{Circle, Turn};
 use crate::path::{Path, Segment};
 use crate::scenario::Scenario;
 
-/// The value of [`VehiclePlan::chosen`] when the vehicle flies its direct path.
+/// The value of [`VehiclePlan::chosen`] when the vehicle flies its direct path, as written.
 pub const CHOSEN_DIRECT: &str = "direct";
 
 /// A plan: one entry per vehicle of the scenario, in the same order.
@@ -28,12 +30,14 @@ pub struct VehiclePlan {
     pub id: String,
     /// The shortest path ignoring obstacles; `null` only when `error` is set.
     pub direct: Option<PathJson>,
-    /// Ids of the obstacles the direct path violates (not yet computed: always empty).
+    /// Ids of the obstacles whose safety circles the direct path enters, in the order it first
+    /// enters them.
     pub conflicts: Vec<String>,
-    /// Obstacle-avoiding alternatives (not yet computed: always empty).
-    pub candidates: Vec<PathJson>,
-    /// Which path is flown: `"direct"`, or `null` when `error` is set.
-    pub chosen: Option<String>,
+    /// The best safe path passing `conflicts[0]` on the left, then the best on the right (a
+    /// side with no safe path is left out); empty when the direct path is safe.
+    pub candidates: Vec<CandidateJson>,
+    /// Which path is flown: `"direct"`, `"left"` or `"right"`; `null` when `error` is set.
+    pub chosen: Option<Chosen>,
     /// Why this vehicle has no plan, or `null`.
     pub error: Option<String>,
 }
@@ -48,6 +52,44 @@ pub struct PathJson {
     pub word: String,
     /// The segments in flight order.
     pub segments: Vec<SegmentJson>,
+}
+
+/// An obstacle-avoiding path as written in a plan: which side of the first conflicting
+/// obstacle it passes, round which obstacles, the PATH fields, and its clearance.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CandidateJson {
+    /// `"left"` (the UAV keeps left of the obstacle, going round it clockwise) or `"right"`.
+    pub side: Side,
+    /// `"cw"` for left, `"ccw"` for right.
+    pub rotation: Rotation,
+    /// Ids of the obstacles the path goes round, in flight order.
+    pub around: Vec<String>,
+    /// Total length (metres).
+    pub length: f64,
+    /// One letter per segment, e.g. `"RSRSL"`.
+    pub word: String,
+    /// The segments in flight order.
+    pub segments: Vec<SegmentJson>,
+    /// Least distance (metres) from the path to any safety circle: ≥ 0 up to rounding, 0 where
+    /// the path touches one.
+    pub min_clearance: f64,
+}
+
+impl CandidateJson {
+    /// The candidate as written, obstacles named by `ids`.
+    pub fn new(c: &Candidate, ids: &[&str]) -> Self {
+        let path = PathJson::from(&c.path);
+        CandidateJson {
+            side: c.side,
+            rotation: c.rotation,
+            around: c.around.iter().map(|&i| ids[i].to_owned()).collect(),
+            length: path.length,
+            word: path.word,
+            segments: path.segments,
+            min_clearance: c.min_clearance,
+        }
+    }
 }
 
 /// A segment as written in a plan: points as `[x, y]`, lengths in metres, sweep in degrees.
@@ -113,32 +155,67 @@ impl From<&Path> for PathJson {
     }
 }
 
-/// Validates `scenario` and plans every vehicle.
+/// Validates `scenario` and plans every vehicle round the obstacles (their positions at time
+/// 0). A vehicle that cannot be planned (start or goal inside a safety circle, no safe path,
+/// overflow) gets an `error` entry; the others are planned as usual. More than
+/// [`MAX_OBSTACLES`] obstacles are refused as a whole.
 pub fn plan(scenario: &Scenario) -> Result<Plan, ScenarioError> {
     scenario.validate()?;
+    if scenario.obstacles.len() > MAX_OBSTACLES {
+        return Err(ScenarioError::Invalid {
+            field: "obstacles".into(),
+            reason: format!(
+                "{} obstacles is more than the limit of {MAX_OBSTACLES} the planner accepts",
+                scenario.obstacles.len()
+            ),
+        });
+    }
+    let circles: Vec<Circle> = scenario
+        .obstacles
+        .iter()
+        .map(|o| Circle::new(o.center(), o.safety_radius()))
+        .collect();
+    let ids: Vec<&str> = scenario.obstacles.iter().map(|o| o.id.as_str()).collect();
+    // Validation has checked everything Obstacles checks.
+    let obstacles = Obstacles::new(&circles).map_err(|e| ScenarioError::Invalid {
+        field: "obstacles".into(),
+        reason: e.describe(|i| ids[i].to_owned()),
+    })?;
+    let name = |i: usize| ids[i].to_owned();
+    let mut planner = Planner::new();
     let vehicles = scenario
         .vehicles
         .iter()
-        .map(
-            |v| match dubins::shortest(v.start.to_pose(), v.goal.to_pose(), v.turn_radius) {
-                Ok(d) => VehiclePlan {
-                    id: v.id.clone(),
-                    direct: Some(PathJson::from(&d.to_path())),
-                    conflicts: Vec::new(),
-                    candidates: Vec::new(),
-                    chosen: Some(CHOSEN_DIRECT.to_owned()),
-                    error: None,
+        .map(|v| {
+            let id = v.id.clone();
+            match planner.plan(
+                &obstacles,
+                v.start.to_pose(),
+                v.goal.to_pose(),
+                v.turn_radius,
+            ) {
+                Ok(a) => VehiclePlan {
+                    id,
+                    direct: Some(PathJson::from(&a.direct)),
+                    conflicts: a.conflicts.iter().map(|&i| name(i)).collect(),
+                    candidates: a
+                        .candidates
+                        .iter()
+                        .map(|c| CandidateJson::new(c, &ids))
+                        .collect(),
+                    chosen: a.chosen.as_ref().ok().copied(),
+                    error: a.chosen.as_ref().err().map(|e| e.describe(name)),
                 },
                 Err(e) => VehiclePlan {
-                    id: v.id.clone(),
+                    id,
                     direct: None,
                     conflicts: Vec::new(),
                     candidates: Vec::new(),
                     chosen: None,
-                    error: Some(e.to_string()),
+                    error: Some(e.describe(name)),
                 },
-            },
-        )
+            }
+        })
         .collect();
     Ok(Plan { vehicles })
 }

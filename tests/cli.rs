@@ -53,8 +53,16 @@ fn plan_round_trips_the_example_scenario() {
     assert_eq!(plan.vehicles.len(), 1);
     let v = &plan.vehicles[0];
     assert_eq!(v.id, "uav1");
-    assert_eq!(v.chosen.as_deref(), Some("direct"));
-    assert!(v.error.is_none() && v.conflicts.is_empty() && v.candidates.is_empty());
+    // The direct path cuts o1's safety circle: the plan flies round it.
+    assert!(v.error.is_none());
+    assert_eq!(v.conflicts, ["o1"]);
+    assert_eq!(v.candidates.len(), 2);
+    let best = v
+        .candidates
+        .iter()
+        .min_by(|a, b| a.length.total_cmp(&b.length))
+        .unwrap();
+    assert_eq!(v.chosen, Some(best.side.into()));
     let direct = v.direct.as_ref().unwrap();
     let expected = dubins::shortest(
         Pose::from_degrees(0.0, 0.0, 0.0),

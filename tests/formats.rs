@@ -88,13 +88,45 @@ fn plan_field_names_are_exactly_the_contract() {
         keys(entry),
         ["candidates", "chosen", "conflicts", "direct", "error", "id"]
     );
-    assert_eq!(entry["chosen"], CHOSEN_DIRECT);
     assert_eq!(entry["error"], Value::Null);
-    assert_eq!(entry["conflicts"], Value::Array(vec![]));
-    assert_eq!(entry["candidates"], Value::Array(vec![]));
+    // The example's direct line passes about 12 m from o1's centre, inside its 40 m safety
+    // circle: one conflict, a candidate on each side, the shorter one chosen.
+    assert_eq!(entry["conflicts"], serde_json::json!(["o1"]));
+    let candidates = entry["candidates"].as_array().unwrap();
+    assert_eq!(candidates.len(), 2);
+    for (c, (side, rotation)) in candidates.iter().zip([("left", "cw"), ("right", "ccw")]) {
+        assert_eq!(
+            keys(c),
+            [
+                "around",
+                "length",
+                "min_clearance",
+                "rotation",
+                "segments",
+                "side",
+                "word"
+            ]
+        );
+        assert_eq!(
+            (c["side"].as_str(), c["rotation"].as_str()),
+            (Some(side), Some(rotation))
+        );
+    }
+    let shorter = if candidates[0]["length"].as_f64() <= candidates[1]["length"].as_f64() {
+        "left"
+    } else {
+        "right"
+    };
+    assert_eq!(entry["chosen"], shorter);
+    assert_ne!(entry["chosen"], CHOSEN_DIRECT);
     let direct = &entry["direct"];
     assert_eq!(keys(direct), ["length", "segments", "word"]);
-    for seg in direct["segments"].as_array().unwrap() {
+    let all_segments = direct["segments"].as_array().unwrap().iter().chain(
+        candidates
+            .iter()
+            .flat_map(|c| c["segments"].as_array().unwrap()),
+    );
+    for seg in all_segments {
         match seg["kind"].as_str().unwrap() {
             "arc" => {
                 assert_eq!(
