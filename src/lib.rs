@@ -15,7 +15,11 @@ pub mod scenario;
 
 pub mod theme;
 
-// --- drawing (wgpu; native for pixel tests, WebGPU/WebGL2 in the browser) ------------------
+// --- what to draw (plain values) and the drawing ---------------------------------------------
+pub mod camera;
+pub mod draw;
+
+// wgpu; native for pixel tests, WebGPU/WebGL2 in the browser.
 pub mod render;
 
 // --- browser-only layer --------------------------------------------------------------------

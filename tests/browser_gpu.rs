@@ -2,8 +2,9 @@
 //! offscreen texture, read the pixels back and check them against the colours asked for.
 #![cfg(target_arch = "wasm32")]
 
+use veer::draw::{DiscInstance, FrameData, View};
 use veer::render::readback::OffscreenTarget;
-use veer::render::{DiscInstance, FrameData, Renderer, View};
+use veer::render::Renderer;
 use veer::theme::Srgba;
 use veer::web::gpu::{self, Allow, Backend};
 use wasm_bindgen::JsCast;

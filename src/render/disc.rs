@@ -1,17 +1,7 @@
 //! Discs with an optional edge ring (`shaders/disc.wgsl`): obstacles, markers, highlights.
 
 use super::{color_target, ColorSpace, InstanceBuffer};
-use crate::theme::Srgba;
-
-/// One disc: centre and radius in metres, ring width in physical pixels (0 for none).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DiscInstance {
-    pub center: [f32; 2],
-    pub radius: f32,
-    pub stroke_px: f32,
-    pub fill: Srgba,
-    pub stroke: Srgba,
-}
+use crate::draw::DiscInstance;
 
 /// GPU layout of a [`DiscInstance`]; matches `struct Instance` in `disc.wgsl`.
 #[repr(C)]

@@ -7,25 +7,14 @@
 //! not grow with the number of obstacles or segments.
 
 mod disc;
+mod glyph;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod headless;
 pub mod readback;
 mod stroke;
 
-pub use disc::DiscInstance;
-pub use stroke::{StrokeInstance, StrokeShape};
-
+use crate::draw::{FrameData, View};
 use crate::theme::Srgba;
-
-/// The camera as the shaders see it: which world point is at the viewport centre and how many
-/// physical pixels a metre spans. World y points up, as in the scenario format.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct View {
-    pub center: [f32; 2],
-    pub pixels_per_metre: f32,
-    /// Viewport size in physical pixels.
-    pub viewport_px: [u32; 2],
-}
 
 /// Uniforms shared by every shader in `shaders/`; layout matches `struct Globals` there.
 #[repr(C)]
@@ -47,55 +36,6 @@ impl From<View> for Globals {
             viewport_px: [v.viewport_px[0] as f32, v.viewport_px[1] as f32],
             _pad1: [0.0; 2],
         }
-    }
-}
-
-/// Everything one frame draws: instances of each primitive, grouped in layers drawn bottom to
-/// top (within a layer: discs, then strokes). Reuse one `FrameData` across frames: [`clear`]
-/// keeps the allocations.
-///
-/// [`clear`]: FrameData::clear
-#[derive(Clone, Debug, Default)]
-pub struct FrameData {
-    pub background: Option<Srgba>,
-    pub discs: Vec<DiscInstance>,
-    pub strokes: Vec<StrokeInstance>,
-    /// Start indices (discs, strokes) of each layer after the first.
-    layer_starts: Vec<[u32; 2]>,
-}
-
-impl FrameData {
-    /// Empties the frame, keeping its buffers.
-    pub fn clear(&mut self) {
-        self.background = None;
-        self.discs.clear();
-        self.strokes.clear();
-        self.layer_starts.clear();
-    }
-
-    /// Starts a new layer: everything pushed from now on is drawn above everything before.
-    pub fn new_layer(&mut self) {
-        self.layer_starts
-            .push([self.discs.len() as u32, self.strokes.len() as u32]);
-    }
-
-    /// The instance ranges (discs, strokes) of each layer, bottom first.
-    pub fn layers(&self) -> impl Iterator<Item = [std::ops::Range<u32>; 2]> + '_ {
-        let ends = [self.discs.len() as u32, self.strokes.len() as u32];
-        let starts = std::iter::once([0, 0]).chain(self.layer_starts.iter().copied());
-        let nexts = self
-            .layer_starts
-            .iter()
-            .copied()
-            .chain(std::iter::once(ends));
-        starts.zip(nexts).map(|(s, e)| [s[0]..e[0], s[1]..e[1]])
-    }
-
-    /// How many draw calls [`Renderer::render`] issues for this frame.
-    pub fn draw_calls(&self) -> usize {
-        self.layers()
-            .map(|[d, s]| usize::from(!d.is_empty()) + usize::from(!s.is_empty()))
-            .sum()
     }
 }
 
@@ -122,6 +62,7 @@ pub struct Renderer {
     globals_bind_group: wgpu::BindGroup,
     disc: disc::DiscPipeline,
     stroke: stroke::StrokePipeline,
+    glyph: glyph::GlyphPipeline,
 }
 
 impl Renderer {
@@ -165,6 +106,7 @@ impl Renderer {
             globals_bind_group,
             disc: disc::DiscPipeline::new(device, &layout, format),
             stroke: stroke::StrokePipeline::new(device, &layout, format),
+            glyph: glyph::GlyphPipeline::new(device, &layout, format),
         }
     }
 
@@ -192,6 +134,7 @@ impl Renderer {
         queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&Globals::from(view)));
         self.disc.upload(device, queue, colors, &frame.discs);
         self.stroke.upload(device, queue, colors, &frame.strokes);
+        self.glyph.upload(device, queue, colors, &frame.glyphs);
 
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("veer frame"),
@@ -218,9 +161,10 @@ impl Renderer {
                 multiview_mask: None,
             });
             pass.set_bind_group(0, &self.globals_bind_group, &[]);
-            for [discs, strokes] in frame.layers() {
+            for [discs, strokes, glyphs] in frame.layers() {
                 self.disc.draw(&mut pass, discs);
                 self.stroke.draw(&mut pass, strokes);
+                self.glyph.draw(&mut pass, glyphs);
             }
         }
         encoder.finish()
@@ -332,60 +276,5 @@ impl<T: bytemuck::Pod> InstanceBuffer<T> {
         pass.set_vertex_buffer(0, self.buffer.slice(..));
         pass.draw(0..4, range);
         true
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn disc() -> DiscInstance {
-        DiscInstance {
-            center: [0.0, 0.0],
-            radius: 1.0,
-            stroke_px: 0.0,
-            fill: Srgba::hex(0),
-            stroke: Srgba::hex(0),
-        }
-    }
-
-    fn line() -> StrokeInstance {
-        StrokeInstance {
-            shape: StrokeShape::Line {
-                start: [0.0, 0.0],
-                end: [1.0, 0.0],
-            },
-            half_width_px: 1.0,
-            dash_px: 0.0,
-            gap_px: 0.0,
-            s0: 0.0,
-            color: Srgba::hex(0),
-        }
-    }
-
-    #[test]
-    fn layers_partition_the_instances_in_push_order() {
-        let mut f = FrameData::default();
-        f.discs.push(disc());
-        f.new_layer();
-        f.strokes.extend([line(), line()]);
-        f.new_layer();
-        f.discs.push(disc());
-        f.strokes.push(line());
-        let layers: Vec<_> = f.layers().collect();
-        assert_eq!(layers, vec![[0..1, 0..0], [1..1, 0..2], [1..2, 2..3]]);
-        assert_eq!(f.draw_calls(), 4);
-    }
-
-    #[test]
-    fn draw_calls_do_not_grow_with_the_number_of_instances() {
-        let mut f = FrameData::default();
-        for n in [1, 10_000] {
-            f.clear();
-            f.discs.extend(std::iter::repeat_n(disc(), n));
-            f.new_layer();
-            f.strokes.extend(std::iter::repeat_n(line(), n));
-            assert_eq!(f.draw_calls(), 2);
-        }
     }
 }

@@ -1,7 +1,7 @@
 //! The picture the page shows until the scene module (issue 5) draws whole plans: the obstacle,
 //! its safety circle and the start and goal poses of the formats' example scenario.
 
-use crate::render::{DiscInstance, FrameData, View};
+use crate::draw::{DiscInstance, FrameData, View};
 use crate::theme::Theme;
 
 /// A named point the page drew, with the colour it drew there (for tests and screen readers).

@@ -12,7 +12,8 @@ use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use crate::render::{Renderer, View};
+use crate::draw::View;
+use crate::render::Renderer;
 use canvas::CanvasSize;
 use demo::DemoScene;
 

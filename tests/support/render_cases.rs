@@ -9,8 +9,9 @@ mod pixels;
 
 use pixels::{Image, Tolerance};
 use std::f32::consts::{FRAC_PI_2, PI, TAU};
+use veer::draw::{DiscInstance, FrameData, Glyph, GlyphInstance, StrokeInstance, StrokeShape, View};
 use veer::render::readback::OffscreenTarget;
-use veer::render::{DiscInstance, FrameData, Renderer, StrokeInstance, StrokeShape, View};
+use veer::render::Renderer;
 use veer::theme::{Srgba, Theme};
 
 /// Measured: lavapipe, SwiftShader WebGPU and SwiftShader WebGL2 differ by at most one level
@@ -70,6 +71,13 @@ pub fn cases() -> Vec<Case> {
             reference: reference!("zoom_arc"),
             build: zoom_arc,
             check: check_zoom_arc,
+        },
+        Case {
+            name: "glyph",
+            size: [64, 64],
+            reference: reference!("glyph"),
+            build: glyph,
+            check: check_glyph,
         },
         Case {
             name: "dashes",
@@ -324,6 +332,31 @@ fn check_dashes(img: &Image) -> Result<(), String> {
         expect(img, x0 + 8, 8, BACKGROUND, &format!("middle of gap {k}"))?;
     }
     Ok(())
+}
+
+// --- glyph: an aircraft pointing along its heading ---------------------------------------------
+
+fn glyph() -> (FrameData, View) {
+    let mut f = frame();
+    f.glyphs.push(GlyphInstance {
+        glyph: Glyph::Aircraft,
+        center: [0.0, 0.0],
+        heading: FRAC_PI_2,
+        size_px: 40.0,
+        color: RING,
+    });
+    (f, view([64, 64], [0.0, 0.0], 1.0))
+}
+
+fn check_glyph(img: &Image) -> Result<(), String> {
+    // Heading 90°: the nose (0.5 sizes ahead) points up the screen.
+    expect(img, 32, 17, RING, "near the nose, above the centre")?;
+    // Behind the tail notch (0.4 sizes back on the axis) there is no glyph.
+    expect(img, 32, 48, BACKGROUND, "in the tail notch")?;
+    // The left wing (0.41 back, 0.29 left) is on the screen's left for a glyph flying up.
+    expect(img, 20, 48, RING, "left wing")?;
+    expect(img, 43, 48, RING, "right wing")?;
+    expect(img, 32, 5, BACKGROUND, "beyond the nose")
 }
 
 // --- running ------------------------------------------------------------------------------------
