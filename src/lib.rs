@@ -18,6 +18,7 @@ pub mod theme;
 // --- what to draw (plain values) and the drawing ---------------------------------------------
 pub mod camera;
 pub mod draw;
+pub mod scene;
 
 // wgpu; native for pixel tests, WebGPU/WebGL2 in the browser.
 pub mod render;

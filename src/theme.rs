@@ -71,6 +71,15 @@ pub struct Theme {
     /// Half width of path strokes, in CSS pixels; the chosen path is drawn `chosen_scale` wider.
     pub path_half_width_px: f32,
     pub chosen_scale: f32,
+    /// The chosen path when it is the direct one (no detour needed).
+    pub chosen_direct: Srgba,
+    /// Length of a pose glyph, nose to tail, in CSS pixels.
+    pub pose_glyph_px: f32,
+    pub grid: Srgba,
+    /// Turn circles and tangent points.
+    pub construction: Srgba,
+    /// Hover and selection rings.
+    pub highlight: Srgba,
 }
 
 impl Default for Theme {
@@ -88,6 +97,11 @@ impl Default for Theme {
             direct_path: Srgba::hex(0x8a8a84),
             path_half_width_px: 1.5,
             chosen_scale: 2.0,
+            chosen_direct: Srgba::hex(0x1f2a33),
+            pose_glyph_px: 22.0,
+            grid: Srgba::hex(0xe4e4dc),
+            construction: Srgba::hex(0x9aa5ad),
+            highlight: Srgba::hex(0xf0b400),
         }
     }
 }

@@ -1,0 +1,478 @@
+//! The scene: a scenario and its plans turned into draw data, layer by layer (pure Rust, no GPU
+//! types, tested natively). The renderer draws [`Scene::frame`]; the page places
+//! [`Scene::labels`] as text.
+
+pub mod grid;
+
+use glam::DVec2;
+
+use crate::avoid::{Chosen, Side, VehicleAvoidance};
+use crate::camera::Camera;
+use crate::draw::{DiscInstance, FrameData, Glyph, GlyphInstance, StrokeInstance, StrokeShape};
+use crate::geom::{Turn, TurnCircle};
+use crate::path::{Path, Segment};
+use crate::scenario::Scenario;
+use crate::theme::{Srgba, Theme};
+pub use grid::GridLabel;
+
+/// The layers of a scene, bottom to top. Every scene has all of them, in this order (some may
+/// be empty), so each is one layer of the frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Layer {
+    Grid,
+    Obstacles,
+    SafetyCircles,
+    /// Turn circles and segment joins (shown on request).
+    Construction,
+    /// The direct Dubins path: thin, grey, dashed where it is unsafe.
+    Direct,
+    /// The left and right avoidance trajectories.
+    Candidates,
+    /// The chosen path, wider.
+    Chosen,
+    /// Start and goal poses as aircraft glyphs.
+    Poses,
+    /// Hover and selection rings.
+    Highlights,
+}
+
+impl Layer {
+    pub const ALL: [Layer; 9] = [
+        Layer::Grid,
+        Layer::Obstacles,
+        Layer::SafetyCircles,
+        Layer::Construction,
+        Layer::Direct,
+        Layer::Candidates,
+        Layer::Chosen,
+        Layer::Poses,
+        Layer::Highlights,
+    ];
+}
+
+/// Something the user can point at.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Target {
+    Obstacle(usize),
+    Start(usize),
+    Goal(usize),
+}
+
+/// What to show.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    pub show_grid: bool,
+    pub show_direct: bool,
+    pub show_left: bool,
+    pub show_right: bool,
+    pub show_construction: bool,
+    pub hover: Option<Target>,
+    pub selected: Option<Target>,
+    /// Physical pixels per CSS pixel: theme widths are CSS pixels.
+    pub pixel_ratio: f32,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Self {
+            show_grid: true,
+            show_direct: true,
+            show_left: true,
+            show_right: true,
+            show_construction: false,
+            hover: None,
+            selected: None,
+            pixel_ratio: 1.0,
+        }
+    }
+}
+
+/// Dash pattern of the right trajectory (CSS px): it differs from the left one in pattern as
+/// well as colour, for readers who cannot tell the colours apart.
+pub const RIGHT_DASH_PX: [f32; 2] = [10.0, 5.0];
+/// Dash pattern of the unsafe stretches of the direct path (CSS px).
+pub const UNSAFE_DASH_PX: [f32; 2] = [4.0, 4.0];
+
+/// A built scene; reuse it across frames ([`build`] clears it and keeps the buffers).
+#[derive(Clone, Debug, Default)]
+pub struct Scene {
+    pub frame: FrameData,
+    /// The frame's layers, bottom first: always [`Layer::ALL`].
+    pub layers: Vec<Layer>,
+    pub labels: Vec<GridLabel>,
+    /// Unsafe stretches of the current vehicle's direct path (scratch).
+    spans: Vec<(f64, f64)>,
+}
+
+impl Scene {
+    /// The instance ranges (discs, strokes, glyphs) of `layer`.
+    pub fn ranges(&self, layer: Layer) -> crate::draw::LayerRanges {
+        let i = self.layers.iter().position(|l| *l == layer).unwrap_or(0);
+        self.frame.layers().nth(i).unwrap_or([0..0, 0..0, 0..0])
+    }
+
+    /// The strokes of `layer`.
+    pub fn strokes(&self, layer: Layer) -> &[StrokeInstance] {
+        let [_, s, _] = self.ranges(layer);
+        &self.frame.strokes[s.start as usize..s.end as usize]
+    }
+
+    /// The discs of `layer`.
+    pub fn discs(&self, layer: Layer) -> &[DiscInstance] {
+        let [d, _, _] = self.ranges(layer);
+        &self.frame.discs[d.start as usize..d.end as usize]
+    }
+
+    /// The glyphs of `layer`.
+    pub fn glyphs(&self, layer: Layer) -> &[GlyphInstance] {
+        let [_, _, g] = self.ranges(layer);
+        &self.frame.glyphs[g.start as usize..g.end as usize]
+    }
+}
+
+/// A stroke style: colour, half width and dash pattern in physical pixels.
+#[derive(Clone, Copy, Debug)]
+struct Style {
+    color: Srgba,
+    half_width_px: f32,
+    dash_px: [f32; 2],
+}
+
+fn f32s(p: DVec2) -> [f32; 2] {
+    p.as_vec2().to_array()
+}
+
+/// Appends the part of `path` between arc lengths `from` and `to` as strokes.
+fn push_path(out: &mut Vec<StrokeInstance>, path: &Path, from: f64, to: f64, style: Style) {
+    let mut s0 = 0.0;
+    for seg in path.segments() {
+        let len = seg.length();
+        let (a, b) = (from.max(s0), to.min(s0 + len));
+        if b > a || (len == 0.0 && a == b && from <= s0 && s0 <= to) {
+            let (u0, u1) = (a - s0, b - s0);
+            let shape = match seg {
+                Segment::Line(l) => {
+                    let dir = if len > 0.0 {
+                        (l.end - l.start) / len
+                    } else {
+                        DVec2::ZERO
+                    };
+                    StrokeShape::Line {
+                        start: f32s(l.start + dir * u0),
+                        end: f32s(l.start + dir * u1),
+                    }
+                }
+                Segment::Arc(arc) => {
+                    let sign = arc.turn.sign();
+                    StrokeShape::Arc {
+                        center: f32s(arc.center),
+                        radius: arc.radius as f32,
+                        start_angle: (arc.start_angle + sign * u0 / arc.radius) as f32,
+                        sweep: (sign * (u1 - u0) / arc.radius) as f32,
+                    }
+                }
+            };
+            out.push(StrokeInstance {
+                shape,
+                half_width_px: style.half_width_px,
+                dash_px: style.dash_px[0],
+                gap_px: style.dash_px[1],
+                s0: a as f32,
+                color: style.color,
+            });
+        }
+        s0 += len;
+    }
+}
+
+fn line(a: DVec2, b: DVec2, style: Style) -> StrokeInstance {
+    StrokeInstance {
+        shape: StrokeShape::Line {
+            start: f32s(a),
+            end: f32s(b),
+        },
+        half_width_px: style.half_width_px,
+        dash_px: style.dash_px[0],
+        gap_px: style.dash_px[1],
+        s0: 0.0,
+        color: style.color,
+    }
+}
+
+fn full_circle(center: DVec2, radius: f64, style: Style) -> StrokeInstance {
+    StrokeInstance {
+        shape: StrokeShape::Arc {
+            center: f32s(center),
+            radius: radius as f32,
+            start_angle: 0.0,
+            sweep: std::f32::consts::TAU,
+        },
+        half_width_px: style.half_width_px,
+        dash_px: style.dash_px[0],
+        gap_px: style.dash_px[1],
+        s0: 0.0,
+        color: style.color,
+    }
+}
+
+/// Merges the (enter, exit) arc-length intervals of `avoidance`'s hits into `out`, sorted.
+fn unsafe_spans(avoidance: &VehicleAvoidance, out: &mut Vec<(f64, f64)>) {
+    out.clear();
+    out.extend(avoidance.hits.iter().map(|h| (h.s_enter, h.s_exit)));
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut merged = 0;
+    for i in 0..out.len() {
+        if merged > 0 && out[i].0 <= out[merged - 1].1 {
+            out[merged - 1].1 = out[merged - 1].1.max(out[i].1);
+        } else {
+            out[merged] = out[i];
+            merged += 1;
+        }
+    }
+    out.truncate(merged);
+}
+
+/// Builds the scene of `scenario` with one plan per vehicle (`None` where planning failed
+/// outright), seen through `camera`.
+pub fn build(
+    scene: &mut Scene,
+    scenario: &Scenario,
+    plans: &[Option<VehicleAvoidance>],
+    camera: &Camera,
+    theme: &Theme,
+    options: &Options,
+) {
+    let px = options.pixel_ratio;
+    let frame = &mut scene.frame;
+    frame.clear();
+    scene.layers.clear();
+    scene.labels.clear();
+    frame.background = Some(theme.background);
+
+    // Grid.
+    scene.layers.push(Layer::Grid);
+    if options.show_grid {
+        let step = grid::spacing(
+            camera.pixels_per_metre,
+            grid::MIN_SPACING_PX * f64::from(px),
+        );
+        let (lo, hi) = camera.visible();
+        let style = Style {
+            color: theme.grid,
+            half_width_px: 0.5 * px,
+            dash_px: [0.0; 2],
+        };
+        for x in grid::lines(lo.x, hi.x, step) {
+            frame
+                .strokes
+                .push(line(DVec2::new(x, lo.y), DVec2::new(x, hi.y), style));
+        }
+        for y in grid::lines(lo.y, hi.y, step) {
+            frame
+                .strokes
+                .push(line(DVec2::new(lo.x, y), DVec2::new(hi.x, y), style));
+        }
+        grid::labels(camera, step, &mut scene.labels);
+    }
+
+    // Obstacles, then their safety circles (lighter, dashed rings).
+    frame.new_layer();
+    scene.layers.push(Layer::Obstacles);
+    for o in &scenario.obstacles {
+        frame.discs.push(DiscInstance {
+            center: [o.x as f32, o.y as f32],
+            radius: o.radius as f32,
+            stroke_px: 0.0,
+            fill: theme.obstacle_fill,
+            stroke: theme.obstacle_fill,
+        });
+    }
+    frame.new_layer();
+    scene.layers.push(Layer::SafetyCircles);
+    let ring = Style {
+        color: theme.safety_ring,
+        half_width_px: 0.5 * theme.safety_ring_px * px,
+        dash_px: [6.0 * px, 4.0 * px],
+    };
+    for o in &scenario.obstacles {
+        frame
+            .strokes
+            .push(full_circle(o.center(), o.safety_radius(), ring));
+    }
+
+    // Construction: both turn circles of each start and goal pose, and the chosen path's joins.
+    frame.new_layer();
+    scene.layers.push(Layer::Construction);
+    if options.show_construction {
+        let thin = Style {
+            color: theme.construction,
+            half_width_px: 0.5 * px,
+            dash_px: [0.0; 2],
+        };
+        for v in &scenario.vehicles {
+            for pose in [v.start.to_pose(), v.goal.to_pose()] {
+                for turn in [Turn::Left, Turn::Right] {
+                    let c = TurnCircle::of_pose(&pose, v.turn_radius, turn);
+                    frame.strokes.push(full_circle(c.center, c.radius, thin));
+                }
+            }
+        }
+        for plan in plans.iter().flatten() {
+            if let Some(path) = plan.chosen_path() {
+                for seg in path.segments() {
+                    frame.discs.push(DiscInstance {
+                        center: f32s(seg.start()),
+                        radius: 3.0 * px / camera.pixels_per_metre as f32,
+                        stroke_px: 0.0,
+                        fill: theme.construction,
+                        stroke: theme.construction,
+                    });
+                }
+            }
+        }
+    }
+
+    let width = theme.path_half_width_px * px;
+    // Direct paths: solid where safe, dashed where they cut a safety circle.
+    frame.new_layer();
+    scene.layers.push(Layer::Direct);
+    if options.show_direct {
+        for plan in plans.iter().flatten() {
+            unsafe_spans(plan, &mut scene.spans);
+            let solid = Style {
+                color: theme.direct_path,
+                half_width_px: 0.75 * width,
+                dash_px: [0.0; 2],
+            };
+            let dashed = Style {
+                dash_px: UNSAFE_DASH_PX.map(|d| d * px),
+                ..solid
+            };
+            let mut s = 0.0;
+            for &(a, b) in &scene.spans {
+                push_path(&mut frame.strokes, &plan.direct, s, a, solid);
+                push_path(&mut frame.strokes, &plan.direct, a, b, dashed);
+                s = b;
+            }
+            push_path(&mut frame.strokes, &plan.direct, s, f64::INFINITY, solid);
+        }
+    }
+
+    // Left and right trajectories.
+    let side_style = |side: Side, scale: f32| match side {
+        Side::Left => Style {
+            color: theme.left_path,
+            half_width_px: width * scale,
+            dash_px: [0.0; 2],
+        },
+        Side::Right => Style {
+            color: theme.right_path,
+            half_width_px: width * scale,
+            dash_px: RIGHT_DASH_PX.map(|d| d * px),
+        },
+    };
+    frame.new_layer();
+    scene.layers.push(Layer::Candidates);
+    for plan in plans.iter().flatten() {
+        for c in &plan.candidates {
+            let shown = match c.side {
+                Side::Left => options.show_left,
+                Side::Right => options.show_right,
+            };
+            if shown {
+                push_path(
+                    &mut frame.strokes,
+                    &c.path,
+                    0.0,
+                    f64::INFINITY,
+                    side_style(c.side, 1.0),
+                );
+            }
+        }
+    }
+
+    // The chosen path, emphasised: wider, solid, in its side's colour (the direct path's ink
+    // when no detour is needed).
+    frame.new_layer();
+    scene.layers.push(Layer::Chosen);
+    for plan in plans.iter().flatten() {
+        let (path, style) = match plan.chosen {
+            Ok(Chosen::Direct) => (
+                Some(&plan.direct),
+                Style {
+                    color: theme.chosen_direct,
+                    half_width_px: width * theme.chosen_scale,
+                    dash_px: [0.0; 2],
+                },
+            ),
+            Ok(Chosen::Left) => (
+                plan.chosen_path(),
+                Style {
+                    dash_px: [0.0; 2],
+                    ..side_style(Side::Left, theme.chosen_scale)
+                },
+            ),
+            Ok(Chosen::Right) => (
+                plan.chosen_path(),
+                Style {
+                    dash_px: [0.0; 2],
+                    ..side_style(Side::Right, theme.chosen_scale)
+                },
+            ),
+            Err(_) => (None, side_style(Side::Left, 1.0)),
+        };
+        if let Some(path) = path {
+            push_path(&mut frame.strokes, path, 0.0, f64::INFINITY, style);
+        }
+    }
+
+    // Poses.
+    frame.new_layer();
+    scene.layers.push(Layer::Poses);
+    for v in &scenario.vehicles {
+        for (pose, glyph, color) in [
+            (v.start.to_pose(), Glyph::Aircraft, theme.start),
+            (v.goal.to_pose(), Glyph::AircraftOutline, theme.goal),
+        ] {
+            frame.glyphs.push(GlyphInstance {
+                glyph,
+                center: f32s(pose.position),
+                heading: pose.heading as f32,
+                size_px: theme.pose_glyph_px * px,
+                color,
+            });
+        }
+    }
+
+    // Highlights: a ring round what the pointer is over, a bolder one round the selection.
+    frame.new_layer();
+    scene.layers.push(Layer::Highlights);
+    for (target, ring_px) in [(options.hover, 2.0), (options.selected, 3.0)] {
+        let Some(target) = target else { continue };
+        let (center, radius) = match target {
+            Target::Obstacle(i) => match scenario.obstacles.get(i) {
+                Some(o) => (o.center(), o.safety_radius()),
+                None => continue,
+            },
+            Target::Start(i) | Target::Goal(i) => match scenario.vehicles.get(i) {
+                Some(v) => {
+                    let p = if matches!(target, Target::Start(_)) {
+                        v.start
+                    } else {
+                        v.goal
+                    };
+                    let r = f64::from(theme.pose_glyph_px * px) * 0.75 / camera.pixels_per_metre;
+                    (p.to_pose().position, r)
+                }
+                None => continue,
+            },
+        };
+        frame.discs.push(DiscInstance {
+            center: f32s(center),
+            radius: radius as f32 + 4.0 * px / camera.pixels_per_metre as f32,
+            stroke_px: ring_px * px,
+            fill: theme.highlight.with_alpha(0),
+            stroke: theme.highlight,
+        });
+    }
+}

@@ -1,0 +1,264 @@
+//! The scene module as a specification: what a scenario and its plans turn into, layer by layer.
+#![cfg(not(target_arch = "wasm32"))]
+
+use glam::DVec2;
+use veer::avoid::{self, Chosen, Obstacles, VehicleAvoidance};
+use veer::camera::Camera;
+use veer::draw::{Glyph, StrokeInstance, StrokeShape};
+use veer::geom::Circle;
+use veer::scenario::Scenario;
+use veer::scene::{self, Layer, Options, Scene, Target};
+use veer::theme::Theme;
+
+const EXAMPLE: &str = include_str!("fixtures/scenario.json");
+
+fn plans(s: &Scenario) -> Vec<Option<VehicleAvoidance>> {
+    let circles: Vec<Circle> = s
+        .obstacles
+        .iter()
+        .map(|o| Circle::new(o.center(), o.safety_radius()))
+        .collect();
+    let obstacles = Obstacles::new(&circles).expect("valid obstacles");
+    s.vehicles
+        .iter()
+        .map(|v| {
+            avoid::plan_vehicle(
+                &obstacles,
+                v.start.to_pose(),
+                v.goal.to_pose(),
+                v.turn_radius,
+            )
+            .ok()
+        })
+        .collect()
+}
+
+fn built(s: &Scenario, options: &Options) -> Scene {
+    let camera = Camera::fit(
+        DVec2::new(-100.0, -100.0),
+        DVec2::new(500.0, 200.0),
+        [900, 600],
+        20.0,
+    );
+    let mut scene = Scene::default();
+    scene::build(
+        &mut scene,
+        s,
+        &plans(s),
+        &camera,
+        &Theme::default(),
+        options,
+    );
+    scene
+}
+
+fn length(s: &StrokeInstance) -> f64 {
+    match s.shape {
+        StrokeShape::Line { start, end } => {
+            f64::from(((end[0] - start[0]).powi(2) + (end[1] - start[1]).powi(2)).sqrt())
+        }
+        StrokeShape::Arc { radius, sweep, .. } => f64::from(radius * sweep.abs()),
+    }
+}
+
+fn midpoint(s: &StrokeInstance) -> DVec2 {
+    match s.shape {
+        StrokeShape::Line { start, end } => {
+            DVec2::new(f64::from(start[0] + end[0]), f64::from(start[1] + end[1])) / 2.0
+        }
+        StrokeShape::Arc {
+            center,
+            radius,
+            start_angle,
+            sweep,
+        } => {
+            let a = f64::from(start_angle + sweep / 2.0);
+            DVec2::new(f64::from(center[0]), f64::from(center[1]))
+                + f64::from(radius) * DVec2::new(a.cos(), a.sin())
+        }
+    }
+}
+
+#[test]
+fn every_scene_has_all_layers_in_the_specified_order() {
+    let example = Scenario::from_json(EXAMPLE).unwrap();
+    let empty = Scenario::from_json(r#"{"vehicles":[],"obstacles":[]}"#).unwrap();
+    for s in [&example, &empty] {
+        let scene = built(s, &Options::default());
+        assert_eq!(scene.layers, Layer::ALL.to_vec());
+        assert_eq!(scene.frame.layers().count(), Layer::ALL.len());
+    }
+}
+
+#[test]
+fn an_obstacle_on_the_path_gives_an_unsafe_direct_path_and_both_candidates() {
+    let s = Scenario::from_json(EXAMPLE).unwrap();
+    let plan = plans(&s).remove(0).unwrap();
+    assert_eq!(
+        plan.conflicts,
+        vec![0],
+        "the example's obstacle cuts the direct path"
+    );
+    let theme = Theme::default();
+    let scene = built(&s, &Options::default());
+
+    // Direct: grey; dashed exactly where it is inside the safety circle.
+    let direct = scene.strokes(Layer::Direct);
+    assert!(direct.iter().all(|d| d.color == theme.direct_path));
+    let dashed: Vec<_> = direct.iter().filter(|d| d.dash_px > 0.0).collect();
+    assert!(!dashed.is_empty(), "the unsafe part is dashed");
+    let unsafe_len: f64 = plan.hits.iter().map(|h| h.s_exit - h.s_enter).sum();
+    let dashed_len: f64 = dashed.iter().map(|d| length(d)).sum();
+    assert!(
+        (dashed_len - unsafe_len).abs() < 1e-3,
+        "{dashed_len} vs {unsafe_len}"
+    );
+    let safety = s.obstacles[0].safety_radius();
+    for d in &dashed {
+        assert!((midpoint(d) - s.obstacles[0].center()).length() < safety + 1e-3);
+    }
+    let total: f64 = direct.iter().map(length).sum();
+    assert!((total - plan.direct.length()).abs() < 1e-3);
+
+    // Candidates: the left one solid blue, the right one dashed vermillion.
+    let cands = scene.strokes(Layer::Candidates);
+    let left: Vec<_> = cands
+        .iter()
+        .filter(|c| c.color == theme.left_path)
+        .collect();
+    let right: Vec<_> = cands
+        .iter()
+        .filter(|c| c.color == theme.right_path)
+        .collect();
+    assert!(
+        !left.is_empty() && !right.is_empty(),
+        "both candidates are drawn"
+    );
+    assert!(left.iter().all(|c| c.dash_px == 0.0));
+    assert!(
+        right.iter().all(|c| c.dash_px > 0.0),
+        "the right one also differs in pattern"
+    );
+    assert_eq!(left.len() + right.len(), cands.len());
+
+    // Chosen: the chosen side's colour, wider than the candidates, solid, and as long as its path.
+    let chosen = scene.strokes(Layer::Chosen);
+    let side_color = match plan.chosen {
+        Ok(Chosen::Left) => theme.left_path,
+        Ok(Chosen::Right) => theme.right_path,
+        other => panic!("expected a detour, got {other:?}"),
+    };
+    assert!(!chosen.is_empty());
+    assert!(chosen
+        .iter()
+        .all(|c| c.color == side_color && c.dash_px == 0.0));
+    assert!(chosen[0].half_width_px > cands[0].half_width_px);
+    let chosen_len: f64 = chosen.iter().map(length).sum();
+    assert!((chosen_len - plan.chosen_path().unwrap().length()).abs() < 1e-3);
+
+    // Poses: a filled start glyph and an outlined goal glyph, at their headings.
+    let poses = scene.glyphs(Layer::Poses);
+    assert_eq!(poses.len(), 2);
+    assert_eq!(
+        (poses[0].glyph, poses[1].glyph),
+        (Glyph::Aircraft, Glyph::AircraftOutline)
+    );
+    assert!((poses[1].heading - std::f32::consts::FRAC_PI_2).abs() < 1e-6);
+    assert_eq!(poses[1].center, [400.0, 100.0]);
+
+    // Obstacles are discs under dashed safety rings.
+    assert_eq!(scene.discs(Layer::Obstacles).len(), 1);
+    let rings = scene.strokes(Layer::SafetyCircles);
+    assert_eq!(rings.len(), 1);
+    assert!(matches!(rings[0].shape, StrokeShape::Arc { radius, .. } if radius == 40.0));
+}
+
+#[test]
+fn toggles_hide_what_they_name() {
+    let s = Scenario::from_json(EXAMPLE).unwrap();
+    let theme = Theme::default();
+    let options = Options {
+        show_left: false,
+        show_direct: false,
+        show_grid: false,
+        ..Options::default()
+    };
+    let scene = built(&s, &options);
+    assert!(scene
+        .strokes(Layer::Candidates)
+        .iter()
+        .all(|c| c.color == theme.right_path));
+    assert!(scene.strokes(Layer::Direct).is_empty());
+    assert!(scene.strokes(Layer::Grid).is_empty() && scene.labels.is_empty());
+    assert!(scene.strokes(Layer::Construction).is_empty());
+    let with = built(
+        &s,
+        &Options {
+            show_construction: true,
+            ..Options::default()
+        },
+    );
+    // Two turn circles at each of the two poses, and a dot at each join of the chosen path.
+    assert_eq!(with.strokes(Layer::Construction).len(), 4);
+    assert!(!with.discs(Layer::Construction).is_empty());
+}
+
+#[test]
+fn hover_and_selection_ring_what_they_point_at() {
+    let s = Scenario::from_json(EXAMPLE).unwrap();
+    let options = Options {
+        hover: Some(Target::Obstacle(0)),
+        selected: Some(Target::Goal(0)),
+        ..Options::default()
+    };
+    let scene = built(&s, &options);
+    let rings = scene.discs(Layer::Highlights);
+    assert_eq!(rings.len(), 2);
+    assert_eq!(rings[0].center, [200.0, 40.0]);
+    assert!(rings[0].radius > 40.0, "outside the safety circle");
+    assert_eq!(rings[1].center, [400.0, 100.0]);
+    assert!(
+        rings[1].stroke_px > rings[0].stroke_px,
+        "the selection is bolder"
+    );
+    // Out-of-range targets are ignored, not a panic.
+    let stale = Options {
+        hover: Some(Target::Obstacle(7)),
+        selected: Some(Target::Start(3)),
+        ..Options::default()
+    };
+    assert!(built(&s, &stale).discs(Layer::Highlights).is_empty());
+}
+
+#[test]
+fn grid_labels_name_the_lines_in_metres() {
+    let scene = built(&Scenario::from_json(EXAMPLE).unwrap(), &Options::default());
+    assert!(!scene.labels.is_empty());
+    assert!(scene.labels.iter().any(|l| l.text == "0 m"));
+    assert_eq!(scene.labels.len(), scene.strokes(Layer::Grid).len());
+}
+
+#[test]
+fn ten_thousand_obstacles_build_with_the_same_number_of_draw_calls() {
+    let many = |n: usize| {
+        let obstacles: Vec<String> = (0..n)
+            .map(|i| {
+                format!(
+                    r#"{{"id":"o{i}","x":{},"y":{},"radius":2,"margin":1}}"#,
+                    1000 + (i % 100) * 10,
+                    (i / 100) * 10
+                )
+            })
+            .collect();
+        let json = format!(
+            r#"{{"vehicles":[{{"id":"u","start":{{"x":0,"y":0,"heading":0}},"goal":{{"x":400,"y":100,"heading":90}},"turn_radius":50}}],"obstacles":[{}]}}"#,
+            obstacles.join(",")
+        );
+        Scenario::from_json(&json).unwrap()
+    };
+    let small = built(&many(10), &Options::default());
+    let large = built(&many(10_000), &Options::default());
+    assert_eq!(large.discs(Layer::Obstacles).len(), 10_000);
+    assert_eq!(large.strokes(Layer::SafetyCircles).len(), 10_000);
+    assert_eq!(small.frame.draw_calls(), large.frame.draw_calls());
+}
