@@ -39,8 +39,11 @@ pub const FULL_GRAPH_MAX: usize = 200;
 /// Above [`FULL_GRAPH_MAX`], tangent targets are the obstacles within this many grid cells
 /// (plus the circle's radius) of the circle being expanded.
 pub const WINDOW_CELLS: f64 = 3.0;
+/// When the pruned search finds nothing, it is repeated over the whole graph for up to this
+/// many obstacles; above, the planner reports [`crate::error::AvoidError::SearchLimit`].
+pub const FALLBACK_MAX: usize = 2_000;
 /// The search stops after this many steps (tangents computed plus states expanded).
-pub const WORK_LIMIT: usize = 4_000_000;
+pub const WORK_LIMIT: usize = 1_000_000;
 
 const NONE: u32 = u32::MAX;
 
@@ -191,7 +194,11 @@ impl Scratch {
         } else {
             let k = id - 2 * n;
             let pose = if k < 2 { &q.start } else { &q.goal };
-            let t = if k.is_multiple_of(2) { Turn::Left } else { Turn::Right };
+            let t = if k.is_multiple_of(2) {
+                Turn::Left
+            } else {
+                Turn::Right
+            };
             (TurnCircle::of_pose(pose, q.rho, t), NONE)
         }
     }

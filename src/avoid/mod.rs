@@ -261,15 +261,21 @@ impl Obstacles {
         }
     }
 
-    /// The hits of `path`, appended to `out` (cleared first): where it is strictly inside a
-    /// safety circle shrunk by `tol`, one [`Hit`] per contiguous stretch per obstacle (merged
-    /// across segment joins), ordered by `s_enter`.
+    /// The hits of `path`, written to `out` (cleared first): for every safety circle that the
+    /// path comes strictly inside of by more than `tol`, the exact stretches (arc length, at
+    /// the circle's true radius) where it is inside, one [`Hit`] per contiguous stretch per
+    /// obstacle (merged across segment joins), ordered by `s_enter`.
     pub fn hits_into(&self, path: &Path, tol: f64, out: &mut Vec<Hit>) {
         out.clear();
         let mut s0 = 0.0;
         for seg in path.segments() {
             self.near_segment(seg, |i| {
-                let (spans, n) = collide::segment_spans(seg, &self.circles[i], tol);
+                let c = &self.circles[i];
+                // Whether it is a hit is decided with the tolerance; where it is, exactly.
+                if collide::segment_spans(seg, c, tol).1 == 0 {
+                    return false;
+                }
+                let (spans, n) = collide::segment_spans(seg, c, 0.0);
                 for &(a, b) in &spans[..n] {
                     out.push(Hit {
                         obstacle: i,
@@ -319,12 +325,39 @@ impl Obstacles {
     }
 
     /// The least distance from `path` to any safety circle (negative inside one; +∞ with no
-    /// obstacles). Exact: every obstacle is measured against every segment.
+    /// obstacles). Exact: for each segment, the obstacles in its bounding box grown by m are
+    /// measured, m doubling until the nearest one found is closer than m (any circle that comes
+    /// within m of the segment has its box in that grown box).
     pub fn min_clearance(&self, path: &Path) -> f64 {
         let mut best = f64::INFINITY;
+        if self.circles.is_empty() {
+            return best;
+        }
         for seg in path.segments() {
-            for c in &self.circles {
-                best = best.min(collide::distance_to_segment(seg, c.center) - c.radius);
+            let (lo, hi) = match seg {
+                Segment::Line(l) => (l.start.min(l.end), l.start.max(l.end)),
+                Segment::Arc(a) => (a.center - a.radius, a.center + a.radius),
+            };
+            let mut m = self.grid.cell_size().max(1e-300);
+            loop {
+                let mut near = f64::INFINITY;
+                self.grid.any_in_box(lo - m, hi + m, |i| {
+                    let c = &self.circles[i as usize];
+                    near = near.min(collide::distance_to_segment(seg, c.center) - c.radius);
+                    false
+                });
+                if near <= m || !m.is_finite() {
+                    best = best.min(near);
+                    break;
+                }
+                if m > 4.0 * self.scale.max(1.0) {
+                    // The box covers every obstacle: measure them all.
+                    for c in &self.circles {
+                        best = best.min(collide::distance_to_segment(seg, c.center) - c.radius);
+                    }
+                    break;
+                }
+                m *= 2.0;
             }
         }
         best
@@ -508,7 +541,13 @@ impl Planner {
         self.single_obstacle(&out, obstacles, start, goal, rho, tol, &mut raws);
         let mut limited = false;
         for full in [false, true] {
+            // The search with tangents to nearby obstacles only found nothing: repeat it over
+            // the whole graph where that is affordable, else report the limit.
             if full && (obstacles.len() <= graph::FULL_GRAPH_MAX || !raws.is_empty()) {
+                break;
+            }
+            if full && obstacles.len() > graph::FALLBACK_MAX {
+                limited = true;
                 break;
             }
             let found = self.graph.search(&graph::Query {
