@@ -1,9 +1,11 @@
 //! The browser app: wasm-bindgen entry points, split by concern (after egui's `eframe::web`):
-//! `gpu` opens the device, `canvas` sizes it, `panic` shows errors in the page.
+//! `gpu` opens the device, `canvas` sizes it, `input` handles pointer and wheel, `app` holds
+//! the state and draws a frame, `panic` shows errors in the page.
 
+mod app;
 mod canvas;
-mod demo;
 pub mod gpu;
+mod input;
 pub mod panic;
 
 use std::cell::RefCell;
@@ -12,87 +14,19 @@ use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use crate::draw::View;
-use crate::render::Renderer;
+use app::AppState;
 use canvas::CanvasSize;
-use demo::DemoScene;
-
-struct State {
-    canvas: HtmlCanvasElement,
-    gpu: gpu::Gpu,
-    renderer: Renderer,
-    scene: DemoScene,
-    size: CanvasSize,
-    view: View,
-    frames: u32,
-}
-
-impl State {
-    /// Follows the canvas's CSS size and pixel ratio; true when it changed.
-    fn track_size(&mut self) -> bool {
-        let size = CanvasSize::read(&self.canvas);
-        if size == self.size {
-            return false;
-        }
-        self.size = size;
-        let [w, h] = size.physical();
-        self.canvas.set_width(w);
-        self.canvas.set_height(h);
-        self.gpu.resize(w, h);
-        true
-    }
-
-    fn render(&mut self) -> Result<(), String> {
-        let config = &self.gpu.config;
-        self.view = self.scene.fit([config.width, config.height]);
-        let frame = self.scene.frame(&self.view, self.size.pixel_ratio as f32);
-        let texture = match self.gpu.surface.get_current_texture() {
-            wgpu::CurrentSurfaceTexture::Success(t)
-            | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
-            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
-                return Ok(())
-            }
-            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
-                self.gpu
-                    .surface
-                    .configure(&self.gpu.device, &self.gpu.config);
-                return Ok(());
-            }
-            other => return Err(format!("the canvas has no drawable surface ({other:?})")),
-        };
-        let target = texture.texture.create_view(&Default::default());
-        let commands = self.renderer.render(
-            &self.gpu.device,
-            &self.gpu.queue,
-            &target,
-            self.view,
-            &frame,
-        );
-        self.gpu.queue.submit([commands]);
-        self.gpu.queue.present(texture);
-        self.frames += 1;
-        Ok(())
-    }
-
-    /// CSS pixel (origin top-left of the canvas) of a world point.
-    fn world_to_css(&self, p: [f64; 2]) -> [f64; 2] {
-        let v = &self.view;
-        let ppm = f64::from(v.pixels_per_metre);
-        let px = (p[0] - f64::from(v.center[0])) * ppm + f64::from(v.viewport_px[0]) / 2.0;
-        let py = f64::from(v.viewport_px[1]) / 2.0 - (p[1] - f64::from(v.center[1])) * ppm;
-        [px / self.size.pixel_ratio, py / self.size.pixel_ratio]
-    }
-}
 
 /// The running app, handed to JavaScript.
 #[wasm_bindgen]
 pub struct App {
-    state: Rc<RefCell<State>>,
+    state: Rc<RefCell<AppState>>,
 }
 
-/// Starts veer on `canvas`: opens the GPU, draws the first frame, then redraws whenever the
-/// canvas's size or pixel ratio changes. `backend` is `"webgpu"`, `"webgl2"`, or absent/`"auto"`
-/// for WebGPU where the browser offers an adapter, else WebGL2. Rejects with a readable message.
+/// Starts veer on `canvas`: opens the GPU, plans the default scenario, draws the first frame,
+/// then redraws whenever something changed (input, canvas size or pixel ratio). `backend` is
+/// `"webgpu"`, `"webgl2"`, or absent/`"auto"` for WebGPU where the browser offers an adapter,
+/// else WebGL2. Rejects with a readable message.
 #[wasm_bindgen]
 pub async fn start(canvas: HtmlCanvasElement, backend: Option<String>) -> Result<App, JsError> {
     panic::install_hook();
@@ -113,32 +47,38 @@ pub async fn start(canvas: HtmlCanvasElement, backend: Option<String>) -> Result
     let gpu = gpu::open(&canvas, allow, w, h)
         .await
         .map_err(|e| JsError::new(&e.to_string()))?;
-    let renderer = Renderer::new(&gpu.device, gpu.config.format);
-    let scene = DemoScene::default();
-    let view = scene.fit([w, h]);
-    let state = Rc::new(RefCell::new(State {
-        canvas,
-        gpu,
-        renderer,
-        scene,
-        size,
-        view,
-        frames: 0,
-    }));
-    state.borrow_mut().render().map_err(|e| JsError::new(&e))?;
-    animate(state.clone());
+    let state = AppState::new(gpu, size).map_err(|e| JsError::new(&e))?;
+    let state = Rc::new(RefCell::new(state));
+    draw(&canvas, &mut state.borrow_mut()).map_err(|e| JsError::new(&e))?;
+    input::install(&canvas, state.clone())
+        .map_err(|_| JsError::new("cannot listen to pointer input"))?;
+    animate(canvas, state.clone());
     Ok(App { state })
 }
 
-/// A requestAnimationFrame loop that redraws only when the canvas size changed.
-fn animate(state: Rc<RefCell<State>>) {
+/// Draws a frame and states the result on the canvas for screen readers.
+fn draw(canvas: &HtmlCanvasElement, state: &mut AppState) -> Result<(), String> {
+    state.render()?;
+    let _ = canvas.set_attribute("aria-label", &state.describe());
+    Ok(())
+}
+
+/// A requestAnimationFrame loop that follows the canvas size and redraws only when needed.
+fn animate(canvas: HtmlCanvasElement, state: Rc<RefCell<AppState>>) {
     type Tick = Rc<RefCell<Option<Closure<dyn FnMut()>>>>;
     let tick: Tick = Rc::new(RefCell::new(None));
     let again = tick.clone();
     *tick.borrow_mut() = Some(Closure::new(move || {
         let mut s = state.borrow_mut();
-        if s.track_size() {
-            if let Err(e) = s.render() {
+        let size = CanvasSize::read(&canvas);
+        if size != s.size {
+            let [w, h] = size.physical();
+            canvas.set_width(w);
+            canvas.set_height(h);
+            s.resize(size);
+        }
+        if s.dirty {
+            if let Err(e) = draw(&canvas, &mut s) {
                 panic::show_error(&e);
                 return;
             }
@@ -166,19 +106,19 @@ impl App {
         self.state.borrow().frames
     }
 
-    /// What the app drew, as JSON: backend, frame count, canvas size and probe points (CSS pixel
-    /// positions with the colour drawn there). End-to-end tests compare these to the pixels.
+    /// What the app drew, as JSON: backend, frame count, canvas size, draw calls, the result in
+    /// words, and probe points (CSS pixel positions with the colour drawn there). End-to-end
+    /// tests compare these to the pixels.
     #[wasm_bindgen(js_name = debugState)]
     pub fn debug_state(&self) -> String {
         let s = self.state.borrow();
         let probes: Vec<_> = s
-            .scene
             .probes()
             .iter()
             .map(|p| {
                 serde_json::json!({
                     "name": p.name,
-                    "css": s.world_to_css(p.world),
+                    "css": s.world_to_css(p.world).to_array(),
                     "color": p.color.css(),
                 })
             })
@@ -188,7 +128,10 @@ impl App {
             "frames": s.frames,
             "canvas_px": [s.gpu.config.width, s.gpu.config.height],
             "pixel_ratio": s.size.pixel_ratio,
-            "background": s.scene.theme.background.css(),
+            "background": s.theme.background.css(),
+            "draw_calls": s.scene.frame.draw_calls(),
+            "description": s.describe(),
+            "pixels_per_metre": s.camera.pixels_per_metre,
             "probes": probes,
         })
         .to_string()

@@ -67,12 +67,17 @@ function assertColor(actual, expected, what) {
 async function assertDrawsTheScene(page, state, scale) {
   const png = await canvasPixels(page);
   assert.deepEqual(state.canvas_px, [png.width, png.height], 'canvas backing store = CSS size × pixel ratio');
-  assertColor(pixel(png, 3, 3), hex(state.background), 'background corner');
-  assert.ok(state.probes.length >= 4);
+  const names = state.probes.map((p) => p.name).sort();
+  assert.deepEqual(names, ['background', 'chosen', 'obstacle', 'start']);
+  let checked = 0;
   for (const probe of state.probes) {
     const [x, y] = probe.css.map((c) => c * scale);
+    // After a zoom or pan some probes lie off the canvas.
+    if (x < 0 || y < 0 || x > png.width - 1 || y > png.height - 1) continue;
     assertColor(pixel(png, x, y), hex(probe.color), `${probe.name} at (${x.toFixed(1)}, ${y.toFixed(1)})`);
+    checked += 1;
   }
+  assert.ok(checked >= 2, `only ${checked} probes were on the canvas`);
 }
 
 test('draws the scene with WebGPU where the browser offers an adapter', async () => {
@@ -136,5 +141,54 @@ test('says in the page why it cannot start when neither WebGPU nor WebGL2 exists
   assert.match(text, /veer could not start: .*WebGL2/);
   assert.equal(await page.locator('#status').textContent(), 'Not running');
   assert.equal(await page.evaluate(() => window.veer), undefined);
+  await context.close();
+});
+
+test('states the planned result for screen readers', async () => {
+  const { page, context } = await open();
+  const state = await firstFrame(page);
+  const label = await page.locator('#view').getAttribute('aria-label');
+  assert.equal(label, state.description);
+  assert.match(label, /^uav1 flies round the obstacle on its (left|right), \d+ m$/);
+  await context.close();
+});
+
+test('the wheel zooms about the cursor and a drag pans the picture', async () => {
+  const { page, context } = await open();
+  let state = await firstFrame(page);
+  // The canvas's content box (probe positions are relative to it, inside the border).
+  const box = await page.locator('#view').evaluate((el) => {
+    const r = el.getBoundingClientRect();
+    return { x: r.left + el.clientLeft, y: r.top + el.clientTop };
+  });
+  const obstacle = () => state.probes.find((p) => p.name === 'obstacle').css;
+  const [ox, oy] = obstacle();
+  const zoom = state.pixels_per_metre;
+
+  // Zoom in with the cursor on the obstacle (mouse events carry whole CSS pixels): the point
+  // under the cursor stays put, so the obstacle moves away from it by the zoom factor.
+  const [cx, cy] = [Math.round(ox), Math.round(oy)];
+  await page.mouse.move(box.x + cx, box.y + cy);
+  await page.mouse.wheel(0, -300);
+  await page.waitForFunction((f) => window.veer.frames() > f, state.frames);
+  state = JSON.parse(await page.evaluate(() => window.veer.debugState()));
+  const k = state.pixels_per_metre / zoom;
+  assert.ok(k > 1.5, `zoomed in: ${zoom} → ${state.pixels_per_metre}`);
+  const [zx, zy] = obstacle();
+  const [ex, ey] = [cx + k * (ox - cx), cy + k * (oy - cy)];
+  assert.ok(Math.hypot(zx - ex, zy - ey) < 0.01, `obstacle at (${zx}, ${zy}), expected (${ex}, ${ey})`);
+
+  // Drag empty space 60 px right and 30 px down: the obstacle follows.
+  await page.mouse.move(box.x + 20, box.y + 20);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 50, box.y + 35, { steps: 3 });
+  await page.mouse.move(box.x + 80, box.y + 50, { steps: 3 });
+  await page.mouse.up();
+  await page.waitForFunction((f) => window.veer.frames() > f, state.frames);
+  state = JSON.parse(await page.evaluate(() => window.veer.debugState()));
+  const [px, py] = obstacle();
+  assert.ok(Math.abs(px - zx - 60) < 0.5 && Math.abs(py - zy - 30) < 0.5, `pan moved it by (${px - zx}, ${py - zy})`);
+  // And the pixels follow the state.
+  await assertDrawsTheScene(page, state, 1);
   await context.close();
 });

@@ -1,0 +1,265 @@
+//! The app's state: the scenario, its plans, the camera and the scene, and one frame of drawing.
+
+use glam::DVec2;
+
+use crate::avoid::{Obstacles, Planner, VehicleAvoidance};
+use crate::camera::Camera;
+use crate::draw::View;
+use crate::geom::Circle;
+use crate::render::Renderer;
+use crate::scenario::Scenario;
+use crate::scene::{self, Scene};
+use crate::theme::{Srgba, Theme};
+
+use super::canvas::CanvasSize;
+use super::gpu::Gpu;
+
+/// The scenario the page opens with: the formats' example, an obstacle across the direct path.
+pub const DEFAULT_SCENARIO: &str = include_str!("../../tests/fixtures/scenario.json");
+
+/// Margin round the scene when the camera fits it, in CSS pixels.
+const FIT_MARGIN_CSS: f64 = 40.0;
+
+pub struct AppState {
+    pub gpu: Gpu,
+    pub renderer: Renderer,
+    pub theme: Theme,
+    pub scenario: Scenario,
+    planner: Planner,
+    obstacles: Obstacles,
+    pub plans: Vec<Option<VehicleAvoidance>>,
+    pub scene: Scene,
+    pub options: scene::Options,
+    pub camera: Camera,
+    pub size: CanvasSize,
+    pub frames: u32,
+    /// Something changed since the last frame.
+    pub dirty: bool,
+}
+
+/// A point the app drew, with the colour it drew there: for tests and screen readers.
+pub struct Probe {
+    pub name: &'static str,
+    pub world: DVec2,
+    pub color: Srgba,
+}
+
+impl AppState {
+    pub fn new(gpu: Gpu, size: CanvasSize) -> Result<Self, String> {
+        let renderer = Renderer::new(&gpu.device, gpu.config.format);
+        let scenario = Scenario::from_json(DEFAULT_SCENARIO).map_err(|e| e.to_string())?;
+        let mut state = Self {
+            gpu,
+            renderer,
+            theme: Theme::default(),
+            scenario,
+            planner: Planner::new(),
+            obstacles: Obstacles::default(),
+            plans: Vec::new(),
+            scene: Scene::default(),
+            options: scene::Options::default(),
+            camera: Camera::fit(DVec2::ZERO, DVec2::ONE, size.physical(), 0.0),
+            size,
+            frames: 0,
+            dirty: true,
+        };
+        state.replan()?;
+        state.fit();
+        Ok(state)
+    }
+
+    /// Plans every vehicle again (after any edit).
+    pub fn replan(&mut self) -> Result<(), String> {
+        let circles: Vec<Circle> = self
+            .scenario
+            .obstacles
+            .iter()
+            .map(|o| Circle::new(o.center(), o.safety_radius()))
+            .collect();
+        self.obstacles.set(&circles).map_err(|e| e.to_string())?;
+        self.plans.clear();
+        for v in &self.scenario.vehicles {
+            let plan = self.planner.plan(
+                &self.obstacles,
+                v.start.to_pose(),
+                v.goal.to_pose(),
+                v.turn_radius,
+            );
+            self.plans.push(plan.ok());
+        }
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// Aims the camera at everything: poses, obstacles' safety circles and the planned paths.
+    pub fn fit(&mut self) {
+        let mut lo = DVec2::splat(f64::INFINITY);
+        let mut hi = DVec2::splat(f64::NEG_INFINITY);
+        let mut add = |p: DVec2, r: f64| {
+            lo = lo.min(p - DVec2::splat(r));
+            hi = hi.max(p + DVec2::splat(r));
+        };
+        for v in &self.scenario.vehicles {
+            add(v.start.to_pose().position, v.turn_radius);
+            add(v.goal.to_pose().position, v.turn_radius);
+        }
+        for o in &self.scenario.obstacles {
+            add(o.center(), o.safety_radius());
+        }
+        for plan in self.plans.iter().flatten() {
+            for c in &plan.candidates {
+                for seg in c.path.segments() {
+                    add(seg.start(), 0.0);
+                    add(seg.end(), 0.0);
+                }
+            }
+        }
+        if !(lo.is_finite() && hi.is_finite()) {
+            (lo, hi) = (DVec2::splat(-100.0), DVec2::splat(100.0));
+        }
+        self.camera.resize(self.size.physical());
+        self.camera
+            .fit_to(lo, hi, FIT_MARGIN_CSS * self.size.pixel_ratio);
+        self.dirty = true;
+    }
+
+    /// Follows a new canvas size (keeps what is at the centre, and the zoom).
+    pub fn resize(&mut self, size: CanvasSize) {
+        let [w, h] = size.physical();
+        self.size = size;
+        self.gpu.resize(w, h);
+        self.camera
+            .resize([self.gpu.config.width, self.gpu.config.height]);
+        self.dirty = true;
+    }
+
+    /// Builds the scene and draws it to the canvas.
+    pub fn render(&mut self) -> Result<(), String> {
+        self.options.pixel_ratio = self.size.pixel_ratio as f32;
+        scene::build(
+            &mut self.scene,
+            &self.scenario,
+            &self.plans,
+            &self.camera,
+            &self.theme,
+            &self.options,
+        );
+        let texture = match self.gpu.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(t)
+            | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
+            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
+                return Ok(())
+            }
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                self.gpu
+                    .surface
+                    .configure(&self.gpu.device, &self.gpu.config);
+                return Ok(());
+            }
+            other => return Err(format!("the canvas has no drawable surface ({other:?})")),
+        };
+        let target = texture.texture.create_view(&Default::default());
+        let view: View = self.camera.view();
+        let commands = self.renderer.render(
+            &self.gpu.device,
+            &self.gpu.queue,
+            &target,
+            view,
+            &self.scene.frame,
+        );
+        self.gpu.queue.submit([commands]);
+        self.gpu.queue.present(texture);
+        self.frames += 1;
+        self.dirty = false;
+        Ok(())
+    }
+
+    /// CSS pixel (origin top-left of the canvas) of a world point.
+    pub fn world_to_css(&self, p: DVec2) -> DVec2 {
+        self.camera.world_to_screen(p) / self.size.pixel_ratio
+    }
+
+    /// Named points and the colours drawn there, from the current scene.
+    pub fn probes(&self) -> Vec<Probe> {
+        let t = &self.theme;
+        let mut probes = Vec::new();
+        // A grid cell's centre near the top-left corner: only background there.
+        let step = scene::grid::spacing(
+            self.camera.pixels_per_metre,
+            scene::grid::MIN_SPACING_PX * self.size.pixel_ratio,
+        );
+        let corner = self
+            .camera
+            .screen_to_world(DVec2::splat(8.0 * self.size.pixel_ratio));
+        let cell = DVec2::new(
+            (corner.x / step).ceil() + 0.5,
+            (corner.y / step).floor() - 0.5,
+        ) * step;
+        probes.push(Probe {
+            name: "background",
+            world: cell,
+            color: t.background,
+        });
+        for o in &self.scenario.obstacles {
+            probes.push(Probe {
+                name: "obstacle",
+                world: o.center(),
+                color: t.obstacle_fill,
+            });
+        }
+        for v in &self.scenario.vehicles {
+            probes.push(Probe {
+                name: "start",
+                world: v.start.to_pose().position,
+                color: t.start,
+            });
+        }
+        for plan in self.plans.iter().flatten() {
+            // Half-way round the chosen path's arc about the obstacle (its middle segment).
+            if let (Ok(chosen), Some(path)) = (&plan.chosen, plan.chosen_path()) {
+                let color = match chosen {
+                    crate::avoid::Chosen::Direct => t.chosen_direct,
+                    crate::avoid::Chosen::Left => t.left_path,
+                    crate::avoid::Chosen::Right => t.right_path,
+                };
+                let segs = path.segments();
+                let before: f64 = segs[..segs.len() / 2].iter().map(|s| s.length()).sum();
+                let mid = segs[segs.len() / 2].length() / 2.0;
+                probes.push(Probe {
+                    name: "chosen",
+                    world: path.pose_at(before + mid).position,
+                    color,
+                });
+            }
+        }
+        probes
+    }
+
+    /// The result in words, for the canvas's accessible label.
+    pub fn describe(&self) -> String {
+        let mut parts = Vec::new();
+        for (v, plan) in self.scenario.vehicles.iter().zip(&self.plans) {
+            let text = match plan {
+                None => format!("{}: no plan", v.id),
+                Some(p) => match &p.chosen {
+                    Ok(c) => {
+                        let length = p.chosen_path().map_or(0.0, |q| q.length());
+                        let how = match c {
+                            crate::avoid::Chosen::Direct => "the direct path",
+                            crate::avoid::Chosen::Left => "round the obstacle on its left",
+                            crate::avoid::Chosen::Right => "round the obstacle on its right",
+                        };
+                        format!("{} flies {how}, {length:.0} m", v.id)
+                    }
+                    Err(e) => format!("{}: {e}", v.id),
+                },
+            };
+            parts.push(text);
+        }
+        if parts.is_empty() {
+            "No vehicles.".to_owned()
+        } else {
+            parts.join("; ")
+        }
+    }
+}
