@@ -15,7 +15,7 @@
 //!
 //! Coincident poses give the zero-length path.
 
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{FRAC_2_PI, FRAC_PI_2, PI, TAU};
 use std::fmt;
 use std::str::FromStr;
 
@@ -197,8 +197,8 @@ impl Dubins {
                     goal,
                     radius,
                     x,
-                    n0: start.left(),
-                    n1: goal.left(),
+                    n0: left(start.heading),
+                    n1: left(goal.heading),
                 });
             }
         }
@@ -231,8 +231,8 @@ impl Dubins {
             goal,
             radius,
             x,
-            n0: start.left(),
-            n1: goal.left(),
+            n0: left(start.heading),
+            n1: left(goal.heading),
         })
     }
 
@@ -254,15 +254,7 @@ impl Dubins {
     /// The path of word `word`, or `None` where that word has no path (an inner tangent
     /// between overlapping circles; a CCC word for circles more than 4ρ apart).
     pub fn word(&self, word: Word) -> Option<DubinsPath> {
-        let params = match word {
-            Word::Lsl => self.csc(1.0, 1.0),
-            Word::Lsr => self.csc(1.0, -1.0),
-            Word::Rsl => self.csc(-1.0, 1.0),
-            Word::Rsr => self.csc(-1.0, -1.0),
-            Word::Rlr => self.ccc(-1.0).map(|c| self.ccc_params(c)),
-            Word::Lrl => self.ccc(1.0).map(|c| self.ccc_params(c)),
-        }?;
-        Some(self.path(word, params))
+        Some(self.path(word, self.word_params(word)?))
     }
 
     /// All six words, `None` where a word has no path.
@@ -272,47 +264,114 @@ impl Dubins {
 
     /// The shortest path; ties go to the earlier word in [`Word::ALL`].
     ///
-    /// Skips words that cannot win: a CSC word is at least as long as its line, a CCC word at
-    /// least as long as its middle arc (≥ πρ; 0 only for coincident outer circles, where LSL or
-    /// RSR is just as short and wins the tie), so those bounds are checked before any
-    /// trigonometry.
+    /// The same answer as the minimum over [`Dubins::all`], with as little trigonometry as
+    /// possible: [`Dubins::bounds`] brackets every word's length without `atan2`, and only the
+    /// words whose lower bound does not exceed the least upper bound are computed exactly
+    /// (almost always just one: the shortest).
     pub fn shortest(&self) -> DubinsPath {
+        const S1: [f64; 4] = [1.0, 1.0, -1.0, -1.0];
+        const S2: [f64; 4] = [1.0, -1.0, 1.0, -1.0];
+        let Bounds { lb, ub, lines } = self.bounds();
+        // The least upper bound, and its word (a tree of selects, first index on ties).
+        let pick = |(i, a): (usize, f64), (j, b): (usize, f64)| if b < a { (j, b) } else { (i, a) };
+        let (bi, bound) = pick(
+            pick(pick((0, ub[0]), (1, ub[1])), pick((2, ub[2]), (3, ub[3]))),
+            pick((4, ub[4]), (5, ub[5])),
+        );
+        let mut rivals = 0;
+        for (i, &l) in lb.iter().enumerate() {
+            rivals += usize::from((i != bi) & (l <= bound));
+        }
+        if rivals == 0 && bound < f64::INFINITY {
+            let word = Word::ALL[bi];
+            if bi < 4 {
+                // The line is the one `csc_line` gives, so this is exactly `self.word(word)`.
+                return self.path(word, self.csc_angles(S1[bi], S2[bi], lines[bi]));
+            }
+            if let Some(p) = self.word_params(word) {
+                return self.path(word, p);
+            }
+        }
+        // Near ties: the exact minimum over the words that may win.
+        let mut bound = bound;
         let mut best_len = f64::INFINITY;
         let mut best = (Word::Lsl, [0.0; 3]);
-        for (word, s1, s2) in [
-            (Word::Lsl, 1.0, 1.0),
-            (Word::Lsr, 1.0, -1.0),
-            (Word::Rsl, -1.0, 1.0),
-            (Word::Rsr, -1.0, -1.0),
-        ] {
-            let Some(line) = self.csc_line(s1, s2) else {
-                continue;
-            };
-            if line.length >= best_len {
+        for (i, word) in Word::ALL.into_iter().enumerate() {
+            if lb[i] > bound {
                 continue;
             }
-            let p = self.csc_angles(s1, s2, line);
+            let Some(p) = self.word_params(word) else {
+                continue;
+            };
             let len = p[0] + p[1] + p[2];
             if len < best_len {
                 best_len = len;
                 best = (word, p);
-            }
-        }
-        if best_len > PI {
-            for (word, s) in [(Word::Rlr, -1.0), (Word::Lrl, 1.0)] {
-                if let Some(c) = self.ccc(s) {
-                    if c.middle < best_len {
-                        let p = self.ccc_params(c);
-                        let len = p[0] + p[1] + p[2];
-                        if len < best_len {
-                            best_len = len;
-                            best = (word, p);
-                        }
-                    }
-                }
+                bound = min(bound, len);
             }
         }
         self.path(best.0, best.1)
+    }
+
+    /// Lower and upper bounds of the six words' lengths t + p + q (units of ρ, in
+    /// [`Word::ALL`] order; ∞ for a word with no path, or no cheap upper bound), without
+    /// `atan2`, `asin` or `acos`. The first and last turns of a word add up, modulo 2π, to
+    /// something known from the headings (Shkel & Lumelsky 2001, §3), so one angle per word
+    /// is enough:
+    ///
+    /// - LSL, RSR: t + q = δ or δ + 2π, δ = mod2π(σ(ψ₁ − ψ₀)); it is δ + 2π iff the turn t from
+    ///   ψ₀ to the line's direction D exceeds δ, which sign tests decide. So the length is
+    ///   known to rounding ([`EXACT_ERR`]). Where D is within [`ALIGN_EPS`] of the start or
+    ///   goal heading, or the headings are that close (turns near 0 ≡ 2π, which the exact code
+    ///   snaps), or the circles coincide, only the lower bound p is given.
+    /// - LSR, RSL: t from [`approx_angle`], q = mod2π(t − δ).
+    /// - RLR, LRL: the middle arc 2π − γ ≥ π(2 − d/4) (γ/2 = asin(d/4) ≤ πd/8) usually rules
+    ///   them out; otherwise γ/2 = ∠(√(16 − d²), d) and t from [`approx_angle`], p = 2π − γ,
+    ///   q = mod2π(δ − γ − t).
+    ///
+    /// An approximate turn within 1.5 times its error of 0 or 2π gives only a lower bound.
+    /// The circles' D are computed exactly as in `csc_line` and `ccc`, so that existence and
+    /// coincidence agree with the exact code.
+    #[inline]
+    fn bounds(&self) -> Bounds {
+        let (x, n0, n1) = (self.x, self.n0, self.n1);
+        let h0 = DVec2::new(n0.y, -n0.x);
+        // The goal heading in the start's frame, and δ for σ = +1 and σ = −1.
+        let e = DVec2::new(n0.dot(n1), n0.perp_dot(n1));
+        let raw = self.goal.heading - self.start.heading;
+        let (dl, dr) = (fast_wrap(raw), fast_wrap(-raw));
+        let (lsl, lsl_line) = same_side_bounds(x + n1 - n0, h0, e, 1.0, dl);
+        let (rsr, rsr_line) = same_side_bounds(x - n1 + n0, h0, e, -1.0, dr);
+        let (lsr, lsr_line) = opposite_side_bounds(x - n1 - n0, h0, 1.0, dl);
+        let (rsl, rsl_line) = opposite_side_bounds(x + n1 + n0, h0, -1.0, dr);
+        let csc_best = min(min(lsl.1, rsr.1), min(lsr.1, rsl.1));
+        let lrl = ccc_bounds(lsl_line, h0, 1.0, dl, lsl.0, csc_best);
+        let rlr = ccc_bounds(rsr_line, h0, -1.0, dr, rsr.0, csc_best);
+        Bounds {
+            lb: [lsl.0, lsr.0, rsl.0, rsr.0, rlr.0, lrl.0],
+            ub: [lsl.1, lsr.1, rsl.1, rsr.1, rlr.1, lrl.1],
+            lines: [lsl_line, lsr_line, rsl_line, rsr_line],
+        }
+    }
+
+    /// The parameters (t, p, q) of word `word`, `None` where it has no path.
+    #[inline]
+    fn word_params(&self, word: Word) -> Option<[f64; 3]> {
+        // (σ₁, σ₂) in `Word::ALL` order; a CCC word's outer circles turn σ₁.
+        const SIGNS: [(f64, f64); 6] = [
+            (1.0, 1.0),
+            (1.0, -1.0),
+            (-1.0, 1.0),
+            (-1.0, -1.0),
+            (-1.0, -1.0),
+            (1.0, 1.0),
+        ];
+        let (s1, s2) = SIGNS[word as usize];
+        if word.is_ccc() {
+            self.ccc(s1).map(|c| self.ccc_params(c))
+        } else {
+            self.csc(s1, s2)
+        }
     }
 
     fn path(&self, word: Word, params: [f64; 3]) -> DubinsPath {
@@ -338,32 +397,27 @@ impl Dubins {
     fn csc_line(&self, s1: f64, s2: f64) -> Option<CscLine> {
         let d = self.x + s2 * self.n1 - s1 * self.n0;
         let d2 = d.length_squared();
-        if s1 == s2 {
-            if d2 < COINCIDENT_EPS * COINCIDENT_EPS {
-                // The same circle: the path is one arc, the "line" has no direction.
-                return Some(CscLine {
-                    d,
-                    k: 0.0,
-                    length: 0.0,
-                    coincident: true,
-                });
-            }
-            return Some(CscLine {
-                d,
-                k: 0.0,
-                length: d2.sqrt(),
-                coincident: false,
-            });
-        }
-        let l2 = d2 - 4.0;
+        let k = s2 - s1;
+        let l2 = d2 - k * k;
         if l2 < -TOUCH_EPS {
+            // Inner tangents of overlapping circles (k ≠ 0; for k = 0, l2 = d² ≥ 0).
             return None;
         }
+        // The same circle (k = 0 only): the path is one arc, the "line" has no direction.
+        let coincident = (k == 0.0) & (d2 < COINCIDENT_EPS * COINCIDENT_EPS);
+        let length = if coincident {
+            0.0
+        } else if (k == 0.0) | (l2 > TOUCH_EPS) {
+            l2.sqrt()
+        } else {
+            // Touching circles (k ≠ 0): the tangent has length 0.
+            0.0
+        };
         Some(CscLine {
             d,
-            k: s2 - s1,
-            length: if l2 > TOUCH_EPS { l2.sqrt() } else { 0.0 },
-            coincident: false,
+            k,
+            length,
+            coincident,
         })
     }
 
@@ -438,6 +492,260 @@ impl Dubins {
             turn_2pi(c.s * (psi1 - ang) + PI - c.half),
         ]
     }
+}
+
+/// [`Dubins::shortest`] uses only a bound for LSL/RSR where the line is within this angle (rad)
+/// of the start or goal heading, or the two headings are within it of each other: there the
+/// exact turns may be snapped from 2π to 0, and sign tests may round either way.
+const ALIGN_EPS: f64 = 1e-7;
+/// The error allowed for an LSL/RSR length known to rounding (units of ρ); pessimistic, so
+/// that near ties both words are computed exactly.
+const EXACT_ERR: f64 = 1e-9;
+/// A bound on the error of [`approx_angle`] (its polynomial's is 1e-5, plus rounding).
+const APPROX_ERR: f64 = 2e-5;
+
+/// `x` reduced to [0, 2π), without snapping; without branches for |x| < 2π.
+#[inline(always)]
+fn fast_wrap(x: f64) -> f64 {
+    if x.abs() >= TAU {
+        return crate::geom::angle::wrap_2pi(x);
+    }
+    let r = x + if x < 0.0 { TAU } else { 0.0 };
+    // −1e-17 + 2π rounds to 2π.
+    if r < TAU {
+        r
+    } else {
+        0.0
+    }
+}
+
+/// The smaller of two numbers (no NaN handling: `f64::min` is a libm call at opt-level "z").
+#[inline(always)]
+fn min(a: f64, b: f64) -> f64 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+/// (sin x, cos x) without a libm call: x reduced by π/2 (Cody & Waite, with fdlibm's two-part
+/// π/2, exact for |x| < 2²⁰·π/2) and fdlibm's kernels `__kernel_sin` and `__kernel_cos`
+/// (Sun Microsystems 1993; as in musl and Rust's libm), then the quadrant chosen without
+/// branches. Within 1 ulp or so of `f64::sin_cos`, which it falls back to for |x| ≥ 10⁵ (and
+/// non-finite x, which `Dubins::new` never passes).
+#[inline(always)]
+fn sin_cos(x: f64) -> (f64, f64) {
+    const TO_INT: f64 = 1.5 / f64::EPSILON;
+    // π/2 to 33 bits, and the rest.
+    const PIO2_1: f64 = f64::from_bits(0x3FF9_21FB_5440_0000);
+    const PIO2_1T: f64 = f64::from_bits(0x3DD0_B461_1A62_6331);
+    const S1: f64 = f64::from_bits(0xBFC5_5555_5555_5549);
+    const S2: f64 = f64::from_bits(0x3F81_1111_1110_F8A6);
+    const S3: f64 = f64::from_bits(0xBF2A_01A0_19C1_61D5);
+    const S4: f64 = f64::from_bits(0x3EC7_1DE3_57B1_FE7D);
+    const S5: f64 = f64::from_bits(0xBE5A_E5E6_8A2B_9CEB);
+    const S6: f64 = f64::from_bits(0x3DE5_D93A_5ACF_D57C);
+    const C1: f64 = f64::from_bits(0x3FA5_5555_5555_554C);
+    const C2: f64 = f64::from_bits(0xBF56_C16C_16C1_5177);
+    const C3: f64 = f64::from_bits(0x3EFA_01A0_19CB_1590);
+    const C4: f64 = f64::from_bits(0xBE92_7E4F_809C_52AD);
+    const C5: f64 = f64::from_bits(0x3E21_EE9E_BDB4_B1C4);
+    const C6: f64 = f64::from_bits(0xBDA8_FAE9_BE88_38D4);
+    if x.abs() >= 1e5 {
+        return x.sin_cos();
+    }
+    // n = round(x / (π/2)); r + y = x − n·π/2 (y: what r lost to rounding).
+    let n = (x * FRAC_2_PI + TO_INT) - TO_INT;
+    let r0 = x - n * PIO2_1;
+    let w = n * PIO2_1T;
+    let r = r0 - w;
+    let y = (r0 - r) - w;
+    let z = r * r;
+    let zz = z * z;
+    // __kernel_sin(r, y, 1)
+    let v = z * r;
+    let rs = S2 + z * (S3 + z * S4) + z * zz * (S5 + z * S6);
+    let sin = r - ((z * (0.5 * y - v * rs) - y) - v * S1);
+    // __kernel_cos(r, y)
+    let rc = z * (C1 + z * (C2 + z * C3)) + zz * zz * (C4 + z * (C5 + z * C6));
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    let cos = w + (((1.0 - w) - hz) + (z * rc - r * y));
+    // Quadrant n mod 4: (sin, cos), (cos, −sin), (−sin, −cos), (−cos, sin).
+    // Selected and negated bitwise: a branch here would be mispredicted half the time.
+    let q = n as i64 as u64;
+    let swap = (q & 1).wrapping_neg();
+    let (s, c) = (sin.to_bits(), cos.to_bits());
+    let a = (s & !swap) | (c & swap);
+    let b = (c & !swap) | (s & swap);
+    (
+        f64::from_bits(a ^ ((q & 2) << 62)),
+        f64::from_bits(b ^ ((q.wrapping_add(1) & 2) << 62)),
+    )
+}
+
+/// The unit normal to the left of heading ψ, (−sin ψ, cos ψ), as [`Pose::left`] but with
+/// [`sin_cos`].
+#[inline(always)]
+fn left(heading: f64) -> DVec2 {
+    let (s, c) = sin_cos(heading);
+    DVec2::new(-s, c)
+}
+
+/// Bounds of the length of LSL (σ = 1) or RSR (σ = −1), whose circles are D = X + σ(n₁ − n₀)
+/// apart, δ = mod2π(σ(ψ₁ − ψ₀)): see [`Dubins::bounds`]. Also returns |D|.
+#[inline(always)]
+fn same_side_bounds(d: DVec2, h0: DVec2, e: DVec2, s: f64, delta: f64) -> ((f64, f64), CscLine) {
+    let d2 = d.length_squared();
+    let p = d2.sqrt();
+    let coincident = d2 < COINCIDENT_EPS * COINCIDENT_EPS;
+    // As `csc_line` makes it.
+    let line = CscLine {
+        d,
+        k: 0.0,
+        length: if coincident { 0.0 } else { p },
+        coincident,
+    };
+    // D in the start's frame, mirrored for σ = −1: its angle is the first turn t; that of
+    // `es` is δ.
+    let a = DVec2::new(h0.dot(d), s * h0.perp_dot(d));
+    let es = DVec2::new(e.x, s * e.y);
+    let cross = es.perp_dot(a);
+    let tol = ALIGN_EPS * p;
+    let unsure = coincident
+        | ((a.y.abs() <= tol) & (a.x > 0.0))
+        | ((cross.abs() <= tol) & (es.dot(a) > 0.0))
+        | ((es.y.abs() <= ALIGN_EPS) & (es.x > 0.0));
+    // t > δ: both in the same half-plane and D anticlockwise of `es`, or D in the lower half
+    // and `es` in the upper one.
+    let (ua, ue) = (upper(a), upper(es));
+    let wraps = if ua == ue { cross > 0.0 } else { ue };
+    let len = p + delta + TAU * f64::from(u8::from(wraps));
+    let b = if unsure {
+        (p - EXACT_ERR, f64::INFINITY)
+    } else {
+        (len - EXACT_ERR, len + EXACT_ERR)
+    };
+    (b, line)
+}
+
+/// Bounds of the length of LSR (σ₁ = 1) or RSL (σ₁ = −1), whose circles are D = X − σ₁(n₁ + n₀)
+/// apart, δ = mod2π(σ₁(ψ₁ − ψ₀)): see [`Dubins::bounds`].
+#[inline(always)]
+fn opposite_side_bounds(d: DVec2, h0: DVec2, s1: f64, delta: f64) -> ((f64, f64), CscLine) {
+    const E: f64 = APPROX_ERR;
+    let l2 = d.length_squared() - 4.0;
+    // The line as `csc_line` makes it (k = σ₂ − σ₁ = −2σ₁), and its direction as
+    // `csc_angles` computes it.
+    let k = -2.0 * s1;
+    let line = CscLine {
+        d,
+        k,
+        length: if l2 > TOUCH_EPS { l2.sqrt() } else { 0.0 },
+        coincident: false,
+    };
+    let l = line.length;
+    let u = DVec2::new(l * d.x + k * d.y, l * d.y - k * d.x);
+    let t = approx_angle(h0.dot(u), s1 * h0.perp_dot(u));
+    let q = wrap_near(t - delta);
+    let edge = 1.5 * E;
+    let sure = (t > edge) & (t < TAU - edge) & (q > edge) & (q < TAU - edge);
+    let len = l + t + q;
+    let b = if l2 < -TOUCH_EPS {
+        (f64::INFINITY, f64::INFINITY)
+    } else if sure {
+        (len - 2.0 * E, len + 2.0 * E)
+    } else {
+        (l, f64::INFINITY)
+    };
+    (b, line)
+}
+
+/// Bounds of the length of LRL (σ = 1) or RLR (σ = −1), whose outer circles are those of LSL or
+/// RSR: `twin` that word's line (D, p = |D|), δ as for it, `twin_lb` its lower bound. Only where the middle
+/// arc's bound does not rule the word out against `best` (the least upper bound of the CSC
+/// words) is more computed: see [`Dubins::bounds`].
+#[inline(always)]
+fn ccc_bounds(twin: CscLine, h0: DVec2, s: f64, delta: f64, twin_lb: f64, best: f64) -> (f64, f64) {
+    const E: f64 = APPROX_ERR;
+    let d = twin.d;
+    let d2 = d.length_squared();
+    if d2 > 16.0 + CCC_EPS {
+        return (f64::INFINITY, f64::INFINITY);
+    }
+    if d2 < COINCIDENT_EPS * COINCIDENT_EPS {
+        // The same one arc as the twin, which wins the tie.
+        return (twin_lb, f64::INFINITY);
+    }
+    let p = twin.length;
+    let middle_lb = PI * (2.0 - 0.25 * p);
+    if middle_lb > best {
+        return (middle_lb, f64::INFINITY);
+    }
+    // γ/2 = asin(d/4) = ∠(√(16 − d²), d). Errors: γ/2 E, t 2E, p 2E, q 2E.
+    let a = DVec2::new(h0.dot(d), s * h0.perp_dot(d));
+    let f = approx_angle(a.x, a.y);
+    let half = approx_angle(if d2 < 16.0 { (16.0 - d2).sqrt() } else { 0.0 }, p);
+    let t = wrap_near(f + PI - half);
+    let q = wrap_near(delta - PI - half - f);
+    let middle = TAU - 2.0 * half;
+    let edge = 3.0 * E;
+    let sure = (t > edge) & (t < TAU - edge) & (q > edge) & (q < TAU - edge);
+    let len = middle + t + q;
+    if sure {
+        (len - 6.0 * E, len + 6.0 * E)
+    } else {
+        (middle - 2.0 * E, f64::INFINITY)
+    }
+}
+
+/// `x` ∈ (−4π, 4π) moved into [0, 2π) by adding or subtracting 2π (no snapping).
+#[inline(always)]
+fn wrap_near(x: f64) -> f64 {
+    let f = |c: bool| f64::from(u8::from(c));
+    let x = x + TAU * f(x < 0.0);
+    x + TAU * (f(x < 0.0) - f(x >= TAU))
+}
+
+/// Whether the angle of `v` is in [0, π): the upper half-plane with the positive x axis.
+#[inline]
+fn upper(v: DVec2) -> bool {
+    (v.y > 0.0) | ((v.y == 0.0) & (v.x > 0.0))
+}
+
+/// The angle of (x, y) in [0, 2π) to within [`APPROX_ERR`], without `atan2`: arctan on [0, 1]
+/// by Abramowitz & Stegun 4.4.49 (|error| ≤ 1e-5), extended to the other octants by symmetry.
+/// Near 0 the result may be slightly negative and near 2π slightly above it.
+#[inline(always)]
+fn approx_angle(x: f64, y: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    let steep = ay > ax;
+    let lo = if steep { ax } else { ay };
+    let hi = if steep { ay } else { ax };
+    // 0/0 → 0 at the origin; no effect on any other (normal) `hi`.
+    let z = lo / (hi + f64::MIN_POSITIVE);
+    // Evaluated in Estrin's scheme (shorter dependency chains than Horner's).
+    let z2 = z * z;
+    let z4 = z2 * z2;
+    let r = z
+        * ((0.999_866 - 0.330_299_5 * z2) + z4 * ((0.180_141 - 0.085_133 * z2) + z4 * 0.020_835_1));
+    // Unfold the octants without branches: r ↦ π/2 − r, then π − r, then 2π − r, composed
+    // into one B + S·r whose B and S do not wait for the division.
+    let f = |c: bool| f64::from(u8::from(c));
+    let (st, xn, yn) = (f(steep), f(x < 0.0), f(y < 0.0));
+    let (s1, s2, s3) = (1.0 - 2.0 * st, 1.0 - 2.0 * xn, 1.0 - 2.0 * yn);
+    let b = yn * TAU + s3 * (xn * PI + s2 * (st * FRAC_PI_2));
+    b + (s3 * s2 * s1) * r
+}
+
+/// What [`Dubins::bounds`] finds: lower and upper bounds of each word's length (units of ρ,
+/// [`Word::ALL`] order), and the lines of the CSC words, as `csc_line` gives them (where they
+/// exist).
+struct Bounds {
+    lb: [f64; 6],
+    ub: [f64; 6],
+    lines: [CscLine; 4],
 }
 
 /// A CCC word before its angles: outer turn sign, D = c₂ − c₁, γ/2 and the middle arc.

@@ -35,19 +35,18 @@ pub fn wrap_pi(x: f64) -> f64 {
 
 /// A turn angle reduced to [0, 2π), with values within [`LOOP_EPS`] of 2π snapped to 0.
 ///
-/// Cheap for |x| < 4π (the range the Dubins formulas produce): no division.
+/// Cheap for |x| < 4π (the range the Dubins formulas produce): no division, no branches.
 #[inline]
 pub fn turn_2pi(x: f64) -> f64 {
     let mut r = x;
     if !(-2.0 * TAU..2.0 * TAU).contains(&r) {
         r = r.rem_euclid(TAU);
     }
-    while r < 0.0 {
-        r += TAU;
-    }
-    while r >= TAU {
-        r -= TAU;
-    }
+    // At most two steps of 2π either way, as selects rather than loops (no branches to
+    // mispredict on the sign of a random angle).
+    r = if r < 0.0 { r + TAU } else { r };
+    r = if r < 0.0 { r + TAU } else { r };
+    r = if r >= TAU { r - TAU } else { r };
     if r > TAU - LOOP_EPS {
         0.0
     } else {
