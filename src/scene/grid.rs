@@ -47,11 +47,8 @@ pub fn label(value: f64, step: f64) -> String {
     } else {
         (-step.log10().floor()) as usize
     };
-    let v = if value.abs() < step * 1e-9 {
-        0.0
-    } else {
-        value
-    };
+    // Snap to the grid (coordinates are multiples of the step) and drop the sign of zero.
+    let v = (value / step).round() * step + 0.0;
     format!("{v:.decimals$} m")
 }
 
@@ -111,6 +108,8 @@ mod tests {
     fn labels_read_as_metres() {
         assert_eq!(label(200.0, 100.0), "200 m");
         assert_eq!(label(-0.0000001, 0.5), "0.0 m");
+    assert_eq!(label(-0.0, 100.0), "0 m");
+    assert_eq!(label(-300.0000001, 100.0), "-300 m");
         assert_eq!(label(0.25, 0.05), "0.25 m");
     }
 }

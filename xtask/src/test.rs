@@ -136,7 +136,8 @@ pub fn run() -> Result {
         "native (cargo test)",
         util::cargo()
             .current_dir(util::root())
-            .args(["test", "--workspace"]),
+            // Every test target runs, even after one fails, so the counts are complete.
+            .args(["test", "--workspace", "--no-fail-fast"]),
     )];
     suites.push(wasm_suite("wasm in Node", &toolchain, "wasm_", false));
     suites.push(wasm_suite("wasm in Chromium", &toolchain, "browser_", true));
