@@ -779,3 +779,121 @@ pub fn word(
 ) -> Result<Option<DubinsPath>, GeomError> {
     Ok(Dubins::new(start, goal, radius)?.word(word))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// SplitMix64, uniform in [lo, hi).
+    fn uniform(state: &mut u64, lo: f64, hi: f64) -> f64 {
+        *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = *state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        lo + (hi - lo) * ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    #[test]
+    fn approx_angle_is_within_its_error_bound() {
+        let mut worst: f64 = 0.0;
+        let n = 1_000_000;
+        for i in 0..n {
+            let a = TAU * i as f64 / n as f64;
+            for r in [1e-3, 1.0, 1e6] {
+                let (x, y) = (r * a.cos(), r * a.sin());
+                let exact = wrap_2pi_of(y.atan2(x));
+                let err = (approx_angle(x, y) - exact).abs();
+                // The seam at 0 ≡ 2π: either side is within the bound of the other.
+                worst = worst.max(err.min((err - TAU).abs()));
+            }
+        }
+        assert!(worst <= 1.2e-5, "{worst:e}");
+        assert!(1.5 * worst < APPROX_ERR);
+        assert_eq!(approx_angle(0.0, 0.0), 0.0);
+    }
+
+    fn wrap_2pi_of(a: f64) -> f64 {
+        if a < 0.0 {
+            a + TAU
+        } else {
+            a
+        }
+    }
+
+    #[test]
+    fn sin_cos_is_within_an_ulp_of_std() {
+        let mut s = 1;
+        let mut worst: f64 = 0.0;
+        for i in 0..1_000_000 {
+            let x = match i % 4 {
+                0 => uniform(&mut s, -7.0, 7.0),
+                1 => uniform(&mut s, -1e5, 1e5),
+                // Near multiples of π/2, where the reduction cancels.
+                2 => {
+                    (uniform(&mut s, -60.0, 60.0)).round() * FRAC_PI_2
+                        + uniform(&mut s, -1e-9, 1e-9)
+                }
+                _ => uniform(&mut s, -1e-300, 1e-300),
+            };
+            let (a, b) = sin_cos(x);
+            let (c, d) = x.sin_cos();
+            worst = worst.max((a - c).abs()).max((b - d).abs());
+        }
+        assert!(worst <= f64::EPSILON / 2.0, "{worst:e}");
+        // Beyond 1e5, std itself.
+        assert_eq!(sin_cos(3e7), 3e7f64.sin_cos());
+        assert_eq!(sin_cos(0.0), (0.0, 1.0));
+    }
+
+    #[test]
+    fn bounds_bracket_every_word() {
+        let mut s = 7;
+        for i in 0..200_000 {
+            let rho = uniform(&mut s, 0.5, 50.0);
+            let start = Pose::from_xy(
+                uniform(&mut s, -100.0, 100.0),
+                uniform(&mut s, -100.0, 100.0),
+                uniform(&mut s, -TAU, 2.0 * TAU),
+            );
+            let far = if i % 2 == 0 { 3.0 } else { 12.0 };
+            let goal = Pose::from_xy(
+                start.position.x + uniform(&mut s, -far, far) * rho,
+                start.position.y + uniform(&mut s, -far, far) * rho,
+                uniform(&mut s, 0.0, TAU),
+            );
+            if i % 3 == 0 {
+                // Re-plan: the start moved onto its own shortest path.
+                let path = Dubins::new(start, goal, rho).unwrap().shortest().to_path();
+                let at = path.segments()[0].length();
+                let d = Dubins::new(path.pose_at(at), goal, rho).unwrap();
+                check(&d);
+            }
+            check(&Dubins::new(start, goal, rho).unwrap());
+        }
+
+        fn check(d: &Dubins) {
+            let b = d.bounds();
+            for (i, p) in d.all().iter().enumerate() {
+                match p {
+                    Some(p) => {
+                        let len: f64 = p.params().iter().sum();
+                        assert!(
+                            b.lb[i] <= len && len <= b.ub[i],
+                            "{d:?} {:?}: {} ≤ {len} ≤ {}",
+                            p.word(),
+                            b.lb[i],
+                            b.ub[i]
+                        );
+                    }
+                    None => assert_eq!(b.ub[i], f64::INFINITY, "{d:?} {:?}", Word::ALL[i]),
+                }
+            }
+            // Where a bound is finite it is close to the length: the bounds are there to choose.
+            for i in 0..6 {
+                if b.ub[i] < f64::INFINITY {
+                    assert!(b.ub[i] - b.lb[i] < 13.0 * APPROX_ERR, "{d:?} {i}");
+                }
+            }
+        }
+    }
+}
