@@ -33,6 +33,7 @@ pub struct AppState {
     pub camera: Camera,
     pub size: CanvasSize,
     pub frames: u32,
+    pub labels: super::labels::Labels,
     /// Something changed since the last frame.
     pub dirty: bool,
 }
@@ -61,6 +62,7 @@ impl AppState {
             camera: Camera::fit(DVec2::ZERO, DVec2::ONE, size.physical(), 0.0),
             size,
             frames: 0,
+            labels: Default::default(),
             dirty: true,
         };
         state.replan()?;

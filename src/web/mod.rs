@@ -6,6 +6,7 @@ mod app;
 mod canvas;
 pub mod gpu;
 mod input;
+mod labels;
 pub mod panic;
 
 use std::cell::RefCell;
@@ -56,9 +57,11 @@ pub async fn start(canvas: HtmlCanvasElement, backend: Option<String>) -> Result
     Ok(App { state })
 }
 
-/// Draws a frame and states the result on the canvas for screen readers.
+/// Draws a frame, places the grid labels and states the result on the canvas for screen readers.
 fn draw(canvas: &HtmlCanvasElement, state: &mut AppState) -> Result<(), String> {
     state.render()?;
+    let ratio = state.size.pixel_ratio;
+    state.labels.update(&state.scene.labels, ratio);
     let _ = canvas.set_attribute("aria-label", &state.describe());
     Ok(())
 }

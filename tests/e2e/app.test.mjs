@@ -144,6 +144,16 @@ test('says in the page why it cannot start when neither WebGPU nor WebGL2 exists
   await context.close();
 });
 
+test('labels the grid lines in metres', async () => {
+  const { page, context } = await open();
+  await firstFrame(page);
+  const texts = await page.locator('#labels span:visible').allTextContents();
+  assert.ok(texts.length >= 4, `labels: ${texts}`);
+  assert.ok(texts.includes('0 m'), `labels: ${texts}`);
+  assert.ok(texts.every((t) => /^-?\d+(\.\d+)? m$/.test(t)), `labels: ${texts}`);
+  await context.close();
+});
+
 test('states the planned result for screen readers', async () => {
   const { page, context } = await open();
   const state = await firstFrame(page);
