@@ -114,7 +114,8 @@ pub fn build(
     if let Some(opt) = wasm_opt() {
         util::run(
             Command::new(opt)
-                .arg("-Oz")
+                // -Oz repeated until it stops shrinking the file (~1 KB gzipped here).
+                .args(["-Oz", "--converge"])
                 // What rustc enables for wasm32 by default.
                 .args([
                     "--enable-bulk-memory",
