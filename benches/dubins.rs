@@ -1,7 +1,13 @@
 //! Shortest-path query time, veer against the `dubins_paths` crate, on the same 10⁴ random
 //! queries (tests/common: ρ in [5, 50], goal within 10ρ of the start, headings uniform), side
 //! by side in one group. Run: `cargo bench --bench dubins`; each measurement is one pass over
-//! all 10⁴ queries, so time / 10⁴ is the time per query.
+//! all 10⁴ queries, so time / 10⁴ is the time per query. Both timed loops only set up the query
+//! and take the shortest path's length: neither allocates (`to_path` is not timed).
+//!
+//! Measured on the shared 2-core VM (noisy; pairs from one run): veer/crate 1.35/2.85 ms and
+//! 1.46/2.81 ms (0.47–0.52×) in the release profile (opt-level "z"), 1.36/2.64 ms and
+//! 1.34/2.54 ms (0.52–0.53×) with `CARGO_PROFILE_BENCH_OPT_LEVEL=3`; before the bounds-first
+//! `shortest`, 0.98× and 0.82×.
 
 use std::hint::black_box;
 
