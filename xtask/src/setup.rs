@@ -27,7 +27,7 @@ impl WasmToolchain {
                 .arg("--config")
                 .arg(format!("target.{WASM_TARGET}.linker=\"{}\"", lld.display()))
                 .arg("--target-dir")
-                .arg(util::root().join("target/debian"))
+                .arg(util::target_dir().join("debian"))
                 // -Zbuild-std needs an unstable cargo; the variable must be in cargo's own env.
                 .env("RUSTC_BOOTSTRAP", "1");
         }
@@ -38,8 +38,8 @@ impl WasmToolchain {
     /// Where `cargo … --target wasm32` puts its artefacts.
     pub fn target_dir(&self) -> PathBuf {
         match self {
-            WasmToolchain::Rustup => util::root().join("target"),
-            WasmToolchain::Debian { .. } => util::root().join("target/debian"),
+            WasmToolchain::Rustup => util::target_dir(),
+            WasmToolchain::Debian { .. } => util::target_dir().join("debian"),
         }
         .join(WASM_TARGET)
     }
