@@ -5,10 +5,10 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use glam::DVec2;
 use veer::avoid::{Obstacles, Planner};
 use veer::camera::Camera;
 use veer::geom::Circle;
+use veer::glam::DVec2;
 use veer::scenario::Scenario;
 use veer::scene::{self, Options, Scene};
 use veer::theme::Theme;

@@ -3,6 +3,9 @@
 //! The crate is layered one way: the planning core (pure geometry, no web or GPU types, tested
 //! natively) → `render` (wgpu) → `web` (the page). See ARCHITECTURE.md.
 
+/// The vector crate of every public type (`DVec2`), re-exported so that users name the same one.
+pub use glam;
+
 // --- planning core (no web or GPU types) -------------------------------------------------
 // (planning modules are declared here)
 pub mod avoid;
