@@ -43,11 +43,7 @@ fn build(c: &mut Criterion) {
     );
     for n in [10, 1_000, 10_000] {
         let s = scenario(n);
-        let circles: Vec<Circle> = s
-            .obstacles
-            .iter()
-            .map(|o| Circle::new(o.center(), o.safety_radius()))
-            .collect();
+        let circles: Vec<Circle> = s.obstacles.iter().map(|o| o.safety_circle()).collect();
         let obstacles = Obstacles::new(&circles).expect("valid obstacles");
         let v = &s.vehicles[0];
         let plans = vec![Planner::new()

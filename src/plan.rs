@@ -173,7 +173,7 @@ pub fn plan(scenario: &Scenario) -> Result<Plan, ScenarioError> {
     let circles: Vec<Circle> = scenario
         .obstacles
         .iter()
-        .map(|o| Circle::new(o.center(), o.safety_radius()))
+        .map(|o| o.safety_circle())
         .collect();
     let ids: Vec<&str> = scenario.obstacles.iter().map(|o| o.id.as_str()).collect();
     // Validation has checked everything Obstacles checks.

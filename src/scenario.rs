@@ -8,7 +8,7 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use crate::error::ScenarioError;
-use crate::geom::Pose;
+use crate::geom::{Circle, Pose};
 
 /// A planning problem: vehicles to route and obstacles to avoid.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -84,6 +84,11 @@ impl Obstacle {
     /// Radius plus margin: how close a path may come to the centre.
     pub fn safety_radius(&self) -> f64 {
         self.radius + self.margin
+    }
+
+    /// The safety circle at time 0: what the planner avoids.
+    pub fn safety_circle(&self) -> Circle {
+        Circle::new(self.center(), self.safety_radius())
     }
 
     /// Velocity, zero when absent.

@@ -13,11 +13,7 @@ use veer::theme::Theme;
 const EXAMPLE: &str = include_str!("fixtures/scenario.json");
 
 fn plans(s: &Scenario) -> Vec<Option<VehicleAvoidance>> {
-    let circles: Vec<Circle> = s
-        .obstacles
-        .iter()
-        .map(|o| Circle::new(o.center(), o.safety_radius()))
-        .collect();
+    let circles: Vec<Circle> = s.obstacles.iter().map(|o| o.safety_circle()).collect();
     let obstacles = Obstacles::new(&circles).expect("valid obstacles");
     s.vehicles
         .iter()

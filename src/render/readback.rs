@@ -87,19 +87,22 @@ impl OffscreenTarget {
                 *slot = Some(r);
             }
         });
-        let result = loop {
-            // Poll errors surface as a failed mapping below.
-            #[cfg(not(target_arch = "wasm32"))]
+        let take = || done.lock().ok().and_then(|mut slot| slot.take());
+        // Natively, waiting on the device completes the mapping (poll errors surface as a
+        // failed mapping).
+        #[cfg(not(target_arch = "wasm32"))]
+        let result = {
             let _ = device.poll(wgpu::PollType::wait_indefinitely());
-            #[cfg(target_arch = "wasm32")]
+            take().ok_or(ReadbackError::MapFailed)?
+        };
+        // In the browser the callback runs only after the event loop turns.
+        #[cfg(target_arch = "wasm32")]
+        let result = loop {
             let _ = device.poll(wgpu::PollType::Poll);
-            if let Some(r) = done.lock().ok().and_then(|mut slot| slot.take()) {
+            if let Some(r) = take() {
                 break r;
             }
-            #[cfg(target_arch = "wasm32")]
             yield_to_event_loop().await;
-            #[cfg(not(target_arch = "wasm32"))]
-            return Err(ReadbackError::MapFailed);
         };
         result.map_err(|_| ReadbackError::MapFailed)?;
 

@@ -76,7 +76,7 @@ impl AppState {
             .scenario
             .obstacles
             .iter()
-            .map(|o| Circle::new(o.center(), o.safety_radius()))
+            .map(|o| o.safety_circle())
             .collect();
         self.obstacles.set(&circles).map_err(|e| e.to_string())?;
         self.plans.clear();
