@@ -144,6 +144,20 @@ test('says in the page why it cannot start when neither WebGPU nor WebGL2 exists
   await context.close();
 });
 
+test('follows a resize of the page with a new backing store and frame', async () => {
+  const { page, context } = await open();
+  const before = await firstFrame(page);
+  await page.setViewportSize({ width: 640, height: 480 });
+  await page.waitForFunction(
+    ([w, f]) => JSON.parse(window.veer.debugState()).canvas_px[0] !== w && window.veer.frames() > f,
+    [before.canvas_px[0], before.frames],
+  );
+  const after = JSON.parse(await page.evaluate(() => window.veer.debugState()));
+  assert.ok(after.canvas_px[0] < before.canvas_px[0], `${before.canvas_px} → ${after.canvas_px}`);
+  await assertDrawsTheScene(page, after, 1);
+  await context.close();
+});
+
 test('labels the grid lines in metres', async () => {
   const { page, context } = await open();
   await firstFrame(page);
