@@ -225,11 +225,14 @@ impl AppState {
                     crate::avoid::Chosen::Right => t.right_path,
                 };
                 let segs = path.segments();
+                // A zero-length path (start = goal) has no middle segment: no probe.
+                let Some(middle) = segs.get(segs.len() / 2) else {
+                    continue;
+                };
                 let before: f64 = segs[..segs.len() / 2].iter().map(|s| s.length()).sum();
-                let mid = segs[segs.len() / 2].length() / 2.0;
                 probes.push(Probe {
                     name: "chosen",
-                    world: path.pose_at(before + mid).position,
+                    world: path.pose_at(before + middle.length() / 2.0).position,
                     color,
                 });
             }
