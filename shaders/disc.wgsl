@@ -4,18 +4,7 @@
 // in *screen pixels*, so edges are anti-aliased over one pixel at any zoom and pixel ratio.
 // Colours arrive premultiplied by nothing (straight alpha); the output is premultiplied.
 
-struct Globals {
-    // World point at the centre of the viewport, in metres.
-    center: vec2<f32>,
-    // Zoom: physical pixels per metre.
-    pixels_per_metre: f32,
-    _pad0: f32,
-    // Viewport size in physical pixels.
-    viewport_px: vec2<f32>,
-    _pad1: vec2<f32>,
-};
-
-@group(0) @binding(0) var<uniform> globals: Globals;
+// `globals` (shaders/globals.wgsl) is prepended by the renderer.
 
 struct Instance {
     @location(0) center: vec2<f32>,

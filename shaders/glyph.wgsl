@@ -4,15 +4,7 @@
 // Signed distance to a polygon (Inigo Quilez's exact formula for a closed polygon), evaluated in
 // the glyph's own frame: x forward along the heading, y to the left, units of pixels.
 
-struct Globals {
-    center: vec2<f32>,
-    pixels_per_metre: f32,
-    _pad0: f32,
-    viewport_px: vec2<f32>,
-    _pad1: vec2<f32>,
-};
-
-@group(0) @binding(0) var<uniform> globals: Globals;
+// `globals` (shaders/globals.wgsl) is prepended by the renderer.
 
 struct Instance {
     @location(0) center: vec2<f32>,

@@ -5,15 +5,7 @@
 // round at any zoom) and the arc length along it (for dashes, which are measured in pixels so
 // they look the same at every zoom). Round caps on every segment make round joins.
 
-struct Globals {
-    center: vec2<f32>,
-    pixels_per_metre: f32,
-    _pad0: f32,
-    viewport_px: vec2<f32>,
-    _pad1: vec2<f32>,
-};
-
-@group(0) @binding(0) var<uniform> globals: Globals;
+// `globals` (shaders/globals.wgsl) is prepended by the renderer.
 
 const TAU: f32 = 6.283185307179586;
 

@@ -60,9 +60,9 @@ pub struct Renderer {
     format: wgpu::TextureFormat,
     globals: wgpu::Buffer,
     globals_bind_group: wgpu::BindGroup,
-    disc: disc::DiscPipeline,
-    stroke: stroke::StrokePipeline,
-    glyph: glyph::GlyphPipeline,
+    disc: Primitive<disc::GpuDisc>,
+    stroke: Primitive<stroke::GpuStroke>,
+    glyph: Primitive<glyph::GpuGlyph>,
 }
 
 impl Renderer {
@@ -104,9 +104,9 @@ impl Renderer {
             format,
             globals,
             globals_bind_group,
-            disc: disc::DiscPipeline::new(device, &layout, format),
-            stroke: stroke::StrokePipeline::new(device, &layout, format),
-            glyph: glyph::GlyphPipeline::new(device, &layout, format),
+            disc: disc::primitive(device, &layout, format),
+            stroke: stroke::primitive(device, &layout, format),
+            glyph: glyph::primitive(device, &layout, format),
         }
     }
 
@@ -132,9 +132,12 @@ impl Renderer {
     ) -> wgpu::CommandBuffer {
         let colors = self.color_space();
         queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&Globals::from(view)));
-        self.disc.upload(device, queue, colors, &frame.discs);
-        self.stroke.upload(device, queue, colors, &frame.strokes);
-        self.glyph.upload(device, queue, colors, &frame.glyphs);
+        let discs = frame.discs.iter().map(|d| disc::gpu(d, colors));
+        self.disc.upload(device, queue, discs);
+        let strokes = frame.strokes.iter().map(|s| stroke::gpu(s, colors));
+        self.stroke.upload(device, queue, strokes);
+        let glyphs = frame.glyphs.iter().map(|g| glyph::gpu(g, colors));
+        self.glyph.upload(device, queue, glyphs);
 
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("veer frame"),
@@ -180,39 +183,90 @@ pub(crate) fn color_target(format: wgpu::TextureFormat) -> wgpu::ColorTargetStat
     }
 }
 
-/// A pipeline drawing a 4-vertex triangle strip per instance (`vs_main` / `fs_main`).
-pub(crate) fn instanced_pipeline(
-    device: &wgpu::Device,
-    layout: &wgpu::PipelineLayout,
-    module: &wgpu::ShaderModule,
-    label: &str,
-    instance: wgpu::VertexBufferLayout<'_>,
-    target: wgpu::ColorTargetState,
-) -> wgpu::RenderPipeline {
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some(label),
-        layout: Some(layout),
-        vertex: wgpu::VertexState {
-            module,
-            entry_point: Some("vs_main"),
-            compilation_options: Default::default(),
-            buffers: &[Some(instance)],
-        },
-        primitive: wgpu::PrimitiveState {
-            topology: wgpu::PrimitiveTopology::TriangleStrip,
-            ..Default::default()
-        },
-        depth_stencil: None,
-        multisample: wgpu::MultisampleState::default(),
-        fragment: Some(wgpu::FragmentState {
-            module,
-            entry_point: Some("fs_main"),
-            compilation_options: Default::default(),
-            targets: &[Some(target)],
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
+/// `shaders/globals.wgsl` followed by `shaders/$name`, at compile time (WGSL has no includes).
+macro_rules! shader {
+    ($name:literal) => {
+        concat!(
+            include_str!("../../shaders/globals.wgsl"),
+            "\n",
+            include_str!(concat!("../../shaders/", $name))
+        )
+    };
+}
+pub(crate) use shader;
+
+/// One primitive's pipeline and instance buffer: a 4-vertex triangle strip per instance, drawn
+/// by `vs_main` / `fs_main` of `source` (see [`shader!`]).
+pub(crate) struct Primitive<T: bytemuck::Pod> {
+    pipeline: wgpu::RenderPipeline,
+    instances: InstanceBuffer<T>,
+}
+
+impl<T: bytemuck::Pod> Primitive<T> {
+    pub(crate) fn new(
+        device: &wgpu::Device,
+        layout: &wgpu::PipelineLayout,
+        format: wgpu::TextureFormat,
+        label: &'static str,
+        source: &'static str,
+        attributes: &[wgpu::VertexAttribute],
+    ) -> Self {
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(label),
+            source: wgpu::ShaderSource::Wgsl(source.into()),
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some(label),
+            layout: Some(layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_main"),
+                compilation_options: Default::default(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: std::mem::size_of::<T>() as u64,
+                    step_mode: wgpu::VertexStepMode::Instance,
+                    attributes,
+                })],
+            },
+            primitive: wgpu::PrimitiveState {
+                topology: wgpu::PrimitiveTopology::TriangleStrip,
+                ..Default::default()
+            },
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_main"),
+                compilation_options: Default::default(),
+                targets: &[Some(color_target(format))],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        Self {
+            pipeline,
+            instances: InstanceBuffer::new(device, label),
+        }
+    }
+
+    /// Writes this frame's instances.
+    pub(crate) fn upload(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        items: impl Iterator<Item = T>,
+    ) {
+        self.instances.upload(device, queue, items);
+    }
+
+    /// Draws instances `range`; false (and no draw call) when it is empty.
+    pub(crate) fn draw(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        range: std::ops::Range<u32>,
+    ) -> bool {
+        self.instances.draw(pass, &self.pipeline, range)
+    }
 }
 
 /// A vertex buffer of per-instance data that grows (doubling) only when a frame needs more, with

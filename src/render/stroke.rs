@@ -1,13 +1,13 @@
 //! Thick strokes of lines and circular arcs (`shaders/stroke.wgsl`): paths, safety circles,
 //! turn circles, the grid. Arcs are drawn analytically, so they stay exact at any zoom.
 
-use super::{color_target, ColorSpace};
+use super::{ColorSpace, Primitive};
 use crate::draw::{StrokeInstance, StrokeShape};
 
 /// GPU layout; matches `struct Instance` in `stroke.wgsl`.
 #[repr(C)]
 #[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-struct GpuStroke {
+pub(super) struct GpuStroke {
     p0: [f32; 2],
     p1: [f32; 2],
     shape: [f32; 2],
@@ -42,58 +42,15 @@ const ATTRIBUTES: [wgpu::VertexAttribute; 6] = wgpu::vertex_attr_array![
     0 => Float32x2, 1 => Float32x2, 2 => Float32x2, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4
 ];
 
-pub(super) struct StrokePipeline {
-    pipeline: wgpu::RenderPipeline,
-    instances: super::InstanceBuffer<GpuStroke>,
+pub(super) fn primitive(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    format: wgpu::TextureFormat,
+) -> Primitive<GpuStroke> {
+    let source = super::shader!("stroke.wgsl");
+    Primitive::new(device, layout, format, "veer strokes", source, &ATTRIBUTES)
 }
 
-impl StrokePipeline {
-    pub(super) fn new(
-        device: &wgpu::Device,
-        layout: &wgpu::PipelineLayout,
-        format: wgpu::TextureFormat,
-    ) -> Self {
-        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-            label: Some("stroke.wgsl"),
-            source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/stroke.wgsl").into()),
-        });
-        let pipeline = super::instanced_pipeline(
-            device,
-            layout,
-            &module,
-            "veer strokes",
-            wgpu::VertexBufferLayout {
-                array_stride: std::mem::size_of::<GpuStroke>() as u64,
-                step_mode: wgpu::VertexStepMode::Instance,
-                attributes: &ATTRIBUTES,
-            },
-            color_target(format),
-        );
-        Self {
-            pipeline,
-            instances: super::InstanceBuffer::new(device, "veer stroke instances"),
-        }
-    }
-
-    pub(super) fn upload(
-        &mut self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        colors: ColorSpace,
-        strokes: &[StrokeInstance],
-    ) {
-        self.instances.upload(
-            device,
-            queue,
-            strokes.iter().map(|s| GpuStroke::new(s, colors)),
-        );
-    }
-
-    pub(super) fn draw(
-        &self,
-        pass: &mut wgpu::RenderPass<'_>,
-        range: std::ops::Range<u32>,
-    ) -> bool {
-        self.instances.draw(pass, &self.pipeline, range)
-    }
+pub(super) fn gpu(s: &StrokeInstance, colors: ColorSpace) -> GpuStroke {
+    GpuStroke::new(s, colors)
 }
