@@ -26,6 +26,7 @@ pub struct AppState {
     pub theme: Theme,
     pub scenario: Scenario,
     planner: Planner,
+    circles: Vec<Circle>,
     obstacles: Obstacles,
     pub plans: Vec<Option<VehicleAvoidance>>,
     pub scene: Scene,
@@ -55,6 +56,7 @@ impl AppState {
             theme: Theme::default(),
             scenario,
             planner: Planner::new(),
+            circles: Vec::new(),
             obstacles: Obstacles::default(),
             plans: Vec::new(),
             scene: Scene::default(),
@@ -72,13 +74,13 @@ impl AppState {
 
     /// Plans every vehicle again (after any edit).
     pub fn replan(&mut self) -> Result<(), String> {
-        let circles: Vec<Circle> = self
-            .scenario
-            .obstacles
-            .iter()
-            .map(|o| o.safety_circle())
-            .collect();
-        self.obstacles.set(&circles).map_err(|e| e.to_string())?;
+        // Replanning follows every edit: the circle buffer is reused, as are the planner's.
+        self.circles.clear();
+        self.circles
+            .extend(self.scenario.obstacles.iter().map(|o| o.safety_circle()));
+        self.obstacles
+            .set(&self.circles)
+            .map_err(|e| e.to_string())?;
         self.plans.clear();
         for v in &self.scenario.vehicles {
             let plan = self.planner.plan(
