@@ -1,7 +1,7 @@
 // The loader: picks the wasm build for this browser and starts veer on the canvas.
 //
 // Two builds keep WebGPU users' download small: pkg/webgpu/ has only the WebGPU backend,
-// pkg/webgl/ adds the WebGL2 fallback (~700 KB gzipped more). WebGPU is chosen only where the
+// pkg/webgl/ has only the WebGL2 fallback (~650 KB gzipped more). WebGPU is chosen only where the
 // browser really hands out an adapter (navigator.gpu alone is not enough). If the WebGPU build
 // still fails to start, the canvas is replaced (a canvas keeps its first context type) and the
 // WebGL2 build tries. Failures are shown in the page.
@@ -27,6 +27,15 @@ function freshCanvas() {
   const canvas = old.cloneNode(false);
   old.replaceWith(canvas);
 }
+
+// The release wasm traps on a panic without a message (see .cargo/wasm-release.toml): a trap in
+// an event handler or a frame reaches the page as an uncaught WebAssembly.RuntimeError.
+window.addEventListener('error', (event) => {
+  if (event.error instanceof WebAssembly.RuntimeError) {
+    error.textContent = `veer stopped because of an internal error (${event.error.message}); reload the page`;
+    error.hidden = false;
+  }
+});
 
 function message(e) {
   return e instanceof Error ? e.message : String(e);

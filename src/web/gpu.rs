@@ -105,6 +105,11 @@ pub async fn open(
             ..Default::default()
         })
         .await?;
+    // wgpu's default handler panics, and the release build's panics carry no message: show the
+    // error in the page instead.
+    device.on_uncaptured_error(std::sync::Arc::new(|e: wgpu::Error| {
+        super::panic::show_error(&format!("veer's graphics failed: {e}"));
+    }));
 
     let caps = surface.get_capabilities(&adapter);
     // Prefer a non-sRGB format: blending then happens in sRGB space, as the page's CSS does,

@@ -43,6 +43,43 @@ impl WasmToolchain {
         }
         .join(WASM_TARGET)
     }
+
+    /// `cargo build --release` of the web app's wasm: std rebuilt for size with panics that
+    /// trap (`.cargo/wasm-release.toml`), in a target folder of its own so that the tests'
+    /// wasm builds are not rebuilt each time.
+    pub fn release_cargo(&self) -> Command {
+        let mut cmd = util::cargo();
+        cmd.arg("build");
+        cmd.arg("--config")
+            .arg(util::root().join(".cargo/wasm-release.toml"))
+            .env("RUSTC_BOOTSTRAP", "1");
+        match self {
+            WasmToolchain::Rustup => {
+                cmd.arg("-Zbuild-std=std,panic_abort");
+            }
+            WasmToolchain::Debian { lld } => {
+                cmd.arg("--config")
+                    .arg(util::root().join(".cargo/wasm-debian.toml"))
+                    .arg("--config")
+                    .arg(format!("target.{WASM_TARGET}.linker=\"{}\"", lld.display()));
+            }
+        }
+        cmd.arg("--target-dir").arg(self.release_root());
+        cmd.args(["--target", WASM_TARGET, "--release"]);
+        cmd
+    }
+
+    /// Where [`Self::release_cargo`] puts `release/veer.wasm`.
+    pub fn release_dir(&self) -> PathBuf {
+        self.release_root().join(WASM_TARGET).join("release")
+    }
+
+    fn release_root(&self) -> PathBuf {
+        util::target_dir().join(match self {
+            WasmToolchain::Rustup => "wasm-release",
+            WasmToolchain::Debian { .. } => "debian-release",
+        })
+    }
 }
 
 /// The wasm32 target: rustup first, Debian's packages where rustup cannot reach its server.
@@ -59,15 +96,33 @@ pub fn wasm_toolchain() -> Result<WasmToolchain> {
         .is_some_and(|t| t.lines().any(|l| l.trim() == WASM_TARGET))
     {
         println!("xtask: ✓ rustup target {WASM_TARGET}");
-        return Ok(WasmToolchain::Rustup);
-    }
-    if util::find_program("rustup").is_some()
+        if rustup_rust_src() {
+            return Ok(WasmToolchain::Rustup);
+        }
+    } else if util::find_program("rustup").is_some()
         && util::run(Command::new("rustup").args(["target", "add", WASM_TARGET])).is_ok()
+        && rustup_rust_src()
     {
         return Ok(WasmToolchain::Rustup);
     }
     eprintln!("xtask: rustup could not add {WASM_TARGET}; falling back to Debian's rustc-web");
     debian_toolchain()
+}
+
+/// rustup's `rust-src` (std's source, which the release build recompiles for size); installs it
+/// where missing.
+fn rustup_rust_src() -> bool {
+    let sysroot = util::output(Command::new("rustc").args(["--print", "sysroot"]));
+    let present = sysroot.is_some_and(|s| {
+        Path::new(s.trim())
+            .join("lib/rustlib/src/rust/library/std/Cargo.toml")
+            .is_file()
+    });
+    if present {
+        println!("xtask: ✓ rustup component rust-src");
+        return true;
+    }
+    util::run(Command::new("rustup").args(["component", "add", "rust-src"])).is_ok()
 }
 
 fn debian_toolchain() -> Result<WasmToolchain> {

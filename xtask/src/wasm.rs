@@ -9,18 +9,18 @@ use crate::util::{self, Result};
 /// Which graphics backends a build carries.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Variant {
-    /// WebGPU with the WebGL2 fallback (the app's build).
-    WebGpuAndWebGl2,
+    /// WebGL2 only: the fallback for browsers without a WebGPU adapter.
+    WebGl2Only,
     /// WebGPU only: the smallest download.
     WebGpuOnly,
 }
 
 impl Variant {
-    pub const ALL: [Variant; 2] = [Variant::WebGpuOnly, Variant::WebGpuAndWebGl2];
+    pub const ALL: [Variant; 2] = [Variant::WebGpuOnly, Variant::WebGl2Only];
 
     pub fn label(self) -> &'static str {
         match self {
-            Variant::WebGpuAndWebGl2 => "WebGPU + WebGL2",
+            Variant::WebGl2Only => "WebGL2 only",
             Variant::WebGpuOnly => "WebGPU only",
         }
     }
@@ -29,18 +29,24 @@ impl Variant {
     /// WebGPU adapter, else `webgl/`.
     pub fn dir(self) -> &'static str {
         match self {
-            Variant::WebGpuAndWebGl2 => "webgl",
+            Variant::WebGl2Only => "webgl",
             Variant::WebGpuOnly => "webgpu",
         }
     }
 
-    /// Download budget of the `.wasm`, gzipped. Issue 5's targets are 150 KB (WebGPU) and 800 KB
-    /// (WebGL2). The WebGPU one is enforced. The WebGL2 build is at ~852 KB since the planner
-    /// landed (wgpu-core + naga's GLSL path alone are ~700 KB), so its enforced budget is 880 KB,
-    /// a ceiling against growth, until the 800 KB target is reached.
+    /// The crate feature that selects its backend.
+    pub fn feature(self) -> &'static str {
+        match self {
+            Variant::WebGl2Only => "webgl",
+            Variant::WebGpuOnly => "webgpu",
+        }
+    }
+
+    /// Download budget of the `.wasm`, gzipped: issue 5's targets, 150 KB (WebGPU) and 800 KB
+    /// (WebGL2, of which wgpu-core, naga's WGSL → GLSL path and the GLES backend are ~700 KB).
     pub fn budget_gz(self) -> u64 {
         match self {
-            Variant::WebGpuAndWebGl2 => 880_000,
+            Variant::WebGl2Only => 800_000,
             Variant::WebGpuOnly => 150_000,
         }
     }
@@ -90,15 +96,11 @@ pub fn build(
     variant: Variant,
     out: &Path,
 ) -> Result<PathBuf> {
-    let mut cargo = toolchain.cargo("build");
-    cargo
-        .current_dir(util::root())
-        .args(["--release", "--lib", "--package", "veer"]);
-    if variant == Variant::WebGpuOnly {
-        cargo.arg("--no-default-features");
-    }
+    let mut cargo = toolchain.release_cargo();
+    cargo.current_dir(util::root()).args(["--lib", "--package", "veer"]);
+    cargo.args(["--no-default-features", "--features", variant.feature()]);
     util::run(&mut cargo)?;
-    let wasm = toolchain.target_dir().join("release/veer.wasm");
+    let wasm = toolchain.release_dir().join("veer.wasm");
 
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     util::run(
@@ -160,8 +162,8 @@ mod tests {
         let at = |variant: Variant, gz| Built { variant, raw: 4 * gz, gz };
         assert!(at(Variant::WebGpuOnly, 150_000).within_budget());
         assert!(!at(Variant::WebGpuOnly, 150_001).within_budget());
-        assert!(at(Variant::WebGpuAndWebGl2, 880_000).within_budget());
-        assert!(!at(Variant::WebGpuAndWebGl2, 880_001).within_budget());
+        assert!(at(Variant::WebGl2Only, 800_000).within_budget());
+        assert!(!at(Variant::WebGl2Only, 800_001).within_budget());
         assert!(at(Variant::WebGpuOnly, 150_001).report().ends_with("OVER BUDGET"));
     }
 
