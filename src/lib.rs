@@ -10,6 +10,7 @@ pub use glam;
 // (planning modules are declared here)
 pub mod avoid;
 pub mod dubins;
+pub mod edit;
 pub mod error;
 pub mod geom;
 pub mod path;

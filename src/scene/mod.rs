@@ -8,6 +8,7 @@ use glam::DVec2;
 
 use crate::avoid::{Chosen, Side, VehicleAvoidance};
 use crate::camera::Camera;
+use crate::edit;
 use crate::draw::{DiscInstance, FrameData, Glyph, GlyphInstance, StrokeInstance, StrokeShape};
 use crate::geom::{Turn, TurnCircle};
 use crate::path::{Path, Segment};
@@ -50,13 +51,11 @@ impl Layer {
     ];
 }
 
-/// Something the user can point at.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Target {
-    Obstacle(usize),
-    Start(usize),
-    Goal(usize),
-}
+/// Something the user can point at (see [`crate::edit`]).
+pub use crate::edit::Target;
+
+/// Radius of a heading handle's knob, in CSS pixels.
+pub const HANDLE_KNOB_PX: f64 = 5.0;
 
 /// What to show.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -426,14 +425,32 @@ pub fn build(
         }
     }
 
-    // Poses.
+    // Poses, each with its heading handle: a thin stem ending in a knob to drag round.
     frame.new_layer();
     scene.layers.push(Layer::Poses);
+    let metres_per_css_px = f64::from(px) / camera.pixels_per_metre;
     for v in &scenario.vehicles {
         for (pose, glyph, color) in [
             (v.start.to_pose(), Glyph::Aircraft, theme.start),
             (v.goal.to_pose(), Glyph::AircraftOutline, theme.goal),
         ] {
+            let knob = edit::heading_handle(pose, metres_per_css_px);
+            frame.strokes.push(line(
+                pose.position,
+                knob,
+                Style {
+                    color: color.with_alpha(160),
+                    half_width_px: 0.75 * px,
+                    dash_px: [0.0; 2],
+                },
+            ));
+            frame.discs.push(DiscInstance {
+                center: f32s(knob),
+                radius: (HANDLE_KNOB_PX * metres_per_css_px) as f32,
+                stroke_px: 1.5 * px,
+                fill: theme.background,
+                stroke: color,
+            });
             frame.glyphs.push(GlyphInstance {
                 glyph,
                 center: f32s(pose.position),
@@ -449,23 +466,31 @@ pub fn build(
     scene.layers.push(Layer::Highlights);
     for (target, ring_px) in [(options.hover, 2.0), (options.selected, 3.0)] {
         let Some(target) = target else { continue };
+        let pose_of = |i: usize, start: bool| {
+            scenario
+                .vehicles
+                .get(i)
+                .map(|v| if start { v.start } else { v.goal }.to_pose())
+        };
+        let glyph_r = f64::from(theme.pose_glyph_px * px) * 0.75 / camera.pixels_per_metre;
+        let knob_r = HANDLE_KNOB_PX * metres_per_css_px;
         let (center, radius) = match target {
-            Target::Obstacle(i) => match scenario.obstacles.get(i) {
+            Target::Obstacle(i) | Target::ObstacleEdge(i) => match scenario.obstacles.get(i) {
                 Some(o) => (o.center(), o.safety_radius()),
                 None => continue,
             },
-            Target::Start(i) | Target::Goal(i) => match scenario.vehicles.get(i) {
-                Some(v) => {
-                    let p = if matches!(target, Target::Start(_)) {
-                        v.start
-                    } else {
-                        v.goal
-                    };
-                    let r = f64::from(theme.pose_glyph_px * px) * 0.75 / camera.pixels_per_metre;
-                    (p.to_pose().position, r)
+            Target::Start(i) | Target::Goal(i) => {
+                match pose_of(i, matches!(target, Target::Start(_))) {
+                    Some(p) => (p.position, glyph_r),
+                    None => continue,
                 }
-                None => continue,
-            },
+            }
+            Target::StartHeading(i) | Target::GoalHeading(i) => {
+                match pose_of(i, matches!(target, Target::StartHeading(_))) {
+                    Some(p) => (edit::heading_handle(p, metres_per_css_px), knob_r),
+                    None => continue,
+                }
+            }
         };
         frame.discs.push(DiscInstance {
             center: f32s(center),

@@ -1,0 +1,233 @@
+//! Editing by hand: hit testing, drags, keyboard and panel edits, undo/redo (the pure half of
+//! the interactive app; the page only turns events into these calls).
+
+use veer::edit::{self, ops, Drag, History, Target};
+use veer::glam::DVec2;
+use veer::scenario::Scenario;
+
+fn example() -> Scenario {
+    Scenario::from_json(include_str!("fixtures/scenario.json")).unwrap()
+}
+
+/// One CSS pixel = 0.5 m (a 900 px wide view of 450 m).
+const M: f64 = 0.5;
+
+#[test]
+fn hit_finds_obstacle_body_edge_poses_and_heading_handles() {
+    let s = example();
+    let o = &s.obstacles[0];
+    let (c, sr) = (o.center(), o.safety_radius());
+    assert_eq!(edit::hit(&s, c, M, 6.0), Some(Target::Obstacle(0)));
+    assert_eq!(edit::hit(&s, c + DVec2::X * (sr + 2.0 * M), M, 6.0), Some(Target::ObstacleEdge(0)));
+    assert_eq!(edit::hit(&s, c + DVec2::Y * (sr - 2.0 * M), M, 6.0), Some(Target::ObstacleEdge(0)));
+    // Well outside the safety circle: empty space.
+    assert_eq!(edit::hit(&s, c + DVec2::X * (sr + 20.0 * M), M, 6.0), None);
+    let start = s.vehicles[0].start.to_pose();
+    assert_eq!(edit::hit(&s, start.position, M, 6.0), Some(Target::Start(0)));
+    let knob = edit::heading_handle(start, M);
+    assert_eq!(knob.distance(start.position), edit::HEADING_HANDLE_PX * M);
+    assert_eq!(edit::hit(&s, knob, M, 6.0), Some(Target::StartHeading(0)));
+    let goal = s.vehicles[0].goal.to_pose();
+    assert_eq!(edit::hit(&s, edit::heading_handle(goal, M), M, 6.0), Some(Target::GoalHeading(0)));
+}
+
+#[test]
+fn touch_slop_reaches_farther_than_a_mouse() {
+    let s = example();
+    let knob = edit::heading_handle(s.vehicles[0].start.to_pose(), M);
+    let near = knob + DVec2::new(0.0, 12.0 * M);
+    assert_ne!(edit::hit(&s, near, M, 6.0), Some(Target::StartHeading(0)));
+    assert_eq!(edit::hit(&s, near, M, 16.0), Some(Target::StartHeading(0)));
+}
+
+#[test]
+fn the_top_most_of_two_overlapping_obstacles_is_hit() {
+    let mut s = example();
+    let at = s.obstacles[0].center();
+    ops::add_obstacle(&mut s, at, 10.0, 0.0).unwrap();
+    assert_eq!(edit::hit(&s, at, M, 6.0), Some(Target::Obstacle(1)));
+}
+
+#[test]
+fn dragging_an_obstacle_keeps_the_grab_offset_and_rounds_to_the_pointer() {
+    let mut s = example();
+    let c = s.obstacles[0].center();
+    let grab = c + DVec2::new(5.0, -3.0);
+    let drag = Drag::begin(&s, Target::Obstacle(0), grab).unwrap();
+    assert!(drag.update(&mut s, grab + DVec2::new(40.123, 10.0), M));
+    // 0.5 m per pixel → a 0.1 m resolution.
+    assert_eq!((s.obstacles[0].x, s.obstacles[0].y), (240.1, 50.0));
+    // Same place again: no change.
+    assert!(!drag.update(&mut s, grab + DVec2::new(40.123, 10.0), M));
+    // Non-finite pointer: nothing happens.
+    assert!(!drag.update(&mut s, DVec2::NAN, M));
+    assert_eq!((s.obstacles[0].x, s.obstacles[0].y), (240.1, 50.0));
+}
+
+#[test]
+fn dragging_the_edge_sets_the_margin_never_below_zero() {
+    let mut s = example();
+    let o = s.obstacles[0].clone();
+    let drag = Drag::begin(&s, Target::ObstacleEdge(0), o.center() + DVec2::X * 40.0).unwrap();
+    drag.update(&mut s, o.center() + DVec2::X * 55.0, M);
+    assert_eq!(s.obstacles[0].margin, 55.0 - o.radius);
+    assert_eq!(s.obstacles[0].radius, o.radius);
+    drag.update(&mut s, o.center() + DVec2::X * 3.0, M);
+    assert_eq!(s.obstacles[0].margin, 0.0);
+}
+
+#[test]
+fn dragging_a_heading_handle_rotates_the_pose_about_its_centre() {
+    let mut s = example();
+    let p = s.vehicles[0].goal;
+    let at = DVec2::new(p.x, p.y);
+    let drag = Drag::begin(&s, Target::GoalHeading(0), at + DVec2::X * 17.0).unwrap();
+    drag.update(&mut s, at + DVec2::new(0.0, -17.0), M);
+    assert_eq!(s.vehicles[0].goal.heading, 270.0);
+    assert_eq!((s.vehicles[0].goal.x, s.vehicles[0].goal.y), (p.x, p.y));
+    drag.update(&mut s, at + DVec2::new(-10.0, 10.0), M);
+    assert_eq!(s.vehicles[0].goal.heading, 135.0);
+}
+
+#[test]
+fn dragging_a_start_pose_moves_it() {
+    let mut s = example();
+    let p = s.vehicles[0].start;
+    let drag = Drag::begin(&s, Target::Start(0), DVec2::new(p.x, p.y)).unwrap();
+    drag.update(&mut s, DVec2::new(p.x - 20.0, p.y + 7.0), M);
+    assert_eq!((s.vehicles[0].start.x, s.vehicles[0].start.y), (p.x - 20.0, p.y + 7.0));
+    assert_eq!(s.vehicles[0].start.heading, p.heading);
+}
+
+#[test]
+fn a_drag_of_something_missing_does_not_begin() {
+    let s = example();
+    assert!(Drag::begin(&s, Target::Obstacle(9), DVec2::ZERO).is_none());
+    assert!(Drag::begin(&s, Target::GoalHeading(3), DVec2::ZERO).is_none());
+}
+
+#[test]
+fn quantum_follows_the_zoom() {
+    assert_eq!(edit::quantum(0.5), 0.1);
+    assert_eq!(edit::quantum(1.0), 1.0);
+    assert_eq!(edit::quantum(0.003), 0.001);
+    assert_eq!(edit::quantum(25.0), 10.0);
+    assert_eq!(edit::quantum(f64::NAN), 1e-3);
+    assert_eq!(edit::round_to(12.34999, 0.1), 12.3);
+    assert_eq!(edit::round_heading(-90.04), 270.0);
+    assert_eq!(edit::round_heading(359.99), 0.0);
+}
+
+#[test]
+fn keyboard_edits_move_rotate_resize_add_and_delete() {
+    let mut s = example();
+    let before = s.clone();
+    assert!(ops::move_by(&mut s, Target::Obstacle(0), DVec2::new(10.0, -5.0)));
+    assert_eq!(s.obstacles[0].x, before.obstacles[0].x + 10.0);
+    assert!(ops::rotate(&mut s, Target::Start(0), 15.0));
+    assert_eq!(s.vehicles[0].start.heading, 15.0);
+    assert!(ops::rotate(&mut s, Target::StartHeading(0), -30.0));
+    assert_eq!(s.vehicles[0].start.heading, 345.0);
+    assert!(!ops::rotate(&mut s, Target::Obstacle(0), 15.0), "obstacles have no heading");
+    assert!(ops::resize(&mut s, Target::Obstacle(0), 1.5));
+    assert_eq!(s.obstacles[0].radius, before.obstacles[0].radius * 1.5);
+    assert!(ops::resize(&mut s, Target::ObstacleEdge(0), 2.0));
+    assert_eq!(s.obstacles[0].margin, before.obstacles[0].margin * 2.0);
+    let i = ops::add_obstacle(&mut s, DVec2::new(100.0, 100.0), 20.0, 5.0).unwrap();
+    assert_eq!(s.obstacles[i].id, "o2");
+    assert!(s.validate().is_ok());
+    assert!(ops::delete(&mut s, Target::ObstacleEdge(0)));
+    assert_eq!(s.obstacles.len(), 1);
+    assert_eq!(s.obstacles[0].id, "o2");
+    // A fresh id fills the first gap.
+    let j = ops::add_obstacle(&mut s, DVec2::ZERO, 5.0, 0.0).unwrap();
+    assert_eq!(s.obstacles[j].id, "o1");
+    assert!(!ops::delete(&mut s, Target::Start(0)), "vehicles are not deleted");
+    assert!(!ops::delete(&mut s, Target::Obstacle(7)));
+}
+
+#[test]
+fn edits_that_would_break_the_scenario_are_refused_whole() {
+    let mut s = example();
+    let before = s.clone();
+    // 200 + MAX rounds to MAX, still finite; once more overflows to infinity: refused.
+    assert!(ops::move_by(&mut s, Target::Obstacle(0), DVec2::new(f64::MAX, 0.0)));
+    let far = s.clone();
+    assert!(!ops::move_by(&mut s, Target::Obstacle(0), DVec2::new(f64::MAX, 0.0)));
+    assert_eq!(s, far);
+    s = before.clone();
+    assert!(!ops::resize(&mut s, Target::Obstacle(0), f64::INFINITY));
+    assert!(!ops::resize(&mut s, Target::Obstacle(0), -1.0));
+    assert!(ops::add_obstacle(&mut s, DVec2::NAN, 5.0, 0.0).is_none());
+    assert!(ops::add_obstacle(&mut s, DVec2::ZERO, 0.0, 0.0).is_none());
+    assert_eq!(s, before);
+    let e = ops::set(&mut s, ops::Param::TurnRadius(0), -5.0).unwrap_err();
+    assert!(e.to_string().contains("vehicles[0].turn_radius"), "{e}");
+    let e = ops::set(&mut s, ops::Param::AllMargins, f64::NAN).unwrap_err();
+    assert!(e.to_string().contains("margin"), "{e}");
+    assert!(ops::set(&mut s, ops::Param::Radius(5), 3.0).is_err());
+    assert_eq!(s, before, "a refused edit loses nothing");
+    assert!(ops::set(&mut s, ops::Param::Speed(0), 35.0).unwrap());
+    assert_eq!(s.vehicles[0].speed, Some(35.0));
+    assert!(ops::set(&mut s, ops::Param::AllMargins, 4.0).unwrap());
+    assert!(s.obstacles.iter().all(|o| o.margin == 4.0));
+}
+
+#[test]
+fn tab_order_visits_poses_then_obstacles_then_lets_focus_go() {
+    let mut s = example();
+    ops::add_obstacle(&mut s, DVec2::ZERO, 5.0, 0.0);
+    let mut seen = vec![];
+    let mut at = None;
+    while let Some(t) = ops::cycle(&s, at, false) {
+        seen.push(t);
+        at = Some(t);
+    }
+    assert_eq!(seen, [Target::Start(0), Target::Goal(0), Target::Obstacle(0), Target::Obstacle(1)]);
+    assert_eq!(ops::cycle(&s, None, true), Some(Target::Obstacle(1)));
+    assert_eq!(ops::cycle(&s, Some(Target::StartHeading(0)), false), Some(Target::Goal(0)));
+    assert_eq!(ops::cycle(&s, Some(Target::Start(0)), true), None);
+}
+
+#[test]
+fn undo_and_redo_restore_the_exact_scenes() {
+    let mut s = example();
+    let mut h = History::default();
+    assert!(!h.can_undo() && !h.can_redo());
+    let v0 = s.clone();
+    ops::move_by(&mut s, Target::Obstacle(0), DVec2::new(1.0, 2.0));
+    assert!(h.record_if_changed(&v0, &s));
+    let v1 = s.clone();
+    ops::rotate(&mut s, Target::Goal(0), 10.0);
+    h.record(v1.clone());
+    let v2 = s.clone();
+    assert!(!h.record_if_changed(&v2, &s), "no change, no entry");
+    s = h.undo(&s).unwrap();
+    assert_eq!(s, v1);
+    s = h.undo(&s).unwrap();
+    assert_eq!(s, v0);
+    assert!(h.undo(&s).is_none());
+    s = h.redo(&s).unwrap();
+    assert_eq!(s, v1);
+    // A new edit after an undo drops the redo branch.
+    h.record(s.clone());
+    assert!(!h.can_redo());
+    assert!(h.redo(&s).is_none());
+}
+
+#[test]
+fn history_keeps_a_bounded_depth() {
+    let mut s = example();
+    let mut h = History::default();
+    for _ in 0..edit::history::DEPTH + 50 {
+        let before = s.clone();
+        ops::move_by(&mut s, Target::Obstacle(0), DVec2::X);
+        h.record(before);
+    }
+    let mut n = 0;
+    while let Some(prev) = h.undo(&s) {
+        s = prev;
+        n += 1;
+    }
+    assert_eq!(n, edit::history::DEPTH);
+}
