@@ -16,6 +16,7 @@ pub mod geom;
 pub mod path;
 pub mod plan;
 pub mod scenario;
+pub mod summary;
 
 pub mod theme;
 

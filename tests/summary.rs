@@ -1,0 +1,78 @@
+//! The panel's summary: which path is flown and why, each path's marked word, and where a
+//! failure is.
+
+use veer::avoid::{Obstacles, Planner};
+use veer::geom::Circle;
+use veer::scenario::Scenario;
+use veer::summary;
+
+fn summarise(s: &Scenario) -> summary::VehicleSummary {
+    let circles: Vec<Circle> = s.obstacles.iter().map(|o| o.safety_circle()).collect();
+    let obstacles = Obstacles::new(&circles).unwrap();
+    let v = &s.vehicles[0];
+    let plan = Planner::new().plan(&obstacles, v.start.to_pose(), v.goal.to_pose(), v.turn_radius);
+    summary::vehicle(s, 0, plan.as_ref(), &obstacles)
+}
+
+fn example() -> Scenario {
+    Scenario::from_json(include_str!("fixtures/scenario.json")).unwrap()
+}
+
+#[test]
+fn an_obstacle_on_the_path_gives_a_detour_with_its_arc_in_brackets() {
+    let s = example();
+    let sum = summarise(&s);
+    assert_eq!(sum.id, "uav1");
+    let names: Vec<_> = sum.paths.iter().map(|p| p.name).collect();
+    assert_eq!(names, ["direct", "left", "right"]);
+    let direct = &sum.paths[0];
+    assert!(direct.min_clearance < 0.0, "the direct path enters o1");
+    assert!(!direct.word.contains('['));
+    let chosen: Vec<_> = sum.paths.iter().filter(|p| p.chosen).collect();
+    assert_eq!(chosen.len(), 1);
+    assert_eq!(Some(chosen[0].name), sum.chosen);
+    assert_ne!(sum.chosen, Some("direct"));
+    for p in &sum.paths[1..] {
+        // Five segments, the middle one round o1.
+        assert_eq!(p.word.split(' ').count(), 5, "{}", p.word);
+        assert_eq!(p.word.split(' ').nth(2).map(|w| w.starts_with('[')), Some(true), "{}", p.word);
+        assert!(p.min_clearance > -1e-6);
+    }
+    let (l, r) = (sum.paths[1].length, sum.paths[2].length);
+    assert!(sum.reason.contains("o1's safety circle"), "{}", sum.reason);
+    assert!(sum.reason.contains(&format!("{:.1} m shorter", (l - r).abs())), "{}", sum.reason);
+    assert!(sum.fault.is_none());
+}
+
+#[test]
+fn a_clear_sky_flies_the_direct_path() {
+    let mut s = example();
+    s.obstacles.clear();
+    let sum = summarise(&s);
+    assert_eq!(sum.chosen, Some("direct"));
+    assert_eq!(sum.paths.len(), 1);
+    assert!(sum.paths[0].chosen);
+    assert!(sum.reason.starts_with("The direct Dubins path ("), "{}", sum.reason);
+    assert_eq!(sum.paths[0].min_clearance, f64::INFINITY);
+}
+
+#[test]
+fn a_goal_inside_a_safety_circle_is_reported_at_the_goal() {
+    let mut s = example();
+    s.obstacles[0].x = s.vehicles[0].goal.x;
+    s.obstacles[0].y = s.vehicles[0].goal.y - 5.0;
+    let sum = summarise(&s);
+    assert_eq!(sum.chosen, None);
+    let fault = sum.fault.expect("a fault");
+    assert!(fault.message.starts_with("uav1: the goal is inside the safety circle of obstacle o1"), "{}", fault.message);
+    assert_eq!(fault.at, s.vehicles[0].goal.to_pose().position);
+}
+
+#[test]
+fn marked_word_spaces_letters() {
+    let s = example();
+    let sum = summarise(&s);
+    let w = &sum.paths[0].word;
+    assert_eq!(w.len(), 5, "{w}");
+    assert!(w.chars().enumerate().all(|(i, c)| if i % 2 == 1 { c == ' ' } else { "LSR".contains(c) }));
+}
