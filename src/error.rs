@@ -1,5 +1,6 @@
-//! Typed errors of the planning core: bad numbers ([`GeomError`]) and bad scenario files
-//! ([`ScenarioError`]). Bad input gives one of these, never a panic.
+//! Typed errors of the planning core: bad numbers ([`GeomError`]), bad scenario files
+//! ([`ScenarioError`]) and unknown example scenes ([`PresetError`]). Bad input gives one of
+//! these, never a panic.
 
 use thiserror::Error;
 
@@ -139,4 +140,18 @@ impl AvoidError {
             AvoidError::Geom(_) | AvoidError::TooManyObstacles { .. } => text,
         }
     }
+}
+
+/// An example scene id that [`crate::presets::preset`] does not know.
+#[derive(Clone, Debug, Error, PartialEq, Eq)]
+pub enum PresetError {
+    /// No preset has this id.
+    #[error(
+        "unknown example scene {id:?}; the known ones are {}",
+        crate::presets::known_ids()
+    )]
+    Unknown {
+        /// The id asked for (at most 32 characters of it).
+        id: String,
+    },
 }

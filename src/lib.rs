@@ -14,6 +14,7 @@ pub mod error;
 pub mod geom;
 pub mod path;
 pub mod plan;
+pub mod presets;
 pub mod scenario;
 
 pub mod theme;

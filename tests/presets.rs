@@ -1,0 +1,323 @@
+#![cfg(not(target_arch = "wasm32"))]
+//! The example scenes (`veer::presets`), as a specification: every preset is a valid scenario
+//! of one vehicle `uav1` (ρ = 50 m, 20 m/s); each book case, planned, shows the situation it is
+//! named for; the busy sky is the same for a seed, another for another seed, has the number of
+//! obstacles asked for, and never puts the start or goal inside a safety circle.
+
+use std::collections::HashSet;
+
+use glam::DVec2;
+use veer::avoid::{plan_vehicle, Hit, Obstacles, VehicleAvoidance, MAX_OBSTACLES};
+use veer::error::PresetError;
+use veer::geom::Circle;
+use veer::plan::{plan, Chosen, Side, VehiclePlan};
+use veer::presets::{busy_sky, preset, BUSY_COUNT, PRESETS};
+use veer::scenario::Scenario;
+
+const BOOK: [&str; 6] = [
+    "straight",
+    "start-arc",
+    "final-arc",
+    "two",
+    "overlap",
+    "ring",
+];
+
+fn scene(id: &str) -> Scenario {
+    preset(id, 1).unwrap()
+}
+
+/// The plan of the scene's only vehicle, as the app gets it.
+fn plan_of(s: &Scenario) -> VehiclePlan {
+    let mut p = plan(s).unwrap();
+    assert_eq!(p.vehicles.len(), 1);
+    p.vehicles.remove(0)
+}
+
+/// The avoidance result of the scene's only vehicle, with the hits' arc lengths.
+fn avoidance(s: &Scenario) -> VehicleAvoidance {
+    let circles: Vec<Circle> = s.obstacles.iter().map(|o| o.safety_circle()).collect();
+    let v = &s.vehicles[0];
+    plan_vehicle(
+        &Obstacles::new(&circles).unwrap(),
+        v.start.to_pose(),
+        v.goal.to_pose(),
+        v.turn_radius,
+    )
+    .unwrap()
+}
+
+/// The index of the direct path's segment holding the whole hit, and that segment's letter.
+fn segment_of(a: &VehicleAvoidance, hit: &Hit) -> (usize, char) {
+    let mut s0 = 0.0;
+    for (i, seg) in a.direct.segments().iter().enumerate() {
+        let s1 = s0 + seg.length();
+        if hit.s_enter >= s0 - 1e-9 && hit.s_exit <= s1 + 1e-9 {
+            return (i, seg.letter());
+        }
+        s0 = s1;
+    }
+    panic!("hit {hit:?} spans segments of {}", a.direct.word())
+}
+
+#[test]
+fn the_list_has_every_preset_once_in_plain_words() {
+    let ids: Vec<&str> = PRESETS.iter().map(|p| p.id).collect();
+    assert_eq!(
+        ids,
+        [
+            "straight",
+            "start-arc",
+            "final-arc",
+            "two",
+            "overlap",
+            "ring",
+            "busy"
+        ]
+    );
+    for p in PRESETS {
+        assert!(!p.title.is_empty() && p.title.len() <= 40, "{p:?}");
+        // One sentence.
+        assert!(p.description.ends_with('.'), "{p:?}");
+        assert_eq!(p.description.matches(". ").count(), 0, "{p:?}");
+        assert!(
+            p.id.bytes().all(|b| b.is_ascii_lowercase() || b == b'-'),
+            "{p:?}"
+        );
+    }
+}
+
+#[test]
+fn every_preset_is_a_valid_scene_of_uav1() {
+    for p in PRESETS {
+        let s = preset(p.id, 0).unwrap();
+        s.validate().unwrap();
+        assert_eq!(s.vehicles.len(), 1, "{}", p.id);
+        let v = &s.vehicles[0];
+        assert_eq!(
+            (v.id.as_str(), v.turn_radius, v.speed),
+            ("uav1", 50.0, Some(20.0)),
+            "{}",
+            p.id
+        );
+        assert!(!s.obstacles.is_empty(), "{}", p.id);
+        for (k, o) in s.obstacles.iter().enumerate() {
+            assert_eq!(o.id, format!("o{}", k + 1), "{}", p.id);
+            assert_eq!(o.velocity, None);
+        }
+        // Reading the JSON back gives the same scene.
+        assert_eq!(Scenario::from_json(&s.to_json()).unwrap(), s);
+    }
+}
+
+#[test]
+fn an_unknown_preset_lists_the_known_ones() {
+    let err = preset("loop", 0).unwrap_err();
+    assert_eq!(err, PresetError::Unknown { id: "loop".into() });
+    assert_eq!(
+        err.to_string(),
+        "unknown example scene \"loop\"; the known ones are straight, start-arc, final-arc, two, overlap, ring, busy"
+    );
+    // A long id is quoted in part.
+    let PresetError::Unknown { id } = preset(&"x".repeat(1000), 0).unwrap_err();
+    assert_eq!(id.len(), 32);
+    assert!(preset("", 0).is_err() && preset("Straight", 0).is_err());
+}
+
+#[test]
+fn the_book_presets_ignore_the_seed() {
+    for id in BOOK {
+        assert_eq!(preset(id, 1).unwrap(), preset(id, 99).unwrap(), "{id}");
+    }
+}
+
+#[test]
+fn straight_is_hit_on_the_straight_segment_and_has_both_sides() {
+    let s = scene("straight");
+    let a = avoidance(&s);
+    assert_eq!(a.hits.len(), 1);
+    assert_eq!(segment_of(&a, &a.hits[0]).1, 'S');
+    // As in the book test: the line enters the safety circle at x = 400 and leaves at 600.
+    assert!((a.hits[0].s_enter - 400.0).abs() < 1e-9);
+    assert!((a.hits[0].s_exit - 600.0).abs() < 1e-9);
+    let p = plan_of(&s);
+    assert_eq!(p.conflicts, ["o1"]);
+    let sides: Vec<Side> = p.candidates.iter().map(|c| c.side).collect();
+    assert_eq!(sides, [Side::Left, Side::Right]);
+    assert!(matches!(p.chosen, Some(Chosen::Left | Chosen::Right)));
+    assert_eq!(p.error, None);
+}
+
+#[test]
+fn start_arc_is_hit_on_the_first_turn() {
+    let s = scene("start-arc");
+    let a = avoidance(&s);
+    assert_eq!(a.direct.word(), "RSR");
+    assert_eq!(segment_of(&a, &a.hits[0]), (0, 'R'));
+    let p = plan_of(&s);
+    assert_eq!(p.conflicts, ["o1"]);
+    assert_eq!(p.chosen, Some(Chosen::Left));
+}
+
+#[test]
+fn final_arc_is_hit_on_the_last_turn() {
+    let s = scene("final-arc");
+    let a = avoidance(&s);
+    assert_eq!(a.direct.word(), "RSR");
+    assert_eq!(segment_of(&a, &a.hits[0]), (2, 'R'));
+    let p = plan_of(&s);
+    assert_eq!(p.conflicts, ["o1"]);
+    assert!(p.chosen.is_some() && p.error.is_none());
+}
+
+#[test]
+fn two_has_two_obstacles_in_a_row() {
+    let p = plan_of(&scene("two"));
+    assert_eq!(p.conflicts, ["o1", "o2"]);
+    assert_eq!(p.candidates.len(), 2);
+    for c in &p.candidates {
+        assert_eq!(c.around, ["o1", "o2"], "{:?}", c.side);
+    }
+    assert!(p.chosen.is_some());
+}
+
+#[test]
+fn overlap_has_overlapping_circles_and_the_path_goes_round_the_pair() {
+    let s = scene("overlap");
+    let (a, b) = (&s.obstacles[0], &s.obstacles[1]);
+    assert!(
+        (a.center() - b.center()).length() < a.safety_radius() + b.safety_radius(),
+        "the safety circles overlap"
+    );
+    let p = plan_of(&s);
+    assert_eq!(p.conflicts, ["o1", "o2"]);
+    let chosen = match p.chosen {
+        Some(Chosen::Left) => Side::Left,
+        Some(Chosen::Right) => Side::Right,
+        other => panic!("expected a candidate, got {other:?}"),
+    };
+    let c = p.candidates.iter().find(|c| c.side == chosen).unwrap();
+    assert!(
+        c.min_clearance > -1e-9,
+        "clear of both: {}",
+        c.min_clearance
+    );
+    // Round the pair, not between: sampled, the path is outside both safety circles and on the
+    // chosen side of both centres where it passes them.
+    let av = avoidance(&s);
+    let path = &av.candidate(chosen).unwrap().path;
+    let poses = path.sample(1.0).unwrap();
+    for o in [a, b] {
+        for q in &poses {
+            assert!((q.position - o.center()).length() > o.safety_radius() - 1e-6);
+        }
+        let q = poses
+            .iter()
+            .min_by(|p, q| {
+                let d = |p: &DVec2| (p.x - o.x).abs();
+                d(&p.position).total_cmp(&d(&q.position))
+            })
+            .unwrap();
+        let above = q.position.y > o.y;
+        assert_eq!(
+            above,
+            chosen == Side::Left,
+            "{} passed on the {chosen:?}",
+            o.id
+        );
+    }
+}
+
+#[test]
+fn ring_has_no_safe_path_and_says_so() {
+    let s = scene("ring");
+    assert_eq!(s.obstacles.len(), 12);
+    let p = plan_of(&s);
+    assert!(!p.conflicts.is_empty());
+    assert!(p.candidates.is_empty());
+    assert_eq!(p.chosen, None);
+    let err = p.error.expect("an error");
+    assert!(err.starts_with("no safe path"), "{err}");
+    assert!(p.direct.is_some(), "the direct path is still shown");
+}
+
+fn check_busy(s: &Scenario) {
+    s.validate().unwrap();
+    let v = &s.vehicles[0];
+    let ids: HashSet<&str> = s.obstacles.iter().map(|o| o.id.as_str()).collect();
+    assert_eq!(ids.len(), s.obstacles.len(), "ids unique");
+    for o in &s.obstacles {
+        for pose in [v.start, v.goal] {
+            let d = (DVec2::new(pose.x, pose.y) - o.center()).length();
+            // Outside the safety circle, with room for the turn circles (2ρ, up to 1 m of
+            // rounding).
+            assert!(
+                d >= o.safety_radius() + 2.0 * v.turn_radius - 1.0,
+                "{} is {d} m from ({}, {})",
+                o.id,
+                pose.x,
+                pose.y
+            );
+        }
+        assert!((15.0..=60.0).contains(&o.radius) && (0.0..=20.0).contains(&o.margin));
+        // In the start–goal box widened by 200 m, or pushed out from the start or the goal.
+        let in_box = (-200.0..=2200.0).contains(&o.x) && (-200.0..=1200.0).contains(&o.y);
+        let pushed = [v.start, v.goal].iter().any(|p| {
+            let d = (DVec2::new(p.x, p.y) - o.center()).length();
+            d <= o.safety_radius() + 2.0 * v.turn_radius + 2.0
+        });
+        assert!(in_box || pushed, "{} at ({}, {})", o.id, o.x, o.y);
+    }
+}
+
+#[test]
+fn busy_is_the_same_sky_for_a_seed_and_another_for_another() {
+    let a = preset("busy", 42).unwrap();
+    assert_eq!(a.obstacles.len(), BUSY_COUNT);
+    assert_eq!(BUSY_COUNT, 40);
+    assert_eq!(a, preset("busy", 42).unwrap());
+    assert_eq!(a, busy_sky(42, 40));
+    assert_ne!(a.obstacles, preset("busy", 43).unwrap().obstacles);
+    check_busy(&a);
+    // The plan is made without a panic, safe or not.
+    let p = plan_of(&a);
+    assert!(p.chosen.is_some() || p.error.is_some());
+}
+
+#[test]
+fn busy_is_the_same_on_every_platform() {
+    // Pinned values: the wasm build must give the same (splitmix64 and exact f64 steps).
+    let s = busy_sky(1, 3);
+    let got: Vec<(f64, f64, f64, f64)> = s
+        .obstacles
+        .iter()
+        .map(|o| (o.x, o.y, o.radius, o.margin))
+        .collect();
+    assert_eq!(got, PINNED_SEED_1);
+}
+
+const PINNED_SEED_1: [(f64, f64, f64, f64); 3] = [
+    (1160.0, 844.0, 59.0, 9.0),
+    (866.0, 868.0, 54.0, 10.0),
+    (485.0, 912.0, 33.0, 12.0),
+];
+
+#[test]
+fn busy_has_as_many_obstacles_as_asked_up_to_the_planner_limit() {
+    for count in [0, 1, 40, 200, 10_000] {
+        let s = busy_sky(7, count);
+        assert_eq!(s.obstacles.len(), count);
+        check_busy(&s);
+        // Obstacle k does not depend on how many there are.
+        let fewer = busy_sky(7, count / 2);
+        assert_eq!(fewer.obstacles[..], s.obstacles[..count / 2]);
+    }
+    assert_eq!(
+        busy_sky(7, MAX_OBSTACLES + 1).obstacles.len(),
+        MAX_OBSTACLES
+    );
+    assert_eq!(busy_sky(7, usize::MAX).obstacles.len(), MAX_OBSTACLES);
+    // 200 obstacles still plan (the app's replan follows every edit).
+    let p = plan_of(&busy_sky(7, 200));
+    assert!(p.chosen.is_some() || p.error.is_some());
+}
