@@ -16,6 +16,7 @@ pub mod path;
 pub mod plan;
 pub mod presets;
 pub mod scenario;
+pub mod share;
 
 pub mod theme;
 
