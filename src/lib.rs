@@ -15,7 +15,9 @@ pub mod error;
 pub mod geom;
 pub mod path;
 pub mod plan;
+pub mod presets;
 pub mod scenario;
+pub mod share;
 pub mod summary;
 
 pub mod theme;
