@@ -94,8 +94,15 @@ pub fn vehicle(
             None,
         ),
         Ok(side @ (Chosen::Left | Chosen::Right)) => {
-            let first = plan.conflicts.first().map_or_else(String::new, |&i| name(i));
-            let side = if *side == Chosen::Left { Side::Left } else { Side::Right };
+            let first = plan
+                .conflicts
+                .first()
+                .map_or_else(String::new, |&i| name(i));
+            let side = if *side == Chosen::Left {
+                Side::Left
+            } else {
+                Side::Right
+            };
             let other = match side {
                 Side::Left => Side::Right,
                 Side::Right => Side::Left,

@@ -51,7 +51,13 @@ fn boundary_query(rng: &mut Rng, kind: usize) -> (Pose, Pose, f64) {
         let e = [0.0, 1e-15, 1e-12, 1e-9][(rng.next_u64() % 4) as usize];
         rng.range(-e, e)
     };
-    let sign = |rng: &mut Rng| if rng.next_u64().is_multiple_of(2) { 1.0 } else { -1.0 };
+    let sign = |rng: &mut Rng| {
+        if rng.next_u64().is_multiple_of(2) {
+            1.0
+        } else {
+            -1.0
+        }
+    };
     let (s0, s1) = (sign(rng), sign(rng));
     let left0 = [-start.heading.sin(), start.heading.cos()];
     let c0 = [
@@ -68,7 +74,11 @@ fn boundary_query(rng: &mut Rng, kind: usize) -> (Pose, Pose, f64) {
         }
         // Equal or opposite headings (δ at 0 ≡ 2π or π).
         2 => {
-            let turn = if rng.next_u64().is_multiple_of(2) { 0.0 } else { PI };
+            let turn = if rng.next_u64().is_multiple_of(2) {
+                0.0
+            } else {
+                PI
+            };
             Pose::from_xy(
                 start.position.x + rng.range(-6.0, 6.0) * rho,
                 start.position.y + rng.range(-6.0, 6.0) * rho,
@@ -83,7 +93,13 @@ fn boundary_query(rng: &mut Rng, kind: usize) -> (Pose, Pose, f64) {
             Pose::from_xy(
                 start.position.x + ahead * cs - side * sn + nudge(rng),
                 start.position.y + ahead * sn + side * cs + nudge(rng),
-                start.heading + nudge(rng) + if rng.next_u64().is_multiple_of(2) { 0.0 } else { TAU },
+                start.heading
+                    + nudge(rng)
+                    + if rng.next_u64().is_multiple_of(2) {
+                        0.0
+                    } else {
+                        TAU
+                    },
             )
         }
     };

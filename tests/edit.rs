@@ -18,17 +18,29 @@ fn hit_finds_obstacle_body_edge_poses_and_heading_handles() {
     let o = &s.obstacles[0];
     let (c, sr) = (o.center(), o.safety_radius());
     assert_eq!(edit::hit(&s, c, M, 6.0), Some(Target::Obstacle(0)));
-    assert_eq!(edit::hit(&s, c + DVec2::X * (sr + 2.0 * M), M, 6.0), Some(Target::ObstacleEdge(0)));
-    assert_eq!(edit::hit(&s, c + DVec2::Y * (sr - 2.0 * M), M, 6.0), Some(Target::ObstacleEdge(0)));
+    assert_eq!(
+        edit::hit(&s, c + DVec2::X * (sr + 2.0 * M), M, 6.0),
+        Some(Target::ObstacleEdge(0))
+    );
+    assert_eq!(
+        edit::hit(&s, c + DVec2::Y * (sr - 2.0 * M), M, 6.0),
+        Some(Target::ObstacleEdge(0))
+    );
     // Well outside the safety circle: empty space.
     assert_eq!(edit::hit(&s, c + DVec2::X * (sr + 20.0 * M), M, 6.0), None);
     let start = s.vehicles[0].start.to_pose();
-    assert_eq!(edit::hit(&s, start.position, M, 6.0), Some(Target::Start(0)));
+    assert_eq!(
+        edit::hit(&s, start.position, M, 6.0),
+        Some(Target::Start(0))
+    );
     let knob = edit::heading_handle(start, M);
     assert_eq!(knob.distance(start.position), edit::HEADING_HANDLE_PX * M);
     assert_eq!(edit::hit(&s, knob, M, 6.0), Some(Target::StartHeading(0)));
     let goal = s.vehicles[0].goal.to_pose();
-    assert_eq!(edit::hit(&s, edit::heading_handle(goal, M), M, 6.0), Some(Target::GoalHeading(0)));
+    assert_eq!(
+        edit::hit(&s, edit::heading_handle(goal, M), M, 6.0),
+        Some(Target::GoalHeading(0))
+    );
 }
 
 #[test]
@@ -95,7 +107,10 @@ fn dragging_a_start_pose_moves_it() {
     let p = s.vehicles[0].start;
     let drag = Drag::begin(&s, Target::Start(0), DVec2::new(p.x, p.y)).unwrap();
     drag.update(&mut s, DVec2::new(p.x - 20.0, p.y + 7.0), M);
-    assert_eq!((s.vehicles[0].start.x, s.vehicles[0].start.y), (p.x - 20.0, p.y + 7.0));
+    assert_eq!(
+        (s.vehicles[0].start.x, s.vehicles[0].start.y),
+        (p.x - 20.0, p.y + 7.0)
+    );
     assert_eq!(s.vehicles[0].start.heading, p.heading);
 }
 
@@ -122,13 +137,20 @@ fn quantum_follows_the_zoom() {
 fn keyboard_edits_move_rotate_resize_add_and_delete() {
     let mut s = example();
     let before = s.clone();
-    assert!(ops::move_by(&mut s, Target::Obstacle(0), DVec2::new(10.0, -5.0)));
+    assert!(ops::move_by(
+        &mut s,
+        Target::Obstacle(0),
+        DVec2::new(10.0, -5.0)
+    ));
     assert_eq!(s.obstacles[0].x, before.obstacles[0].x + 10.0);
     assert!(ops::rotate(&mut s, Target::Start(0), 15.0));
     assert_eq!(s.vehicles[0].start.heading, 15.0);
     assert!(ops::rotate(&mut s, Target::StartHeading(0), -30.0));
     assert_eq!(s.vehicles[0].start.heading, 345.0);
-    assert!(!ops::rotate(&mut s, Target::Obstacle(0), 15.0), "obstacles have no heading");
+    assert!(
+        !ops::rotate(&mut s, Target::Obstacle(0), 15.0),
+        "obstacles have no heading"
+    );
     assert!(ops::resize(&mut s, Target::Obstacle(0), 1.5));
     assert_eq!(s.obstacles[0].radius, before.obstacles[0].radius * 1.5);
     assert!(ops::resize(&mut s, Target::ObstacleEdge(0), 2.0));
@@ -142,7 +164,10 @@ fn keyboard_edits_move_rotate_resize_add_and_delete() {
     // A fresh id fills the first gap.
     let j = ops::add_obstacle(&mut s, DVec2::ZERO, 5.0, 0.0).unwrap();
     assert_eq!(s.obstacles[j].id, "o1");
-    assert!(!ops::delete(&mut s, Target::Start(0)), "vehicles are not deleted");
+    assert!(
+        !ops::delete(&mut s, Target::Start(0)),
+        "vehicles are not deleted"
+    );
     assert!(!ops::delete(&mut s, Target::Obstacle(7)));
 }
 
@@ -151,9 +176,17 @@ fn edits_that_would_break_the_scenario_are_refused_whole() {
     let mut s = example();
     let before = s.clone();
     // 200 + MAX rounds to MAX, still finite; once more overflows to infinity: refused.
-    assert!(ops::move_by(&mut s, Target::Obstacle(0), DVec2::new(f64::MAX, 0.0)));
+    assert!(ops::move_by(
+        &mut s,
+        Target::Obstacle(0),
+        DVec2::new(f64::MAX, 0.0)
+    ));
     let far = s.clone();
-    assert!(!ops::move_by(&mut s, Target::Obstacle(0), DVec2::new(f64::MAX, 0.0)));
+    assert!(!ops::move_by(
+        &mut s,
+        Target::Obstacle(0),
+        DVec2::new(f64::MAX, 0.0)
+    ));
     assert_eq!(s, far);
     s = before.clone();
     assert!(!ops::resize(&mut s, Target::Obstacle(0), f64::INFINITY));
@@ -183,9 +216,20 @@ fn tab_order_visits_poses_then_obstacles_then_lets_focus_go() {
         seen.push(t);
         at = Some(t);
     }
-    assert_eq!(seen, [Target::Start(0), Target::Goal(0), Target::Obstacle(0), Target::Obstacle(1)]);
+    assert_eq!(
+        seen,
+        [
+            Target::Start(0),
+            Target::Goal(0),
+            Target::Obstacle(0),
+            Target::Obstacle(1)
+        ]
+    );
     assert_eq!(ops::cycle(&s, None, true), Some(Target::Obstacle(1)));
-    assert_eq!(ops::cycle(&s, Some(Target::StartHeading(0)), false), Some(Target::Goal(0)));
+    assert_eq!(
+        ops::cycle(&s, Some(Target::StartHeading(0)), false),
+        Some(Target::Goal(0))
+    );
     assert_eq!(ops::cycle(&s, Some(Target::Start(0)), true), None);
 }
 

@@ -10,7 +10,12 @@ fn summarise(s: &Scenario) -> summary::VehicleSummary {
     let circles: Vec<Circle> = s.obstacles.iter().map(|o| o.safety_circle()).collect();
     let obstacles = Obstacles::new(&circles).unwrap();
     let v = &s.vehicles[0];
-    let plan = Planner::new().plan(&obstacles, v.start.to_pose(), v.goal.to_pose(), v.turn_radius);
+    let plan = Planner::new().plan(
+        &obstacles,
+        v.start.to_pose(),
+        v.goal.to_pose(),
+        v.turn_radius,
+    );
     summary::vehicle(s, 0, plan.as_ref(), &obstacles)
 }
 
@@ -35,12 +40,22 @@ fn an_obstacle_on_the_path_gives_a_detour_with_its_arc_in_brackets() {
     for p in &sum.paths[1..] {
         // Five segments, the middle one round o1.
         assert_eq!(p.word.split(' ').count(), 5, "{}", p.word);
-        assert_eq!(p.word.split(' ').nth(2).map(|w| w.starts_with('[')), Some(true), "{}", p.word);
+        assert_eq!(
+            p.word.split(' ').nth(2).map(|w| w.starts_with('[')),
+            Some(true),
+            "{}",
+            p.word
+        );
         assert!(p.min_clearance > -1e-6);
     }
     let (l, r) = (sum.paths[1].length, sum.paths[2].length);
     assert!(sum.reason.contains("o1's safety circle"), "{}", sum.reason);
-    assert!(sum.reason.contains(&format!("{:.1} m shorter", (l - r).abs())), "{}", sum.reason);
+    assert!(
+        sum.reason
+            .contains(&format!("{:.1} m shorter", (l - r).abs())),
+        "{}",
+        sum.reason
+    );
     assert!(sum.fault.is_none());
 }
 
@@ -52,7 +67,11 @@ fn a_clear_sky_flies_the_direct_path() {
     assert_eq!(sum.chosen, Some("direct"));
     assert_eq!(sum.paths.len(), 1);
     assert!(sum.paths[0].chosen);
-    assert!(sum.reason.starts_with("The direct Dubins path ("), "{}", sum.reason);
+    assert!(
+        sum.reason.starts_with("The direct Dubins path ("),
+        "{}",
+        sum.reason
+    );
     assert_eq!(sum.paths[0].min_clearance, f64::INFINITY);
 }
 
@@ -64,7 +83,13 @@ fn a_goal_inside_a_safety_circle_is_reported_at_the_goal() {
     let sum = summarise(&s);
     assert_eq!(sum.chosen, None);
     let fault = sum.fault.expect("a fault");
-    assert!(fault.message.starts_with("uav1: the goal is inside the safety circle of obstacle o1"), "{}", fault.message);
+    assert!(
+        fault
+            .message
+            .starts_with("uav1: the goal is inside the safety circle of obstacle o1"),
+        "{}",
+        fault.message
+    );
     assert_eq!(fault.at, s.vehicles[0].goal.to_pose().position);
 }
 
@@ -74,5 +99,9 @@ fn marked_word_spaces_letters() {
     let sum = summarise(&s);
     let w = &sum.paths[0].word;
     assert_eq!(w.len(), 5, "{w}");
-    assert!(w.chars().enumerate().all(|(i, c)| if i % 2 == 1 { c == ' ' } else { "LSR".contains(c) }));
+    assert!(w.chars().enumerate().all(|(i, c)| if i % 2 == 1 {
+        c == ' '
+    } else {
+        "LSR".contains(c)
+    }));
 }

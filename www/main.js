@@ -5,6 +5,8 @@
 // browser really hands out an adapter (navigator.gpu alone is not enough). If the WebGPU build
 // still fails to start, the canvas is replaced (a canvas keeps its first context type) and the
 // WebGL2 build tries. Failures are shown in the page.
+import { attach } from './ui.js';
+
 const status = document.getElementById('status');
 const error = document.getElementById('error');
 
@@ -57,6 +59,7 @@ async function main() {
   // For tests and the console: the running app and which build it is.
   window.veer = app;
   window.veerBuild = build;
+  attach(app);
 }
 
 main().catch((e) => {

@@ -45,27 +45,39 @@ impl Drag {
         let (x, y) = (round_to(to.x, q), round_to(to.y, q));
         match self.target {
             Target::Obstacle(i) => {
-                let Some(o) = scenario.obstacles.get_mut(i) else { return false };
+                let Some(o) = scenario.obstacles.get_mut(i) else {
+                    return false;
+                };
                 let changed = (o.x, o.y) != (x, y);
                 (o.x, o.y) = (x, y);
                 changed
             }
             Target::ObstacleEdge(i) => {
-                let Some(o) = scenario.obstacles.get_mut(i) else { return false };
+                let Some(o) = scenario.obstacles.get_mut(i) else {
+                    return false;
+                };
                 let margin = round_to((to.distance(o.center()) - o.radius).max(0.0), q);
                 let changed = o.margin != margin;
                 o.margin = margin;
                 changed
             }
             Target::Start(i) | Target::Goal(i) => {
-                let Some(v) = scenario.vehicles.get_mut(i) else { return false };
-                let pose = if matches!(self.target, Target::Start(_)) { &mut v.start } else { &mut v.goal };
+                let Some(v) = scenario.vehicles.get_mut(i) else {
+                    return false;
+                };
+                let pose = if matches!(self.target, Target::Start(_)) {
+                    &mut v.start
+                } else {
+                    &mut v.goal
+                };
                 let changed = (pose.x, pose.y) != (x, y);
                 (pose.x, pose.y) = (x, y);
                 changed
             }
             Target::StartHeading(i) | Target::GoalHeading(i) => {
-                let Some(v) = scenario.vehicles.get_mut(i) else { return false };
+                let Some(v) = scenario.vehicles.get_mut(i) else {
+                    return false;
+                };
                 let pose = if matches!(self.target, Target::StartHeading(_)) {
                     &mut v.start
                 } else {

@@ -26,16 +26,32 @@ pub fn hit(scenario: &Scenario, p: DVec2, metres_per_css_px: f64, slop_px: f64) 
     let mut best = Nearest::default();
     for (i, v) in scenario.vehicles.iter().enumerate() {
         let (start, goal) = (v.start.to_pose(), v.goal.to_pose());
-        best.consider(p.distance(heading_handle(start, m)), slop, Target::StartHeading(i));
-        best.consider(p.distance(heading_handle(goal, m)), slop, Target::GoalHeading(i));
+        best.consider(
+            p.distance(heading_handle(start, m)),
+            slop,
+            Target::StartHeading(i),
+        );
+        best.consider(
+            p.distance(heading_handle(goal, m)),
+            slop,
+            Target::GoalHeading(i),
+        );
     }
     if let Some(t) = best.target() {
         return Some(t);
     }
     for (i, v) in scenario.vehicles.iter().enumerate() {
         let reach = POSE_GRAB_PX * m + slop;
-        best.consider(p.distance(v.start.to_pose().position), reach, Target::Start(i));
-        best.consider(p.distance(v.goal.to_pose().position), reach, Target::Goal(i));
+        best.consider(
+            p.distance(v.start.to_pose().position),
+            reach,
+            Target::Start(i),
+        );
+        best.consider(
+            p.distance(v.goal.to_pose().position),
+            reach,
+            Target::Goal(i),
+        );
     }
     if let Some(t) = best.target() {
         return Some(t);

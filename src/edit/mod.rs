@@ -75,25 +75,35 @@ impl Target {
     }
 }
 
+/// Powers of ten edits may round to, from a micrometre to a thousand kilometres (literals, so
+/// exact to the nearest double, and no `pow`/`log10` in the wasm).
+const POWERS_OF_TEN: [f64; 13] = [
+    1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6,
+];
+
 /// The resolution edits round to: the largest power of ten not above one CSS pixel in metres,
 /// so that dragged values are as precise as the pointer and short when written in a link.
 pub fn quantum(metres_per_css_px: f64) -> f64 {
     if !(metres_per_css_px.is_finite() && metres_per_css_px > 0.0) {
         return 1e-3;
     }
-    10f64.powf(metres_per_css_px.log10().floor()).clamp(1e-6, 1e6)
+    POWERS_OF_TEN
+        .iter()
+        .rev()
+        .copied()
+        .find(|&p| p <= metres_per_css_px)
+        .unwrap_or(POWERS_OF_TEN[0])
 }
 
-/// `value` rounded to a multiple of `q` (written back exactly by the shortest float form).
+/// `value` rounded to a multiple of `q`, one of the powers of ten of [`quantum`]. Below 1 the
+/// division is by 1/q (an exact integer) so that 12.3 comes out as the double nearest 12.3, not
+/// 12.300000000000001; that double is written back exactly by the shortest float form.
 pub fn round_to(value: f64, q: f64) -> f64 {
-    let r = (value / q).round() * q;
-    // Rounding error can leave 12.300000000000001; re-round through the decimal digits of q.
-    let digits = (-q.log10()).ceil().max(0.0) as i32;
-    let scale = 10f64.powi(digits);
-    if digits > 0 && digits < 15 {
-        (r * scale).round() / scale
+    if q < 1.0 {
+        let n = (1.0 / q).round();
+        (value * n).round() / n
     } else {
-        r
+        (value / q).round() * q
     }
 }
 

@@ -65,7 +65,11 @@ pub fn resize(scenario: &mut Scenario, target: Target, factor: f64) -> bool {
         Target::ObstacleEdge(i) => {
             if let Some(o) = scenario.obstacles.get_mut(i) {
                 // A zero margin grows from a small step rather than staying zero.
-                o.margin = if o.margin == 0.0 && factor > 1.0 { o.radius * 0.1 } else { o.margin * factor };
+                o.margin = if o.margin == 0.0 && factor > 1.0 {
+                    o.radius * 0.1
+                } else {
+                    o.margin * factor
+                };
             }
         }
         t => match t.object() {
@@ -87,7 +91,12 @@ pub fn resize(scenario: &mut Scenario, target: Target, factor: f64) -> bool {
 
 /// Adds an obstacle at `at` with a fresh id (`o1`, `o2`, … the first unused); returns its index.
 pub fn add_obstacle(scenario: &mut Scenario, at: DVec2, radius: f64, margin: f64) -> Option<usize> {
-    if !(at.is_finite() && radius.is_finite() && radius > 0.0 && margin.is_finite() && margin >= 0.0) {
+    if !(at.is_finite()
+        && radius.is_finite()
+        && radius > 0.0
+        && margin.is_finite()
+        && margin >= 0.0)
+    {
         return None;
     }
     let id = (1..)
@@ -159,10 +168,34 @@ pub fn set(scenario: &mut Scenario, param: Param, value: f64) -> Result<bool, Sc
         reason: "does not exist".into(),
     };
     match param {
-        Param::TurnRadius(i) => scenario.vehicles.get_mut(i).ok_or_else(|| missing("vehicles", i))?.turn_radius = value,
-        Param::Speed(i) => scenario.vehicles.get_mut(i).ok_or_else(|| missing("vehicles", i))?.speed = Some(value),
-        Param::Margin(i) => scenario.obstacles.get_mut(i).ok_or_else(|| missing("obstacles", i))?.margin = value,
-        Param::Radius(i) => scenario.obstacles.get_mut(i).ok_or_else(|| missing("obstacles", i))?.radius = value,
+        Param::TurnRadius(i) => {
+            scenario
+                .vehicles
+                .get_mut(i)
+                .ok_or_else(|| missing("vehicles", i))?
+                .turn_radius = value
+        }
+        Param::Speed(i) => {
+            scenario
+                .vehicles
+                .get_mut(i)
+                .ok_or_else(|| missing("vehicles", i))?
+                .speed = Some(value)
+        }
+        Param::Margin(i) => {
+            scenario
+                .obstacles
+                .get_mut(i)
+                .ok_or_else(|| missing("obstacles", i))?
+                .margin = value
+        }
+        Param::Radius(i) => {
+            scenario
+                .obstacles
+                .get_mut(i)
+                .ok_or_else(|| missing("obstacles", i))?
+                .radius = value
+        }
         Param::AllMargins => scenario.obstacles.iter_mut().for_each(|o| o.margin = value),
     }
     if let Err(e) = scenario.validate() {

@@ -108,8 +108,8 @@ mod tests {
     fn labels_read_as_metres() {
         assert_eq!(label(200.0, 100.0), "200 m");
         assert_eq!(label(-0.0000001, 0.5), "0.0 m");
-    assert_eq!(label(-0.0, 100.0), "0 m");
-    assert_eq!(label(-300.0000001, 100.0), "-300 m");
+        assert_eq!(label(-0.0, 100.0), "0 m");
+        assert_eq!(label(-300.0000001, 100.0), "-300 m");
         assert_eq!(label(0.25, 0.05), "0.25 m");
     }
 }

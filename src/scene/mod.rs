@@ -8,8 +8,8 @@ use glam::DVec2;
 
 use crate::avoid::{Chosen, Side, VehicleAvoidance};
 use crate::camera::Camera;
-use crate::edit;
 use crate::draw::{DiscInstance, FrameData, Glyph, GlyphInstance, StrokeInstance, StrokeShape};
+use crate::edit;
 use crate::geom::{Turn, TurnCircle};
 use crate::path::{Path, Segment};
 use crate::scenario::Scenario;

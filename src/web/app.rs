@@ -5,6 +5,8 @@ use glam::DVec2;
 use crate::avoid::{Obstacles, Planner, VehicleAvoidance};
 use crate::camera::Camera;
 use crate::draw::View;
+use crate::edit::{Drag, History, Target};
+use crate::error::AvoidError;
 use crate::geom::Circle;
 use crate::render::Renderer;
 use crate::scenario::Scenario;
@@ -29,6 +31,8 @@ pub struct AppState {
     circles: Vec<Circle>,
     obstacles: Obstacles,
     pub plans: Vec<Option<VehicleAvoidance>>,
+    /// Why a vehicle has no plan (`plans[i]` is `None` exactly when this is `Some`).
+    pub plan_errors: Vec<Option<AvoidError>>,
     pub scene: Scene,
     pub options: scene::Options,
     pub camera: Camera,
@@ -37,6 +41,47 @@ pub struct AppState {
     pub labels: super::labels::Labels,
     /// Something changed since the last frame.
     pub dirty: bool,
+    /// Undo/redo of scenario edits.
+    pub history: History,
+    /// The drag in progress and the scenario before it (one undo step per drag).
+    pub drag: Option<(Drag, Scenario)>,
+    /// Counts scenario changes; the page compares it to know when to refresh.
+    pub revision: u64,
+    /// The page is told at the next frame: `Some(true)` when an edit was completed (a new undo
+    /// step, a load), `Some(false)` for a change in progress (a drag), or a view change.
+    pub notify: Option<bool>,
+    /// Milliseconds of the last replan and of recent replans and frames (benchmarks read these).
+    pub plan_ms: f64,
+    pub timings: Timings,
+    /// Margin (metres) given to new obstacles; the panel's global margin sets it.
+    pub default_margin: f64,
+    /// The page's change handler (`App.onChange`).
+    pub on_change: Option<js_sys::Function>,
+}
+
+/// Recent replan and frame times (ms), bounded.
+#[derive(Default)]
+pub struct Timings {
+    pub replan_ms: Vec<f64>,
+    pub frame_ms: Vec<f64>,
+}
+
+impl Timings {
+    const KEEP: usize = 4096;
+
+    fn push(list: &mut Vec<f64>, ms: f64) {
+        if list.len() == Self::KEEP {
+            list.remove(0);
+        }
+        list.push(ms);
+    }
+}
+
+/// `performance.now()` in ms (0 where the page has no performance clock).
+pub fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
 }
 
 /// A point the app drew, with the colour it drew there: for tests and screen readers.
@@ -59,6 +104,7 @@ impl AppState {
             circles: Vec::new(),
             obstacles: Obstacles::default(),
             plans: Vec::new(),
+            plan_errors: Vec::new(),
             scene: Scene::default(),
             options: scene::Options::default(),
             camera: Camera::fit(DVec2::ZERO, DVec2::ONE, size.physical(), 0.0),
@@ -66,14 +112,26 @@ impl AppState {
             frames: 0,
             labels: Default::default(),
             dirty: true,
+            history: History::default(),
+            drag: None,
+            revision: 0,
+            notify: Some(true),
+            plan_ms: 0.0,
+            timings: Timings::default(),
+            default_margin: 10.0,
+            on_change: None,
         };
+        if let Some(o) = state.scenario.obstacles.first() {
+            state.default_margin = o.margin;
+        }
         state.replan()?;
         state.fit();
         Ok(state)
     }
 
-    /// Plans every vehicle again (after any edit).
+    /// Plans every vehicle again (after any edit), timing it.
     pub fn replan(&mut self) -> Result<(), String> {
+        let t0 = now_ms();
         // Replanning follows every edit: the circle buffer is reused, as are the planner's.
         self.circles.clear();
         self.circles
@@ -82,6 +140,7 @@ impl AppState {
             .set(&self.circles)
             .map_err(|e| e.to_string())?;
         self.plans.clear();
+        self.plan_errors.clear();
         for v in &self.scenario.vehicles {
             let plan = self.planner.plan(
                 &self.obstacles,
@@ -89,10 +148,143 @@ impl AppState {
                 v.goal.to_pose(),
                 v.turn_radius,
             );
-            self.plans.push(plan.ok());
+            match plan {
+                Ok(p) => {
+                    self.plans.push(Some(p));
+                    self.plan_errors.push(None);
+                }
+                Err(e) => {
+                    self.plans.push(None);
+                    self.plan_errors.push(Some(e));
+                }
+            }
         }
+        self.plan_ms = now_ms() - t0;
+        Timings::push(&mut self.timings.replan_ms, self.plan_ms);
+        self.revision += 1;
         self.dirty = true;
         Ok(())
+    }
+
+    /// The obstacles as the planner sees them (for clearances).
+    pub fn obstacles(&self) -> &Obstacles {
+        &self.obstacles
+    }
+
+    /// Replaces the scenario (an undo, a load, a preset) after validating it; the old one
+    /// becomes an undo step when `record` is set. On error nothing changes.
+    pub fn set_scenario(&mut self, scenario: Scenario, record: bool) -> Result<(), String> {
+        scenario.validate().map_err(|e| e.to_string())?;
+        let before = std::mem::replace(&mut self.scenario, scenario);
+        if let Err(e) = self.replan() {
+            self.scenario = before;
+            self.replan()?;
+            return Err(e);
+        }
+        if record {
+            self.history.record(before);
+        }
+        self.forget_missing_targets();
+        self.notify = Some(true);
+        Ok(())
+    }
+
+    /// Applies `edit` to the scenario as one undo step; replans when it changed something.
+    /// Returns whether it did.
+    pub fn edit(&mut self, edit: impl FnOnce(&mut Scenario) -> bool) -> Result<bool, String> {
+        let before = self.scenario.clone();
+        if !edit(&mut self.scenario) {
+            self.scenario = before;
+            return Ok(false);
+        }
+        if let Err(e) = self.replan() {
+            self.scenario = before;
+            self.replan()?;
+            return Err(e);
+        }
+        self.history.record(before);
+        self.forget_missing_targets();
+        self.notify = Some(true);
+        Ok(true)
+    }
+
+    /// Undo (`back`) or redo; returns whether there was a step.
+    pub fn step_history(&mut self, back: bool) -> Result<bool, String> {
+        self.end_drag(false);
+        let other = if back {
+            self.history.undo(&self.scenario)
+        } else {
+            self.history.redo(&self.scenario)
+        };
+        match other {
+            Some(s) => self.set_scenario(s, false).map(|()| true),
+            None => Ok(false),
+        }
+    }
+
+    /// Starts dragging `target` grabbed at world point `at`.
+    pub fn begin_drag(&mut self, target: Target, at: DVec2) {
+        if let Some(drag) = Drag::begin(&self.scenario, target, at) {
+            self.drag = Some((drag, self.scenario.clone()));
+            self.options.selected = Some(target.object());
+            self.dirty = true;
+        }
+    }
+
+    /// Follows the pointer at world point `at` with the drag in progress; replans on a change.
+    pub fn drag_to(&mut self, at: DVec2) -> Result<(), String> {
+        let m = self.metres_per_css_px();
+        let Some((drag, before)) = &self.drag else {
+            return Ok(());
+        };
+        let (drag, fallback) = (*drag, before.clone());
+        let snapshot = self.scenario.clone();
+        if drag.update(&mut self.scenario, at, m) {
+            if self.scenario.validate().is_err() {
+                self.scenario = snapshot;
+                return Ok(());
+            }
+            if let Err(e) = self.replan() {
+                self.scenario = fallback;
+                self.drag = None;
+                self.replan()?;
+                return Err(e);
+            }
+            self.notify.get_or_insert(false);
+        }
+        Ok(())
+    }
+
+    /// Ends the drag: keeps the result as one undo step, or (`keep` false, e.g. a cancelled
+    /// pointer) restores the scene from before it.
+    pub fn end_drag(&mut self, keep: bool) {
+        let Some((_, before)) = self.drag.take() else {
+            return;
+        };
+        if keep {
+            if self.history.record_if_changed(&before, &self.scenario) {
+                self.notify = Some(true);
+            }
+        } else if before != self.scenario {
+            self.scenario = before;
+            let _ = self.replan();
+            self.notify = Some(true);
+        }
+    }
+
+    /// Metres per CSS pixel at the current zoom.
+    pub fn metres_per_css_px(&self) -> f64 {
+        self.size.pixel_ratio / self.camera.pixels_per_metre
+    }
+
+    /// Drops hover and selection that point at objects no longer there.
+    fn forget_missing_targets(&mut self) {
+        for t in [&mut self.options.hover, &mut self.options.selected] {
+            if t.is_some_and(|t| !t.exists_in(&self.scenario)) {
+                *t = None;
+            }
+        }
+        self.dirty = true;
     }
 
     /// Aims the camera at everything: poses, obstacles' safety circles and the planned paths.
@@ -137,8 +329,16 @@ impl AppState {
         self.dirty = true;
     }
 
-    /// Builds the scene and draws it to the canvas.
+    /// Builds the scene and draws it to the canvas, timing the CPU side (scene build, buffer
+    /// fill, encoding, submit).
     pub fn render(&mut self) -> Result<(), String> {
+        let t0 = now_ms();
+        let result = self.render_frame();
+        Timings::push(&mut self.timings.frame_ms, now_ms() - t0);
+        result
+    }
+
+    fn render_frame(&mut self) -> Result<(), String> {
         self.options.pixel_ratio = self.size.pixel_ratio as f32;
         scene::build(
             &mut self.scene,
@@ -242,12 +442,23 @@ impl AppState {
         probes
     }
 
+    /// The id of obstacle `i` (for messages).
+    pub fn obstacle_id(&self, i: usize) -> String {
+        self.scenario
+            .obstacles
+            .get(i)
+            .map_or_else(|| format!("#{i}"), |o| o.id.clone())
+    }
+
     /// The result in words, for the canvas's accessible label.
     pub fn describe(&self) -> String {
         let mut parts = Vec::new();
-        for (v, plan) in self.scenario.vehicles.iter().zip(&self.plans) {
+        for (i, (v, plan)) in self.scenario.vehicles.iter().zip(&self.plans).enumerate() {
             let text = match plan {
-                None => format!("{}: no plan", v.id),
+                None => match self.plan_errors.get(i).and_then(Option::as_ref) {
+                    Some(e) => format!("{}: {}", v.id, e.describe(|k| self.obstacle_id(k))),
+                    None => format!("{}: no plan", v.id),
+                },
                 Some(p) => match &p.chosen {
                     Ok(c) => {
                         let length = p.chosen_path().map_or(0.0, |q| q.length());
@@ -258,7 +469,7 @@ impl AppState {
                         };
                         format!("{} flies {how}, {length:.0} m", v.id)
                     }
-                    Err(e) => format!("{}: {e}", v.id),
+                    Err(e) => format!("{}: {}", v.id, e.describe(|k| self.obstacle_id(k))),
                 },
             };
             parts.push(text);

@@ -1,5 +1,7 @@
-//! Pointer and wheel input on the canvas: wheel zoom about the cursor, drag to pan, two-finger
-//! pinch to zoom (Pointer Events with capture, so a drag survives leaving the canvas).
+//! Pointer and wheel input on the canvas (Pointer Events with capture, so a drag survives
+//! leaving the canvas): grab what is under the pointer and drag it, pan by dragging empty
+//! space, double-click or double-tap empty space to add an obstacle, wheel or pinch to zoom,
+//! hover to highlight. Editing itself is `crate::edit`; this file only turns events into it.
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -8,15 +10,57 @@ use glam::DVec2;
 use wasm_bindgen::prelude::*;
 use web_sys::{HtmlCanvasElement, PointerEvent, WheelEvent};
 
-use super::app::AppState;
+use super::app::{now_ms, AppState};
+use crate::edit::{self, Target};
 
 /// Wheel zoom per pixel of scroll: 100 px of wheel ≈ ×1.2.
 const WHEEL_ZOOM_PER_PX: f64 = 0.0018;
+/// A press that moves less than this (CSS px) before release is a tap.
+const TAP_SLOP_PX: f64 = 5.0;
+/// Two taps on empty space within this time (ms) and distance (CSS px) add an obstacle.
+const DOUBLE_TAP_MS: f64 = 450.0;
+const DOUBLE_TAP_PX: f64 = 24.0;
+/// Radius of an added obstacle, in CSS pixels at the current zoom.
+const NEW_OBSTACLE_PX: f64 = 24.0;
 
-#[derive(Default)]
+/// Hit tolerance in CSS pixels by pointer type: fingers get large targets.
+fn slop_px(pointer_type: &str) -> f64 {
+    match pointer_type {
+        "touch" => 16.0,
+        "pen" => 10.0,
+        _ => 6.0,
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Gesture {
+    Idle,
+    Pan,
+    Drag,
+    Pinch,
+}
+
 struct Pointers {
     /// Active pointers: id and last position (physical pixels).
     down: Vec<(i32, DVec2)>,
+    gesture: Gesture,
+    /// Where the first pointer went down, and whether it has moved beyond a tap since.
+    press: DVec2,
+    moved: bool,
+    /// The last tap on empty space: time (ms) and position (physical px).
+    last_tap: Option<(f64, DVec2)>,
+}
+
+impl Default for Pointers {
+    fn default() -> Self {
+        Self {
+            down: Vec::new(),
+            gesture: Gesture::Idle,
+            press: DVec2::ZERO,
+            moved: false,
+            last_tap: None,
+        }
+    }
 }
 
 /// The event position in physical pixels of the canvas's content box (inside its border).
@@ -25,6 +69,36 @@ fn position(canvas: &HtmlCanvasElement, x: f64, y: f64, state: &AppState) -> DVe
     let left = rect.left() + f64::from(canvas.client_left());
     let top = rect.top() + f64::from(canvas.client_top());
     DVec2::new(x - left, y - top) * state.size.pixel_ratio
+}
+
+fn event_position(canvas: &HtmlCanvasElement, e: &PointerEvent, state: &AppState) -> DVec2 {
+    position(
+        canvas,
+        f64::from(e.client_x()),
+        f64::from(e.client_y()),
+        state,
+    )
+}
+
+/// The CSS cursor over `target`.
+fn cursor(target: Option<Target>, dragging: bool) -> &'static str {
+    match target {
+        None => "default",
+        Some(_) if dragging => "grabbing",
+        Some(Target::ObstacleEdge(_)) => "ew-resize",
+        Some(Target::StartHeading(_) | Target::GoalHeading(_)) => "crosshair",
+        Some(_) => "grab",
+    }
+}
+
+fn set_cursor(canvas: &HtmlCanvasElement, value: &str) {
+    let _ = canvas.style().set_property("cursor", value);
+}
+
+fn report(result: Result<(), String>) {
+    if let Err(e) = result {
+        super::panic::show_error(&e);
+    }
 }
 
 /// Registers the listeners; they live as long as the page.
@@ -45,6 +119,7 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
         st.camera
             .zoom_about(at, (-e.delta_y() * unit * WHEEL_ZOOM_PER_PX).exp());
         st.dirty = true;
+        st.notify.get_or_insert(false);
     });
     let options = web_sys::AddEventListenerOptions::new();
     options.set_passive(false);
@@ -57,12 +132,64 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
 
     let (c, s, p) = (canvas.clone(), state.clone(), pointers.clone());
     let down = Closure::<dyn FnMut(PointerEvent)>::new(move |e: PointerEvent| {
-        let st = s.borrow();
-        let at = position(&c, f64::from(e.client_x()), f64::from(e.client_y()), &st);
+        // Only the main button edits; other buttons are left to the browser.
+        if e.pointer_type() == "mouse" && e.button() != 0 {
+            return;
+        }
+        // (The page focuses the canvas for the keys, without scrolling: see www/ui.js.)
+        e.prevent_default();
         let _ = c.set_pointer_capture(e.pointer_id());
+        let mut st = s.borrow_mut();
+        let at = event_position(&c, &e, &st);
         let mut ptrs = p.borrow_mut();
         ptrs.down.retain(|(id, _)| *id != e.pointer_id());
         ptrs.down.push((e.pointer_id(), at));
+        if ptrs.down.len() >= 2 {
+            // A second finger turns any gesture into a pinch; a drag so far is kept.
+            st.end_drag(true);
+            ptrs.gesture = Gesture::Pinch;
+            return;
+        }
+        ptrs.press = at;
+        ptrs.moved = false;
+        let world = st.camera.screen_to_world(at);
+        let m = st.metres_per_css_px();
+        match edit::hit(&st.scenario, world, m, slop_px(&e.pointer_type())) {
+            Some(target) => {
+                st.begin_drag(target, world);
+                st.options.hover = Some(target);
+                ptrs.gesture = Gesture::Drag;
+                set_cursor(&c, cursor(Some(target), true));
+            }
+            None => {
+                let now = now_ms();
+                let double = ptrs.last_tap.is_some_and(|(t, q)| {
+                    now - t <= DOUBLE_TAP_MS
+                        && q.distance(at) <= DOUBLE_TAP_PX * st.size.pixel_ratio
+                });
+                if double {
+                    ptrs.last_tap = None;
+                    ptrs.gesture = Gesture::Idle;
+                    let radius = edit::round_to(NEW_OBSTACLE_PX * m, edit::quantum(m));
+                    let margin = st.default_margin;
+                    let q = edit::quantum(m);
+                    let centre = DVec2::new(edit::round_to(world.x, q), edit::round_to(world.y, q));
+                    let mut added = None;
+                    report(
+                        st.edit(|sc| {
+                            added = edit::ops::add_obstacle(sc, centre, radius, margin);
+                            added.is_some()
+                        })
+                        .map(|_| ()),
+                    );
+                    if let Some(i) = added {
+                        st.options.selected = Some(Target::Obstacle(i));
+                    }
+                } else {
+                    ptrs.gesture = Gesture::Pan;
+                }
+            }
+        }
     });
     canvas.add_event_listener_with_callback("pointerdown", down.as_ref().unchecked_ref())?;
     down.forget();
@@ -70,36 +197,98 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
     let (c, s, p) = (canvas.clone(), state.clone(), pointers.clone());
     let moved = Closure::<dyn FnMut(PointerEvent)>::new(move |e: PointerEvent| {
         let mut ptrs = p.borrow_mut();
+        let mut st = s.borrow_mut();
+        let at = event_position(&c, &e, &st);
         let Some(i) = ptrs.down.iter().position(|(id, _)| *id == e.pointer_id()) else {
+            // No button down: hover shows what a drag would take.
+            let world = st.camera.screen_to_world(at);
+            let m = st.metres_per_css_px();
+            let hover = edit::hit(&st.scenario, world, m, slop_px(&e.pointer_type()));
+            if hover != st.options.hover {
+                st.options.hover = hover;
+                st.dirty = true;
+                st.notify.get_or_insert(false);
+                set_cursor(&c, cursor(hover, false));
+            }
             return;
         };
-        let mut st = s.borrow_mut();
-        let at = position(&c, f64::from(e.client_x()), f64::from(e.client_y()), &st);
         let before = ptrs.down[i].1;
-        if ptrs.down.len() >= 2 {
-            // Pinch: zoom by the change in finger distance about their midpoint.
-            let other = ptrs.down[if i == 0 { 1 } else { 0 }].1;
-            let (d0, d1) = ((before - other).length(), (at - other).length());
-            if d0 > 1.0 {
-                st.camera.zoom_about((at + other) / 2.0, d1 / d0);
-            }
-            st.camera.pan_by_screen((at - before) / 2.0);
-        } else {
-            st.camera.pan_by_screen(at - before);
-        }
         ptrs.down[i].1 = at;
-        st.dirty = true;
+        if at.distance(ptrs.press) > TAP_SLOP_PX * st.size.pixel_ratio {
+            ptrs.moved = true;
+        }
+        match ptrs.gesture {
+            Gesture::Drag => {
+                let world = st.camera.screen_to_world(at);
+                report(st.drag_to(world));
+            }
+            Gesture::Pinch if ptrs.down.len() >= 2 => {
+                // Zoom by the change in finger distance about their midpoint.
+                let other = ptrs.down[if i == 0 { 1 } else { 0 }].1;
+                let (d0, d1) = ((before - other).length(), (at - other).length());
+                if d0 > 1.0 {
+                    st.camera.zoom_about((at + other) / 2.0, d1 / d0);
+                }
+                st.camera.pan_by_screen((at - before) / 2.0);
+                st.dirty = true;
+                st.notify.get_or_insert(false);
+            }
+            Gesture::Pan => {
+                st.camera.pan_by_screen(at - before);
+                st.dirty = true;
+                st.notify.get_or_insert(false);
+            }
+            _ => {}
+        }
     });
     canvas.add_event_listener_with_callback("pointermove", moved.as_ref().unchecked_ref())?;
     moved.forget();
 
-    let p = pointers;
-    let up = Closure::<dyn FnMut(PointerEvent)>::new(move |e: PointerEvent| {
-        p.borrow_mut().down.retain(|(id, _)| *id != e.pointer_id());
-    });
-    for name in ["pointerup", "pointercancel"] {
+    for (name, keep) in [("pointerup", true), ("pointercancel", false)] {
+        let (c, s, p) = (canvas.clone(), state.clone(), pointers.clone());
+        let up = Closure::<dyn FnMut(PointerEvent)>::new(move |e: PointerEvent| {
+            let mut ptrs = p.borrow_mut();
+            let Some(i) = ptrs.down.iter().position(|(id, _)| *id == e.pointer_id()) else {
+                return;
+            };
+            let (_, at) = ptrs.down.remove(i);
+            let mut st = s.borrow_mut();
+            match ptrs.gesture {
+                Gesture::Drag => {
+                    st.end_drag(keep);
+                    set_cursor(&c, cursor(st.options.hover, false));
+                }
+                Gesture::Pan if keep && !ptrs.moved => {
+                    // A tap on empty space: deselect, and remember it for a double tap.
+                    if st.options.selected.take().is_some() {
+                        st.dirty = true;
+                        st.notify.get_or_insert(false);
+                    }
+                    ptrs.last_tap = Some((now_ms(), at));
+                }
+                _ => {}
+            }
+            if ptrs.down.is_empty() {
+                ptrs.gesture = Gesture::Idle;
+            } else if ptrs.gesture == Gesture::Pinch && ptrs.down.len() == 1 {
+                // One finger left after a pinch pans; it does not grab.
+                ptrs.gesture = Gesture::Pan;
+                ptrs.moved = true;
+            }
+        });
         canvas.add_event_listener_with_callback(name, up.as_ref().unchecked_ref())?;
+        up.forget();
     }
-    up.forget();
+
+    let (c, s) = (canvas.clone(), state);
+    let left = Closure::<dyn FnMut(PointerEvent)>::new(move |_e: PointerEvent| {
+        let mut st = s.borrow_mut();
+        if st.drag.is_none() && st.options.hover.take().is_some() {
+            st.dirty = true;
+            set_cursor(&c, "default");
+        }
+    });
+    canvas.add_event_listener_with_callback("pointerleave", left.as_ref().unchecked_ref())?;
+    left.forget();
     Ok(())
 }

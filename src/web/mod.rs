@@ -1,10 +1,12 @@
 //! The browser app: wasm-bindgen entry points, split by concern (after egui's `eframe::web`):
-//! `gpu` opens the device, `canvas` sizes it, `input` handles pointer and wheel, `app` holds
-//! the state and draws a frame, `panic` shows errors in the page.
+//! `gpu` opens the device, `canvas` sizes it, `input` turns pointer and wheel events into edits
+//! and camera moves, `app` holds the state and draws a frame, `handle` is the `App` object the
+//! page's script calls (panel, keys, files, links), `labels` places text, `panic` shows errors.
 
 mod app;
 mod canvas;
 pub mod gpu;
+mod handle;
 mod input;
 mod labels;
 pub mod panic;
@@ -18,11 +20,7 @@ use web_sys::HtmlCanvasElement;
 use app::AppState;
 use canvas::CanvasSize;
 
-/// The running app, handed to JavaScript.
-#[wasm_bindgen]
-pub struct App {
-    state: Rc<RefCell<AppState>>,
-}
+pub use handle::App;
 
 /// Starts veer on `canvas`: opens the GPU, plans the default scenario, draws the first frame,
 /// then redraws whenever something changed (input, canvas size or pixel ratio). `backend` is
@@ -86,6 +84,17 @@ fn animate(canvas: HtmlCanvasElement, state: Rc<RefCell<AppState>>) {
                 return;
             }
         }
+        // Tell the page after the frame, with the state released (its callback reads it).
+        let notify = s
+            .notify
+            .take()
+            .and_then(|committed| s.on_change.clone().map(|f| (f, committed)));
+        drop(s);
+        if let Some((callback, committed)) = notify {
+            if let Err(e) = callback.call1(&JsValue::NULL, &JsValue::from_bool(committed)) {
+                web_sys::console::error_2(&"veer: the page's change handler failed".into(), &e);
+            }
+        }
         request_frame(again.borrow().as_ref());
     }));
     request_frame(tick.borrow().as_ref());
@@ -94,49 +103,5 @@ fn animate(canvas: HtmlCanvasElement, state: Rc<RefCell<AppState>>) {
 fn request_frame(f: Option<&Closure<dyn FnMut()>>) {
     if let (Some(w), Some(f)) = (web_sys::window(), f) {
         let _ = w.request_animation_frame(f.as_ref().unchecked_ref());
-    }
-}
-
-#[wasm_bindgen]
-impl App {
-    /// "WebGPU" or "WebGL2".
-    pub fn backend(&self) -> String {
-        self.state.borrow().gpu.backend.label().to_owned()
-    }
-
-    /// Frames presented so far.
-    pub fn frames(&self) -> u32 {
-        self.state.borrow().frames
-    }
-
-    /// What the app drew, as JSON: backend, frame count, canvas size, draw calls, the result in
-    /// words, and probe points (CSS pixel positions with the colour drawn there). End-to-end
-    /// tests compare these to the pixels.
-    #[wasm_bindgen(js_name = debugState)]
-    pub fn debug_state(&self) -> String {
-        let s = self.state.borrow();
-        let probes: Vec<_> = s
-            .probes()
-            .iter()
-            .map(|p| {
-                serde_json::json!({
-                    "name": p.name,
-                    "css": s.world_to_css(p.world).to_array(),
-                    "color": p.color.css(),
-                })
-            })
-            .collect();
-        serde_json::json!({
-            "backend": s.gpu.backend.label(),
-            "frames": s.frames,
-            "canvas_px": [s.gpu.config.width, s.gpu.config.height],
-            "pixel_ratio": s.size.pixel_ratio,
-            "background": s.theme.background.css(),
-            "draw_calls": s.scene.frame.draw_calls(),
-            "description": s.describe(),
-            "pixels_per_metre": s.camera.pixels_per_metre,
-            "probes": probes,
-        })
-        .to_string()
     }
 }

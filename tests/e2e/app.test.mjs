@@ -1,68 +1,8 @@
 // End-to-end: serve the built www/ (cargo xtask test does), open it in headless Chromium and check
 // what the page drew, pixel by pixel, on WebGPU, on the WebGL2 fallback, and with no GPU API.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
-import { chromium } from 'playwright-core';
-import { PNG } from 'pngjs';
-
-const url = process.env.VEER_URL;
-const webdriver = JSON.parse(readFileSync(process.env.VEER_WEBDRIVER_JSON ?? 'webdriver.json', 'utf8'));
-const chromeOptions = webdriver['goog:chromeOptions'];
-
-let browser;
-before(async () => {
-  assert.ok(url, 'VEER_URL must point at the served www/ (run through `cargo xtask test`)');
-  browser = await chromium.launch({
-    executablePath: chromeOptions.binary,
-    // Playwright adds its own headless flag; the rest are the flags the wasm tests use.
-    args: chromeOptions.args.filter((a) => !a.startsWith('--headless')),
-    headless: true,
-  });
-});
-after(async () => browser?.close());
-
-/** Opens the app; `init` runs in the page before any of its scripts. */
-async function open({ init, scale = 1 } = {}) {
-  const context = await browser.newContext({ viewport: { width: 900, height: 600 }, deviceScaleFactor: scale });
-  if (init) await context.addInitScript(init);
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  const wasm = [];
-  page.on('request', (r) => r.url().endsWith('.wasm') && wasm.push(new URL(r.url()).pathname));
-  await page.goto(url);
-  return { page, context, errors, wasm };
-}
-
-async function firstFrame(page) {
-  await page.waitForFunction(() => window.veer && window.veer.frames() >= 1, null, { timeout: 90_000 });
-  return JSON.parse(await page.evaluate(() => window.veer.debugState()));
-}
-
-function hex(color) {
-  const n = parseInt(color.slice(1, 7), 16);
-  return [(n >> 16) & 255, (n >> 8) & 255, n & 255];
-}
-
-/** Screenshot of the canvas's content box (no border), decoded: what the user sees. */
-async function canvasPixels(page) {
-  const clip = await page.locator('#view').evaluate((el) => {
-    const r = el.getBoundingClientRect();
-    return { x: r.left + el.clientLeft, y: r.top + el.clientTop, width: el.clientWidth, height: el.clientHeight };
-  });
-  return PNG.sync.read(await page.screenshot({ clip }));
-}
-
-function pixel(png, x, y) {
-  const i = (Math.round(y) * png.width + Math.round(x)) * 4;
-  return [png.data[i], png.data[i + 1], png.data[i + 2]];
-}
-
-function assertColor(actual, expected, what) {
-  const off = Math.max(...actual.map((c, i) => Math.abs(c - expected[i])));
-  assert.ok(off <= 3, `${what}: drew rgb(${actual}) where rgb(${expected}) was expected`);
-}
+import { open, firstFrame, hex, canvasPixels, pixel, assertColor } from './support.mjs';
 
 async function assertDrawsTheScene(page, state, scale) {
   const png = await canvasPixels(page);
@@ -153,7 +93,10 @@ test('follows a resize of the page with a new backing store and frame', async ()
     [before.canvas_px[0], before.frames],
   );
   const after = JSON.parse(await page.evaluate(() => window.veer.debugState()));
-  assert.ok(after.canvas_px[0] < before.canvas_px[0], `${before.canvas_px} → ${after.canvas_px}`);
+  // (At 640 px the panel wraps below the canvas, which then gets wider and less tall.)
+  const css = await page.locator('#view').evaluate((el) => [el.clientWidth, el.clientHeight]);
+  assert.deepEqual(after.canvas_px, css, `${before.canvas_px} → ${after.canvas_px}: the backing store follows the CSS size`);
+  assert.notDeepEqual(after.canvas_px, before.canvas_px);
   await assertDrawsTheScene(page, after, 1);
   await context.close();
 });

@@ -9,7 +9,9 @@ mod pixels;
 
 use pixels::{Image, Tolerance};
 use std::f32::consts::{FRAC_PI_2, PI, TAU};
-use veer::draw::{DiscInstance, FrameData, Glyph, GlyphInstance, StrokeInstance, StrokeShape, View};
+use veer::draw::{
+    DiscInstance, FrameData, Glyph, GlyphInstance, StrokeInstance, StrokeShape, View,
+};
 use veer::render::readback::OffscreenTarget;
 use veer::render::Renderer;
 use veer::theme::{Srgba, Theme};

@@ -1,0 +1,473 @@
+//! The `App` handle JavaScript holds: queries (panel state, debug state, timings) and the
+//! edits the page's controls and keys make. Every method that takes input returns a readable
+//! error and changes nothing on bad input.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use glam::DVec2;
+use serde_json::{json, Value};
+use wasm_bindgen::prelude::*;
+
+use super::app::AppState;
+use crate::edit::{self, ops, Target};
+use crate::scenario::Scenario;
+use crate::{presets, share, summary};
+
+/// The running app, handed to JavaScript.
+#[wasm_bindgen]
+pub struct App {
+    pub(super) state: Rc<RefCell<AppState>>,
+}
+
+fn err(e: impl std::fmt::Display) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+/// Rotation per `[`/`]` press, and with Shift (degrees).
+const ROTATE_STEP_DEG: f64 = 5.0;
+/// Arrow-key step in CSS pixels at the current zoom (×10 with Shift).
+const NUDGE_PX: f64 = 5.0;
+
+#[wasm_bindgen]
+impl App {
+    /// "WebGPU" or "WebGL2".
+    pub fn backend(&self) -> String {
+        self.state.borrow().gpu.backend.label().to_owned()
+    }
+
+    /// Frames presented so far.
+    pub fn frames(&self) -> u32 {
+        self.state.borrow().frames
+    }
+
+    /// Calls `callback(committed)` after each frame that follows a change: `committed` is true
+    /// when an edit was completed (a new undo step, a load), false while one is in progress or
+    /// for a view change.
+    #[wasm_bindgen(js_name = onChange)]
+    pub fn on_change(&self, callback: js_sys::Function) {
+        let mut s = self.state.borrow_mut();
+        s.on_change = Some(callback);
+        s.notify = Some(true);
+    }
+
+    /// What the panel shows, as JSON (see `www/ui.js`).
+    pub fn panel(&self) -> String {
+        let s = self.state.borrow();
+        let vehicles: Vec<Value> = (0..s.scenario.vehicles.len())
+            .map(|i| {
+                let plan = match (&s.plans[i], &s.plan_errors[i]) {
+                    (Some(p), _) => Ok(p),
+                    (None, Some(e)) => Err(e),
+                    (None, None) => return Value::Null,
+                };
+                let sum = summary::vehicle(&s.scenario, i, plan, s.obstacles());
+                json!({
+                    "id": sum.id,
+                    "chosen": sum.chosen,
+                    "reason": sum.reason,
+                    "paths": sum.paths.iter().map(|p| json!({
+                        "name": p.name,
+                        "word": p.word,
+                        "length": p.length,
+                        "min_clearance": finite_or_null(p.min_clearance),
+                        "chosen": p.chosen,
+                    })).collect::<Vec<_>>(),
+                    "fault": sum.fault.map(|f| json!({
+                        "message": f.message,
+                        "css": s.world_to_css(f.at).to_array(),
+                    })),
+                })
+            })
+            .collect();
+        let o = &s.options;
+        json!({
+            "revision": s.revision,
+            "backend": s.gpu.backend.label(),
+            "plan_ms": s.plan_ms,
+            "can_undo": s.history.can_undo(),
+            "can_redo": s.history.can_redo(),
+            "obstacles": s.scenario.obstacles.len(),
+            "default_margin": s.default_margin,
+            "layers": {
+                "direct": o.show_direct,
+                "left": o.show_left,
+                "right": o.show_right,
+                "construction": o.show_construction,
+            },
+            "vehicle": s.scenario.vehicles.first().map(|v| json!({
+                "id": v.id, "turn_radius": v.turn_radius, "speed": v.speed,
+            })),
+            "selected": o.selected.and_then(|t| describe_target(&s.scenario, t)),
+            "hover": o.hover.map(|t| json!({"kind": t.kind(), "index": t.index()})),
+            "vehicles": vehicles,
+            "description": s.describe(),
+        })
+        .to_string()
+    }
+
+    /// What the app drew, as JSON: backend, frame count, canvas size, draw calls, the result in
+    /// words, probe points (CSS pixel positions with the colour drawn there), and where each
+    /// object and handle is on screen. End-to-end tests compare these to the pixels and aim
+    /// their pointer moves with them.
+    #[wasm_bindgen(js_name = debugState)]
+    pub fn debug_state(&self) -> String {
+        let s = self.state.borrow();
+        let css = |p: DVec2| s.world_to_css(p).to_array();
+        let px_per_m_css = 1.0 / s.metres_per_css_px();
+        let m = s.metres_per_css_px();
+        let probes: Vec<_> = s
+            .probes()
+            .iter()
+            .map(|p| json!({"name": p.name, "css": css(p.world), "color": p.color.css()}))
+            .collect();
+        let obstacles: Vec<_> = s
+            .scenario
+            .obstacles
+            .iter()
+            .map(|o| {
+                json!({
+                    "id": o.id,
+                    "css": css(o.center()),
+                    "radius_css": o.radius * px_per_m_css,
+                    "safety_css": o.safety_radius() * px_per_m_css,
+                })
+            })
+            .collect();
+        let poses: Vec<_> = s
+            .scenario
+            .vehicles
+            .iter()
+            .map(|v| {
+                let (a, b) = (v.start.to_pose(), v.goal.to_pose());
+                json!({
+                    "id": v.id,
+                    "start": css(a.position),
+                    "goal": css(b.position),
+                    "start_handle": css(edit::heading_handle(a, m)),
+                    "goal_handle": css(edit::heading_handle(b, m)),
+                })
+            })
+            .collect();
+        json!({
+            "backend": s.gpu.backend.label(),
+            "frames": s.frames,
+            "revision": s.revision,
+            "canvas_px": [s.gpu.config.width, s.gpu.config.height],
+            "pixel_ratio": s.size.pixel_ratio,
+            "background": s.theme.background.css(),
+            "draw_calls": s.scene.frame.draw_calls(),
+            "description": s.describe(),
+            "pixels_per_metre": s.camera.pixels_per_metre,
+            "probes": probes,
+            "obstacles": obstacles,
+            "vehicles": poses,
+            "chosen": s.plans.iter().map(|p| p.as_ref().and_then(|p| p.chosen.as_ref().ok()).map(|c| chosen_name(*c))).collect::<Vec<_>>(),
+            "candidates": s.plans.iter().map(|p| p.as_ref().map_or(0, |p| p.candidates.len())).collect::<Vec<_>>(),
+            "colors": {
+                "left": s.theme.left_path.css(),
+                "right": s.theme.right_path.css(),
+                "direct": s.theme.direct_path.css(),
+                "chosen_direct": s.theme.chosen_direct.css(),
+                "highlight": s.theme.highlight.css(),
+            },
+        })
+        .to_string()
+    }
+
+    /// CSS pixel position (from the canvas's content-box corner) of world point (`x`, `y`) m.
+    #[wasm_bindgen(js_name = worldToCss)]
+    pub fn world_to_css(&self, x: f64, y: f64) -> Vec<f64> {
+        self.state
+            .borrow()
+            .world_to_css(DVec2::new(x, y))
+            .to_array()
+            .to_vec()
+    }
+
+    /// The scenario as JSON, in the CLI's format (for export).
+    #[wasm_bindgen(js_name = scenarioJson)]
+    pub fn scenario_json(&self) -> String {
+        self.state.borrow().scenario.to_json()
+    }
+
+    /// The scene as a URL fragment (`v1.` + base64url of the JSON), without the `#`.
+    pub fn link(&self) -> String {
+        share::encode(&self.state.borrow().scenario)
+    }
+
+    /// Replaces the scene with a scenario file's text (an undo step); on error nothing changes.
+    #[wasm_bindgen(js_name = loadScenario)]
+    pub fn load_scenario(&self, text: &str) -> Result<(), JsError> {
+        let scenario = share::import(text).map_err(err)?;
+        self.load(scenario)
+    }
+
+    /// Replaces the scene with the one in a link's fragment; on error nothing changes.
+    #[wasm_bindgen(js_name = loadLink)]
+    pub fn load_link(&self, fragment: &str) -> Result<(), JsError> {
+        let scenario = share::decode(fragment).map_err(err)?;
+        self.load(scenario)
+    }
+
+    /// Replaces the scene with a preset (`presets()` lists them); `seed` for the random ones.
+    #[wasm_bindgen(js_name = loadPreset)]
+    pub fn load_preset(&self, id: &str, seed: u32) -> Result<(), JsError> {
+        let scenario = presets::preset(id, u64::from(seed)).map_err(err)?;
+        self.load(scenario)
+    }
+
+    /// A busy sky of `count` obstacles (benchmarks).
+    #[wasm_bindgen(js_name = loadBusySky)]
+    pub fn load_busy_sky(&self, seed: u32, count: u32) -> Result<(), JsError> {
+        self.load(presets::busy_sky(u64::from(seed), count as usize))
+    }
+
+    /// The presets as JSON: `[{id, title, description}]`.
+    pub fn presets(&self) -> String {
+        Value::Array(
+            presets::PRESETS
+                .iter()
+                .map(|p| json!({"id": p.id, "title": p.title, "description": p.description}))
+                .collect(),
+        )
+        .to_string()
+    }
+
+    /// Undoes the last edit; false when there is none.
+    pub fn undo(&self) -> Result<bool, JsError> {
+        self.state.borrow_mut().step_history(true).map_err(err)
+    }
+
+    /// Redoes the last undone edit; false when there is none.
+    pub fn redo(&self) -> Result<bool, JsError> {
+        self.state.borrow_mut().step_history(false).map_err(err)
+    }
+
+    /// Selects the next object in Tab order (the previous with `back`); false past the end (the
+    /// selection is cleared, so that Tab can move on).
+    #[wasm_bindgen(js_name = selectNext)]
+    pub fn select_next(&self, back: bool) -> bool {
+        let mut s = self.state.borrow_mut();
+        let next = ops::cycle(&s.scenario, s.options.selected, back);
+        s.options.selected = next;
+        s.dirty = true;
+        s.notify.get_or_insert(false);
+        next.is_some()
+    }
+
+    /// Whether something is selected (the keys that edit it are only taken then).
+    #[wasm_bindgen(js_name = hasSelection)]
+    pub fn has_selection(&self) -> bool {
+        self.state.borrow().options.selected.is_some()
+    }
+
+    /// Selects nothing.
+    #[wasm_bindgen(js_name = clearSelection)]
+    pub fn clear_selection(&self) {
+        let mut s = self.state.borrow_mut();
+        s.options.selected = None;
+        s.dirty = true;
+        s.notify.get_or_insert(false);
+    }
+
+    /// Moves the selection one step in screen direction (`dx`, `dy`: −1, 0 or 1; `dy` = 1 is
+    /// up); `fast` moves ten steps.
+    pub fn nudge(&self, dx: f64, dy: f64, fast: bool) -> Result<bool, JsError> {
+        let mut s = self.state.borrow_mut();
+        let Some(t) = s.options.selected else {
+            return Ok(false);
+        };
+        let step = edit::quantum(NUDGE_PX * s.metres_per_css_px()) * if fast { 10.0 } else { 1.0 };
+        let delta = DVec2::new(dx.clamp(-1.0, 1.0), dy.clamp(-1.0, 1.0)) * step;
+        s.edit(|sc| ops::move_by(sc, t, delta)).map_err(err)
+    }
+
+    /// Rotates the selected pose by `steps` × 5° counter-clockwise (negative: clockwise).
+    #[wasm_bindgen(js_name = rotateSelected)]
+    pub fn rotate_selected(&self, steps: f64) -> Result<bool, JsError> {
+        let mut s = self.state.borrow_mut();
+        let Some(t) = s.options.selected else {
+            return Ok(false);
+        };
+        s.edit(|sc| ops::rotate(sc, t, steps * ROTATE_STEP_DEG))
+            .map_err(err)
+    }
+
+    /// Grows (`grow`) or shrinks the selected obstacle by 10 % (a pose: its turn radius).
+    #[wasm_bindgen(js_name = resizeSelected)]
+    pub fn resize_selected(&self, grow: bool) -> Result<bool, JsError> {
+        let mut s = self.state.borrow_mut();
+        let Some(t) = s.options.selected else {
+            return Ok(false);
+        };
+        let factor = if grow { 1.1 } else { 1.0 / 1.1 };
+        s.edit(|sc| ops::resize(sc, t, factor)).map_err(err)
+    }
+
+    /// Deletes the selected obstacle.
+    #[wasm_bindgen(js_name = deleteSelected)]
+    pub fn delete_selected(&self) -> Result<bool, JsError> {
+        let mut s = self.state.borrow_mut();
+        let Some(t) = s.options.selected else {
+            return Ok(false);
+        };
+        let deleted = s.edit(|sc| ops::delete(sc, t)).map_err(err)?;
+        if deleted {
+            s.options.selected = None;
+        }
+        Ok(deleted)
+    }
+
+    /// Adds an obstacle at the centre of the view and selects it.
+    #[wasm_bindgen(js_name = addObstacle)]
+    pub fn add_obstacle(&self) -> Result<bool, JsError> {
+        let mut s = self.state.borrow_mut();
+        let m = s.metres_per_css_px();
+        let q = edit::quantum(m);
+        let c = s.camera.center;
+        let c = DVec2::new(edit::round_to(c.x, q), edit::round_to(c.y, q));
+        let radius = edit::round_to(24.0 * m, q);
+        let margin = s.default_margin;
+        let mut added = None;
+        let changed = s
+            .edit(|sc| {
+                added = ops::add_obstacle(sc, c, radius, margin);
+                added.is_some()
+            })
+            .map_err(err)?;
+        if let Some(i) = added {
+            s.options.selected = Some(Target::Obstacle(i));
+        }
+        Ok(changed)
+    }
+
+    /// Sets a number from the panel: `"turn_radius"` or `"speed"` of the selected vehicle (the
+    /// first when none), `"margin"` or `"radius"` of the selected obstacle, `"all_margins"` for
+    /// every obstacle and new ones. Refused values leave the scene unchanged.
+    pub fn set(&self, param: &str, value: f64) -> Result<bool, JsError> {
+        let mut s = self.state.borrow_mut();
+        let vehicle = match s.options.selected {
+            Some(Target::Start(i) | Target::Goal(i)) => i,
+            _ => 0,
+        };
+        let obstacle = match s.options.selected {
+            Some(Target::Obstacle(i)) => Some(i),
+            _ => None,
+        };
+        let need_obstacle = || JsError::new("select an obstacle first");
+        let p = match param {
+            "turn_radius" => ops::Param::TurnRadius(vehicle),
+            "speed" => ops::Param::Speed(vehicle),
+            "margin" => ops::Param::Margin(obstacle.ok_or_else(need_obstacle)?),
+            "radius" => ops::Param::Radius(obstacle.ok_or_else(need_obstacle)?),
+            "all_margins" => ops::Param::AllMargins,
+            other => return Err(JsError::new(&format!("unknown parameter {other:?}"))),
+        };
+        let mut error = None;
+        let changed = s
+            .edit(|sc| match ops::set(sc, p, value) {
+                Ok(changed) => changed,
+                Err(e) => {
+                    error = Some(e);
+                    false
+                }
+            })
+            .map_err(err)?;
+        if let Some(e) = error {
+            return Err(err(e));
+        }
+        if p == ops::Param::AllMargins {
+            s.default_margin = value;
+        }
+        Ok(changed)
+    }
+
+    /// Shows or hides a layer: `"direct"`, `"left"`, `"right"` or `"construction"`.
+    #[wasm_bindgen(js_name = setLayer)]
+    pub fn set_layer(&self, name: &str, on: bool) -> Result<(), JsError> {
+        let mut s = self.state.borrow_mut();
+        let o = &mut s.options;
+        let flag = match name {
+            "direct" => &mut o.show_direct,
+            "left" => &mut o.show_left,
+            "right" => &mut o.show_right,
+            "construction" => &mut o.show_construction,
+            other => return Err(JsError::new(&format!("unknown layer {other:?}"))),
+        };
+        *flag = on;
+        s.dirty = true;
+        s.notify.get_or_insert(false);
+        Ok(())
+    }
+
+    /// Aims the camera at the whole scene.
+    pub fn fit(&self) {
+        let mut s = self.state.borrow_mut();
+        s.fit();
+        s.notify.get_or_insert(false);
+    }
+
+    /// Recent replan and frame CPU times in ms, as JSON `{replan_ms: [...], frame_ms: [...]}`.
+    pub fn timings(&self) -> String {
+        let s = self.state.borrow();
+        json!({"replan_ms": s.timings.replan_ms, "frame_ms": s.timings.frame_ms}).to_string()
+    }
+
+    /// Forgets the recorded timings.
+    #[wasm_bindgen(js_name = clearTimings)]
+    pub fn clear_timings(&self) {
+        let mut s = self.state.borrow_mut();
+        s.timings.replan_ms.clear();
+        s.timings.frame_ms.clear();
+    }
+}
+
+impl App {
+    fn load(&self, scenario: Scenario) -> Result<(), JsError> {
+        let mut s = self.state.borrow_mut();
+        s.end_drag(true);
+        s.set_scenario(scenario, true).map_err(err)?;
+        s.options.selected = None;
+        s.fit();
+        Ok(())
+    }
+}
+
+fn finite_or_null(x: f64) -> Value {
+    if x.is_finite() {
+        json!(x)
+    } else {
+        Value::Null
+    }
+}
+
+fn chosen_name(c: crate::avoid::Chosen) -> &'static str {
+    match c {
+        crate::avoid::Chosen::Direct => "direct",
+        crate::avoid::Chosen::Left => "left",
+        crate::avoid::Chosen::Right => "right",
+    }
+}
+
+/// The selected object's editable values.
+fn describe_target(s: &Scenario, t: Target) -> Option<Value> {
+    Some(match t.object() {
+        Target::Obstacle(i) => {
+            let o = s.obstacles.get(i)?;
+            json!({"kind": "obstacle", "index": i, "id": o.id, "x": o.x, "y": o.y,
+                   "radius": o.radius, "margin": o.margin})
+        }
+        Target::Start(i) | Target::Goal(i) => {
+            let v = s.vehicles.get(i)?;
+            let (kind, p) = if matches!(t.object(), Target::Start(_)) {
+                ("start", v.start)
+            } else {
+                ("goal", v.goal)
+            };
+            json!({"kind": kind, "index": i, "id": v.id, "x": p.x, "y": p.y, "heading": p.heading,
+                   "turn_radius": v.turn_radius, "speed": v.speed})
+        }
+        _ => return None,
+    })
+}

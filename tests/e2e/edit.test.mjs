@@ -1,0 +1,277 @@
+// End-to-end editing (issue 6): drag obstacles, edges, poses and headings, add and delete, undo
+// and redo, links, files, touch and keyboard, each checked on the app's state and its pixels.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { open, firstFrame, nextFrame, contentBox, canvasPixels, countColor } from './support.mjs';
+
+/** The formats' example with its obstacle moved clear of the direct path (at y = 130). */
+const CLEAR = {
+  vehicles: [{ id: 'uav1', start: { x: 0, y: 0, heading: 0 }, goal: { x: 400, y: 100, heading: 90 }, turn_radius: 50, speed: 20 }],
+  obstacles: [{ id: 'o1', x: 200, y: 130, radius: 30, margin: 10 }],
+};
+
+const scene = (page) => page.evaluate(() => JSON.parse(window.veer.scenarioJson()));
+const panel = (page) => page.evaluate(() => JSON.parse(window.veer.panel()));
+
+async function start(options) {
+  const opened = await open(options);
+  await firstFrame(opened.page);
+  return opened;
+}
+
+async function load(page, scenario) {
+  await page.evaluate((s) => window.veer.loadScenario(JSON.stringify(s)), scenario);
+  return nextFrame(page);
+}
+
+/** Page CSS position of world point (x, y). */
+async function at(page, x, y) {
+  const box = await contentBox(page);
+  const [cx, cy] = await page.evaluate(([a, b]) => window.veer.worldToCss(a, b), [x, y]);
+  return [box.x + cx, box.y + cy];
+}
+
+async function pageXY(page, css) {
+  const box = await contentBox(page);
+  return [box.x + css[0], box.y + css[1]];
+}
+
+async function drag(page, from, to, steps = 12) {
+  await page.mouse.move(...from);
+  await page.mouse.down();
+  await page.mouse.move(...to, { steps });
+  await page.mouse.up();
+  return nextFrame(page);
+}
+
+test('dragging an obstacle onto the path detours round it, and across it flips the side', async () => {
+  const { page, context, errors } = await start();
+  let state = await load(page, CLEAR);
+  assert.deepEqual(state.chosen, ['direct']);
+  assert.deepEqual(state.candidates, [0]);
+
+  state = await drag(page, await at(page, 200, 130), await at(page, 200, 40));
+  assert.equal(state.chosen[0], 'right', 'o1 at (200, 40): the right detour is shorter');
+  assert.equal(state.candidates[0], 2, 'both candidates are planned');
+  const s1 = await scene(page);
+  assert.ok(Math.abs(s1.obstacles[0].y - 40) < 1 && Math.abs(s1.obstacles[0].x - 200) < 1, JSON.stringify(s1.obstacles[0]));
+  // Both trajectories are drawn, each in its colour.
+  let png = await canvasPixels(page);
+  assert.ok(countColor(png, state.colors.left) > 150, 'the left trajectory is drawn');
+  assert.ok(countColor(png, state.colors.right) > 150, 'the right trajectory is drawn');
+  const chosen = state.probes.find((p) => p.name === 'chosen');
+  assert.equal(chosen.color, state.colors.right);
+
+  state = await drag(page, await at(page, 200, 40), await at(page, 200, 5));
+  assert.equal(state.chosen[0], 'left', 'o1 at (200, 5): the side flips');
+  png = await canvasPixels(page);
+  assert.ok(countColor(png, state.colors.left) > 150 && countColor(png, state.colors.right) > 150);
+  assert.equal((await panel(page)).vehicles[0].chosen, 'left');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('dragging the safety-circle edge resizes the margin; a heading knob rotates the pose', async () => {
+  const { page, context } = await start();
+  let state = await load(page, CLEAR);
+  const o = state.obstacles[0];
+  // Grab the ring on its right side and pull it 20 px outwards.
+  const from = await pageXY(page, [o.css[0] + o.safety_css, o.css[1]]);
+  state = await drag(page, from, [from[0] + 20, from[1]]);
+  const margin = (await scene(page)).obstacles[0].margin;
+  const mPerPx = 1 / (state.pixels_per_metre / state.pixel_ratio);
+  assert.ok(Math.abs(margin - (10 + 20 * mPerPx)) < 2 * mPerPx, `margin ${margin}`);
+  assert.equal((await scene(page)).obstacles[0].radius, 30, 'the radius stays');
+  assert.equal((await panel(page)).selected.margin, margin, 'the panel shows the selection');
+
+  // The goal's heading knob (heading 90°: above the goal) dragged to its right → heading 0°.
+  const v = state.vehicles[0];
+  const knob = await pageXY(page, v.goal_handle);
+  const goal = await pageXY(page, v.goal);
+  await drag(page, knob, [goal[0] + 40, goal[1]]);
+  const heading = (await scene(page)).vehicles[0].goal.heading;
+  assert.ok(heading < 1 || heading > 359, `heading ${heading}`);
+  await context.close();
+});
+
+test('double-click adds an obstacle, Delete removes it, and undo/redo restore the exact scenes', async () => {
+  const { page, context } = await start();
+  await load(page, CLEAR);
+  const before = await page.evaluate(() => window.veer.scenarioJson());
+  const p = await at(page, 300, -60);
+  await page.mouse.dblclick(...p);
+  await nextFrame(page);
+  const added = await scene(page);
+  assert.equal(added.obstacles.length, 2);
+  assert.equal(added.obstacles[1].id, 'o2');
+  assert.equal((await panel(page)).selected.id, 'o2', 'the new obstacle is selected');
+  const afterAdd = await page.evaluate(() => window.veer.scenarioJson());
+  await page.keyboard.press('Delete');
+  await nextFrame(page);
+  assert.equal((await scene(page)).obstacles.length, 1);
+  const afterDelete = await page.evaluate(() => window.veer.scenarioJson());
+
+  await page.keyboard.press('Control+z');
+  await nextFrame(page);
+  assert.equal(await page.evaluate(() => window.veer.scenarioJson()), afterAdd);
+  await page.keyboard.press('Control+z');
+  await nextFrame(page);
+  assert.equal(await page.evaluate(() => window.veer.scenarioJson()), before);
+  await page.keyboard.press('Control+Shift+z');
+  await nextFrame(page);
+  assert.equal(await page.evaluate(() => window.veer.scenarioJson()), afterAdd);
+  await page.keyboard.press('Control+y');
+  await nextFrame(page);
+  assert.equal(await page.evaluate(() => window.veer.scenarioJson()), afterDelete);
+  // The buttons do the same.
+  await page.click('#undo');
+  await nextFrame(page);
+  assert.equal(await page.evaluate(() => window.veer.scenarioJson()), afterAdd);
+  await page.click('#redo');
+  await nextFrame(page);
+  assert.equal(await page.evaluate(() => window.veer.scenarioJson()), afterDelete);
+  await context.close();
+});
+
+test('a shared link reloads to the identical scene, and a reload keeps the scene', async () => {
+  const { page, context } = await start();
+  await load(page, CLEAR);
+  await drag(page, await at(page, 200, 130), await at(page, 183.3, 47.7));
+  const edited = await page.evaluate(() => window.veer.scenarioJson());
+  const link = await page.evaluate(() => location.hash);
+  assert.match(link, /^#v1\.[A-Za-z0-9_-]+$/);
+  assert.equal(link.slice(1), await page.evaluate(() => window.veer.link()));
+
+  // A fresh browser profile (no saved scene) opening the link.
+  const other = await open({ path: link });
+  await firstFrame(other.page);
+  assert.equal(await other.page.evaluate(() => window.veer.scenarioJson()), edited);
+  await other.context.close();
+
+  // The same profile reloading without the fragment gets its saved scene back.
+  const again = await open({ context, path: '' });
+  await firstFrame(again.page);
+  assert.equal(await again.page.evaluate(() => window.veer.scenarioJson()), edited);
+  await context.close();
+});
+
+test('a tampered link or a broken file shows why and changes nothing', async () => {
+  const { page, context } = await start();
+  await load(page, CLEAR);
+  const before = await page.evaluate(() => window.veer.scenarioJson());
+  for (const [name, text, pattern] of [
+    ['broken.json', '{"vehicles": [', /could not be opened: .*EOF|could not be opened: .*line/],
+    ['field.json', JSON.stringify({ ...CLEAR, extra: 1 }), /unknown field `extra`/],
+    ['negative.json', JSON.stringify({ ...CLEAR, vehicles: [{ ...CLEAR.vehicles[0], turn_radius: -5 }] }), /vehicles\[0\]\.turn_radius/],
+    ['huge.json', ' '.repeat(1_000_001), /limit is 1000000/],
+  ]) {
+    await page.setInputFiles('#import', { name, mimeType: 'application/json', buffer: Buffer.from(text) });
+    await page.waitForFunction((n) => document.getElementById('file-status').textContent.includes(n), name);
+    const status = await page.locator('#file-status').textContent();
+    assert.match(status, pattern, status);
+    assert.match(status, /unchanged/);
+    assert.equal(await page.evaluate(() => window.veer.scenarioJson()), before, `${name} changed the scene`);
+  }
+  // A good file is taken.
+  const good = { ...CLEAR, obstacles: [{ ...CLEAR.obstacles[0], x: 123 }] };
+  await page.setInputFiles('#import', { name: 'good.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(good)) });
+  await page.waitForFunction(() => document.getElementById('file-status').textContent.startsWith('Opened'));
+  assert.equal((await scene(page)).obstacles[0].x, 123);
+  await context.close();
+
+  // A tampered link: the page opens with its default scene and says why.
+  const bad = await open({ path: '#v1.eyJ2ZWhpY2xlcyI6' });
+  await firstFrame(bad.page);
+  assert.match(await bad.page.locator('#file-status').textContent(), /link's scene could not be opened/);
+  assert.equal((await bad.page.evaluate(() => JSON.parse(window.veer.scenarioJson()))).obstacles[0].id, 'o1');
+  await bad.context.close();
+});
+
+test('a touch drag moves an obstacle', async () => {
+  const { page, context } = await start({ hasTouch: true });
+  await load(page, CLEAR);
+  const cdp = await context.newCDPSession(page);
+  const [x0, y0] = await at(page, 200, 130);
+  const [x1, y1] = await at(page, 200, 40);
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: x0, y: y0 }] });
+  for (let i = 1; i <= 10; i += 1) {
+    const t = i / 10;
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: x0 + (x1 - x0) * t, y: y0 + (y1 - y0) * t }] });
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  const state = await nextFrame(page);
+  const o = (await scene(page)).obstacles[0];
+  assert.ok(Math.abs(o.y - 40) < 2, `o1 at (${o.x}, ${o.y})`);
+  assert.notEqual(state.chosen[0], 'direct');
+  await context.close();
+});
+
+test('keyboard only: Tab selects, arrows move, +/- resize, [ ] rotate, Delete and undo', async () => {
+  const { page, context } = await start();
+  await load(page, CLEAR);
+  await page.focus('#view');
+  await page.keyboard.press('Tab');
+  assert.equal((await panel(page)).selected.kind, 'start');
+  await page.keyboard.press('[');
+  assert.equal((await scene(page)).vehicles[0].start.heading, 5);
+  await page.keyboard.press('Shift+]');
+  assert.equal((await scene(page)).vehicles[0].start.heading, 350);
+  await page.keyboard.press('Tab');
+  await page.keyboard.press('Tab');
+  assert.equal((await panel(page)).selected.id, 'o1');
+  const y0 = (await scene(page)).obstacles[0].y;
+  for (let i = 0; i < 3; i += 1) await page.keyboard.press('ArrowDown');
+  await page.keyboard.press('Shift+ArrowDown');
+  const moved = (await scene(page)).obstacles[0];
+  assert.ok(moved.y < y0, `y ${y0} → ${moved.y}`);
+  assert.equal(moved.x, 200);
+  await page.keyboard.press('+');
+  assert.ok(Math.abs((await scene(page)).obstacles[0].radius - 33) < 1e-9);
+  await page.keyboard.press('-');
+  assert.ok(Math.abs((await scene(page)).obstacles[0].radius - 30) < 1e-9);
+  await page.keyboard.press('Delete');
+  assert.equal((await scene(page)).obstacles.length, 0);
+  await page.keyboard.press('Control+z');
+  assert.equal((await scene(page)).obstacles.length, 1);
+  // Past the last object Tab leaves the canvas.
+  await page.focus('#view');
+  await page.evaluate(() => window.veer.clearSelection());
+  for (let i = 0; i < 3; i += 1) await page.keyboard.press('Tab');
+  await page.keyboard.press('Tab');
+  assert.notEqual(await page.evaluate(() => document.activeElement.id), 'view');
+  // '?' lists the keys.
+  await page.keyboard.press('?');
+  assert.equal(await page.locator('#keys').isVisible(), true);
+  await context.close();
+});
+
+test('the panel sets parameters, refuses bad values and names the fault in the page', async () => {
+  const { page, context } = await start();
+  await load(page, CLEAR);
+  await page.fill('#turn-radius', '80');
+  await page.press('#turn-radius', 'Enter');
+  await nextFrame(page);
+  assert.equal((await scene(page)).vehicles[0].turn_radius, 80);
+  const before = await page.evaluate(() => window.veer.scenarioJson());
+  await page.fill('#turn-radius', '-3');
+  await page.press('#turn-radius', 'Enter');
+  assert.match(await page.locator('#input-error').textContent(), /turn_radius: must be greater than 0/);
+  assert.equal(await page.evaluate(() => window.veer.scenarioJson()), before);
+  await page.uncheck('#show-left');
+  assert.equal((await panel(page)).layers.left, false);
+  // An obstacle over the goal: the fault is said next to the goal.
+  await load(page, { ...CLEAR, obstacles: [{ ...CLEAR.obstacles[0], x: 400, y: 90 }] });
+  const fault = page.locator('#fault');
+  await fault.waitFor({ state: 'visible' });
+  assert.match(await fault.textContent(), /goal is inside the safety circle of obstacle o1/);
+  assert.match(await page.locator('#errors').textContent(), /goal is inside/);
+  const box = await fault.boundingBox();
+  const goal = await at(page, 400, 100);
+  assert.ok(Math.hypot(box.x - goal[0], box.y - goal[1]) < 40, `fault label at ${box.x},${box.y}; goal at ${goal}`);
+  // Presets load.
+  await page.selectOption('#preset', 'ring');
+  await page.click('#load-preset');
+  await nextFrame(page);
+  assert.equal((await panel(page)).vehicles[0].chosen, null);
+  await context.close();
+});

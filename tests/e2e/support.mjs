@@ -1,0 +1,87 @@
+// Shared by the end-to-end tests: one headless Chromium per test file, opening the served app,
+// waiting for frames, reading the canvas's pixels and the app's exposed state.
+import { before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
+
+export const url = process.env.VEER_URL;
+const webdriver = JSON.parse(readFileSync(process.env.VEER_WEBDRIVER_JSON ?? 'webdriver.json', 'utf8'));
+const chromeOptions = webdriver['goog:chromeOptions'];
+
+let browser;
+before(async () => {
+  assert.ok(url, 'VEER_URL must point at the served www/ (run through `cargo xtask test`)');
+  browser = await chromium.launch({
+    executablePath: chromeOptions.binary,
+    // Playwright adds its own headless flag; the rest are the flags the wasm tests use.
+    args: chromeOptions.args.filter((a) => !a.startsWith('--headless')),
+    headless: true,
+  });
+});
+after(async () => browser?.close());
+
+/** Opens the app (at `url` + `path`); `init` runs in the page before any of its scripts. */
+export async function open({ init, scale = 1, path = '', hasTouch = false, context: given } = {}) {
+  const context = given ?? (await browser.newContext({ viewport: { width: 900, height: 600 }, deviceScaleFactor: scale, hasTouch }));
+  if (init) await context.addInitScript(init);
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  const wasm = [];
+  page.on('request', (r) => r.url().endsWith('.wasm') && wasm.push(new URL(r.url()).pathname));
+  await page.goto(url + path);
+  return { page, context, errors, wasm };
+}
+
+export async function firstFrame(page) {
+  await page.waitForFunction(() => window.veer && window.veer.frames() >= 1, null, { timeout: 90_000 });
+  return JSON.parse(await page.evaluate(() => window.veer.debugState()));
+}
+
+/** Waits until the app has had a frame since now (it draws only after a change) and returns
+ * its debug state. */
+export async function nextFrame(page) {
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  return JSON.parse(await page.evaluate(() => window.veer.debugState()));
+}
+
+export function hex(color) {
+  const n = parseInt(color.slice(1, 7), 16);
+  return [(n >> 16) & 255, (n >> 8) & 255, n & 255];
+}
+
+/** The canvas's content box (inside its border) in page CSS pixels. */
+export async function contentBox(page) {
+  return page.locator('#view').evaluate((el) => {
+    const r = el.getBoundingClientRect();
+    return { x: r.left + el.clientLeft, y: r.top + el.clientTop, width: el.clientWidth, height: el.clientHeight };
+  });
+}
+
+/** Screenshot of the canvas's content box (no border), decoded: what the user sees. */
+export async function canvasPixels(page) {
+  const clip = await contentBox(page);
+  return PNG.sync.read(await page.screenshot({ clip }));
+}
+
+export function pixel(png, x, y) {
+  const i = (Math.round(y) * png.width + Math.round(x)) * 4;
+  return [png.data[i], png.data[i + 1], png.data[i + 2]];
+}
+
+export function assertColor(actual, expected, what) {
+  const off = Math.max(...actual.map((c, i) => Math.abs(c - expected[i])));
+  assert.ok(off <= 3, `${what}: drew rgb(${actual}) where rgb(${expected}) was expected`);
+}
+
+/** How many pixels of `png` are within 3 levels of `color`. */
+export function countColor(png, color) {
+  const [r, g, b] = hex(color);
+  let n = 0;
+  for (let i = 0; i < png.data.length; i += 4) {
+    if (Math.abs(png.data[i] - r) <= 3 && Math.abs(png.data[i + 1] - g) <= 3 && Math.abs(png.data[i + 2] - b) <= 3) n += 1;
+  }
+  return n;
+}

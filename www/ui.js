@@ -1,0 +1,291 @@
+// The page around the canvas: the panel (results and controls), keys, undo/redo, presets,
+// links, files and local storage. Everything that edits goes through the wasm `App`, which
+// validates it: a refused value or file shows a message here and changes nothing.
+
+const STORAGE_KEY = 'veer.scenario.v1';
+const MAX_FILE_BYTES = 1_000_000;
+
+const $ = (id) => document.getElementById(id);
+
+function message(e) {
+  return e instanceof Error ? e.message : String(e);
+}
+
+function fmt(x, digits = 1) {
+  return x === null || x === undefined ? '∞' : Number(x).toFixed(digits);
+}
+
+/** Is the key going to a form control (which keeps its own keys)? */
+function typing(target) {
+  return target instanceof HTMLElement &&
+    (target.isContentEditable || ['INPUT', 'SELECT', 'TEXTAREA'].includes(target.tagName));
+}
+
+export function attach(app) {
+  const canvas = $('view');
+  const colors = JSON.parse(app.debugState()).colors;
+  const swatch = { direct: colors.direct, left: colors.left, right: colors.right };
+
+  // --- the scene to open with: a link wins, then what was saved, then the default ---
+  let opening = null;
+  if (location.hash.length > 1) {
+    try {
+      app.loadLink(location.hash);
+    } catch (e) {
+      opening = `The link's scene could not be opened: ${message(e)}`;
+    }
+  } else {
+    const saved = localStorage.getItem(STORAGE_KEY);
+    if (saved) {
+      try {
+        app.loadLink(saved);
+      } catch {
+        localStorage.removeItem(STORAGE_KEY);
+      }
+    }
+  }
+
+  // --- presets ---
+  const presetSelect = $('preset');
+  for (const p of JSON.parse(app.presets())) {
+    const option = document.createElement('option');
+    option.value = p.id;
+    option.textContent = p.title;
+    option.title = p.description;
+    presetSelect.append(option);
+  }
+
+  // --- the panel, refreshed after every frame that follows a change ---
+  function setStatus(el, text) {
+    el.textContent = text ?? '';
+  }
+
+  function setInput(input, value) {
+    // Leave a field alone while the user is typing in it.
+    if (document.activeElement !== input) input.value = value ?? '';
+  }
+
+  function placeFault(fault) {
+    const el = $('fault');
+    if (!fault) {
+      el.hidden = true;
+      return;
+    }
+    el.textContent = fault.message;
+    el.hidden = false;
+    const x = canvas.offsetLeft + canvas.clientLeft + fault.css[0];
+    const y = canvas.offsetTop + canvas.clientTop + fault.css[1];
+    el.style.transform = `translate(${Math.round(x + 12)}px, ${Math.round(y + 12)}px)`;
+  }
+
+  function refresh(committed) {
+    const p = JSON.parse(app.panel());
+    const many = p.vehicles.length > 1;
+    const reasons = [];
+    const errors = [];
+    const rows = [];
+    let fault = null;
+    for (const v of p.vehicles) {
+      if (!v) continue;
+      reasons.push(many ? `${v.id}: ${v.reason}` : v.reason);
+      if (!v.chosen) errors.push(v.reason);
+      if (v.fault && !fault) fault = v.fault;
+      for (const path of v.paths) {
+        const tr = document.createElement('tr');
+        if (path.chosen) tr.className = 'chosen';
+        tr.dataset.path = path.name;
+        const name = document.createElement('td');
+        const sw = document.createElement('span');
+        sw.className = 'swatch';
+        sw.style.background = swatch[path.name];
+        name.append(sw, `${many ? `${v.id} ` : ''}${path.name}${path.chosen ? ' (chosen)' : ''}`);
+        const word = document.createElement('td');
+        word.textContent = path.word;
+        const length = document.createElement('td');
+        length.textContent = `${fmt(path.length)} m`;
+        const clearance = document.createElement('td');
+        clearance.textContent = path.min_clearance === null ? '—' : `${fmt(path.min_clearance)} m`;
+        tr.append(name, word, length, clearance);
+        rows.push(tr);
+      }
+    }
+    setStatus($('reason'), reasons.join(' '));
+    $('paths').tBodies[0].replaceChildren(...rows);
+    setStatus($('errors'), errors.join(' '));
+    placeFault(fault);
+    setStatus($('plan-time'), `planned in ${fmt(p.plan_ms, 2)} ms`);
+    setStatus($('backend'), p.backend);
+    $('undo').disabled = !p.can_undo;
+    $('redo').disabled = !p.can_redo;
+    if (p.vehicle) {
+      setInput($('turn-radius'), p.vehicle.turn_radius);
+      setInput($('speed'), p.vehicle.speed ?? '');
+    }
+    setInput($('all-margins'), p.default_margin);
+    const sel = p.selected;
+    const isObstacle = sel?.kind === 'obstacle';
+    $('selection').disabled = !isObstacle;
+    $('delete').disabled = !isObstacle;
+    $('selection-legend').textContent = sel
+      ? sel.kind === 'obstacle'
+        ? `Obstacle ${sel.id}`
+        : `${sel.id} ${sel.kind} (${fmt(sel.x)}, ${fmt(sel.y)}) heading ${fmt(sel.heading)}°`
+      : 'Nothing selected';
+    setInput($('radius'), isObstacle ? sel.radius : '');
+    setInput($('margin'), isObstacle ? sel.margin : '');
+    for (const layer of ['direct', 'left', 'right', 'construction']) {
+      $(`show-${layer}`).checked = p.layers[layer];
+    }
+    if (committed) save();
+  }
+
+  /** The scene into the URL (shareable) and local storage (survives a reload). */
+  function save() {
+    const link = app.link();
+    try {
+      history.replaceState(null, '', `#${link}`);
+    } catch (e) {
+      console.warn(`veer: the link could not be updated: ${message(e)}`);
+    }
+    try {
+      localStorage.setItem(STORAGE_KEY, link);
+    } catch (e) {
+      console.warn(`veer: the scene could not be saved: ${message(e)}`);
+    }
+  }
+
+  // --- controls ---
+  const inputError = $('input-error');
+  function attempt(f) {
+    try {
+      f();
+      setStatus(inputError, '');
+    } catch (e) {
+      setStatus(inputError, message(e));
+      refresh(false);
+    }
+  }
+
+  for (const [id, param] of [
+    ['turn-radius', 'turn_radius'],
+    ['speed', 'speed'],
+    ['all-margins', 'all_margins'],
+    ['radius', 'radius'],
+    ['margin', 'margin'],
+  ]) {
+    $(id).addEventListener('change', (e) => {
+      const text = e.target.value.trim();
+      const value = text === '' ? NaN : Number(text);
+      attempt(() => app.set(param, value));
+    });
+  }
+  for (const layer of ['direct', 'left', 'right', 'construction']) {
+    $(`show-${layer}`).addEventListener('change', (e) => app.setLayer(layer, e.target.checked));
+  }
+  $('undo').addEventListener('click', () => attempt(() => app.undo()));
+  $('redo').addEventListener('click', () => attempt(() => app.redo()));
+  $('add').addEventListener('click', () => attempt(() => app.addObstacle()));
+  $('delete').addEventListener('click', () => attempt(() => app.deleteSelected()));
+  $('fit').addEventListener('click', () => app.fit());
+  $('load-preset').addEventListener('click', () =>
+    attempt(() => app.loadPreset(presetSelect.value, Math.max(0, Math.floor(Number($('seed').value) || 0)))));
+
+  // --- files ---
+  const fileStatus = $('file-status');
+  $('export').addEventListener('click', () => {
+    const blob = new Blob([app.scenarioJson()], { type: 'application/json' });
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = 'veer-scenario.json';
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+  });
+
+  async function importFile(file) {
+    if (!file) return;
+    if (file.size > MAX_FILE_BYTES) {
+      setStatus(fileStatus, `${file.name} is ${file.size} bytes; the limit is ${MAX_FILE_BYTES}. The scene is unchanged.`);
+      return;
+    }
+    try {
+      app.loadScenario(await file.text());
+      setStatus(fileStatus, `Opened ${file.name}.`);
+    } catch (e) {
+      setStatus(fileStatus, `${file.name} could not be opened: ${message(e)}. The scene is unchanged.`);
+    }
+  }
+  $('import').addEventListener('change', async (e) => {
+    await importFile(e.target.files[0]);
+    e.target.value = '';
+  });
+  document.addEventListener('dragover', (e) => {
+    if (!e.dataTransfer?.types.includes('Files')) return;
+    e.preventDefault();
+    document.body.classList.add('dragover');
+  });
+  document.addEventListener('dragleave', (e) => {
+    if (e.target === document.documentElement || e.relatedTarget === null) document.body.classList.remove('dragover');
+  });
+  document.addEventListener('drop', (e) => {
+    if (!e.dataTransfer?.files.length) return;
+    e.preventDefault();
+    document.body.classList.remove('dragover');
+    importFile(e.dataTransfer.files[0]);
+  });
+  $('copy-link').addEventListener('click', async () => {
+    save();
+    try {
+      await navigator.clipboard.writeText(location.href);
+      setStatus(fileStatus, 'Link copied.');
+    } catch {
+      setStatus(fileStatus, 'The link is in the address bar.');
+    }
+  });
+  window.addEventListener('hashchange', () => {
+    if (location.hash.length > 1 && location.hash.slice(1) !== app.link()) {
+      attempt(() => app.loadLink(location.hash));
+    }
+  });
+
+  // --- keys (preventDefault only for the keys handled) ---
+  // A press on the canvas gives it the keys; scrolling it into view would move what is under
+  // the pointer, so it does not scroll.
+  canvas.addEventListener('pointerdown', () => canvas.focus({ preventScroll: true }));
+  window.addEventListener('keydown', (e) => {
+    if (typing(e.target) || e.altKey) return;
+    const mod = e.ctrlKey || e.metaKey;
+    const key = e.key;
+    let handled = true;
+    if (mod && (key === 'z' || key === 'Z')) {
+      attempt(() => (e.shiftKey ? app.redo() : app.undo()));
+    } else if (mod && (key === 'y' || key === 'Y')) {
+      attempt(() => app.redo());
+    } else if (mod) {
+      handled = false;
+    } else if (key === 'Tab') {
+      // On the canvas Tab walks the objects; past the last one focus moves on.
+      handled = e.target === canvas && app.selectNext(e.shiftKey);
+    } else if (key.startsWith('Arrow') && app.hasSelection()) {
+      const [dx, dy] = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] }[key];
+      attempt(() => app.nudge(dx, dy, e.shiftKey));
+    } else if ('[]{}'.includes(key) && app.hasSelection()) {
+      const steps = (key === '[' || key === '{' ? 1 : -1) * (e.shiftKey ? 3 : 1);
+      attempt(() => app.rotateSelected(steps));
+    } else if ('+=-_'.includes(key) && app.hasSelection()) {
+      attempt(() => app.resizeSelected(key === '+' || key === '='));
+    } else if ((key === 'Delete' || key === 'Backspace') && app.hasSelection()) {
+      attempt(() => app.deleteSelected());
+    } else if (key === 'Escape') {
+      app.clearSelection();
+    } else if (key === '?') {
+      $('keys').showModal();
+    } else {
+      handled = false;
+    }
+    if (handled) e.preventDefault();
+  });
+
+  app.onChange(refresh);
+  refresh(true);
+  if (opening) setStatus(fileStatus, opening);
+}
