@@ -71,17 +71,30 @@ impl Built {
             self.raw,
             self.gz,
             self.variant.budget_gz(),
-            if self.within_budget() { "ok" } else { "OVER BUDGET" }
+            if self.within_budget() {
+                "ok"
+            } else {
+                "OVER BUDGET"
+            }
         )
     }
 }
 
 /// Builds both variants into `site/pkg/{webgpu,webgl}/` and returns their sizes.
-pub fn build_site(toolchain: &WasmToolchain, wasm_bindgen: &Path, site: &Path) -> Result<Vec<Built>> {
+pub fn build_site(
+    toolchain: &WasmToolchain,
+    wasm_bindgen: &Path,
+    site: &Path,
+) -> Result<Vec<Built>> {
     Variant::ALL
         .into_iter()
         .map(|variant| {
-            let wasm = build(toolchain, wasm_bindgen, variant, &site.join("pkg").join(variant.dir()))?;
+            let wasm = build(
+                toolchain,
+                wasm_bindgen,
+                variant,
+                &site.join("pkg").join(variant.dir()),
+            )?;
             let (raw, gz) = sizes(&wasm)?;
             Ok(Built { variant, raw, gz })
         })
@@ -97,7 +110,9 @@ pub fn build(
     out: &Path,
 ) -> Result<PathBuf> {
     let mut cargo = toolchain.release_cargo();
-    cargo.current_dir(util::root()).args(["--lib", "--package", "veer"]);
+    cargo
+        .current_dir(util::root())
+        .args(["--lib", "--package", "veer"]);
     cargo.args(["--no-default-features", "--features", variant.feature()]);
     util::run(&mut cargo)?;
     let wasm = toolchain.release_dir().join("veer.wasm");
@@ -159,12 +174,18 @@ mod tests {
 
     #[test]
     fn a_build_over_its_gzipped_budget_fails_the_check() {
-        let at = |variant: Variant, gz| Built { variant, raw: 4 * gz, gz };
+        let at = |variant: Variant, gz| Built {
+            variant,
+            raw: 4 * gz,
+            gz,
+        };
         assert!(at(Variant::WebGpuOnly, 150_000).within_budget());
         assert!(!at(Variant::WebGpuOnly, 150_001).within_budget());
         assert!(at(Variant::WebGl2Only, 800_000).within_budget());
         assert!(!at(Variant::WebGl2Only, 800_001).within_budget());
-        assert!(at(Variant::WebGpuOnly, 150_001).report().ends_with("OVER BUDGET"));
+        assert!(at(Variant::WebGpuOnly, 150_001)
+            .report()
+            .ends_with("OVER BUDGET"));
     }
 
     #[test]
