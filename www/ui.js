@@ -113,7 +113,9 @@ export function attach(app) {
     $('paths').tBodies[0].replaceChildren(...rows);
     setStatus($('errors'), errors.join(' '));
     placeFault(fault);
-    setStatus($('plan-time'), `planned in ${fmt(p.plan_ms, 2)} ms`);
+    // Over a frame's time the page stays responsive (drags plan once per frame, on the latest
+    // state) but lags: say so.
+    setStatus($('plan-time'), `planned in ${fmt(p.plan_ms, 2)} ms${p.plan_ms > 16 ? ' (slower than a frame: dragging plans once per frame)' : ''}`);
     setStatus($('backend'), p.backend);
     $('undo').disabled = !p.can_undo;
     $('redo').disabled = !p.can_redo;

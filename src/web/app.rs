@@ -57,6 +57,8 @@ pub struct AppState {
     pub default_margin: f64,
     /// The page's change handler (`App.onChange`).
     pub on_change: Option<js_sys::Function>,
+    /// A drag changed the scenario since the last plan.
+    pub replan_pending: bool,
 }
 
 /// Recent replan and frame times (ms), bounded.
@@ -120,6 +122,7 @@ impl AppState {
             timings: Timings::default(),
             default_margin: 10.0,
             on_change: None,
+            replan_pending: false,
         };
         if let Some(o) = state.scenario.obstacles.first() {
             state.default_margin = o.margin;
@@ -132,6 +135,7 @@ impl AppState {
     /// Plans every vehicle again (after any edit), timing it.
     pub fn replan(&mut self) -> Result<(), String> {
         let t0 = now_ms();
+        self.replan_pending = false;
         // Replanning follows every edit: the circle buffer is reused, as are the planner's.
         self.circles.clear();
         self.circles
@@ -234,23 +238,29 @@ impl AppState {
     /// Follows the pointer at world point `at` with the drag in progress; replans on a change.
     pub fn drag_to(&mut self, at: DVec2) -> Result<(), String> {
         let m = self.metres_per_css_px();
-        let Some((drag, before)) = &self.drag else {
+        let Some((drag, _)) = &self.drag else {
             return Ok(());
         };
-        let (drag, fallback) = (*drag, before.clone());
+        let drag = *drag;
         let snapshot = self.scenario.clone();
         if drag.update(&mut self.scenario, at, m) {
             if self.scenario.validate().is_err() {
                 self.scenario = snapshot;
                 return Ok(());
             }
-            if let Err(e) = self.replan() {
-                self.scenario = fallback;
-                self.drag = None;
-                self.replan()?;
-                return Err(e);
-            }
+            // Planned at the next frame, once for however many moves came in between: a big
+            // scene plans on the latest state only.
+            self.replan_pending = true;
+            self.dirty = true;
             self.notify.get_or_insert(false);
+        }
+        Ok(())
+    }
+
+    /// Replans if a drag moved something since the last frame (called before drawing).
+    pub fn replan_if_pending(&mut self) -> Result<(), String> {
+        if self.replan_pending {
+            self.replan()?;
         }
         Ok(())
     }

@@ -78,6 +78,9 @@ fn animate(canvas: HtmlCanvasElement, state: Rc<RefCell<AppState>>) {
             canvas.set_height(h);
             s.resize(size);
         }
+        if let Err(e) = s.replan_if_pending() {
+            panic::show_error(&e);
+        }
         if s.dirty {
             if let Err(e) = draw(&canvas, &mut s) {
                 panic::show_error(&e);

@@ -1,0 +1,79 @@
+// Browser benchmarks (printouts, not pass/fail timings: these machines are shared and noisy).
+// 1. Replan latency (issue 6): 100 scripted pointer moves dragging an obstacle over a
+//    200-obstacle scene, each followed by a replan and a frame: p50/p95 of both.
+// 2. Frame time and draw calls (issue 5) at 10, 1,000 and 10,000 obstacles: CPU time per frame
+//    (scene build, buffer fill, encoding, submit) while the view pans. Draw calls must not grow.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { open, firstFrame, nextFrame, contentBox } from './support.mjs';
+
+function percentile(values, p) {
+  const v = [...values].sort((a, b) => a - b);
+  return v[Math.min(v.length - 1, Math.floor((p / 100) * v.length))];
+}
+
+const ms = (x) => `${x.toFixed(2)} ms`;
+
+test('replan latency: 100 pointer moves over a 200-obstacle scene', async () => {
+  const { page, context, errors } = await open();
+  await firstFrame(page);
+  await page.evaluate(() => window.veer.loadBusySky(1, 200));
+  let state = await nextFrame(page);
+  const box = await contentBox(page);
+  // Grab the obstacle nearest the canvas centre and drag it round a circle.
+  const centre = [box.width / 2, box.height / 2];
+  const o = state.obstacles.reduce((a, b) =>
+    Math.hypot(a.css[0] - centre[0], a.css[1] - centre[1]) < Math.hypot(b.css[0] - centre[0], b.css[1] - centre[1]) ? a : b);
+  const [x0, y0] = [box.x + o.css[0], box.y + o.css[1]];
+  await page.mouse.move(x0, y0);
+  await page.mouse.down();
+  await page.evaluate(() => window.veer.clearTimings());
+  const frames0 = state.frames;
+  for (let i = 1; i <= 100; i += 1) {
+    const a = (i / 100) * 2 * Math.PI;
+    await page.mouse.move(x0 + 40 * Math.sin(a), y0 + 40 * (1 - Math.cos(a)));
+    await nextFrame(page);
+  }
+  await page.mouse.up();
+  state = await nextFrame(page);
+  const t = JSON.parse(await page.evaluate(() => window.veer.timings()));
+  const combined = t.replan_ms.map((r, i) => r + (t.frame_ms[i] ?? 0));
+  console.log(
+    `replan latency, 200 obstacles, ${t.replan_ms.length} replans / ${t.frame_ms.length} frames (${state.backend}): ` +
+      `replan p50 ${ms(percentile(t.replan_ms, 50))} p95 ${ms(percentile(t.replan_ms, 95))}; ` +
+      `frame p50 ${ms(percentile(t.frame_ms, 50))} p95 ${ms(percentile(t.frame_ms, 95))}; ` +
+      `replan + frame p95 ${ms(percentile(combined, 95))} (target < 16 ms)`,
+  );
+  // What the printout rests on: every move replanned and was drawn.
+  assert.ok(t.replan_ms.length >= 95, `${t.replan_ms.length} replans for 100 moves`);
+  assert.ok(state.frames - frames0 >= 95, `${state.frames - frames0} frames for 100 moves`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('frame time and draw calls at 10, 1,000 and 10,000 obstacles', async () => {
+  const { page, context } = await open();
+  await firstFrame(page);
+  const box = await contentBox(page);
+  const rows = [];
+  for (const n of [10, 1000, 10000]) {
+    await page.evaluate((count) => window.veer.loadBusySky(7, count), n);
+    let state = await nextFrame(page);
+    await page.evaluate(() => window.veer.clearTimings());
+    // Zoom in and out about the centre: a redraw each time, no replan.
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    for (let i = 0; i < 40; i += 1) {
+      await page.mouse.wheel(0, i % 2 ? 60 : -60);
+      state = await nextFrame(page);
+    }
+    const t = JSON.parse(await page.evaluate(() => window.veer.timings()));
+    rows.push({ n, frames: t.frame_ms.length, p50: percentile(t.frame_ms, 50), p95: percentile(t.frame_ms, 95), draws: state.draw_calls });
+  }
+  for (const r of rows) {
+    console.log(`frame CPU time, ${String(r.n).padStart(5)} obstacles: p50 ${ms(r.p50)} p95 ${ms(r.p95)} over ${r.frames} frames; ${r.draws} draw calls`);
+  }
+  assert.ok(rows.every((r) => r.frames >= 30), JSON.stringify(rows));
+  // Draw calls do not grow with the number of obstacles.
+  assert.ok(rows.every((r) => r.draws === rows[0].draws), `draw calls ${rows.map((r) => r.draws)}`);
+  await context.close();
+});
