@@ -287,6 +287,27 @@ export function attach(app) {
     if (handled) e.preventDefault();
   });
 
+  // --- the canvas's size: a ResizeObserver, in device pixels where the browser reports them ---
+  if (typeof ResizeObserver === 'function') {
+    const observer = new ResizeObserver((entries) => {
+      const entry = entries[entries.length - 1];
+      const css = entry.contentBoxSize?.[0];
+      if (!css) return;
+      const ratio = window.devicePixelRatio || 1;
+      // Exact device pixels where reported; where they disagree with CSS × ratio by more than
+      // rounding (Chromium's emulated pixel ratios report CSS pixels there), CSS × ratio.
+      const [w, h] = [Math.round(css.inlineSize * ratio), Math.round(css.blockSize * ratio)];
+      const device = entry.devicePixelContentBoxSize?.[0];
+      const exact = device && Math.abs(device.inlineSize - w) <= 1 && Math.abs(device.blockSize - h) <= 1;
+      app.setCanvasSize(css.inlineSize, css.blockSize, exact ? device.inlineSize : w, exact ? device.blockSize : h, ratio);
+    });
+    try {
+      observer.observe(canvas, { box: 'device-pixel-content-box' });
+    } catch {
+      observer.observe(canvas);
+    }
+  }
+
   app.onChange(refresh);
   refresh(true);
   if (opening) setStatus(fileStatus, opening);

@@ -59,6 +59,8 @@ pub struct AppState {
     pub on_change: Option<js_sys::Function>,
     /// A drag changed the scenario since the last plan.
     pub replan_pending: bool,
+    /// The canvas size the page's ResizeObserver last reported.
+    pub observed_size: Option<CanvasSize>,
 }
 
 /// Recent replan and frame times (ms), bounded.
@@ -123,6 +125,7 @@ impl AppState {
             default_margin: 10.0,
             on_change: None,
             replan_pending: false,
+            observed_size: None,
         };
         if let Some(o) = state.scenario.obstacles.first() {
             state.default_margin = o.margin;

@@ -155,6 +155,7 @@ impl App {
             "revision": s.revision,
             "canvas_px": [s.gpu.config.width, s.gpu.config.height],
             "pixel_ratio": s.size.pixel_ratio,
+            "size_from": if s.size.device_px.is_some() { "resize-observer" } else { "css" },
             "background": s.theme.background.css(),
             "draw_calls": s.scene.frame.draw_calls(),
             "description": s.describe(),
@@ -173,6 +174,23 @@ impl App {
             },
         })
         .to_string()
+    }
+
+    /// The canvas's size from the page's ResizeObserver: CSS content box, device-pixel content
+    /// box and pixel ratio. The backing store follows at the next frame; unusable numbers are
+    /// ignored (the size then keeps being read from the CSS size).
+    #[wasm_bindgen(js_name = setCanvasSize)]
+    pub fn set_canvas_size(
+        &self,
+        css_w: f64,
+        css_h: f64,
+        device_w: f64,
+        device_h: f64,
+        pixel_ratio: f64,
+    ) {
+        let size =
+            super::canvas::CanvasSize::observed([css_w, css_h], [device_w, device_h], pixel_ratio);
+        self.state.borrow_mut().observed_size = size;
     }
 
     /// CSS pixel position (from the canvas's content-box corner) of world point (`x`, `y`) m.

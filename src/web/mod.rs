@@ -71,7 +71,7 @@ fn animate(canvas: HtmlCanvasElement, state: Rc<RefCell<AppState>>) {
     let again = tick.clone();
     *tick.borrow_mut() = Some(Closure::new(move || {
         let mut s = state.borrow_mut();
-        let size = CanvasSize::read(&canvas);
+        let size = s.observed_size.unwrap_or_else(|| CanvasSize::read(&canvas));
         if size != s.size {
             let [w, h] = size.physical();
             canvas.set_width(w);

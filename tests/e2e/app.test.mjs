@@ -97,6 +97,7 @@ test('follows a resize of the page with a new backing store and frame', async ()
   const css = await page.locator('#view').evaluate((el) => [el.clientWidth, el.clientHeight]);
   assert.deepEqual(after.canvas_px, css, `${before.canvas_px} → ${after.canvas_px}: the backing store follows the CSS size`);
   assert.notDeepEqual(after.canvas_px, before.canvas_px);
+  assert.equal(after.size_from, 'resize-observer', 'the size comes from the ResizeObserver');
   await assertDrawsTheScene(page, after, 1);
   await context.close();
 });
