@@ -155,7 +155,7 @@ test('a shared link reloads to the identical scene, and a reload keeps the scene
   await context.close();
 });
 
-test('a tampered link or a broken file shows why and changes nothing', async () => {
+test('export downloads the scene; a tampered link or a broken file shows why and changes nothing', async () => {
   const { page, context } = await start();
   await load(page, CLEAR);
   const before = await page.evaluate(() => window.veer.scenarioJson());
@@ -172,6 +172,11 @@ test('a tampered link or a broken file shows why and changes nothing', async () 
     assert.match(status, /unchanged/);
     assert.equal(await page.evaluate(() => window.veer.scenarioJson()), before, `${name} changed the scene`);
   }
+  // Export downloads the scene in the CLI's format.
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export')]);
+  assert.equal(download.suggestedFilename(), 'veer-scenario.json');
+  const { readFile } = await import('node:fs/promises');
+  assert.equal(await readFile(await download.path(), 'utf8'), before);
   // A good file is taken.
   const good = { ...CLEAR, obstacles: [{ ...CLEAR.obstacles[0], x: 123 }] };
   await page.setInputFiles('#import', { name: 'good.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(good)) });
