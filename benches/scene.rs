@@ -1,14 +1,20 @@
-//! Scene building (scenario + plans → layered draw data) for 10, 1,000 and 10,000 obstacles:
-//! CPU time per frame, and the draw calls each frame needs (printed; they must not grow).
-//! Run: `cargo bench --bench scene`. Issue 5's target: 10,000 obstacles under 2 ms per frame.
+//! The CPU side of a frame for 10, 1,000 and 10,000 obstacles: scene building (scenario + plans
+//! → layered draw data) alone, and a whole frame (scene build + instance-buffer fill + command
+//! encoding, on Mesa's lavapipe when it is installed), and the draw calls each frame needs
+//! (printed; they must not grow). Run: `cargo bench --bench scene`. Issue 5's target: 10,000
+//! obstacles under 2 ms per frame. (The GPU's own work, submitted after each timed frame, is not
+//! timed: on lavapipe it runs on the same CPU.)
 
 use std::hint::black_box;
+use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use veer::avoid::{Obstacles, Planner};
 use veer::camera::Camera;
 use veer::geom::Circle;
 use veer::glam::DVec2;
+use veer::render::readback::OffscreenTarget;
+use veer::render::{headless, Renderer};
 use veer::scenario::Scenario;
 use veer::scene::{self, Options, Scene};
 use veer::theme::Theme;
@@ -80,5 +86,73 @@ fn build(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, build);
+/// Scene build + buffer fill + encoding, as the app does each frame.
+fn frame(c: &mut Criterion) {
+    let gpu = match pollster::block_on(headless::open()) {
+        Ok(gpu) => gpu,
+        Err(e) => {
+            println!(
+                "frame bench skipped: no native GPU ({e}); `cargo xtask setup` installs lavapipe"
+            );
+            return;
+        }
+    };
+    let (w, h) = (1600, 1000);
+    let target = OffscreenTarget::new(&gpu.device, w, h);
+    let mut renderer = Renderer::new(&gpu.device, OffscreenTarget::FORMAT);
+    let theme = Theme::default();
+    let camera = Camera::fit(
+        DVec2::new(-1100.0, -100.0),
+        DVec2::new(600.0, 1600.0),
+        [w, h],
+        20.0,
+    );
+    let mut group = c.benchmark_group("frame (build + buffer fill + encode)");
+    for n in [10, 1_000, 10_000] {
+        let s = scenario(n);
+        let circles: Vec<Circle> = s.obstacles.iter().map(|o| o.safety_circle()).collect();
+        let obstacles = Obstacles::new(&circles).expect("valid obstacles");
+        let v = &s.vehicles[0];
+        let plans = vec![Planner::new()
+            .plan(
+                &obstacles,
+                v.start.to_pose(),
+                v.goal.to_pose(),
+                v.turn_radius,
+            )
+            .ok()];
+        let mut out = Scene::default();
+        group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+            b.iter_custom(|iters| {
+                let mut timed = Duration::ZERO;
+                for _ in 0..iters {
+                    let t0 = Instant::now();
+                    scene::build(
+                        &mut out,
+                        black_box(&s),
+                        &plans,
+                        &camera,
+                        &theme,
+                        &Options::default(),
+                    );
+                    let commands = renderer.render(
+                        &gpu.device,
+                        &gpu.queue,
+                        &target.view,
+                        camera.view(),
+                        &out.frame,
+                    );
+                    timed += t0.elapsed();
+                    // The GPU's work, untimed: submit and wait so that frames do not pile up.
+                    gpu.queue.submit([commands]);
+                    let _ = gpu.device.poll(wgpu::PollType::wait_indefinitely());
+                }
+                timed
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, build, frame);
 criterion_main!(benches);
