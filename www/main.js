@@ -18,9 +18,16 @@ async function hasWebGpuAdapter() {
   }
 }
 
+// The two builds' files, named in full so that `cargo xtask dist` can give them hashed names.
+const BUILDS = {
+  webgpu: { js: './pkg/webgpu/veer.js', wasm: './pkg/webgpu/veer_bg.wasm' },
+  webgl: { js: './pkg/webgl/veer.js', wasm: './pkg/webgl/veer_bg.wasm' },
+};
+
 async function startBuild(build, backend) {
-  const veer = await import(`./pkg/${build}/veer.js`);
-  await veer.default();
+  const files = BUILDS[build];
+  const veer = await import(files.js);
+  await veer.default({ module_or_path: new URL(files.wasm, import.meta.url) });
   return veer.start(document.getElementById('view'), backend);
 }
 

@@ -22,8 +22,8 @@ before(async () => {
 });
 after(async () => browser?.close());
 
-/** Opens the app (at `url` + `path`); `init` runs in the page before any of its scripts. */
-export async function open({ init, scale = 1, path = '', hasTouch = false, context: given } = {}) {
+/** Opens the app (at `url` + `path`, or another base `url`); `init` runs in the page before any of its scripts. */
+export async function open({ init, scale = 1, path = '', hasTouch = false, context: given, url: base = url } = {}) {
   const context = given ?? (await browser.newContext({ viewport: { width: 900, height: 600 }, deviceScaleFactor: scale, hasTouch }));
   if (init) await context.addInitScript(init);
   const page = await context.newPage();
@@ -31,7 +31,7 @@ export async function open({ init, scale = 1, path = '', hasTouch = false, conte
   page.on('pageerror', (e) => errors.push(e.message));
   const wasm = [];
   page.on('request', (r) => r.url().endsWith('.wasm') && wasm.push(new URL(r.url()).pathname));
-  await page.goto(url + path);
+  await page.goto(base + path);
   return { page, context, errors, wasm };
 }
 

@@ -2,6 +2,7 @@
 //!
 //! Every task installs what it needs first, and only what is missing.
 
+mod dist;
 mod serve;
 mod setup;
 mod test;
@@ -27,6 +28,9 @@ enum Task {
     /// Build the web app (release; WebGPU-only and WebGPU + WebGL2 variants) into www/pkg/ and
     /// print their sizes against the budgets.
     Build,
+    /// Build the web app into dist/ for any static host: content-hashed asset names, relative
+    /// paths, a Content-Security-Policy (see README, "Deploy").
+    Dist,
     /// Build the web app and serve www/ on http://HOST:PORT.
     Serve {
         #[arg(long, default_value_t = 8080)]
@@ -43,6 +47,7 @@ fn main() {
     let result = match cli.task {
         Task::Setup => setup_all(),
         Task::Build => build(),
+        Task::Dist => dist(),
         Task::Serve { port, host } => serve(&host, port),
         Task::Test => test::run(),
     };
@@ -70,6 +75,17 @@ fn build() -> util::Result {
     println!("\nrelease wasm (after wasm-bindgen and wasm-opt -Oz):");
     for b in &built {
         println!("  {}", b.report());
+    }
+    Ok(())
+}
+
+fn dist() -> util::Result {
+    build()?;
+    let out = util::root().join("dist");
+    let files = dist::write(&util::root().join("www"), &out)?;
+    println!("\nxtask: wrote {} ({} files):", out.display(), files.len());
+    for (from, to) in &files {
+        println!("  {from:<26} → {to}");
     }
     Ok(())
 }

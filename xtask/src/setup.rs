@@ -35,15 +35,6 @@ impl WasmToolchain {
         cmd
     }
 
-    /// Where `cargo … --target wasm32` puts its artefacts.
-    pub fn target_dir(&self) -> PathBuf {
-        match self {
-            WasmToolchain::Rustup => util::target_dir(),
-            WasmToolchain::Debian { .. } => util::target_dir().join("debian"),
-        }
-        .join(WASM_TARGET)
-    }
-
     /// `cargo build --release` of the web app's wasm: std rebuilt for size with panics that
     /// trap (`.cargo/wasm-release.toml`), in a target folder of its own so that the tests'
     /// wasm builds are not rebuilt each time.

@@ -109,6 +109,9 @@ fn wasm_suite(name: &'static str, toolchain: &WasmToolchain, prefix: &str, brows
 }
 
 fn e2e_suite(site: PathBuf) -> Result<Suite> {
+    // The static site too, for its own test (served under a sub-path by the test itself).
+    let dist = util::target_dir().join("dist-test");
+    crate::dist::write(&site, &dist)?;
     let server = serve::Server::bind("127.0.0.1:0", &site)?;
     let url = format!("http://127.0.0.1:{}/", server.port());
     std::thread::spawn(move || server.run());
@@ -120,6 +123,7 @@ fn e2e_suite(site: PathBuf) -> Result<Suite> {
             .arg(root.join("tests/e2e"))
             .current_dir(&root)
             .env("VEER_URL", url)
+            .env("VEER_DIST", &dist)
             .env("VEER_WEBDRIVER_JSON", root.join("webdriver.json")),
     ))
 }

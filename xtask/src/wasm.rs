@@ -131,8 +131,10 @@ pub fn build(
     if let Some(opt) = wasm_opt() {
         util::run(
             Command::new(opt)
-                // -Oz repeated until it stops shrinking the file (~1 KB gzipped here).
-                .args(["-Oz", "--converge"])
+                // One -Oz pass: `--converge` shrinks the raw file a little more but now makes the
+                // gzipped WebGPU build 1.1 KB larger (149,050 against 147,919 B), and the
+                // download is what the budget is about.
+                .arg("-Oz")
                 // What rustc enables for wasm32 by default.
                 .args([
                     "--enable-bulk-memory",
