@@ -57,7 +57,16 @@ impl StrokeShape {
                 start_angle,
                 sweep,
             } => {
-                let at = |a: f32| [center[0] + radius * a.cos(), center[1] + radius * a.sin()];
+                let tau = std::f32::consts::TAU;
+                let (cx, cy) = (center[0], center[1]);
+                // A whole circle (every safety ring): its box, without trigonometry.
+                if sweep.abs() >= tau {
+                    return [cx - radius, cy - radius, cx + radius, cy + radius];
+                }
+                let at = |a: f32| {
+                    let (sin, cos) = a.sin_cos();
+                    [cx + radius * cos, cy + radius * sin]
+                };
                 let mut b = {
                     let (p, q) = (at(start_angle), at(start_angle + sweep));
                     [
@@ -67,13 +76,14 @@ impl StrokeShape {
                         p[1].max(q[1]),
                     ]
                 };
-                let tau = std::f32::consts::TAU;
-                for k in 0..4 {
+                // The extreme points at 0, π/2, π, 3π/2 where the arc passes them.
+                let axes = [[radius, 0.0], [0.0, radius], [-radius, 0.0], [0.0, -radius]];
+                for (k, [dx, dy]) in axes.into_iter().enumerate() {
                     let axis = k as f32 * std::f32::consts::FRAC_PI_2;
                     // Angle from the start to this axis point, in the direction of travel.
                     let along = ((axis - start_angle) * sweep.signum()).rem_euclid(tau);
-                    if sweep.abs() >= tau || along <= sweep.abs() {
-                        let p = at(axis);
+                    if along <= sweep.abs() {
+                        let p = [cx + dx, cy + dy];
                         b = [
                             b[0].min(p[0]),
                             b[1].min(p[1]),
