@@ -26,6 +26,8 @@ pub mod theme;
 pub mod camera;
 pub mod draw;
 pub mod scene;
+// SVG figures of a scene (pure: also in wasm, for the page's export).
+pub mod svg;
 
 // wgpu; native for pixel tests, WebGPU/WebGL2 in the browser.
 pub mod render;
