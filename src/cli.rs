@@ -1,4 +1,5 @@
-//! The native CLI: `veer plan SCENARIO.json|-` and `veer dubins` (batch Dubins lengths).
+//! The native CLI: `veer plan SCENARIO.json|-`, `veer svg SCENARIO.json|-` (a vector figure)
+//! and `veer dubins` (batch Dubins lengths).
 
 use std::io::{self, BufRead, BufWriter, Read, Write};
 use std::process::ExitCode;
@@ -8,6 +9,7 @@ use veer::dubins;
 use veer::geom::Pose;
 use veer::plan;
 use veer::scenario::Scenario;
+use veer::svg::{self, SvgOptions};
 
 #[derive(Parser)]
 #[command(
@@ -27,16 +29,61 @@ enum Command {
         /// The scenario file, or `-` for standard input.
         scenario: String,
     },
+    /// Plan a scenario and print an SVG figure of it (the canvas's picture, exact arcs).
+    Svg {
+        /// The scenario file, or `-` for standard input.
+        scenario: String,
+        /// Leave out the direct (Dubins) paths.
+        #[arg(long)]
+        no_direct: bool,
+        /// Leave out the left candidates.
+        #[arg(long)]
+        no_left: bool,
+        /// Leave out the right candidates.
+        #[arg(long)]
+        no_right: bool,
+        /// Show the construction: turn circles at start and goal, segment joins.
+        #[arg(long)]
+        construction: bool,
+        /// Figure width in pixels.
+        #[arg(long, default_value_t = svg::DEFAULT_SIZE_PX[0], value_parser = clap::value_parser!(u32).range(1..=MAX_SIZE_PX))]
+        width: u32,
+        /// Figure height in pixels.
+        #[arg(long, default_value_t = svg::DEFAULT_SIZE_PX[1], value_parser = clap::value_parser!(u32).range(1..=MAX_SIZE_PX))]
+        height: u32,
+    },
     /// Read lines `x0 y0 h0 x1 y1 h1 rho` (headings in degrees) from standard input and print
     /// `length word` for the shortest Dubins path of each.
     Dubins,
 }
+
+/// The largest figure side `veer svg` accepts (px).
+const MAX_SIZE_PX: i64 = 100_000;
 
 /// Runs the CLI: 0 on success, 1 on bad input (message on stderr), 2 on bad usage (clap).
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Plan { scenario } => run_plan(&scenario),
+        Command::Svg {
+            scenario,
+            no_direct,
+            no_left,
+            no_right,
+            construction,
+            width,
+            height,
+        } => {
+            let options = SvgOptions {
+                show_direct: !no_direct,
+                show_left: !no_left,
+                show_right: !no_right,
+                show_construction: construction,
+                size_px: [width, height],
+                ..SvgOptions::default()
+            };
+            run_svg(&scenario, &options)
+        }
         Command::Dubins => run_dubins(io::stdin().lock(), &mut io::stdout().lock()),
     };
     match result {
@@ -48,7 +95,9 @@ pub fn main() -> ExitCode {
     }
 }
 
-fn run_plan(source: &str) -> Result<(), String> {
+/// Reads and parses the scenario at `source` (`-`: standard input); also returns the name its
+/// errors are reported under.
+fn read_scenario(source: &str) -> Result<(Scenario, &str), String> {
     let text = if source == "-" {
         let mut s = String::new();
         io::stdin()
@@ -60,9 +109,23 @@ fn run_plan(source: &str) -> Result<(), String> {
     };
     let name = if source == "-" { "<stdin>" } else { source };
     let scenario = Scenario::from_json(&text).map_err(|e| format!("{name}: {e}"))?;
+    Ok((scenario, name))
+}
+
+fn run_plan(source: &str) -> Result<(), String> {
+    let (scenario, name) = read_scenario(source)?;
     let plan = plan::plan(&scenario).map_err(|e| format!("{name}: {e}"))?;
     println!("{}", plan.to_json());
     Ok(())
+}
+
+fn run_svg(source: &str, options: &SvgOptions) -> Result<(), String> {
+    let (scenario, name) = read_scenario(source)?;
+    let figure = svg::figure_for(&scenario, options).map_err(|e| format!("{name}: {e}"))?;
+    let mut out = io::stdout().lock();
+    out.write_all(figure.as_bytes())
+        .and_then(|()| out.flush())
+        .map_err(|e| format!("writing the figure: {e}"))
 }
 
 const FIELDS: [&str; 7] = ["x0", "y0", "h0", "x1", "y1", "h1", "rho"];
