@@ -21,7 +21,7 @@
 //! canvas at the same size. The document states the result in words in `<title>` and `<desc>`
 //! for screen readers.
 
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
 use std::fmt::Write as _;
 
 use glam::DVec2;
@@ -153,8 +153,10 @@ fn camera(scenario: &Scenario, plans: &[Option<VehicleAvoidance>], options: &Svg
     }
 }
 
-/// The box the app's "fit" shows: poses with a turn radius round them, safety circles, and the
-/// candidates' segment ends; ±100 m when there is nothing (finite) to show.
+/// The box the figure fits by default: as the app's "fit", poses with a turn radius round them
+/// and safety circles; and, so that no path leaves the figure, every point of the direct paths
+/// and the candidates (arcs included, see [`arc_extremes`]). ±100 m when there is nothing
+/// (finite) to show.
 pub fn scene_bounds(scenario: &Scenario, plans: &[Option<VehicleAvoidance>]) -> (DVec2, DVec2) {
     let mut lo = DVec2::splat(f64::INFINITY);
     let mut hi = DVec2::splat(f64::NEG_INFINITY);
@@ -171,10 +173,14 @@ pub fn scene_bounds(scenario: &Scenario, plans: &[Option<VehicleAvoidance>]) -> 
     for o in &scenario.obstacles {
         add(o.center(), o.safety_radius());
     }
-    for c in plans.iter().flatten().flat_map(|p| &p.candidates) {
-        for seg in c.path.segments() {
+    for plan in plans.iter().flatten() {
+        let paths = std::iter::once(&plan.direct).chain(plan.candidates.iter().map(|c| &c.path));
+        for seg in paths.flat_map(Path::segments) {
             add(seg.start(), 0.0);
             add(seg.end(), 0.0);
+            if let Segment::Arc(a) = seg {
+                arc_extremes(a).into_iter().for_each(|p| add(p, 0.0));
+            }
         }
     }
     if lo.is_finite() && hi.is_finite() {
@@ -182,6 +188,21 @@ pub fn scene_bounds(scenario: &Scenario, plans: &[Option<VehicleAvoidance>]) -> 
     } else {
         (DVec2::splat(-100.0), DVec2::splat(100.0))
     }
+}
+
+/// The points of its circle at angles 0, π/2, π and 3π/2 that `arc` passes: with its end
+/// points, they bound it.
+pub fn arc_extremes(arc: &Arc) -> Vec<DVec2> {
+    let circle = Circle::new(arc.center, arc.radius);
+    (0..4)
+        .map(|k| f64::from(k) * FRAC_PI_2)
+        .filter(|&axis| {
+            // Angle from the start to this axis point, in the direction of travel.
+            let along = ((axis - arc.start_angle) * arc.turn.sign()).rem_euclid(TAU);
+            arc.sweep >= TAU || along <= arc.sweep
+        })
+        .map(|axis| circle.point_at(axis))
+        .collect()
 }
 
 /// The name of a layer as `data-layer` writes it.

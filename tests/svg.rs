@@ -877,7 +877,17 @@ fn the_result_is_stated_in_words() {
 
 #[test]
 fn the_default_view_fits_the_scene_inside_a_margin() {
-    for (name, scenario) in cases() {
+    // A U-turn whose left detour swings far out round `a`, beyond its segments' end points.
+    let u_turn = Scenario::from_json(
+        r#"{"vehicles": [{"id": "u", "start": {"x": 0, "y": 0, "heading": 0},
+            "goal": {"x": 0, "y": -1, "heading": 180}, "turn_radius": 50}],
+            "obstacles": [{"id": "a", "x": 120, "y": -20, "radius": 20, "margin": 5},
+                          {"id": "b", "x": -60, "y": 60, "radius": 15, "margin": 5}]}"#,
+    )
+    .unwrap();
+    let mut all = cases();
+    all.push(("u-turn".into(), u_turn));
+    for (name, scenario) in all {
         let plans = plans(&scenario);
         let options = SvgOptions::default();
         let text = svg::figure(&scenario, &plans, &options);
@@ -891,6 +901,20 @@ fn the_default_view_fits_the_scene_inside_a_margin() {
                 p.x >= m - 1e-6 && p.x <= w - m + 1e-6 && p.y >= m - 1e-6 && p.y <= h - m + 1e-6,
                 "{name}: {corner} at {p}"
             );
+        }
+        // Every point of every path is inside the figure too.
+        let inside = |p: DVec2| {
+            p.x >= m - 1e-6 && p.x <= w - m + 1e-6 && p.y >= m - 1e-6 && p.y <= h - m + 1e-6
+        };
+        for plan in plans.iter().flatten() {
+            let paths =
+                std::iter::once(&plan.direct).chain(plan.candidates.iter().map(|c| &c.path));
+            for path in paths {
+                for pose in path.sample(0.5).unwrap() {
+                    let p = to_screen(&doc, pose.position);
+                    assert!(inside(p), "{name}: {} at {p}", pose.position);
+                }
+            }
         }
         let root = doc.root_element();
         assert_eq!(num(root, "width"), w);
