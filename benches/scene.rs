@@ -9,7 +9,7 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use veer::avoid::{Obstacles, Planner};
+use veer::avoid::{Obstacles, Planner, VehicleAvoidance};
 use veer::camera::Camera;
 use veer::geom::Circle;
 use veer::glam::DVec2;
@@ -38,28 +38,37 @@ fn scenario(n: usize) -> Scenario {
     .expect("valid scenario")
 }
 
+/// The scenario of `n` obstacles and its plan.
+fn planned(n: usize) -> (Scenario, Vec<Option<VehicleAvoidance>>) {
+    let s = scenario(n);
+    let circles: Vec<Circle> = s.obstacles.iter().map(|o| o.safety_circle()).collect();
+    let obstacles = Obstacles::new(&circles).expect("valid obstacles");
+    let v = &s.vehicles[0];
+    let plan = Planner::new().plan(
+        &obstacles,
+        v.start.to_pose(),
+        v.goal.to_pose(),
+        v.turn_radius,
+    );
+    (s, vec![plan.ok()])
+}
+
+/// A camera on the whole of `scenario`'s obstacle rows.
+fn view(size: [u32; 2]) -> Camera {
+    Camera::fit(
+        DVec2::new(-1100.0, -100.0),
+        DVec2::new(600.0, 1600.0),
+        size,
+        20.0,
+    )
+}
+
 fn build(c: &mut Criterion) {
     let mut group = c.benchmark_group("scene build");
     let theme = Theme::default();
-    let camera = Camera::fit(
-        DVec2::new(-1100.0, -100.0),
-        DVec2::new(600.0, 1600.0),
-        [1600, 1000],
-        20.0,
-    );
+    let camera = view([1600, 1000]);
     for n in [10, 1_000, 10_000] {
-        let s = scenario(n);
-        let circles: Vec<Circle> = s.obstacles.iter().map(|o| o.safety_circle()).collect();
-        let obstacles = Obstacles::new(&circles).expect("valid obstacles");
-        let v = &s.vehicles[0];
-        let plans = vec![Planner::new()
-            .plan(
-                &obstacles,
-                v.start.to_pose(),
-                v.goal.to_pose(),
-                v.turn_radius,
-            )
-            .ok()];
+        let (s, plans) = planned(n);
         let mut out = Scene::default();
         scene::build(&mut out, &s, &plans, &camera, &theme, &Options::default());
         println!(
@@ -101,26 +110,10 @@ fn frame(c: &mut Criterion) {
     let target = OffscreenTarget::new(&gpu.device, w, h);
     let mut renderer = Renderer::new(&gpu.device, OffscreenTarget::FORMAT);
     let theme = Theme::default();
-    let camera = Camera::fit(
-        DVec2::new(-1100.0, -100.0),
-        DVec2::new(600.0, 1600.0),
-        [w, h],
-        20.0,
-    );
+    let camera = view([w, h]);
     let mut group = c.benchmark_group("frame (build + buffer fill + encode)");
     for n in [10, 1_000, 10_000] {
-        let s = scenario(n);
-        let circles: Vec<Circle> = s.obstacles.iter().map(|o| o.safety_circle()).collect();
-        let obstacles = Obstacles::new(&circles).expect("valid obstacles");
-        let v = &s.vehicles[0];
-        let plans = vec![Planner::new()
-            .plan(
-                &obstacles,
-                v.start.to_pose(),
-                v.goal.to_pose(),
-                v.turn_radius,
-            )
-            .ok()];
+        let (s, plans) = planned(n);
         let mut out = Scene::default();
         group.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
             b.iter_custom(|iters| {
