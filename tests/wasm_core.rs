@@ -49,3 +49,44 @@ fn the_example_scenario_plans_in_wasm() {
     // Bad input is an error in wasm too, not a panic (a panic would abort the page).
     assert!(Scenario::from_json(r#"{"vehicles": 1e999}"#).is_err());
 }
+
+/// The web app's links are exact in wasm although its serde_json reads floats with the fast
+/// (not `float_roundtrip`) reader: every value the app writes is rounded by `edit::round_to` to
+/// a power of ten of the zoom, headings by `edit::round_heading`, and such short decimals read
+/// back bit for bit (docs/formats.md, "Scene links").
+#[wasm_bindgen_test]
+fn links_of_edited_scenes_come_back_bit_for_bit_in_wasm() {
+    use veer::edit::{quantum, round_heading, round_to};
+    use veer::share::{decode, encode};
+    /// xorshift64 (Marsaglia 2003): a deterministic walk, uniform in [0, 1).
+    struct Walk(u64);
+    impl Walk {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+        /// A coordinate up to ±10⁶ m, rounded to `q`.
+        fn coordinate(&mut self, q: f64) -> f64 {
+            let scale = 2e6 * 10f64.powf(-6.0 * self.next());
+            round_to((self.next() - 0.5) * scale, q)
+        }
+    }
+    let mut walk = Walk(0x9e37_79b9_7f4a_7c15);
+    let mut scenario = Scenario::from_json(include_str!("fixtures/scenario.json")).unwrap();
+    for _ in 0..20_000 {
+        // Zooms from 1 µm to 10 km per CSS pixel.
+        let q = quantum(10f64.powf(walk.next() * 10.0 - 6.0));
+        let (ox, oy) = (walk.coordinate(q), walk.coordinate(q));
+        let margin = round_to(walk.next() * 100.0, q);
+        let (gx, gy) = (walk.coordinate(q), walk.coordinate(q));
+        let heading = round_heading(walk.next() * 720.0 - 360.0);
+        let o = &mut scenario.obstacles[0];
+        (o.x, o.y, o.margin) = (ox, oy, margin);
+        let v = &mut scenario.vehicles[0];
+        (v.goal.x, v.goal.y, v.goal.heading) = (gx, gy, heading);
+        let back = decode(&encode(&scenario)).unwrap();
+        assert_eq!(back, scenario, "q = {q}");
+    }
+}
