@@ -2,8 +2,7 @@
 //! base64url of its compact JSON, see docs/formats.md) and the import of a scenario file's text.
 //! Both refuse oversized input before parsing and report what is wrong as a [`ShareError`].
 
-use base64::engine::general_purpose::URL_SAFE_NO_PAD;
-use base64::Engine;
+pub mod base64url;
 
 pub use crate::error::{ShareError, ShareInput};
 use crate::scenario::Scenario;
@@ -29,7 +28,7 @@ pub fn encode(scenario: &Scenario) -> String {
     let json = serde_json::to_string(scenario).unwrap_or_default();
     let mut link = String::with_capacity(LINK_VERSION_PREFIX.len() + json.len().div_ceil(3) * 4);
     link.push_str(LINK_VERSION_PREFIX);
-    URL_SAFE_NO_PAD.encode_string(json.as_bytes(), &mut link);
+    base64url::encode_into(json.as_bytes(), &mut link);
     link
 }
 
@@ -52,11 +51,9 @@ pub fn decode(fragment: &str) -> Result<Scenario, ShareError> {
             found: version.chars().take(MAX_QUOTED).collect(),
         });
     };
-    let bytes = URL_SAFE_NO_PAD
-        .decode(payload)
-        .map_err(|e| ShareError::NotBase64 {
-            reason: e.to_string(),
-        })?;
+    let bytes = base64url::decode(payload).map_err(|e| ShareError::NotBase64 {
+        reason: e.to_string(),
+    })?;
     let text = String::from_utf8(bytes).map_err(|e| ShareError::NotUtf8 {
         valid_up_to: e.utf8_error().valid_up_to(),
     })?;

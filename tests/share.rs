@@ -182,7 +182,7 @@ fn one_character_changed_is_caught() {
     assert!(matches!(err, ShareError::NotBase64 { .. }), "{err:?}");
     assert_eq!(
         err.to_string(),
-        "the link is damaged: not valid base64url (Invalid symbol 33, offset 7.)"
+        "the link is damaged: not valid base64url (invalid character '!' at offset 7)"
     );
     // A '+' or '/' (plain base64, not base64url).
     let tampered = format!("{}+{}", &link[..10], &link[11..]);
@@ -535,5 +535,21 @@ proptest! {
     fn any_text_gives_a_scene_or_an_error(text in any::<String>()) {
         let _ = decode(&text);
         let _ = import(&text);
+    }
+}
+
+proptest! {
+    /// share.rs's own base64url codec agrees with the `base64` crate's on any bytes, both ways,
+    /// and refuses what the crate refuses.
+    #[test]
+    fn the_link_codec_agrees_with_the_base64_crate(
+        bytes in proptest::collection::vec(any::<u8>(), 0..300),
+        text in "[A-Za-z0-9_+/!-]{0,12}",
+    ) {
+        let mut ours = String::new();
+        veer::share::base64url::encode_into(&bytes, &mut ours);
+        prop_assert_eq!(&ours, &URL_SAFE_NO_PAD.encode(&bytes));
+        prop_assert_eq!(veer::share::base64url::decode(&ours).ok(), Some(bytes));
+        prop_assert_eq!(veer::share::base64url::decode(&text).ok(), URL_SAFE_NO_PAD.decode(&text).ok());
     }
 }
