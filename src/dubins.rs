@@ -430,7 +430,7 @@ impl Dubins {
             psi0
         } else {
             let (d, k, l) = (line.d, line.k, line.length);
-            (l * d.y - k * d.x).atan2(l * d.x + k * d.y)
+            atan2(l * d.y - k * d.x, l * d.x + k * d.y)
         };
         [
             turn_2pi(s1 * (theta - psi0)),
@@ -485,7 +485,7 @@ impl Dubins {
         if c.middle == 0.0 {
             return [0.0, 0.0, turn_2pi(c.s * (psi1 - psi0))];
         }
-        let ang = c.d.y.atan2(c.d.x);
+        let ang = atan2(c.d.y, c.d.x);
         [
             turn_2pi(c.s * (ang - psi0) + PI - c.half),
             c.middle,
@@ -583,6 +583,83 @@ fn sin_cos(x: f64) -> (f64, f64) {
         f64::from_bits(a ^ ((q & 2) << 62)),
         f64::from_bits(b ^ ((q.wrapping_add(1) & 2) << 62)),
     )
+}
+
+/// atan2(y, x) in (−π, π] without a libm call: fdlibm's arctangent (`s_atan.c`, Sun
+/// Microsystems 1993; as in musl and Rust's libm), its polynomial (|error| < 2⁻⁵⁸·⁷ on
+/// |z| < 7/16) and its reduction of z = min/max of |x|, |y| by c = ½ or 1, but with one division
+/// (of min − c·max by max + c·min) and without its branches; the octant unfolded with the
+/// two-part π/2 and π of fdlibm's `e_atan2.c`, and the sign taken from y, as std gives it
+/// (±0, ±π). Zeros, NaN and magnitudes beyond 10³⁰⁰ (where max + c·min could overflow) go to
+/// `f64::atan2`. Within an ulp of `f64::atan2` (tested below).
+///
+/// Std's atan2 is glibc's on Linux: a call through a wrapper, then branches on the ratio that a
+/// random direction mispredicts; this one is inlined where `Dubins` needs an angle.
+#[inline(always)]
+fn atan2(y: f64, x: f64) -> f64 {
+    const AT: [f64; 11] = [
+        f64::from_bits(0x3FD5_5555_5555_550D),
+        f64::from_bits(0xBFC9_9999_9998_EBC4),
+        f64::from_bits(0x3FC2_4924_9200_83FF),
+        f64::from_bits(0xBFBC_71C6_FE23_1671),
+        f64::from_bits(0x3FB7_45CD_C54C_206E),
+        f64::from_bits(0xBFB3_B0F2_AF74_9A6D),
+        f64::from_bits(0x3FB1_0D66_A0D0_3D51),
+        f64::from_bits(0xBFAD_DE2D_52DE_FD9A),
+        f64::from_bits(0x3FA9_7B4B_2476_0DEB),
+        f64::from_bits(0xBFA2_B444_2C6A_6C2F),
+        f64::from_bits(0x3F90_AD3A_E322_DA11),
+    ];
+    // atan c for c = 0, ½, 1 (fdlibm's `atanhi`, `atanlo`), π/2 and π: a double and the rest.
+    const ATAN_C: [(f64, f64); 3] = [
+        (0.0, 0.0),
+        (
+            f64::from_bits(0x3FDD_AC67_0561_BB4F),
+            f64::from_bits(0x3C7A_2B7F_222F_65E2),
+        ),
+        (
+            f64::from_bits(0x3FE9_21FB_5444_2D18),
+            f64::from_bits(0x3C81_A626_3314_5C07),
+        ),
+    ];
+    const PIO2_HI: f64 = f64::from_bits(0x3FF9_21FB_5444_2D18);
+    const PIO2_LO: f64 = f64::from_bits(0x3C91_A626_3314_5C07);
+    const PI_HI: f64 = f64::from_bits(0x4009_21FB_5444_2D18);
+    const PI_LO: f64 = f64::from_bits(0x3CA1_A626_3314_5C07);
+    const UNFOLD: [(f64, f64, f64); 4] = [
+        (0.0, 0.0, 1.0),
+        (PI_HI, PI_LO, -1.0),
+        (PIO2_HI, PIO2_LO, -1.0),
+        (PIO2_HI, PIO2_LO, 1.0),
+    ];
+    let (ax, ay) = (x.abs(), y.abs());
+    let steep = ay > ax;
+    let lo = if steep { ax } else { ay };
+    let hi = if steep { ay } else { ax };
+    if !((hi > 0.0) & (hi < 1e300) & (lo == lo)) {
+        return y.atan2(x);
+    }
+    // z = lo/hi ∈ [0, 1], reduced as fdlibm reduces it: atan z = atan c + atan z' with
+    // z' = (z − c)/(1 + cz), c = 0 below 7/16, ½ below 11/16, else 1: |z'| < 7/16.
+    let i = usize::from(lo > 0.4375 * hi) + usize::from(lo > 0.6875 * hi);
+    let c = 0.5 * i as f64;
+    let z = (lo - c * hi) / (hi + c * lo);
+    let (base_hi, base_lo) = ATAN_C[i];
+    // Σ AT[i]·z^(2i+2), in Estrin's scheme (fdlibm's odd and even halves are a chain twice
+    // as long; the sum is a small correction, so its rounding hardly shows).
+    let u = z * z;
+    let u2 = u * u;
+    let u4 = u2 * u2;
+    let q0 = (AT[0] + AT[1] * u) + u2 * (AT[2] + AT[3] * u);
+    let q1 = (AT[4] + AT[5] * u) + u2 * (AT[6] + AT[7] * u);
+    let q2 = (AT[8] + AT[9] * u) + u2 * AT[10];
+    let s = u * ((q0 + u4 * q1) + (u4 * u4) * q2);
+    // atan(lo/hi) ∈ [0, π/4], as fdlibm's `atanhi[id] − ((x·(s1 + s2) − atanlo[id]) − x)`.
+    let r = base_hi - ((z * s - base_lo) - z);
+    // Unfold: r, π − r (x < 0), π/2 − r (steep), π/2 + r (steep, x < 0), then y's sign. From a
+    // table rather than by branches, which a random direction would mispredict.
+    let (b_hi, b_lo, sign) = UNFOLD[2 * usize::from(steep) + usize::from(x.is_sign_negative())];
+    (b_hi + (sign * r + b_lo)).copysign(y)
 }
 
 /// The unit normal to the left of heading ψ, (−sin ψ, cos ψ), as [`Pose::left`] but with
@@ -843,6 +920,70 @@ mod tests {
         // Beyond 1e5, std itself.
         assert_eq!(sin_cos(3e7), 3e7f64.sin_cos());
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
+    }
+
+    #[test]
+    fn atan2_is_within_an_ulp_of_std() {
+        let mut s = 3;
+        let mut worst: f64 = 0.0;
+        for i in 0..2_000_000 {
+            let (x, y) = match i % 4 {
+                0 => (uniform(&mut s, -1.0, 1.0), uniform(&mut s, -1.0, 1.0)),
+                // Wide range of magnitudes and ratios.
+                1 => {
+                    let e = |s: &mut u64| 10f64.powf(uniform(s, -300.0, 299.0));
+                    let sign = |s: &mut u64| {
+                        if uniform(s, 0.0, 1.0) < 0.5 {
+                            -1.0
+                        } else {
+                            1.0
+                        }
+                    };
+                    (sign(&mut s) * e(&mut s), sign(&mut s) * e(&mut s))
+                }
+                // Near the octant and reduction boundaries: |y| ≈ |x|, |y| ≈ 7/16 |x|, axes.
+                2 => {
+                    let x = uniform(&mut s, -10.0, 10.0);
+                    let k = [1.0, -1.0, 0.4375, -0.4375, 1.0 / 0.4375, 0.0, 1e-9, 1e9];
+                    let k = k[(i / 4) % k.len()];
+                    (x, x * k * (1.0 + uniform(&mut s, -1e-12, 1e-12)))
+                }
+                _ => {
+                    let a = uniform(&mut s, -TAU, TAU);
+                    (a.cos(), a.sin())
+                }
+            };
+            let (ours, std) = (atan2(y, x), y.atan2(x));
+            let ulp = std.abs().next_up() - std.abs();
+            worst = worst.max((ours - std).abs() / ulp);
+        }
+        assert!(worst <= 1.0, "{worst} ulp");
+        // Signed zeros, axes and the special values, as std.
+        for (y, x) in [
+            (0.0, 0.0),
+            (-0.0, 0.0),
+            (0.0, -0.0),
+            (-0.0, -0.0),
+            (0.0, -1.0),
+            (-0.0, -1.0),
+            (0.0, 1.0),
+            (-0.0, 1.0),
+            (1.0, 0.0),
+            (-1.0, -0.0),
+            (f64::INFINITY, f64::INFINITY),
+            (-f64::INFINITY, 1.0),
+            (1.0, -f64::INFINITY),
+            (f64::MAX, f64::MAX),
+            (1e-310, -1e-310),
+            (5e-324, 1.0),
+        ] {
+            assert_eq!(
+                atan2(y, x).to_bits(),
+                y.atan2(x).to_bits(),
+                "atan2({y}, {x})"
+            );
+        }
+        assert!(atan2(f64::NAN, 1.0).is_nan() && atan2(1.0, f64::NAN).is_nan());
     }
 
     #[test]
