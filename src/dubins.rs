@@ -188,52 +188,57 @@ pub struct Dubins {
 impl Dubins {
     /// Sets up the query; errors on non-finite input, ρ ≤ 0, or a distance so large relative
     /// to ρ that it overflows.
+    ///
+    /// Inlined on native targets (at opt-level "z" it would otherwise be a call returning the
+    /// query through memory, 2–3 % of a `shortest` query); left to the size-optimising inliner
+    /// in the wasm build.
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     pub fn new(start: Pose, goal: Pose, radius: f64) -> Result<Self, GeomError> {
-        if start.is_finite() && goal.is_finite() && radius.is_finite() && radius > 0.0 {
-            let x = (goal.position - start.position) / radius;
-            if x.is_finite() {
-                return Ok(Self {
-                    start,
-                    goal,
-                    radius,
-                    x,
-                    n0: left(start.heading),
-                    n1: left(goal.heading),
-                });
-            }
+        // Five tests rather than nine: once ρ is finite, a finite X implies finite positions
+        // (an infinite or NaN coordinate makes X infinite or NaN).
+        let x = (goal.position - start.position) / radius;
+        let finite = x.x.is_finite() & x.y.is_finite() & radius.is_finite();
+        if finite & start.heading.is_finite() & goal.heading.is_finite() & (radius > 0.0) {
+            return Ok(Self {
+                start,
+                goal,
+                radius,
+                x,
+                n0: left(start.heading),
+                n1: left(goal.heading),
+            });
         }
-        // Slow path: say what is wrong.
-        let start = start.check_finite("start")?;
-        let goal = goal.check_finite("goal")?;
+        Err(Self::invalid(start, goal, radius, x))
+    }
+
+    /// What is wrong with a query that [`Dubins::new`] refuses (out of line: it is rare).
+    #[cold]
+    fn invalid(start: Pose, goal: Pose, radius: f64, x: DVec2) -> GeomError {
+        if let Err(e) = start.check_finite("start") {
+            return e;
+        }
+        if let Err(e) = goal.check_finite("goal") {
+            return e;
+        }
         if !radius.is_finite() {
-            return Err(GeomError::NonFinite {
+            return GeomError::NonFinite {
                 name: "turn radius",
                 part: "value",
                 value: radius,
-            });
+            };
         }
         if radius <= 0.0 {
-            return Err(GeomError::NotPositive {
+            return GeomError::NotPositive {
                 name: "turn radius",
                 value: radius,
-            });
+            };
         }
-        let x = (goal.position - start.position) / radius;
-        if !x.is_finite() {
-            return Err(GeomError::NonFinite {
-                name: "distance / turn radius",
-                part: "value",
-                value: x.length(),
-            });
+        // Everything else is finite and ρ > 0, so it is X that overflowed.
+        GeomError::NonFinite {
+            name: "distance / turn radius",
+            part: "value",
+            value: x.length(),
         }
-        Ok(Self {
-            start,
-            goal,
-            radius,
-            x,
-            n0: left(start.heading),
-            n1: left(goal.heading),
-        })
     }
 
     /// The start pose.
@@ -278,11 +283,11 @@ impl Dubins {
             pick(pick((0, ub[0]), (1, ub[1])), pick((2, ub[2]), (3, ub[3]))),
             pick((4, ub[4]), (5, ub[5])),
         );
-        let mut rivals = 0;
-        for (i, &l) in lb.iter().enumerate() {
-            rivals += usize::from((i != bi) & (l <= bound));
-        }
-        if rivals == 0 && bound < f64::INFINITY {
+        // The words that may be as short as the bound, `bi` included (its lower bound is at
+        // most its upper bound), counted without a loop.
+        let u = |i: usize| usize::from(lb[i] <= bound);
+        let candidates = u(0) + u(1) + u(2) + u(3) + u(4) + u(5);
+        if candidates == 1 && bound < f64::INFINITY {
             let word = Word::ALL[bi];
             if bi < 4 {
                 // The line is the one `csc_line` gives, so this is exactly `self.word(word)`.
@@ -423,7 +428,8 @@ impl Dubins {
 
     /// The turns of a CSC word: with θ the heading of the line (∠D − atan2(k, L), computed as
     /// the angle of D rotated by −atan2(k, L)), t = mod2π(σ₁(θ − ψ₀)), q = mod2π(σ₂(ψ₁ − θ)).
-    #[inline]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    #[cfg_attr(target_arch = "wasm32", inline)]
     fn csc_angles(&self, s1: f64, s2: f64, line: CscLine) -> [f64; 3] {
         let psi0 = self.start.heading;
         let theta = if line.coincident {
@@ -555,8 +561,10 @@ fn sin_cos(x: f64) -> (f64, f64) {
     if x.abs() >= 1e5 {
         return x.sin_cos();
     }
-    // n = round(x / (π/2)); r + y = x − n·π/2 (y: what r lost to rounding).
-    let n = (x * FRAC_2_PI + TO_INT) - TO_INT;
+    // n = round(x / (π/2)), also left in the low bits of `big` (whose ulp is 1); r + y =
+    // x − n·π/2 (y: what r lost to rounding).
+    let big = x * FRAC_2_PI + TO_INT;
+    let n = big - TO_INT;
     let r0 = x - n * PIO2_1;
     let w = n * PIO2_1T;
     let r = r0 - w;
@@ -572,17 +580,15 @@ fn sin_cos(x: f64) -> (f64, f64) {
     let hz = 0.5 * z;
     let w = 1.0 - hz;
     let cos = w + (((1.0 - w) - hz) + (z * rc - r * y));
-    // Quadrant n mod 4: (sin, cos), (cos, −sin), (−sin, −cos), (−cos, sin).
-    // Selected and negated bitwise: a branch here would be mispredicted half the time.
-    let q = n as i64 as u64;
-    let swap = (q & 1).wrapping_neg();
-    let (s, c) = (sin.to_bits(), cos.to_bits());
-    let a = (s & !swap) | (c & swap);
-    let b = (c & !swap) | (s & swap);
-    (
-        f64::from_bits(a ^ ((q & 2) << 62)),
-        f64::from_bits(b ^ ((q.wrapping_add(1) & 2) << 62)),
-    )
+    // Quadrant n mod 4: (sin, cos), (cos, −sin), (−sin, −cos), (−cos, sin), by indexing and
+    // exact sign factors (a branch here would be mispredicted half the time). n mod 4 is in
+    // the low bits of `big` = 1.5·2⁵² + n (2⁵¹ is a multiple of 4; two's complement for n < 0).
+    const SIGNS: [(f64, f64); 4] = [(1.0, 1.0), (1.0, -1.0), (-1.0, -1.0), (-1.0, 1.0)];
+    let q = (big.to_bits() & 3) as usize;
+    let both = [sin, cos];
+    let swap = q & 1;
+    let (sa, sb) = SIGNS[q];
+    (sa * both[swap], sb * both[swap ^ 1])
 }
 
 /// atan2(y, x) in (−π, π] without a libm call: fdlibm's arctangent (`s_atan.c`, Sun

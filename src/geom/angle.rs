@@ -36,7 +36,10 @@ pub fn wrap_pi(x: f64) -> f64 {
 /// A turn angle reduced to [0, 2π), with values within [`LOOP_EPS`] of 2π snapped to 0.
 ///
 /// Cheap for |x| < 4π (the range the Dubins formulas produce): no division, no branches.
-#[inline]
+/// Always inlined on native targets: at opt-level "z" it would otherwise be a call, twice per
+/// Dubins query; the wasm build leaves it to the size-optimising inliner.
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+#[cfg_attr(target_arch = "wasm32", inline)]
 pub fn turn_2pi(x: f64) -> f64 {
     let mut r = x;
     if !(-2.0 * TAU..2.0 * TAU).contains(&r) {
