@@ -720,7 +720,7 @@ fn opposite_side_bounds(d: DVec2, h0: DVec2, s1: f64, delta: f64) -> ((f64, f64)
     const E: f64 = APPROX_ERR;
     let l2 = d.length_squared() - 4.0;
     // The line as `csc_line` makes it (k = σ₂ − σ₁ = −2σ₁), and its direction as
-    // `csc_angles` computes it.
+    // `csc_angles` computes it (up to rounding).
     let k = -2.0 * s1;
     let line = CscLine {
         d,
@@ -729,8 +729,10 @@ fn opposite_side_bounds(d: DVec2, h0: DVec2, s1: f64, delta: f64) -> ((f64, f64)
         coincident: false,
     };
     let l = line.length;
-    let u = DVec2::new(l * d.x + k * d.y, l * d.y - k * d.x);
-    let t = approx_angle(h0.dot(u), s1 * h0.perp_dot(u));
+    // u = l·D − k·perp(D) in the start's frame (mirrored for σ₁ = −1), where rotating D does
+    // not wait for the square root.
+    let (a, b) = (h0.dot(d), h0.perp_dot(d));
+    let t = approx_angle(l * a + k * b, s1 * (l * b - k * a));
     let q = wrap_near(t - delta);
     let edge = 1.5 * E;
     let sure = (t > edge) & (t < TAU - edge) & (q > edge) & (q < TAU - edge);
@@ -783,12 +785,19 @@ fn ccc_bounds(twin: CscLine, h0: DVec2, s: f64, delta: f64, twin_lb: f64, best: 
     }
 }
 
-/// `x` ∈ (−4π, 4π) moved into [0, 2π) by adding or subtracting 2π (no snapping).
+/// `x` ∈ (−4π, 4π) moved into [0, 2π] by adding or subtracting 2π (no snapping; a tiny
+/// negative x may give 2π itself, which the bounds treat as near 0 anyway). Selects among
+/// values computed side by side, for a short dependency chain.
 #[inline(always)]
 fn wrap_near(x: f64) -> f64 {
-    let f = |c: bool| f64::from(u8::from(c));
-    let x = x + TAU * f(x < 0.0);
-    x + TAU * (f(x < 0.0) - f(x >= TAU))
+    let up = x + TAU;
+    let up2 = if up < 0.0 { up + TAU } else { up };
+    let down = if x >= TAU { x - TAU } else { x };
+    if x < 0.0 {
+        up2
+    } else {
+        down
+    }
 }
 
 /// Whether the angle of `v` is in [0, π): the upper half-plane with the positive x axis.
@@ -813,13 +822,22 @@ fn approx_angle(x: f64, y: f64) -> f64 {
     let z4 = z2 * z2;
     let r = z
         * ((0.999_866 - 0.330_299_5 * z2) + z4 * ((0.180_141 - 0.085_133 * z2) + z4 * 0.020_835_1));
-    // Unfold the octants without branches: r ↦ π/2 − r, then π − r, then 2π − r, composed
-    // into one B + S·r whose B and S do not wait for the division.
-    let f = |c: bool| f64::from(u8::from(c));
-    let (st, xn, yn) = (f(steep), f(x < 0.0), f(y < 0.0));
-    let (s1, s2, s3) = (1.0 - 2.0 * st, 1.0 - 2.0 * xn, 1.0 - 2.0 * yn);
-    let b = yn * TAU + s3 * (xn * PI + s2 * (st * FRAC_PI_2));
-    b + (s3 * s2 * s1) * r
+    // Unfold the octants without branches: r ↦ π/2 − r (steep), then π − r (x < 0), then
+    // 2π − r (y < 0), composed into one B + S·r, from a table indexed by the three tests
+    // (the same values as composing them in floating point, with fewer instructions).
+    const OCTANTS: [(f64, f64); 8] = [
+        (0.0, 1.0),
+        (FRAC_PI_2, -1.0),
+        (PI, -1.0),
+        (PI - FRAC_PI_2, 1.0),
+        (TAU, -1.0),
+        (TAU - FRAC_PI_2, 1.0),
+        (TAU - PI, 1.0),
+        (TAU - (PI - FRAC_PI_2), -1.0),
+    ];
+    let octant = usize::from(steep) | usize::from(x < 0.0) << 1 | usize::from(y < 0.0) << 2;
+    let (b, sign) = OCTANTS[octant];
+    b + sign * r
 }
 
 /// What [`Dubins::bounds`] finds: lower and upper bounds of each word's length (units of ρ,
