@@ -4,10 +4,12 @@
 //! all 10⁴ queries, so time / 10⁴ is the time per query. Both timed loops only set up the query
 //! and take the shortest path's length: neither allocates (`to_path` is not timed).
 //!
-//! Measured on the shared 2-core VM (noisy; pairs from one run): veer/crate 1.35/2.85 ms and
-//! 1.46/2.81 ms (0.47–0.52×) in the release profile (opt-level "z"), 1.36/2.64 ms and
-//! 1.34/2.54 ms (0.52–0.53×) with `CARGO_PROFILE_BENCH_OPT_LEVEL=3`; before the bounds-first
-//! `shortest`, 0.98× and 0.82×.
+//! Measured on the shared 2-core VM (noisy; pairs from one run, the quietest of several):
+//! veer/crate 1.14/2.54 ms (0.45×) in the release profile (opt-level "z"), 1.16/2.57 ms (0.45×)
+//! with `CARGO_PROFILE_BENCH_OPT_LEVEL=3`. Before the inlined atan2 and the shorter bound
+//! chains, 1.35/2.56 ms (0.53×) and 1.32/2.57 ms (0.51×); before the bounds-first `shortest`,
+//! 0.98× and 0.82×. Instruction counts under callgrind, which do not depend on the noise: 1132
+//! against 2522 per query (0.45×; 1388 before).
 
 use std::hint::black_box;
 
