@@ -188,52 +188,57 @@ pub struct Dubins {
 impl Dubins {
     /// Sets up the query; errors on non-finite input, ρ ≤ 0, or a distance so large relative
     /// to ρ that it overflows.
+    ///
+    /// Inlined on native targets (at opt-level "z" it would otherwise be a call returning the
+    /// query through memory, 2–3 % of a `shortest` query); left to the size-optimising inliner
+    /// in the wasm build.
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     pub fn new(start: Pose, goal: Pose, radius: f64) -> Result<Self, GeomError> {
-        if start.is_finite() && goal.is_finite() && radius.is_finite() && radius > 0.0 {
-            let x = (goal.position - start.position) / radius;
-            if x.is_finite() {
-                return Ok(Self {
-                    start,
-                    goal,
-                    radius,
-                    x,
-                    n0: left(start.heading),
-                    n1: left(goal.heading),
-                });
-            }
+        // Five tests rather than nine: once ρ is finite, a finite X implies finite positions
+        // (an infinite or NaN coordinate makes X infinite or NaN).
+        let x = (goal.position - start.position) / radius;
+        let finite = x.x.is_finite() & x.y.is_finite() & radius.is_finite();
+        if finite & start.heading.is_finite() & goal.heading.is_finite() & (radius > 0.0) {
+            return Ok(Self {
+                start,
+                goal,
+                radius,
+                x,
+                n0: left(start.heading),
+                n1: left(goal.heading),
+            });
         }
-        // Slow path: say what is wrong.
-        let start = start.check_finite("start")?;
-        let goal = goal.check_finite("goal")?;
+        Err(Self::invalid(start, goal, radius, x))
+    }
+
+    /// What is wrong with a query that [`Dubins::new`] refuses (out of line: it is rare).
+    #[cold]
+    fn invalid(start: Pose, goal: Pose, radius: f64, x: DVec2) -> GeomError {
+        if let Err(e) = start.check_finite("start") {
+            return e;
+        }
+        if let Err(e) = goal.check_finite("goal") {
+            return e;
+        }
         if !radius.is_finite() {
-            return Err(GeomError::NonFinite {
+            return GeomError::NonFinite {
                 name: "turn radius",
                 part: "value",
                 value: radius,
-            });
+            };
         }
         if radius <= 0.0 {
-            return Err(GeomError::NotPositive {
+            return GeomError::NotPositive {
                 name: "turn radius",
                 value: radius,
-            });
+            };
         }
-        let x = (goal.position - start.position) / radius;
-        if !x.is_finite() {
-            return Err(GeomError::NonFinite {
-                name: "distance / turn radius",
-                part: "value",
-                value: x.length(),
-            });
+        // Everything else is finite and ρ > 0, so it is X that overflowed.
+        GeomError::NonFinite {
+            name: "distance / turn radius",
+            part: "value",
+            value: x.length(),
         }
-        Ok(Self {
-            start,
-            goal,
-            radius,
-            x,
-            n0: left(start.heading),
-            n1: left(goal.heading),
-        })
     }
 
     /// The start pose.
@@ -278,11 +283,11 @@ impl Dubins {
             pick(pick((0, ub[0]), (1, ub[1])), pick((2, ub[2]), (3, ub[3]))),
             pick((4, ub[4]), (5, ub[5])),
         );
-        let mut rivals = 0;
-        for (i, &l) in lb.iter().enumerate() {
-            rivals += usize::from((i != bi) & (l <= bound));
-        }
-        if rivals == 0 && bound < f64::INFINITY {
+        // The words that may be as short as the bound, `bi` included (its lower bound is at
+        // most its upper bound), counted without a loop.
+        let u = |i: usize| usize::from(lb[i] <= bound);
+        let candidates = u(0) + u(1) + u(2) + u(3) + u(4) + u(5);
+        if candidates == 1 && bound < f64::INFINITY {
             let word = Word::ALL[bi];
             if bi < 4 {
                 // The line is the one `csc_line` gives, so this is exactly `self.word(word)`.
@@ -423,14 +428,15 @@ impl Dubins {
 
     /// The turns of a CSC word: with θ the heading of the line (∠D − atan2(k, L), computed as
     /// the angle of D rotated by −atan2(k, L)), t = mod2π(σ₁(θ − ψ₀)), q = mod2π(σ₂(ψ₁ − θ)).
-    #[inline]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
+    #[cfg_attr(target_arch = "wasm32", inline)]
     fn csc_angles(&self, s1: f64, s2: f64, line: CscLine) -> [f64; 3] {
         let psi0 = self.start.heading;
         let theta = if line.coincident {
             psi0
         } else {
             let (d, k, l) = (line.d, line.k, line.length);
-            (l * d.y - k * d.x).atan2(l * d.x + k * d.y)
+            atan2(l * d.y - k * d.x, l * d.x + k * d.y)
         };
         [
             turn_2pi(s1 * (theta - psi0)),
@@ -485,7 +491,7 @@ impl Dubins {
         if c.middle == 0.0 {
             return [0.0, 0.0, turn_2pi(c.s * (psi1 - psi0))];
         }
-        let ang = c.d.y.atan2(c.d.x);
+        let ang = atan2(c.d.y, c.d.x);
         [
             turn_2pi(c.s * (ang - psi0) + PI - c.half),
             c.middle,
@@ -555,8 +561,10 @@ fn sin_cos(x: f64) -> (f64, f64) {
     if x.abs() >= 1e5 {
         return x.sin_cos();
     }
-    // n = round(x / (π/2)); r + y = x − n·π/2 (y: what r lost to rounding).
-    let n = (x * FRAC_2_PI + TO_INT) - TO_INT;
+    // n = round(x / (π/2)), also left in the low bits of `big` (whose ulp is 1); r + y =
+    // x − n·π/2 (y: what r lost to rounding).
+    let big = x * FRAC_2_PI + TO_INT;
+    let n = big - TO_INT;
     let r0 = x - n * PIO2_1;
     let w = n * PIO2_1T;
     let r = r0 - w;
@@ -572,17 +580,92 @@ fn sin_cos(x: f64) -> (f64, f64) {
     let hz = 0.5 * z;
     let w = 1.0 - hz;
     let cos = w + (((1.0 - w) - hz) + (z * rc - r * y));
-    // Quadrant n mod 4: (sin, cos), (cos, −sin), (−sin, −cos), (−cos, sin).
-    // Selected and negated bitwise: a branch here would be mispredicted half the time.
-    let q = n as i64 as u64;
-    let swap = (q & 1).wrapping_neg();
-    let (s, c) = (sin.to_bits(), cos.to_bits());
-    let a = (s & !swap) | (c & swap);
-    let b = (c & !swap) | (s & swap);
-    (
-        f64::from_bits(a ^ ((q & 2) << 62)),
-        f64::from_bits(b ^ ((q.wrapping_add(1) & 2) << 62)),
-    )
+    // Quadrant n mod 4: (sin, cos), (cos, −sin), (−sin, −cos), (−cos, sin), by indexing and
+    // exact sign factors (a branch here would be mispredicted half the time). n mod 4 is in
+    // the low bits of `big` = 1.5·2⁵² + n (2⁵¹ is a multiple of 4; two's complement for n < 0).
+    const SIGNS: [(f64, f64); 4] = [(1.0, 1.0), (1.0, -1.0), (-1.0, -1.0), (-1.0, 1.0)];
+    let q = (big.to_bits() & 3) as usize;
+    let both = [sin, cos];
+    let swap = q & 1;
+    let (sa, sb) = SIGNS[q];
+    (sa * both[swap], sb * both[swap ^ 1])
+}
+
+/// atan2(y, x) in (−π, π] without a libm call: fdlibm's arctangent (`s_atan.c`, Sun
+/// Microsystems 1993; as in musl and Rust's libm), its polynomial (|error| < 2⁻⁵⁸·⁷ on
+/// |z| < 7/16) and its reduction of z = min/max of |x|, |y| by c = ½ or 1, but with one division
+/// (of min − c·max by max + c·min) and without its branches; the octant unfolded with the
+/// two-part π/2 and π of fdlibm's `e_atan2.c`, and the sign taken from y, as std gives it
+/// (±0, ±π). Zeros, NaN and magnitudes beyond 10³⁰⁰ (where max + c·min could overflow) go to
+/// `f64::atan2`. Within an ulp of `f64::atan2` (tested below).
+///
+/// Std's atan2 is glibc's on Linux: a call through a wrapper, then branches on the ratio that a
+/// random direction mispredicts; this one is inlined where `Dubins` needs an angle.
+#[inline(always)]
+fn atan2(y: f64, x: f64) -> f64 {
+    const AT: [f64; 11] = [
+        f64::from_bits(0x3FD5_5555_5555_550D),
+        f64::from_bits(0xBFC9_9999_9998_EBC4),
+        f64::from_bits(0x3FC2_4924_9200_83FF),
+        f64::from_bits(0xBFBC_71C6_FE23_1671),
+        f64::from_bits(0x3FB7_45CD_C54C_206E),
+        f64::from_bits(0xBFB3_B0F2_AF74_9A6D),
+        f64::from_bits(0x3FB1_0D66_A0D0_3D51),
+        f64::from_bits(0xBFAD_DE2D_52DE_FD9A),
+        f64::from_bits(0x3FA9_7B4B_2476_0DEB),
+        f64::from_bits(0xBFA2_B444_2C6A_6C2F),
+        f64::from_bits(0x3F90_AD3A_E322_DA11),
+    ];
+    // atan c for c = 0, ½, 1 (fdlibm's `atanhi`, `atanlo`), π/2 and π: a double and the rest.
+    const ATAN_C: [(f64, f64); 3] = [
+        (0.0, 0.0),
+        (
+            f64::from_bits(0x3FDD_AC67_0561_BB4F),
+            f64::from_bits(0x3C7A_2B7F_222F_65E2),
+        ),
+        (
+            f64::from_bits(0x3FE9_21FB_5444_2D18),
+            f64::from_bits(0x3C81_A626_3314_5C07),
+        ),
+    ];
+    const PIO2_HI: f64 = f64::from_bits(0x3FF9_21FB_5444_2D18);
+    const PIO2_LO: f64 = f64::from_bits(0x3C91_A626_3314_5C07);
+    const PI_HI: f64 = f64::from_bits(0x4009_21FB_5444_2D18);
+    const PI_LO: f64 = f64::from_bits(0x3CA1_A626_3314_5C07);
+    const UNFOLD: [(f64, f64, f64); 4] = [
+        (0.0, 0.0, 1.0),
+        (PI_HI, PI_LO, -1.0),
+        (PIO2_HI, PIO2_LO, -1.0),
+        (PIO2_HI, PIO2_LO, 1.0),
+    ];
+    let (ax, ay) = (x.abs(), y.abs());
+    let steep = ay > ax;
+    let lo = if steep { ax } else { ay };
+    let hi = if steep { ay } else { ax };
+    if !((hi > 0.0) & (hi < 1e300) & (lo == lo)) {
+        return y.atan2(x);
+    }
+    // z = lo/hi ∈ [0, 1], reduced as fdlibm reduces it: atan z = atan c + atan z' with
+    // z' = (z − c)/(1 + cz), c = 0 below 7/16, ½ below 11/16, else 1: |z'| < 7/16.
+    let i = usize::from(lo > 0.4375 * hi) + usize::from(lo > 0.6875 * hi);
+    let c = 0.5 * i as f64;
+    let z = (lo - c * hi) / (hi + c * lo);
+    let (base_hi, base_lo) = ATAN_C[i];
+    // Σ AT[i]·z^(2i+2), in Estrin's scheme (fdlibm's odd and even halves are a chain twice
+    // as long; the sum is a small correction, so its rounding hardly shows).
+    let u = z * z;
+    let u2 = u * u;
+    let u4 = u2 * u2;
+    let q0 = (AT[0] + AT[1] * u) + u2 * (AT[2] + AT[3] * u);
+    let q1 = (AT[4] + AT[5] * u) + u2 * (AT[6] + AT[7] * u);
+    let q2 = (AT[8] + AT[9] * u) + u2 * AT[10];
+    let s = u * ((q0 + u4 * q1) + (u4 * u4) * q2);
+    // atan(lo/hi) ∈ [0, π/4], as fdlibm's `atanhi[id] − ((x·(s1 + s2) − atanlo[id]) − x)`.
+    let r = base_hi - ((z * s - base_lo) - z);
+    // Unfold: r, π − r (x < 0), π/2 − r (steep), π/2 + r (steep, x < 0), then y's sign. From a
+    // table rather than by branches, which a random direction would mispredict.
+    let (b_hi, b_lo, sign) = UNFOLD[2 * usize::from(steep) + usize::from(x.is_sign_negative())];
+    (b_hi + (sign * r + b_lo)).copysign(y)
 }
 
 /// The unit normal to the left of heading ψ, (−sin ψ, cos ψ), as [`Pose::left`] but with
@@ -637,7 +720,7 @@ fn opposite_side_bounds(d: DVec2, h0: DVec2, s1: f64, delta: f64) -> ((f64, f64)
     const E: f64 = APPROX_ERR;
     let l2 = d.length_squared() - 4.0;
     // The line as `csc_line` makes it (k = σ₂ − σ₁ = −2σ₁), and its direction as
-    // `csc_angles` computes it.
+    // `csc_angles` computes it (up to rounding).
     let k = -2.0 * s1;
     let line = CscLine {
         d,
@@ -646,8 +729,10 @@ fn opposite_side_bounds(d: DVec2, h0: DVec2, s1: f64, delta: f64) -> ((f64, f64)
         coincident: false,
     };
     let l = line.length;
-    let u = DVec2::new(l * d.x + k * d.y, l * d.y - k * d.x);
-    let t = approx_angle(h0.dot(u), s1 * h0.perp_dot(u));
+    // u = l·D − k·perp(D) in the start's frame (mirrored for σ₁ = −1), where rotating D does
+    // not wait for the square root.
+    let (a, b) = (h0.dot(d), h0.perp_dot(d));
+    let t = approx_angle(l * a + k * b, s1 * (l * b - k * a));
     let q = wrap_near(t - delta);
     let edge = 1.5 * E;
     let sure = (t > edge) & (t < TAU - edge) & (q > edge) & (q < TAU - edge);
@@ -700,12 +785,19 @@ fn ccc_bounds(twin: CscLine, h0: DVec2, s: f64, delta: f64, twin_lb: f64, best: 
     }
 }
 
-/// `x` ∈ (−4π, 4π) moved into [0, 2π) by adding or subtracting 2π (no snapping).
+/// `x` ∈ (−4π, 4π) moved into [0, 2π] by adding or subtracting 2π (no snapping; a tiny
+/// negative x may give 2π itself, which the bounds treat as near 0 anyway). Selects among
+/// values computed side by side, for a short dependency chain.
 #[inline(always)]
 fn wrap_near(x: f64) -> f64 {
-    let f = |c: bool| f64::from(u8::from(c));
-    let x = x + TAU * f(x < 0.0);
-    x + TAU * (f(x < 0.0) - f(x >= TAU))
+    let up = x + TAU;
+    let up2 = if up < 0.0 { up + TAU } else { up };
+    let down = if x >= TAU { x - TAU } else { x };
+    if x < 0.0 {
+        up2
+    } else {
+        down
+    }
 }
 
 /// Whether the angle of `v` is in [0, π): the upper half-plane with the positive x axis.
@@ -730,13 +822,22 @@ fn approx_angle(x: f64, y: f64) -> f64 {
     let z4 = z2 * z2;
     let r = z
         * ((0.999_866 - 0.330_299_5 * z2) + z4 * ((0.180_141 - 0.085_133 * z2) + z4 * 0.020_835_1));
-    // Unfold the octants without branches: r ↦ π/2 − r, then π − r, then 2π − r, composed
-    // into one B + S·r whose B and S do not wait for the division.
-    let f = |c: bool| f64::from(u8::from(c));
-    let (st, xn, yn) = (f(steep), f(x < 0.0), f(y < 0.0));
-    let (s1, s2, s3) = (1.0 - 2.0 * st, 1.0 - 2.0 * xn, 1.0 - 2.0 * yn);
-    let b = yn * TAU + s3 * (xn * PI + s2 * (st * FRAC_PI_2));
-    b + (s3 * s2 * s1) * r
+    // Unfold the octants without branches: r ↦ π/2 − r (steep), then π − r (x < 0), then
+    // 2π − r (y < 0), composed into one B + S·r, from a table indexed by the three tests
+    // (the same values as composing them in floating point, with fewer instructions).
+    const OCTANTS: [(f64, f64); 8] = [
+        (0.0, 1.0),
+        (FRAC_PI_2, -1.0),
+        (PI, -1.0),
+        (PI - FRAC_PI_2, 1.0),
+        (TAU, -1.0),
+        (TAU - FRAC_PI_2, 1.0),
+        (TAU - PI, 1.0),
+        (TAU - (PI - FRAC_PI_2), -1.0),
+    ];
+    let octant = usize::from(steep) | usize::from(x < 0.0) << 1 | usize::from(y < 0.0) << 2;
+    let (b, sign) = OCTANTS[octant];
+    b + sign * r
 }
 
 /// What [`Dubins::bounds`] finds: lower and upper bounds of each word's length (units of ρ,
@@ -843,6 +944,70 @@ mod tests {
         // Beyond 1e5, std itself.
         assert_eq!(sin_cos(3e7), 3e7f64.sin_cos());
         assert_eq!(sin_cos(0.0), (0.0, 1.0));
+    }
+
+    #[test]
+    fn atan2_is_within_an_ulp_of_std() {
+        let mut s = 3;
+        let mut worst: f64 = 0.0;
+        for i in 0..2_000_000 {
+            let (x, y) = match i % 4 {
+                0 => (uniform(&mut s, -1.0, 1.0), uniform(&mut s, -1.0, 1.0)),
+                // Wide range of magnitudes and ratios.
+                1 => {
+                    let e = |s: &mut u64| 10f64.powf(uniform(s, -300.0, 299.0));
+                    let sign = |s: &mut u64| {
+                        if uniform(s, 0.0, 1.0) < 0.5 {
+                            -1.0
+                        } else {
+                            1.0
+                        }
+                    };
+                    (sign(&mut s) * e(&mut s), sign(&mut s) * e(&mut s))
+                }
+                // Near the octant and reduction boundaries: |y| ≈ |x|, |y| ≈ 7/16 |x|, axes.
+                2 => {
+                    let x = uniform(&mut s, -10.0, 10.0);
+                    let k = [1.0, -1.0, 0.4375, -0.4375, 1.0 / 0.4375, 0.0, 1e-9, 1e9];
+                    let k = k[(i / 4) % k.len()];
+                    (x, x * k * (1.0 + uniform(&mut s, -1e-12, 1e-12)))
+                }
+                _ => {
+                    let a = uniform(&mut s, -TAU, TAU);
+                    (a.cos(), a.sin())
+                }
+            };
+            let (ours, std) = (atan2(y, x), y.atan2(x));
+            let ulp = std.abs().next_up() - std.abs();
+            worst = worst.max((ours - std).abs() / ulp);
+        }
+        assert!(worst <= 1.0, "{worst} ulp");
+        // Signed zeros, axes and the special values, as std.
+        for (y, x) in [
+            (0.0, 0.0),
+            (-0.0, 0.0),
+            (0.0, -0.0),
+            (-0.0, -0.0),
+            (0.0, -1.0),
+            (-0.0, -1.0),
+            (0.0, 1.0),
+            (-0.0, 1.0),
+            (1.0, 0.0),
+            (-1.0, -0.0),
+            (f64::INFINITY, f64::INFINITY),
+            (-f64::INFINITY, 1.0),
+            (1.0, -f64::INFINITY),
+            (f64::MAX, f64::MAX),
+            (1e-310, -1e-310),
+            (5e-324, 1.0),
+        ] {
+            assert_eq!(
+                atan2(y, x).to_bits(),
+                y.atan2(x).to_bits(),
+                "atan2({y}, {x})"
+            );
+        }
+        assert!(atan2(f64::NAN, 1.0).is_nan() && atan2(1.0, f64::NAN).is_nan());
     }
 
     #[test]
