@@ -4,7 +4,7 @@
 //! with the same heading (G1 continuity). Arc length s runs from 0 at the start to
 //! [`Path::length`] at the end.
 
-use std::f64::consts::FRAC_PI_2;
+use std::f64::consts::{FRAC_PI_2, TAU};
 
 use glam::DVec2;
 
@@ -270,6 +270,47 @@ impl Path {
     /// at a join, the curvature of the later segment.
     pub fn curvature_at(&self, s: f64) -> f64 {
         self.locate(s).map_or(0.0, |(seg, _, _)| seg.curvature())
+    }
+
+    /// The point of the path nearest `p`: its arc length from the start and its distance, or
+    /// `None` for an empty path or a non-finite `p`. Exact per segment: a line's foot of the
+    /// perpendicular, clamped to it; an arc's radial projection where it lies within the sweep,
+    /// else the nearer end.
+    pub fn closest(&self, p: DVec2) -> Option<(f64, f64)> {
+        if !p.is_finite() {
+            return None;
+        }
+        let mut best: Option<(f64, f64)> = None;
+        let mut s0 = 0.0;
+        for seg in &self.segments {
+            let len = seg.length();
+            let u = match seg {
+                Segment::Line(l) if len > 0.0 => ((p - l.start).dot(l.end - l.start) / len).clamp(0.0, len),
+                Segment::Line(_) => 0.0,
+                Segment::Arc(a) => {
+                    let d = p - a.center;
+                    // Angle turned from the start to p's direction, in the turn's sense.
+                    let phi = ((d.y.atan2(d.x) - a.start_angle) * a.turn.sign()).rem_euclid(TAU);
+                    if phi <= a.sweep || d == DVec2::ZERO {
+                        phi.min(a.sweep) * a.radius
+                    } else if p.distance(a.start()) <= p.distance(a.end()) {
+                        0.0
+                    } else {
+                        len
+                    }
+                }
+            };
+            let at = match seg {
+                Segment::Line(l) => l.point_at(u),
+                Segment::Arc(a) => a.pose_at(u).position,
+            };
+            let d = p.distance(at);
+            if best.is_none_or(|(_, bd)| d < bd) {
+                best = Some((s0 + u, d));
+            }
+            s0 += len;
+        }
+        best
     }
 
     /// The pose at the end.
