@@ -511,7 +511,7 @@ const EXACT_ERR: f64 = 1e-9;
 const APPROX_ERR: f64 = 2e-5;
 
 /// `x` reduced to [0, 2π), without snapping; without branches for |x| < 2π.
-#[inline(always)]
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn fast_wrap(x: f64) -> f64 {
     if x.abs() >= TAU {
         return crate::geom::angle::wrap_2pi(x);
@@ -526,7 +526,7 @@ fn fast_wrap(x: f64) -> f64 {
 }
 
 /// The smaller of two numbers (no NaN handling: `f64::min` is a libm call at opt-level "z").
-#[inline(always)]
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn min(a: f64, b: f64) -> f64 {
     if a < b {
         a
@@ -540,7 +540,7 @@ fn min(a: f64, b: f64) -> f64 {
 /// (Sun Microsystems 1993; as in musl and Rust's libm), then the quadrant chosen without
 /// branches. Within 1 ulp or so of `f64::sin_cos`, which it falls back to for |x| ≥ 10⁵ (and
 /// non-finite x, which `Dubins::new` never passes).
-#[inline(always)]
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn sin_cos(x: f64) -> (f64, f64) {
     const TO_INT: f64 = 1.5 / f64::EPSILON;
     // π/2 to 33 bits, and the rest.
@@ -601,7 +601,7 @@ fn sin_cos(x: f64) -> (f64, f64) {
 ///
 /// Std's atan2 is glibc's on Linux: a call through a wrapper, then branches on the ratio that a
 /// random direction mispredicts; this one is inlined where `Dubins` needs an angle.
-#[inline(always)]
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn atan2(y: f64, x: f64) -> f64 {
     const AT: [f64; 11] = [
         f64::from_bits(0x3FD5_5555_5555_550D),
@@ -642,7 +642,7 @@ fn atan2(y: f64, x: f64) -> f64 {
     let steep = ay > ax;
     let lo = if steep { ax } else { ay };
     let hi = if steep { ay } else { ax };
-    if !((hi > 0.0) & (hi < 1e300) & (lo == lo)) {
+    if !((hi > 0.0) & (hi < 1e300) & !lo.is_nan()) {
         return y.atan2(x);
     }
     // z = lo/hi ∈ [0, 1], reduced as fdlibm reduces it: atan z = atan c + atan z' with
@@ -670,7 +670,7 @@ fn atan2(y: f64, x: f64) -> f64 {
 
 /// The unit normal to the left of heading ψ, (−sin ψ, cos ψ), as [`Pose::left`] but with
 /// [`sin_cos`].
-#[inline(always)]
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn left(heading: f64) -> DVec2 {
     let (s, c) = sin_cos(heading);
     DVec2::new(-s, c)
@@ -678,7 +678,7 @@ fn left(heading: f64) -> DVec2 {
 
 /// Bounds of the length of LSL (σ = 1) or RSR (σ = −1), whose circles are D = X + σ(n₁ − n₀)
 /// apart, δ = mod2π(σ(ψ₁ − ψ₀)): see [`Dubins::bounds`]. Also returns |D|.
-#[inline(always)]
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn same_side_bounds(d: DVec2, h0: DVec2, e: DVec2, s: f64, delta: f64) -> ((f64, f64), CscLine) {
     let d2 = d.length_squared();
     let p = d2.sqrt();
@@ -715,7 +715,7 @@ fn same_side_bounds(d: DVec2, h0: DVec2, e: DVec2, s: f64, delta: f64) -> ((f64,
 
 /// Bounds of the length of LSR (σ₁ = 1) or RSL (σ₁ = −1), whose circles are D = X − σ₁(n₁ + n₀)
 /// apart, δ = mod2π(σ₁(ψ₁ − ψ₀)): see [`Dubins::bounds`].
-#[inline(always)]
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn opposite_side_bounds(d: DVec2, h0: DVec2, s1: f64, delta: f64) -> ((f64, f64), CscLine) {
     const E: f64 = APPROX_ERR;
     let l2 = d.length_squared() - 4.0;
@@ -751,7 +751,7 @@ fn opposite_side_bounds(d: DVec2, h0: DVec2, s1: f64, delta: f64) -> ((f64, f64)
 /// RSR: `twin` that word's line (D, p = |D|), δ as for it, `twin_lb` its lower bound. Only where the middle
 /// arc's bound does not rule the word out against `best` (the least upper bound of the CSC
 /// words) is more computed: see [`Dubins::bounds`].
-#[inline(always)]
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn ccc_bounds(twin: CscLine, h0: DVec2, s: f64, delta: f64, twin_lb: f64, best: f64) -> (f64, f64) {
     const E: f64 = APPROX_ERR;
     let d = twin.d;
@@ -788,7 +788,7 @@ fn ccc_bounds(twin: CscLine, h0: DVec2, s: f64, delta: f64, twin_lb: f64, best: 
 /// `x` ∈ (−4π, 4π) moved into [0, 2π] by adding or subtracting 2π (no snapping; a tiny
 /// negative x may give 2π itself, which the bounds treat as near 0 anyway). Selects among
 /// values computed side by side, for a short dependency chain.
-#[inline(always)]
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn wrap_near(x: f64) -> f64 {
     let up = x + TAU;
     let up2 = if up < 0.0 { up + TAU } else { up };
@@ -809,7 +809,7 @@ fn upper(v: DVec2) -> bool {
 /// The angle of (x, y) in [0, 2π) to within [`APPROX_ERR`], without `atan2`: arctan on [0, 1]
 /// by Abramowitz & Stegun 4.4.49 (|error| ≤ 1e-5), extended to the other octants by symmetry.
 /// Near 0 the result may be slightly negative and near 2π slightly above it.
-#[inline(always)]
+#[cfg_attr(not(target_arch = "wasm32"), inline(always))]
 fn approx_angle(x: f64, y: f64) -> f64 {
     let (ax, ay) = (x.abs(), y.abs());
     let steep = ay > ax;

@@ -285,7 +285,9 @@ impl Path {
         for seg in &self.segments {
             let len = seg.length();
             let u = match seg {
-                Segment::Line(l) if len > 0.0 => ((p - l.start).dot(l.end - l.start) / len).clamp(0.0, len),
+                Segment::Line(l) if len > 0.0 => {
+                    ((p - l.start).dot(l.end - l.start) / len).clamp(0.0, len)
+                }
                 Segment::Line(_) => 0.0,
                 Segment::Arc(a) => {
                     let d = p - a.center;

@@ -8,29 +8,43 @@ use veer::glam::DVec2;
 
 #[test]
 fn a_point_beside_a_straight_path_projects_onto_it() {
-    let path = Dubins::new(Pose::new(DVec2::ZERO, 0.0), Pose::new(DVec2::new(100.0, 0.0), 0.0), 10.0)
-        .unwrap()
-        .shortest()
-        .to_path();
+    let path = Dubins::new(
+        Pose::new(DVec2::ZERO, 0.0),
+        Pose::new(DVec2::new(100.0, 0.0), 0.0),
+        10.0,
+    )
+    .unwrap()
+    .shortest()
+    .to_path();
     let (s, d) = path.closest(DVec2::new(30.0, 4.0)).unwrap();
     assert!((s - 30.0).abs() < 1e-9 && (d - 4.0).abs() < 1e-9, "{s} {d}");
     // Beyond the end: the end point.
     let (s, d) = path.closest(DVec2::new(103.0, 4.0)).unwrap();
-    assert!((s - 100.0).abs() < 1e-9 && (d - 5.0).abs() < 1e-9, "{s} {d}");
+    assert!(
+        (s - 100.0).abs() < 1e-9 && (d - 5.0).abs() < 1e-9,
+        "{s} {d}"
+    );
     assert_eq!(path.closest(DVec2::NAN), None);
 }
 
 #[test]
 fn on_an_arc_the_projection_is_radial() {
     // A U-turn to the left: a half circle of radius 10 about (0, 10).
-    let path = Dubins::new(Pose::new(DVec2::ZERO, 0.0), Pose::new(DVec2::new(0.0, 20.0), std::f64::consts::PI), 10.0)
-        .unwrap()
-        .shortest()
-        .to_path();
+    let path = Dubins::new(
+        Pose::new(DVec2::ZERO, 0.0),
+        Pose::new(DVec2::new(0.0, 20.0), std::f64::consts::PI),
+        10.0,
+    )
+    .unwrap()
+    .shortest()
+    .to_path();
     assert!((path.length() - std::f64::consts::PI * 10.0).abs() < 1e-9);
     // Outside the circle at the quarter point (10, 10): 3 m away, a quarter of the way round... half.
     let (s, d) = path.closest(DVec2::new(13.0, 10.0)).unwrap();
-    assert!((s - path.length() / 2.0).abs() < 1e-9 && (d - 3.0).abs() < 1e-9, "{s} {d}");
+    assert!(
+        (s - path.length() / 2.0).abs() < 1e-9 && (d - 3.0).abs() < 1e-9,
+        "{s} {d}"
+    );
     // The centre is 10 m from every point of the arc.
     let (_, d) = path.closest(DVec2::new(0.0, 10.0)).unwrap();
     assert!((d - 10.0).abs() < 1e-9);

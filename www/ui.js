@@ -25,6 +25,7 @@ export function attach(app) {
   const canvas = $('view');
   const colors = JSON.parse(app.debugState()).colors;
   const swatch = { direct: colors.direct, left: colors.left, right: colors.right };
+  // (The chosen path's line in the plot uses the same colours as the canvas.)
 
   // --- the scene to open with: a link wins, then what was saved, then the default ---
   let opening = null;
@@ -138,8 +139,100 @@ export function attach(app) {
     for (const layer of ['direct', 'left', 'right', 'construction']) {
       $(`show-${layer}`).checked = p.layers[layer];
     }
+    drawProfiles(p);
     if (committed) save();
   }
+
+  // --- the profile plot: curvature and heading against arc length ---
+  const plot = $('profile');
+  let plotted = null; // { length, chosen } of what is drawn, for the pointer
+
+  /** Piecewise curvature and heading of a profile `[h0, [[σ, length, radius], …]]`. */
+  function pieces([h0, segs]) {
+    let s = 0;
+    let h = h0;
+    return segs.map(([sigma, length, radius]) => {
+      const k = radius > 0 ? sigma / radius : 0;
+      const piece = { s0: s, s1: s + length, k, h0: h, h1: h + (k * length * 180) / Math.PI };
+      s += length;
+      h = piece.h1;
+      return piece;
+    });
+  }
+
+  function drawProfiles(p) {
+    const v = p.vehicles[0];
+    const ratio = window.devicePixelRatio || 1;
+    const [w, h] = [plot.clientWidth, plot.clientHeight];
+    if (plot.width !== Math.round(w * ratio)) plot.width = Math.round(w * ratio);
+    if (plot.height !== Math.round(h * ratio)) plot.height = Math.round(h * ratio);
+    const g = plot.getContext('2d');
+    g.setTransform(ratio, 0, 0, ratio, 0, 0);
+    g.clearRect(0, 0, w, h);
+    if (!v?.profiles) {
+      plotted = null;
+      return;
+    }
+    const all = Object.entries(v.profiles).map(([name, prof]) => [name, pieces(prof)]);
+    const length = Math.max(1e-9, ...all.map(([, ps]) => ps.at(-1)?.s1 ?? 0));
+    const kMax = Math.max(1e-9, ...all.flatMap(([, ps]) => ps.map((q) => Math.abs(q.k))));
+    const hs = all.flatMap(([, ps]) => ps.flatMap((q) => [q.h0, q.h1]));
+    const [hLo, hHi] = [Math.min(...hs), Math.max(...hs)];
+    const pad = 28;
+    const x = (s) => pad + ((w - pad - 6) * s) / length;
+    const half = (h - 18) / 2;
+    const yk = (k) => 4 + half / 2 - ((half / 2 - 4) * k) / kMax;
+    const yh = (d) => half + 8 + (half - 8) * (1 - (d - hLo) / Math.max(1e-9, hHi - hLo));
+    g.font = '10px system-ui, sans-serif';
+    g.fillStyle = '#4d5a63';
+    g.fillText('κ', 6, yk(0) + 3);
+    g.fillText('ψ', 6, yh((hLo + hHi) / 2) + 3);
+    g.fillText(`${length.toFixed(0)} m`, w - 44, h - 3);
+    g.strokeStyle = '#d5d5cc';
+    g.beginPath();
+    g.moveTo(pad, yk(0));
+    g.lineTo(w - 6, yk(0));
+    g.stroke();
+    const chosen = v.chosen;
+    // Faint paths first, the chosen one on top.
+    all.sort(([a], [b]) => (a === chosen) - (b === chosen));
+    for (const [name, ps] of all) {
+      g.globalAlpha = name === chosen ? 1 : 0.35;
+      g.strokeStyle = swatch[name];
+      g.lineWidth = name === chosen ? 2 : 1;
+      g.beginPath();
+      ps.forEach((q, i) => {
+        if (i === 0) g.moveTo(x(q.s0), yk(q.k));
+        else g.lineTo(x(q.s0), yk(q.k));
+        g.lineTo(x(q.s1), yk(q.k));
+      });
+      g.stroke();
+      g.beginPath();
+      ps.forEach((q, i) => {
+        if (i === 0) g.moveTo(x(q.s0), yh(q.h0));
+        g.lineTo(x(q.s1), yh(q.h1));
+      });
+      g.stroke();
+    }
+    g.globalAlpha = 1;
+    if (p.marker_s !== null && p.marker_s !== undefined) {
+      g.strokeStyle = colors.highlight;
+      g.lineWidth = 2;
+      g.beginPath();
+      g.moveTo(x(p.marker_s), 2);
+      g.lineTo(x(p.marker_s), h - 14);
+      g.stroke();
+    }
+    plotted = { length, pad, w, chosen };
+  }
+
+  plot.addEventListener('pointermove', (e) => {
+    if (!plotted) return;
+    const r = plot.getBoundingClientRect();
+    const s = ((e.clientX - r.left - plotted.pad) / (plotted.w - plotted.pad - 6)) * plotted.length;
+    app.setMarker(Math.min(Math.max(s, 0), plotted.length));
+  });
+  plot.addEventListener('pointerleave', () => app.setMarker(undefined));
 
   /** The scene into the URL (shareable) and local storage (survives a reload). */
   function save() {

@@ -67,6 +67,8 @@ pub struct Options {
     pub show_construction: bool,
     pub hover: Option<Target>,
     pub selected: Option<Target>,
+    /// A point of a path to mark (the profile plot's cursor), world metres.
+    pub marker: Option<DVec2>,
     /// Physical pixels per CSS pixel: theme widths are CSS pixels.
     pub pixel_ratio: f32,
 }
@@ -81,6 +83,7 @@ impl Default for Options {
             show_construction: false,
             hover: None,
             selected: None,
+            marker: None,
             pixel_ratio: 1.0,
         }
     }
@@ -497,6 +500,15 @@ pub fn build(
             radius: radius as f32 + 4.0 * px / camera.pixels_per_metre as f32,
             stroke_px: ring_px * px,
             fill: theme.highlight.with_alpha(0),
+            stroke: theme.highlight,
+        });
+    }
+    if let Some(p) = options.marker {
+        frame.discs.push(DiscInstance {
+            center: f32s(p),
+            radius: (HANDLE_KNOB_PX * metres_per_css_px) as f32,
+            stroke_px: 2.0 * px,
+            fill: theme.background,
             stroke: theme.highlight,
         });
     }

@@ -61,6 +61,8 @@ pub struct AppState {
     pub replan_pending: bool,
     /// The canvas size the page's ResizeObserver last reported.
     pub observed_size: Option<CanvasSize>,
+    /// Arc length marked on the first vehicle's chosen path (the profile plot's cursor).
+    pub marker_s: Option<f64>,
 }
 
 /// Recent replan and frame times (ms), bounded.
@@ -126,6 +128,7 @@ impl AppState {
             on_change: None,
             replan_pending: false,
             observed_size: None,
+            marker_s: None,
         };
         if let Some(o) = state.scenario.obstacles.first() {
             state.default_margin = o.margin;
@@ -167,6 +170,9 @@ impl AppState {
             }
         }
         self.plan_ms = now_ms() - t0;
+        if let Some(s) = self.marker_s {
+            self.options.marker = self.profiled_path().map(|p| p.pose_at(s).position);
+        }
         Timings::push(&mut self.timings.replan_ms, self.plan_ms);
         self.revision += 1;
         self.dirty = true;
@@ -283,6 +289,37 @@ impl AppState {
             let _ = self.replan();
             self.notify = Some(true);
         }
+    }
+
+    /// The first vehicle's chosen path (what the profile plot shows).
+    pub fn profiled_path(&self) -> Option<&crate::path::Path> {
+        self.plans.first()?.as_ref()?.chosen_path()
+    }
+
+    /// Marks arc length `s` of the profiled path (clamped), or nothing.
+    pub fn set_marker(&mut self, s: Option<f64>) {
+        let s = s.filter(|s| s.is_finite());
+        let point = s.and_then(|s| self.profiled_path().map(|p| p.pose_at(s).position));
+        let s = point.and(
+            s.zip(self.profiled_path())
+                .map(|(s, p)| s.clamp(0.0, p.length())),
+        );
+        if (s, point) != (self.marker_s, self.options.marker) {
+            (self.marker_s, self.options.marker) = (s, point);
+            self.dirty = true;
+            self.notify.get_or_insert(false);
+        }
+    }
+
+    /// Marks the profiled path where the pointer (world `at`) is within `slop_px` of it.
+    pub fn hover_path(&mut self, at: DVec2, slop_px: f64) {
+        let reach = slop_px * self.metres_per_css_px();
+        let s = self
+            .profiled_path()
+            .and_then(|p| p.closest(at))
+            .filter(|&(_, d)| d <= reach)
+            .map(|(s, _)| s);
+        self.set_marker(s);
     }
 
     /// Metres per CSS pixel at the current zoom.

@@ -66,6 +66,7 @@ impl App {
                     "id": sum.id,
                     "chosen": sum.chosen,
                     "reason": sum.reason,
+                    "profiles": plan.ok().map(profiles),
                     "paths": sum.paths.iter().map(|p| json!({
                         "name": p.name,
                         "word": p.word,
@@ -99,6 +100,7 @@ impl App {
                 "id": v.id, "turn_radius": v.turn_radius, "speed": v.speed,
             })),
             "selected": o.selected.and_then(|t| describe_target(&s.scenario, t)),
+            "marker_s": s.marker_s,
             "hover": o.hover.map(|t| json!({"kind": t.kind(), "index": t.index()})),
             "vehicles": vehicles,
             "description": s.describe(),
@@ -158,6 +160,7 @@ impl App {
             "size_from": if s.size.device_px.is_some() { "resize-observer" } else { "css" },
             "background": s.theme.background.css(),
             "draw_calls": s.scene.frame.draw_calls(),
+            "marker_css": s.options.marker.map(|m| css(m)),
             "description": s.describe(),
             "pixels_per_metre": s.camera.pixels_per_metre,
             "probes": probes,
@@ -191,6 +194,13 @@ impl App {
         let size =
             super::canvas::CanvasSize::observed([css_w, css_h], [device_w, device_h], pixel_ratio);
         self.state.borrow_mut().observed_size = size;
+    }
+
+    /// Marks arc length `s` (metres) of the first vehicle's chosen path on the canvas, or
+    /// nothing for `undefined`/NaN (the profile plot's cursor).
+    #[wasm_bindgen(js_name = setMarker)]
+    pub fn set_marker(&self, s: Option<f64>) {
+        self.state.borrow_mut().set_marker(s);
     }
 
     /// CSS pixel position (from the canvas's content-box corner) of world point (`x`, `y`) m.
@@ -450,6 +460,34 @@ impl App {
         s.fit();
         Ok(())
     }
+}
+
+/// Each path's curvature profile for the plot: `[start heading (deg), [[σ, length, radius], …]]`
+/// with σ = +1 left, −1 right, 0 straight (radius 0): curvature σ/radius, heading growing by
+/// σ·length/radius along each segment.
+fn profiles(plan: &crate::avoid::VehicleAvoidance) -> Value {
+    let one = |path: &crate::path::Path| {
+        let segs: Vec<Value> = path
+            .segments()
+            .iter()
+            .map(|seg| match seg {
+                crate::path::Segment::Arc(a) => json!([a.turn.sign(), a.length(), a.radius]),
+                crate::path::Segment::Line(l) => json!([0, l.length(), 0]),
+            })
+            .collect();
+        json!([path.start().heading.to_degrees(), segs])
+    };
+    let mut out = serde_json::Map::new();
+    out.insert("direct".into(), one(&plan.direct));
+    for c in &plan.candidates {
+        let name = if c.side == crate::avoid::Side::Left {
+            "left"
+        } else {
+            "right"
+        };
+        out.insert(name.into(), one(&c.path));
+    }
+    Value::Object(out)
 }
 
 fn finite_or_null(x: f64) -> Value {

@@ -204,6 +204,9 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
             let world = st.camera.screen_to_world(at);
             let m = st.metres_per_css_px();
             let hover = edit::hit(&st.scenario, world, m, slop_px(&e.pointer_type()));
+            if hover.is_none() {
+                st.hover_path(world, slop_px(&e.pointer_type()));
+            }
             if hover != st.options.hover {
                 st.options.hover = hover;
                 st.dirty = true;

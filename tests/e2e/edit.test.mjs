@@ -2,7 +2,7 @@
 // and redo, links, files, touch and keyboard, each checked on the app's state and its pixels.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { open, firstFrame, nextFrame, contentBox, canvasPixels, countColor } from './support.mjs';
+import { open, firstFrame, nextFrame, contentBox, canvasPixels, countColor, pixel, hex } from './support.mjs';
 
 /** The formats' example with its obstacle moved clear of the direct path (at y = 130). */
 const CLEAR = {
@@ -278,5 +278,42 @@ test('the panel sets parameters, refuses bad values and names the fault in the p
   await page.click('#load-preset');
   await nextFrame(page);
   assert.equal((await panel(page)).vehicles[0].chosen, null);
+  await context.close();
+});
+
+test('the profile plot marks the point on the path, and hovering the path marks the plot', async () => {
+  const { page, context } = await start();
+  let state = await firstFrame(page);
+  await page.setViewportSize({ width: 900, height: 900 });
+  state = await nextFrame(page);
+  const plot = await page.locator('#profile').boundingBox();
+  // Half-way along the plot's axis (28 px of labels on the left, 6 on the right).
+  await page.mouse.move(plot.x + 28 + (plot.width - 34) / 2, plot.y + plot.height / 2);
+  state = await nextFrame(page);
+  let p = await panel(page);
+  const chosen = p.vehicles[0].paths.find((q) => q.chosen);
+  const longest = Math.max(...p.vehicles[0].paths.map((q) => q.length));
+  assert.ok(Math.abs(p.marker_s - longest / 2) < longest / 100, `marker at ${p.marker_s} of ${longest}`);
+  assert.ok(state.marker_css, 'the canvas marks the point');
+  const png = await canvasPixels(page);
+  const [mx, my] = state.marker_css;
+  let ring = 0;
+  for (let dy = -8; dy <= 8; dy += 1) {
+    for (let dx = -8; dx <= 8; dx += 1) {
+      const c = pixel(png, mx + dx, my + dy);
+      const h = hex(state.colors.highlight);
+      if (c.every((v, i) => Math.abs(v - h[i]) <= 3)) ring += 1;
+    }
+  }
+  assert.ok(ring >= 10, `${ring} highlight pixels round the marker`);
+  // Leaving the plot clears it; hovering the chosen path on the canvas sets it again.
+  await page.mouse.move(plot.x + plot.width / 2, plot.y - 40);
+  await nextFrame(page);
+  const probe = state.probes.find((q) => q.name === 'chosen');
+  const box = await contentBox(page);
+  await page.mouse.move(box.x + probe.css[0], box.y + probe.css[1]);
+  await nextFrame(page);
+  p = await panel(page);
+  assert.ok(p.marker_s > 0 && p.marker_s < chosen.length, `hovering the path marks s = ${p.marker_s}`);
   await context.close();
 });
