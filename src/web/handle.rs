@@ -160,7 +160,7 @@ impl App {
             "size_from": if s.size.device_px.is_some() { "resize-observer" } else { "css" },
             "background": s.theme.background.css(),
             "draw_calls": s.scene.frame.draw_calls(),
-            "marker_css": s.options.marker.map(|m| css(m)),
+            "marker_css": s.options.marker.map(css),
             "description": s.describe(),
             "pixels_per_metre": s.camera.pixels_per_metre,
             "probes": probes,
