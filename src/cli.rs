@@ -45,6 +45,10 @@ enum Command {
         /// Show the construction: turn circles at start and goal, segment joins.
         #[arg(long)]
         construction: bool,
+        /// The world rectangle to show, `X0,Y0,X1,Y1` in metres (lower-left, upper-right; the
+        /// page's current view); without it the figure fits the scene.
+        #[arg(long, value_parser = parse_view, allow_hyphen_values = true)]
+        view: Option<svg::ViewBox>,
         /// Figure width in pixels.
         #[arg(long, default_value_t = svg::DEFAULT_SIZE_PX[0], value_parser = clap::value_parser!(u32).range(1..=MAX_SIZE_PX))]
         width: u32,
@@ -58,7 +62,26 @@ enum Command {
 }
 
 /// The largest figure side `veer svg` accepts (px).
-const MAX_SIZE_PX: i64 = 100_000;
+const MAX_SIZE_PX: i64 = svg::MAX_SIZE_PX as i64;
+
+/// `--view X0,Y0,X1,Y1`.
+fn parse_view(text: &str) -> Result<svg::ViewBox, String> {
+    let numbers: Vec<f64> = text
+        .split(',')
+        .map(|v| {
+            v.trim()
+                .parse::<f64>()
+                .map_err(|e| format!("{v:?} is not a number ({e})"))
+        })
+        .collect::<Result<_, _>>()?;
+    let [x0, y0, x1, y1] = numbers[..] else {
+        return Err(format!(
+            "expected X0,Y0,X1,Y1 (four numbers), got {} in {text:?}",
+            numbers.len()
+        ));
+    };
+    svg::view_box([x0, y0, x1, y1])
+}
 
 /// Runs the CLI: 0 on success, 1 on bad input (message on stderr), 2 on bad usage (clap).
 pub fn main() -> ExitCode {
@@ -71,6 +94,7 @@ pub fn main() -> ExitCode {
             no_left,
             no_right,
             construction,
+            view,
             width,
             height,
         } => {
@@ -80,6 +104,7 @@ pub fn main() -> ExitCode {
                 show_right: !no_right,
                 show_construction: construction,
                 size_px: [width, height],
+                view,
                 ..SvgOptions::default()
             };
             run_svg(&scenario, &options)

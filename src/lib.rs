@@ -33,5 +33,9 @@ pub mod svg;
 pub mod render;
 
 // --- browser-only layer --------------------------------------------------------------------
-#[cfg(target_arch = "wasm32")]
+// The app, in the builds with a graphics backend.
+#[cfg(all(target_arch = "wasm32", any(feature = "webgpu", feature = "webgl")))]
 pub mod web;
+// The figure export, a wasm of its own loaded on demand (`--features figure`).
+#[cfg(all(target_arch = "wasm32", feature = "figure"))]
+pub mod figure;

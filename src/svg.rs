@@ -57,6 +57,28 @@ pub struct ViewBox {
     pub hi: DVec2,
 }
 
+/// The largest figure side (px) the CLI and the page accept.
+pub const MAX_SIZE_PX: u32 = 100_000;
+
+/// The view box `[x0, y0, x1, y1]` (world metres, lower-left then upper-right), checked: finite
+/// numbers with x1 > x0 and y1 > y0.
+pub fn view_box([x0, y0, x1, y1]: [f64; 4]) -> Result<ViewBox, String> {
+    if ![x0, y0, x1, y1].iter().all(|v| v.is_finite()) {
+        return Err(format!(
+            "the view {x0},{y0},{x1},{y1} must be four finite numbers"
+        ));
+    }
+    if !(x1 > x0 && y1 > y0) {
+        return Err(format!(
+            "the view {x0},{y0},{x1},{y1} must have x1 > x0 and y1 > y0"
+        ));
+    }
+    Ok(ViewBox {
+        lo: DVec2::new(x0, y0),
+        hi: DVec2::new(x1, y1),
+    })
+}
+
 /// What a figure shows, and how large.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SvgOptions {

@@ -1169,3 +1169,24 @@ fn the_cli_fails_on_bad_input_as_plan_does() {
         assert!(out.stdout.is_empty());
     }
 }
+
+#[test]
+fn the_cli_shows_a_given_view_and_refuses_a_bad_one() {
+    let s = example();
+    let view = svg::view_box([-50.0, -75.5, 450.0, 200.0]).unwrap();
+    let options = SvgOptions {
+        view: Some(view),
+        ..SvgOptions::default()
+    };
+    let out = stdout(&veer(&["svg", "--view", "-50,-75.5,450,200", "-"], EXAMPLE));
+    assert_eq!(out, svg::figure_for(&s, &options).unwrap());
+    assert_ne!(out, svg::figure_for(&s, &SvgOptions::default()).unwrap());
+    for bad in ["1,2,3", "0,0,-1,5", "0,0,nan,5", "a,b,c,d", "0,0,1e999,1"] {
+        let o = veer(&["svg", "--view", bad, "-"], EXAMPLE);
+        assert_eq!(o.status.code(), Some(2), "--view {bad}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains("--view"),
+            "--view {bad}"
+        );
+    }
+}

@@ -296,6 +296,42 @@ export function attach(app) {
     setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
   });
 
+  // The SVG export is a wasm of its own (the same code as `veer svg`), fetched on first use.
+  const FIGURE = { js: './pkg/figure/veer.js', wasm: './pkg/figure/veer_bg.wasm' };
+  let figure = null;
+  async function figureModule() {
+    if (!figure) {
+      figure = import(FIGURE.js).then(async (m) => {
+        await m.default({ module_or_path: new URL(FIGURE.wasm, import.meta.url) });
+        return m;
+      });
+    }
+    return figure;
+  }
+
+  /** The current view's SVG, with the layers shown, as `veer svg --view … --width … --height …`. */
+  async function exportSvg() {
+    const [x0, y0, x1, y1, width, height] = app.viewBox();
+    const p = JSON.parse(app.panel());
+    const options = { view: [x0, y0, x1, y1], size: [width, height], ...p.layers };
+    const m = await figureModule();
+    return m.svg(app.scenarioJson(), JSON.stringify(options));
+  }
+  window.veerExportSvg = exportSvg;
+
+  $('export-svg').addEventListener('click', async () => {
+    try {
+      const text = await exportSvg();
+      const a = document.createElement('a');
+      a.href = URL.createObjectURL(new Blob([text], { type: 'image/svg+xml' }));
+      a.download = 'veer-figure.svg';
+      a.click();
+      setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+    } catch (e) {
+      setStatus(fileStatus, `The figure could not be made: ${message(e)}`);
+    }
+  });
+
   async function importFile(file) {
     if (!file) return;
     if (file.size > MAX_FILE_BYTES) {

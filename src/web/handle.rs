@@ -203,6 +203,27 @@ impl App {
         self.state.borrow_mut().set_marker(s);
     }
 
+    /// What the canvas shows, for the figure export: `[x0, y0, x1, y1]` in world metres
+    /// (lower-left, upper-right), rounded to the zoom's resolution so that the same decimals
+    /// reach `veer svg --view` and the export, and the CSS size `[width, height]`.
+    #[wasm_bindgen(js_name = viewBox)]
+    pub fn view_box(&self) -> Vec<f64> {
+        let s = self.state.borrow();
+        let q = edit::quantum(s.metres_per_css_px());
+        let [w, h] = s.camera.viewport_px.map(f64::from);
+        let lo = s.camera.screen_to_world(DVec2::new(0.0, h));
+        let hi = s.camera.screen_to_world(DVec2::new(w, 0.0));
+        let [cw, ch] = s.size.css;
+        vec![
+            edit::round_to(lo.x, q),
+            edit::round_to(lo.y, q),
+            edit::round_to(hi.x, q),
+            edit::round_to(hi.y, q),
+            cw.round(),
+            ch.round(),
+        ]
+    }
+
     /// CSS pixel position (from the canvas's content-box corner) of world point (`x`, `y`) m.
     #[wasm_bindgen(js_name = worldToCss)]
     pub fn world_to_css(&self, x: f64, y: f64) -> Vec<f64> {

@@ -53,7 +53,7 @@ test('dist/ has hashed asset names and only index.html unhashed', async () => {
   for (const f of all.filter((f) => f !== 'index.html')) {
     assert.match(f, /\.[0-9a-f]{10}\.(js|wasm|css|svg)$/, f);
   }
-  assert.equal(all.filter((f) => f.endsWith('.wasm')).length, 2, all.join(' '));
+  assert.equal(all.filter((f) => f.endsWith('.wasm')).length, 3, all.join(' '));
   const html = await readFile(join(dist, 'index.html'), 'utf8');
   assert.match(html, /Content-Security-Policy/);
   assert.doesNotMatch(html, /<script>(?!<\/script>)/, 'no inline script');

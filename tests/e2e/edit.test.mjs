@@ -317,3 +317,36 @@ test('the profile plot marks the point on the path, and hovering the path marks 
   assert.ok(p.marker_s > 0 && p.marker_s < chosen.length, `hovering the path marks s = ${p.marker_s}`);
   await context.close();
 });
+
+test('Export SVG writes the figure `veer svg` writes for the same scene and view', async () => {
+  const cli = process.env.VEER_CLI;
+  assert.ok(cli, 'VEER_CLI must name the built `veer` binary (cargo xtask test sets it)');
+  const { execFileSync } = await import('node:child_process');
+  const { writeFileSync, readFileSync, mkdtempSync } = await import('node:fs');
+  const { join } = await import('node:path');
+  const { tmpdir } = await import('node:os');
+  const { page, context } = await start();
+  await load(page, CLEAR);
+  await drag(page, await at(page, 200, 130), await at(page, 200, 40));
+  await page.uncheck('#show-left');
+  await nextFrame(page);
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-svg')]);
+  assert.equal(download.suggestedFilename(), 'veer-figure.svg');
+  const fromPage = readFileSync(await download.path(), 'utf8');
+  const [x0, y0, x1, y1, w, h] = await page.evaluate(() => window.veer.viewBox());
+  const dir = mkdtempSync(join(tmpdir(), 'veer-svg-'));
+  const file = join(dir, 'scene.json');
+  writeFileSync(file, await page.evaluate(() => window.veer.scenarioJson()));
+  const fromCli = execFileSync(cli, ['svg', '--view', `${x0},${y0},${x1},${y1}`, '--width', String(w), '--height', String(h), '--no-left', file], { encoding: 'utf8' });
+  assert.ok(fromPage.startsWith('<svg') || fromPage.startsWith('<?xml'), fromPage.slice(0, 40));
+  assert.ok(fromPage.includes('data-path="right"') && !fromPage.includes('data-path="left"'));
+  // The same text but for floating-point rounding: the page's wasm and the native CLI use
+  // different libm's (sin, cos, atan2 differ in the last bit), so numbers agree to 1e-9.
+  const number = /-?\d+(?:\.\d+)?(?:e[-+]?\d+)?/g;
+  assert.equal(fromPage.replace(number, '#'), fromCli.replace(number, '#'), 'the same elements and attributes');
+  const [a, b] = [fromPage.match(number).map(Number), fromCli.match(number).map(Number)];
+  assert.equal(a.length, b.length);
+  const worst = Math.max(...a.map((x, i) => Math.abs(x - b[i]) / Math.max(1, Math.abs(x))));
+  assert.ok(worst <= 1e-9, `numbers differ by up to ${worst} (relative)`);
+  await context.close();
+});

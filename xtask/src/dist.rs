@@ -14,7 +14,9 @@ const ASSETS: &[(&str, &[&str])] = &[
     ("pkg/webgpu/veer.js", &[]),
     ("pkg/webgl/veer_bg.wasm", &[]),
     ("pkg/webgl/veer.js", &[]),
-    ("ui.js", &[]),
+    ("pkg/figure/veer_bg.wasm", &[]),
+    ("pkg/figure/veer.js", &[]),
+    ("ui.js", &["pkg/figure/veer.js", "pkg/figure/veer_bg.wasm"]),
     ("style.css", &[]),
     ("favicon.svg", &[]),
     (

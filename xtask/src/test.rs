@@ -124,6 +124,8 @@ fn e2e_suite(site: PathBuf) -> Result<Suite> {
             .current_dir(&root)
             .env("VEER_URL", url)
             .env("VEER_DIST", &dist)
+            // The CLI the native tests built, for the figure test (page and CLI agree).
+            .env("VEER_CLI", util::target_dir().join("debug/veer"))
             .env("VEER_WEBDRIVER_JSON", root.join("webdriver.json")),
     ))
 }

@@ -13,15 +13,18 @@ pub enum Variant {
     WebGl2Only,
     /// WebGPU only: the smallest download.
     WebGpuOnly,
+    /// The SVG export alone (no app, no GPU), loaded when a figure is exported.
+    Figure,
 }
 
 impl Variant {
-    pub const ALL: [Variant; 2] = [Variant::WebGpuOnly, Variant::WebGl2Only];
+    pub const ALL: [Variant; 3] = [Variant::WebGpuOnly, Variant::WebGl2Only, Variant::Figure];
 
     pub fn label(self) -> &'static str {
         match self {
             Variant::WebGl2Only => "WebGL2 only",
             Variant::WebGpuOnly => "WebGPU only",
+            Variant::Figure => "SVG export",
         }
     }
 
@@ -31,14 +34,16 @@ impl Variant {
         match self {
             Variant::WebGl2Only => "webgl",
             Variant::WebGpuOnly => "webgpu",
+            Variant::Figure => "figure",
         }
     }
 
-    /// The crate feature that selects its backend.
+    /// The crate feature that selects it.
     pub fn feature(self) -> &'static str {
         match self {
             Variant::WebGl2Only => "webgl",
             Variant::WebGpuOnly => "webgpu",
+            Variant::Figure => "figure",
         }
     }
 
@@ -48,6 +53,8 @@ impl Variant {
         match self {
             Variant::WebGl2Only => 800_000,
             Variant::WebGpuOnly => 150_000,
+            // Loaded on demand; a ceiling against growth.
+            Variant::Figure => 120_000,
         }
     }
 }
@@ -80,7 +87,7 @@ impl Built {
     }
 }
 
-/// Builds both variants into `site/pkg/{webgpu,webgl}/` and returns their sizes.
+/// Builds every variant into `site/pkg/{webgpu,webgl,figure}/` and returns their sizes.
 pub fn build_site(
     toolchain: &WasmToolchain,
     wasm_bindgen: &Path,
