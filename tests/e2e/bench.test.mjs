@@ -1,7 +1,8 @@
 // Browser benchmarks (printouts, not pass/fail timings: these machines are shared and noisy).
 // 1. Replan latency (issue 6): 100 scripted pointer moves dragging an obstacle over a
 //    200-obstacle scene, each followed by a replan and a frame: p50/p95 of both.
-// 2. Frame time and draw calls (issue 5) at 10, 1,000 and 10,000 obstacles: CPU time per frame
+// 2. Frame time and draw calls (issue 5) at 10, 1,000 and 10,000 obstacles (the scene of
+//    benches/scene.rs: the same paths at every size): CPU time per frame
 //    (scene build, buffer fill, encoding, submit) while the view pans. Draw calls must not grow.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -57,13 +58,24 @@ test('frame time and draw calls at 10, 1,000 and 10,000 obstacles', async () => 
   const box = await contentBox(page);
   const rows = [];
   for (const n of [10, 1000, 10000]) {
-    await page.evaluate((count) => window.veer.loadBusySky(7, count), n);
+    // As benches/scene.rs: the formats' example (one obstacle on the path) with n − 1 small
+    // obstacles in rows beside it, so that every n plans the same paths and the same layers
+    // are drawn; only the number of instances grows.
+    await page.evaluate((count) => window.veer.loadScenario(JSON.stringify({
+      vehicles: [{ id: 'uav1', start: { x: 0, y: 0, heading: 0 }, goal: { x: 400, y: 100, heading: 90 }, turn_radius: 50 }],
+      obstacles: [{ id: 'on-path', x: 200, y: 40, radius: 30, margin: 10 }].concat(
+        Array.from({ length: count - 1 }, (_, i) => ({ id: `o${i}`, x: -1000 + (i % 100) * 12, y: 300 + Math.floor(i / 100) * 12, radius: 2, margin: 1 })),
+      ),
+    })), n);
     let state = await nextFrame(page);
     await page.evaluate(() => window.veer.clearTimings());
-    // Zoom in and out about the centre: a redraw each time, no replan.
-    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    // Zoom in and out about the centre: a redraw each time, no replan. Wheel events alone (no
+    // pointer over the canvas), so no hover highlight or path marker changes what is drawn.
     for (let i = 0; i < 40; i += 1) {
-      await page.mouse.wheel(0, i % 2 ? 60 : -60);
+      await page.evaluate(([x, y, dy]) => {
+        const wheel = new WheelEvent('wheel', { clientX: x, clientY: y, deltaY: dy, bubbles: true, cancelable: true });
+        document.getElementById('view').dispatchEvent(wheel);
+      }, [box.x + box.width / 2, box.y + box.height / 2, i % 2 ? 60 : -60]);
       state = await nextFrame(page);
     }
     const t = JSON.parse(await page.evaluate(() => window.veer.timings()));
