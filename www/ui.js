@@ -382,6 +382,8 @@ export function attach(app) {
   // A press on the canvas gives it the keys; scrolling it into view would move what is under
   // the pointer, so it does not scroll.
   canvas.addEventListener('pointerdown', () => canvas.focus({ preventScroll: true }));
+  let tabLeaves = false;
+  canvas.addEventListener('focus', () => { tabLeaves = false; });
   window.addEventListener('keydown', (e) => {
     if (typing(e.target) || e.altKey) return;
     const mod = e.ctrlKey || e.metaKey;
@@ -394,8 +396,10 @@ export function attach(app) {
     } else if (mod) {
       handled = false;
     } else if (key === 'Tab') {
-      // On the canvas Tab walks the objects; past the last one focus moves on.
-      handled = e.target === canvas && app.selectNext(e.shiftKey);
+      // On the canvas Tab walks the objects; past the last one, or right after Escape, focus
+      // moves on (no keyboard trap, however many obstacles there are).
+      handled = e.target === canvas && !tabLeaves && app.selectNext(e.shiftKey);
+      tabLeaves = false;
     } else if (key.startsWith('Arrow') && app.hasSelection()) {
       const [dx, dy] = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] }[key];
       attempt(() => app.nudge(dx, dy, e.shiftKey));
@@ -408,6 +412,7 @@ export function attach(app) {
       attempt(() => app.deleteSelected());
     } else if (key === 'Escape') {
       app.clearSelection();
+      tabLeaves = true;
     } else if (key === '?') {
       $('keys').showModal();
     } else {

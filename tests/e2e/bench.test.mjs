@@ -3,7 +3,7 @@
 //    200-obstacle scene, each followed by a replan and a frame: p50/p95 of both.
 // 2. Frame time and draw calls (issue 5) at 10, 1,000 and 10,000 obstacles (the scene of
 //    benches/scene.rs: the same paths at every size): CPU time per frame
-//    (scene build, buffer fill, encoding, submit) while the view pans. Draw calls must not grow.
+//    (scene build, buffer fill, encoding, submit) while the view zooms. Draw calls must not grow.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { open, firstFrame, nextFrame, contentBox } from './support.mjs';

@@ -1,0 +1,84 @@
+// Accessibility (issue 8): every control has a name and is reachable by keyboard, page text
+// meets WCAG's 4.5:1 contrast against what is behind it, and the result is stated in text.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { open, firstFrame } from './support.mjs';
+
+test('every control is labelled and reachable with Tab', async () => {
+  const { page, context } = await open();
+  await firstFrame(page);
+  const controls = await page.evaluate(() =>
+    [...document.querySelectorAll('button, input, select, canvas#view')].map((el) => {
+      const label = el.labels?.[0]?.textContent?.trim() || el.getAttribute('aria-label') || el.textContent.trim() || el.title;
+      return { id: el.id || el.tagName, name: label, hidden: el.offsetParent === null && el.type !== 'file', disabled: el.disabled || Boolean(el.closest('fieldset:disabled')) };
+    }),
+  );
+  assert.ok(controls.length >= 15, `${controls.length} controls`);
+  for (const c of controls) assert.ok(c.name, `${c.id} has no accessible name`);
+  // Tab from the top reaches every visible, enabled control.
+  const wanted = new Set(controls.filter((c) => !c.hidden && !c.disabled).map((c) => c.id));
+  const reached = new Set();
+  await page.evaluate(() => document.activeElement?.blur());
+  for (let i = 0; i < 80 && reached.size < wanted.size; i += 1) {
+    await page.keyboard.press('Tab');
+    const id = await page.evaluate(() => document.activeElement?.id || document.activeElement?.tagName);
+    reached.add(id);
+    // On the canvas Tab walks the scene's objects first; Escape lets it move on.
+    if (id === 'view') await page.keyboard.press('Escape');
+  }
+  const missed = [...wanted].filter((id) => !reached.has(id));
+  assert.deepEqual(missed, [], `not reached by Tab: ${missed}`);
+  await context.close();
+});
+
+test('page text has at least 4.5:1 contrast', async () => {
+  const { page, context } = await open();
+  await firstFrame(page);
+  const worst = await page.evaluate(() => {
+    const rgb = (c) => c.match(/[\d.]+/g).map(Number);
+    const lum = ([r, g, b]) => {
+      const f = (v) => {
+        const s = v / 255;
+        return s <= 0.03928 ? s / 12.92 : ((s + 0.055) / 1.055) ** 2.4;
+      };
+      return 0.2126 * f(r) + 0.7152 * f(g) + 0.0722 * f(b);
+    };
+    const background = (el) => {
+      for (let e = el; e; e = e.parentElement) {
+        const c = getComputedStyle(e).backgroundColor;
+        const v = rgb(c);
+        if (v.length < 4 || v[3] > 0) return v.slice(0, 3);
+      }
+      return [255, 255, 255];
+    };
+    const results = [];
+    const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
+    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+      const el = n.parentElement;
+      if (!n.textContent.trim() || !el || el.closest('[hidden], dialog:not([open]), noscript, option')) continue;
+      const style = getComputedStyle(el);
+      if (style.visibility === 'hidden' || style.display === 'none' || el.offsetParent === null) continue;
+      // Disabled controls are exempt (WCAG 1.4.3).
+      if (el.closest('button:disabled, fieldset:disabled')) continue;
+      const [a, b] = [lum(rgb(style.color)), lum(background(el))];
+      const ratio = (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05);
+      results.push({ text: n.textContent.trim().slice(0, 30), ratio, color: style.color });
+    }
+    results.sort((x, y) => x.ratio - y.ratio);
+    return results.slice(0, 3);
+  });
+  assert.ok(worst.length > 0);
+  assert.ok(worst[0].ratio >= 4.5, `lowest contrast ${worst[0].ratio.toFixed(2)}:1 for ${JSON.stringify(worst[0])}`);
+  await context.close();
+});
+
+test('the result is stated in text: the canvas label and the panel', async () => {
+  const { page, context } = await open();
+  const state = await firstFrame(page);
+  assert.equal(await page.locator('#view').getAttribute('role'), 'img');
+  assert.match(await page.locator('#view').getAttribute('aria-label'), /uav1 flies/);
+  assert.equal(await page.locator('#view').getAttribute('aria-label'), state.description);
+  assert.match(await page.locator('#reason').textContent(), /safety circle|clears/);
+  assert.equal(await page.locator('#reason').getAttribute('aria-live'), 'polite');
+  await context.close();
+});
