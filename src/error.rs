@@ -123,9 +123,56 @@ pub enum AvoidError {
         /// The step limit.
         limit: usize,
     },
+    /// A failure of planning in time against moving obstacles or other UAVs.
+    #[error(transparent)]
+    Timed(#[from] TimedError),
+}
+
+/// Why planning in time ([`crate::avoid::Planner::plan_timed`]) has no plan. Movers (moving
+/// obstacles, other UAVs) are named by their index in the traffic (`#2`);
+/// [`AvoidError::describe_timed`] names them.
+#[derive(Clone, Debug, Error, PartialEq)]
+pub enum TimedError {
+    /// At time 0 the start is strictly inside a mover's safety circle (or closer to another
+    /// UAV than the minimum separation).
+    #[error("the start is inside the safety circle of #{mover} at time 0 ({distance} m from it, radius {radius} m)")]
+    StartInside {
+        /// Index of the mover.
+        mover: usize,
+        /// Distance from the mover then.
+        distance: f64,
+        /// Its safety radius (or the separation).
+        radius: f64,
+    },
+    /// The direct path meets a mover and no path around it found keeps clear of every
+    /// safety circle in time (a delayed arrival was tried too).
+    #[error("no safe path in time: the direct path meets #{mover} at t = {time} s and no path found round it keeps clear of every safety circle at every instant")]
+    NoSafePath {
+        /// Index of the first mover the direct path meets.
+        mover: usize,
+        /// When it first meets it (s).
+        time: f64,
+    },
 }
 
 impl AvoidError {
+    /// The message with static obstacles named by `obstacle(index)` and movers (moving
+    /// obstacles, other UAVs: their index in the traffic) by `mover(index)`, e.g.
+    /// `"obstacle o2"` / `"vehicle uav1"`, instead of `#index`.
+    pub fn describe_timed(
+        &self,
+        obstacle: impl Fn(usize) -> String,
+        mover: impl Fn(usize) -> String,
+    ) -> String {
+        match self {
+            AvoidError::Timed(TimedError::StartInside { mover: i, .. })
+            | AvoidError::Timed(TimedError::NoSafePath { mover: i, .. }) => self
+                .to_string()
+                .replacen(&format!("#{i}"), &mover(*i), 1),
+            _ => self.describe(obstacle),
+        }
+    }
+
     /// The message with obstacles named by `name(index)` (e.g. their ids) instead of `#index`.
     pub fn describe(&self, name: impl Fn(usize) -> String) -> String {
         let text = self.to_string();
@@ -137,7 +184,9 @@ impl AvoidError {
             | AvoidError::SearchLimit { obstacle: i, .. } => {
                 text.replacen(&format!("#{i}"), &name(*i), 1)
             }
-            AvoidError::Geom(_) | AvoidError::TooManyObstacles { .. } => text,
+            AvoidError::Geom(_) | AvoidError::TooManyObstacles { .. } | AvoidError::Timed(_) => {
+                text
+            }
         }
     }
 }

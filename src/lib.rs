@@ -12,6 +12,7 @@ pub mod avoid;
 pub mod dubins;
 pub mod edit;
 pub mod error;
+pub mod fleet;
 pub mod geom;
 pub mod path;
 pub mod plan;
@@ -19,6 +20,7 @@ pub mod presets;
 pub mod scenario;
 pub mod share;
 pub mod summary;
+pub mod timed;
 
 pub mod theme;
 

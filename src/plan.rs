@@ -1,13 +1,16 @@
 //! The plan format (JSON, see docs/formats.md) and the planner that fills it: each vehicle's
 //! direct (Dubins) path, the obstacles it hits, and the best safe paths passing the first of
-//! them on the left and on the right ([`crate::avoid`]).
+//! them on the left and on the right ([`crate::avoid`]); in time, with moving obstacles and
+//! several UAVs, arrival times and closest approaches ([`crate::fleet`]).
 
 use serde::{Deserialize, Serialize};
 
-use crate::avoid::{Candidate, Obstacles, Planner, MAX_OBSTACLES};
+use crate::avoid::traffic::Who;
+use crate::avoid::{Candidate, MAX_OBSTACLES};
 pub use crate::avoid::{Chosen, Rotation, Side};
 use crate::error::ScenarioError;
-use crate::geom::{Circle, Turn};
+use crate::fleet::{self, Closest, FleetEntry, FleetObstacle, FleetVehicle};
+use crate::geom::Turn;
 use crate::path::{Path, Segment};
 use crate::scenario::Scenario;
 
@@ -20,6 +23,51 @@ pub const CHOSEN_DIRECT: &str = "direct";
 pub struct Plan {
     /// The vehicles' plans.
     pub vehicles: Vec<VehiclePlan>,
+    /// The minimum separation between UAVs used (m): the scenario's, or its default.
+    #[serde(default)]
+    pub min_separation: f64,
+}
+
+/// What kind of object a closest approach or conflict is with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Kind {
+    /// An obstacle (static or moving).
+    Obstacle,
+    /// Another vehicle.
+    Vehicle,
+}
+
+/// The conflict the candidates pass on the left or right.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConflictJson {
+    /// The obstacle's or vehicle's id.
+    pub with: String,
+    /// `"obstacle"` or `"vehicle"`.
+    pub kind: Kind,
+    /// When the direct path first comes inside its safety circle (s); `null` when not timed.
+    pub time: Option<f64>,
+}
+
+/// A closest approach of the chosen path to another object, as written.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ApproachJson {
+    /// The obstacle's or vehicle's id.
+    pub with: String,
+    /// `"obstacle"` or `"vehicle"`.
+    pub kind: Kind,
+    /// When (s from the start).
+    pub time: f64,
+    /// The distance between the UAV and the object's centre (or the other UAV) then (m).
+    pub distance: f64,
+    /// `distance` − the safety radius (obstacle) or the minimum separation (vehicle).
+    pub clearance: f64,
+    /// Where the UAV is then.
+    pub uav: [f64; 2],
+    /// Where the other object is then.
+    pub other: [f64; 2],
 }
 
 /// What one vehicle flies.
@@ -40,6 +88,26 @@ pub struct VehiclePlan {
     pub chosen: Option<Chosen>,
     /// Why this vehicle has no plan, or `null`.
     pub error: Option<String>,
+    /// Whether the vehicle was planned in time (it has a `speed`); without, obstacles are
+    /// avoided where they are at time 0.
+    #[serde(default)]
+    pub timed: bool,
+    /// Time (s) to fly the chosen path; `null` without a speed or a path.
+    #[serde(default)]
+    pub arrival_time: Option<f64>,
+    /// The first conflict of the direct path in time, whose left and right `candidates` pass.
+    #[serde(default)]
+    pub first_conflict: Option<ConflictJson>,
+    /// Closest approaches of the chosen path, ordered by time (empty when not timed).
+    #[serde(default)]
+    pub closest_approaches: Vec<ApproachJson>,
+    /// The least distance to any other timed vehicle during the common flight (m); `null` if
+    /// there is none.
+    #[serde(default)]
+    pub separation: Option<f64>,
+    /// Other vehicles the chosen path comes closer to than `min_separation`.
+    #[serde(default)]
+    pub residual_conflicts: Vec<ApproachJson>,
 }
 
 /// A path as written in a plan.
@@ -79,11 +147,16 @@ pub struct CandidateJson {
 impl CandidateJson {
     /// The candidate as written, obstacles named by `ids`.
     pub fn new(c: &Candidate, ids: &[&str]) -> Self {
+        Self::named(c, |i| ids[i].to_owned())
+    }
+
+    /// The candidate as written, `around` entries named by `name`.
+    pub fn named(c: &Candidate, name: impl Fn(usize) -> String) -> Self {
         let path = PathJson::from(&c.path);
         CandidateJson {
             side: c.side,
             rotation: c.rotation,
-            around: c.around.iter().map(|&i| ids[i].to_owned()).collect(),
+            around: c.around.iter().map(|&i| name(i)).collect(),
             length: path.length,
             word: path.word,
             segments: path.segments,
@@ -155,10 +228,11 @@ impl From<&Path> for PathJson {
     }
 }
 
-/// Validates `scenario` and plans every vehicle round the obstacles (their positions at time
-/// 0). A vehicle that cannot be planned (start or goal inside a safety circle, no safe path,
-/// overflow) gets an `error` entry; the others are planned as usual. More than
-/// [`MAX_OBSTACLES`] obstacles are refused as a whole.
+/// Validates `scenario` and plans every vehicle in order ([`crate::fleet`]): a vehicle with a
+/// `speed` in time round static and moving obstacles and the vehicles before it; one without
+/// round the obstacles at their positions at time 0. A vehicle that cannot be planned (start
+/// or goal inside a safety circle, no safe path, overflow) gets an `error` entry; the others
+/// are planned as usual. More than [`MAX_OBSTACLES`] obstacles are refused as a whole.
 pub fn plan(scenario: &Scenario) -> Result<Plan, ScenarioError> {
     scenario.validate()?;
     if scenario.obstacles.len() > MAX_OBSTACLES {
@@ -170,54 +244,200 @@ pub fn plan(scenario: &Scenario) -> Result<Plan, ScenarioError> {
             ),
         });
     }
-    let circles: Vec<Circle> = scenario
+    let obstacles: Vec<FleetObstacle> = scenario
         .obstacles
         .iter()
-        .map(|o| o.safety_circle())
-        .collect();
-    let ids: Vec<&str> = scenario.obstacles.iter().map(|o| o.id.as_str()).collect();
-    // Validation has checked everything Obstacles checks.
-    let obstacles = Obstacles::new(&circles).map_err(|e| ScenarioError::Invalid {
-        field: "obstacles".into(),
-        reason: e.describe(|i| ids[i].to_owned()),
-    })?;
-    let name = |i: usize| ids[i].to_owned();
-    let mut planner = Planner::new();
-    let vehicles = scenario
-        .vehicles
-        .iter()
-        .map(|v| {
-            let id = v.id.clone();
-            match planner.plan(
-                &obstacles,
-                v.start.to_pose(),
-                v.goal.to_pose(),
-                v.turn_radius,
-            ) {
-                Ok(a) => VehiclePlan {
-                    id,
-                    direct: Some(PathJson::from(&a.direct)),
-                    conflicts: a.conflicts.iter().map(|&i| name(i)).collect(),
-                    candidates: a
-                        .candidates
-                        .iter()
-                        .map(|c| CandidateJson::new(c, &ids))
-                        .collect(),
-                    chosen: a.chosen.as_ref().ok().copied(),
-                    error: a.chosen.as_ref().err().map(|e| e.describe(name)),
-                },
-                Err(e) => VehiclePlan {
-                    id,
-                    direct: None,
-                    conflicts: Vec::new(),
-                    candidates: Vec::new(),
-                    chosen: None,
-                    error: Some(e.describe(name)),
-                },
-            }
+        .map(|o| FleetObstacle {
+            circle: o.safety_circle(),
+            velocity: o.velocity(),
         })
         .collect();
-    Ok(Plan { vehicles })
+    let vehicles: Vec<FleetVehicle> = scenario
+        .vehicles
+        .iter()
+        .map(|v| FleetVehicle {
+            start: v.start.to_pose(),
+            goal: v.goal.to_pose(),
+            rho: v.turn_radius,
+            speed: v.speed,
+        })
+        .collect();
+    let ids: Vec<&str> = scenario.obstacles.iter().map(|o| o.id.as_str()).collect();
+    let separation = scenario.separation();
+    // Validation has checked everything the planner checks.
+    let fleet = fleet::plan_fleet(&obstacles, &vehicles, separation).map_err(|e| {
+        ScenarioError::Invalid {
+            field: "obstacles".into(),
+            reason: e.describe(|i| ids[i].to_owned()),
+        }
+    })?;
+    let vids: Vec<&str> = scenario.vehicles.iter().map(|v| v.id.as_str()).collect();
+    let who_name = |w: Who| match w {
+        Who::Obstacle(j) => (ids[j].to_owned(), Kind::Obstacle),
+        Who::Vehicle(i) => (vids[i].to_owned(), Kind::Vehicle),
+    };
+    let vehicles = fleet
+        .vehicles
+        .iter()
+        .zip(&scenario.vehicles)
+        .map(|(e, v)| vehicle_plan(e, &v.id, &fleet.static_index, &ids, &who_name, v.speed))
+        .collect();
+    Ok(Plan {
+        vehicles,
+        min_separation: separation,
+    })
+}
+
+fn approach_json(c: &Closest, who_name: &dyn Fn(Who) -> (String, Kind)) -> ApproachJson {
+    let (with, kind) = who_name(c.who);
+    ApproachJson {
+        with,
+        kind,
+        time: c.approach.time,
+        distance: c.approach.distance,
+        clearance: c.clearance,
+        uav: c.approach.uav.to_array(),
+        other: c.approach.other.to_array(),
+    }
+}
+
+/// One vehicle's entry: obstacles of a timed plan are named through `static_index` (static
+/// ones) and the entry's movers (moving obstacles, vehicles, ghosts).
+fn vehicle_plan(
+    e: &FleetEntry,
+    id: &str,
+    static_index: &[usize],
+    ids: &[&str],
+    who_name: &dyn Fn(Who) -> (String, Kind),
+    speed: Option<f64>,
+) -> VehiclePlan {
+    let fixed = |i: usize| {
+        if e.timed {
+            ids[static_index[i]].to_owned()
+        } else {
+            ids[i].to_owned()
+        }
+    };
+    let mover = |m: usize| who_name(e.movers[m]);
+    let a = match &e.avoidance {
+        Ok(a) => a,
+        Err(err) => {
+            return VehiclePlan {
+                id: id.to_owned(),
+                direct: None,
+                conflicts: Vec::new(),
+                candidates: Vec::new(),
+                chosen: None,
+                error: Some(err.describe_timed(fixed, |m| {
+                    let (n, k) = mover(m);
+                    format!("{} {n}", kind_word(k))
+                })),
+                timed: e.timed,
+                arrival_time: None,
+                first_conflict: None,
+                closest_approaches: Vec::new(),
+                separation: None,
+                residual_conflicts: Vec::new(),
+            }
+        }
+    };
+    let n_static = if e.timed { static_index.len() } else { ids.len() };
+    // Conflicts: static hits and moving obstacles met, by the time (or arc length) first met.
+    let mut firsts: Vec<(f64, String)> = Vec::new();
+    for &o in &a.conflicts {
+        let s = a
+            .hits
+            .iter()
+            .filter(|h| h.obstacle == o)
+            .map(|h| h.s_enter)
+            .fold(f64::INFINITY, f64::min);
+        let t = a.timed.as_ref().map_or(s, |t| s / t.speed);
+        firsts.push((t, fixed(o)));
+    }
+    if let Some(t) = &a.timed {
+        for h in &t.hits {
+            if let (name, Kind::Obstacle) = mover(h.mover) {
+                firsts.push((h.time, name));
+            }
+        }
+    }
+    firsts.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let first_conflict = match &a.timed {
+        Some(t) => t.first.map(|c| {
+            let (with, kind) = match c {
+                crate::avoid::dynamic::Conflict::Obstacle(o) => (fixed(o), Kind::Obstacle),
+                crate::avoid::dynamic::Conflict::Mover(m) => mover(m),
+            };
+            ConflictJson {
+                with,
+                kind,
+                time: t.first_time,
+            }
+        }),
+        None => a.conflicts.first().map(|&o| ConflictJson {
+            with: fixed(o),
+            kind: Kind::Obstacle,
+            time: None,
+        }),
+    };
+    let around_name = |i: usize| {
+        if i < n_static {
+            fixed(i)
+        } else {
+            a.timed
+                .as_ref()
+                .and_then(|t| t.ghost_mover(i, n_static))
+                .map_or_else(String::new, |m| mover(m).0)
+        }
+    };
+    let approaches: Vec<ApproachJson> = e
+        .approaches
+        .iter()
+        .map(|c| approach_json(c, who_name))
+        .collect();
+    let separation = e
+        .approaches
+        .iter()
+        .filter(|c| matches!(c.who, Who::Vehicle(_)))
+        .map(|c| c.approach.distance)
+        .reduce(f64::min);
+    VehiclePlan {
+        id: id.to_owned(),
+        direct: Some(PathJson::from(&a.direct)),
+        conflicts: firsts.into_iter().map(|(_, n)| n).collect(),
+        candidates: a
+            .candidates
+            .iter()
+            .map(|c| CandidateJson::named(c, around_name))
+            .collect(),
+        chosen: a.chosen.as_ref().ok().copied(),
+        error: a.chosen.as_ref().err().map(|err| {
+            err.describe_timed(fixed, |m| {
+                let (n, k) = mover(m);
+                format!("{} {n}", kind_word(k))
+            })
+        }),
+        timed: e.timed,
+        arrival_time: match (e.timed, speed, a.chosen_path()) {
+            (true, Some(s), Some(p)) => Some(p.length() / s),
+            _ => None,
+        },
+        first_conflict,
+        closest_approaches: approaches,
+        separation,
+        residual_conflicts: e
+            .residual
+            .iter()
+            .map(|c| approach_json(c, who_name))
+            .collect(),
+    }
+}
+
+fn kind_word(k: Kind) -> &'static str {
+    match k {
+        Kind::Obstacle => "obstacle",
+        Kind::Vehicle => "vehicle",
+    }
 }
 
 impl Plan {

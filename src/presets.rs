@@ -173,6 +173,7 @@ pub fn busy_sky(seed: u64, count: usize) -> Scenario {
     Scenario {
         vehicles: vec![vehicle(start, goal)],
         obstacles,
+        min_separation: None,
     }
 }
 
@@ -227,6 +228,7 @@ fn scene(start: PoseSpec, goal: PoseSpec, obstacles: &[(f64, f64, f64, f64)]) ->
                 velocity: None,
             })
             .collect(),
+        min_separation: None,
     }
 }
 

@@ -16,8 +16,12 @@ use crate::geom::{Circle, Pose};
 pub struct Scenario {
     /// The vehicles, each planned on its own.
     pub vehicles: Vec<Vehicle>,
-    /// The obstacles (parsed and validated; avoidance comes in a later version).
+    /// The obstacles: static, or moving at constant velocity.
     pub obstacles: Vec<Obstacle>,
+    /// The least distance (m) two UAVs may come to each other at the same time, ≥ 0;
+    /// optional, [`Scenario::separation`] gives the default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_separation: Option<f64>,
 }
 
 /// A UAV: where it starts, where it must arrive, how tightly it can turn.
@@ -91,6 +95,11 @@ impl Obstacle {
         Circle::new(self.center(), self.safety_radius())
     }
 
+    /// Whether it moves (a velocity other than zero).
+    pub fn is_moving(&self) -> bool {
+        self.velocity() != DVec2::ZERO
+    }
+
     /// Velocity, zero when absent.
     pub fn velocity(&self) -> DVec2 {
         self.velocity.map_or(DVec2::ZERO, |v| DVec2::new(v.x, v.y))
@@ -129,8 +138,25 @@ impl Scenario {
         serde_json::to_string_pretty(self).unwrap_or_default()
     }
 
+    /// The minimum separation between UAVs (m): `min_separation` if given, else twice the
+    /// largest obstacle margin (0 without obstacles: UAVs are then not kept apart).
+    pub fn separation(&self) -> f64 {
+        self.min_separation.unwrap_or_else(|| {
+            (2.0 * self.obstacles.iter().map(|o| o.margin).fold(0.0, f64::max)).min(f64::MAX)
+        })
+    }
+
     /// Checks that every number is finite and in range and that ids are unique and non-empty.
     pub fn validate(&self) -> Result<(), ScenarioError> {
+        if let Some(sep) = self.min_separation {
+            finite(sep, "min_separation")?;
+            if sep < 0.0 {
+                return Err(invalid(
+                    "min_separation",
+                    format!("must be at least 0, got {sep}"),
+                ));
+            }
+        }
         let mut ids = HashSet::new();
         for (i, v) in self.vehicles.iter().enumerate() {
             let at = |f: &str| format!("vehicles[{i}].{f}");

@@ -165,7 +165,7 @@ fn failed_with_paths(
             obstacle_at(*obstacle)
         }
         AvoidError::BadObstacle { index, .. } => obstacle_at(*index),
-        AvoidError::TooManyObstacles { .. } => None,
+        AvoidError::TooManyObstacles { .. } | AvoidError::Timed(_) => None,
     };
     VehicleSummary {
         id: v.id.clone(),

@@ -70,6 +70,7 @@ fn awkward() -> Scenario {
                 velocity: None,
             },
         ],
+        min_separation: None,
     }
 }
 
@@ -122,6 +123,7 @@ fn optional_fields_absent_stay_absent_and_present_stay_present() {
     let empty = Scenario {
         vehicles: vec![],
         obstacles: vec![],
+        min_separation: None,
     };
     assert_eq!(decode(&encode(&empty)).unwrap(), empty);
 }
@@ -498,6 +500,7 @@ fn scenario() -> impl Strategy<Value = Scenario> {
                     velocity,
                 })
                 .collect(),
+            min_separation: None,
         })
 }
 

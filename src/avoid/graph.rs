@@ -22,6 +22,16 @@
 //! [`FULL_GRAPH_MAX`] obstacles every obstacle is a target of the tangents (the exact shortest
 //! path over the graph); above that, only obstacles within a few grid cells of the circle are
 //! (the spatial index prunes), which keeps the cost growing gently with the obstacle count.
+//!
+//! **In time** ([`Query::timed`]): the UAV flies at constant speed V, so a label of cost g
+//! (metres flown) is reached at time g / V. When a label is taken from the queue, the arc
+//! flown on its parent's circle, its tangent and (for a terminal) the final arc are checked
+//! against the moving obstacles ([`super::traffic`]) over the time intervals the UAV spends on
+//! them; a label that meets one is dropped (its state stays open, so a later arrival by
+//! another route may still settle it) and the mover is recorded in [`Found::rejected`].
+//! Obstacles with index ≥ [`Query::ghosts_from`] are *ghosts*: the safety circles of moving
+//! obstacles where they were met, given to the search as circles to fly round (nodes and
+//! tangent targets) but not as static blocks.
 
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashSet};
@@ -31,8 +41,10 @@ use std::hash::{BuildHasherDefault, Hasher};
 use glam::DVec2;
 
 use super::collide::{self, Blocked};
+use super::traffic::{TimedHit, Traffic};
 use super::Obstacles;
 use crate::geom::{angle, tangent, Pose, Turn, TurnCircle};
+use crate::path::{Arc, Line, Segment};
 
 /// Up to this many obstacles, every obstacle is a tangent target (the exact graph).
 pub const FULL_GRAPH_MAX: usize = 200;
@@ -46,6 +58,18 @@ pub const FALLBACK_MAX: usize = 2_000;
 pub const WORK_LIMIT: usize = 1_000_000;
 
 const NONE: u32 = u32::MAX;
+
+/// The moving obstacles of a timed search and the UAV's speed.
+#[derive(Clone, Copy)]
+pub struct Timed<'a> {
+    /// The movers.
+    pub traffic: &'a Traffic,
+    /// The UAV's speed (m/s), > 0.
+    pub speed: f64,
+}
+
+/// The most distinct movers recorded in [`Found::rejected`].
+pub const MAX_REJECTED: usize = 16;
 
 /// One query of the search.
 pub struct Query<'a> {
@@ -65,6 +89,11 @@ pub struct Query<'a> {
     pub t_ref: f64,
     /// Every obstacle a tangent target (else a window of the grid).
     pub full: bool,
+    /// Obstacles from this index on are ghosts (nodes and targets, not blocks); the obstacle
+    /// count for a static search.
+    pub ghosts_from: usize,
+    /// Moving obstacles to check each flown piece against in time (`None`: static search).
+    pub timed: Option<Timed<'a>>,
 }
 
 /// What the search found: for each side the circles of the best path (start circle first,
@@ -77,6 +106,9 @@ pub struct Found {
     pub right: Option<(Vec<TurnCircle>, Vec<usize>)>,
     /// The search stopped at [`WORK_LIMIT`].
     pub limited: bool,
+    /// In a timed search: the movers that labels were dropped for, each with the first time
+    /// one was met (at most [`MAX_REJECTED`], in the order first met).
+    pub rejected: Vec<TimedHit>,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -216,8 +248,9 @@ impl Scratch {
         let lo = circle.center - circle.radius;
         let hi = circle.center + circle.radius;
         let ids = &mut self.ids;
+        let ghosts = q.ghosts_from;
         q.obstacles.grid().any_in_box(lo, hi, |i| {
-            if i != obstacle {
+            if i != obstacle && (i as usize) < ghosts {
                 ids.push(i);
             }
             false
@@ -267,6 +300,7 @@ impl Scratch {
         !q.obstacles.grid().any_on_segment(a, b, |i| {
             i != skip[0]
                 && i != skip[1]
+                && (i as usize) < q.ghosts_from
                 && collide::line_span(a, b, &circles[i as usize], q.tol).is_some()
         })
     }
@@ -394,6 +428,69 @@ impl Scratch {
         d
     }
 
+    /// In a timed search: whether the pieces flown to reach label `idx` (the arc on the
+    /// parent's circle, the tangent, and a terminal's final arc) keep clear of every mover at
+    /// the times they are flown; the first mover met otherwise.
+    fn timed_clear(&self, q: &Query, t: &Timed, idx: usize) -> Result<(), TimedHit> {
+        let l = self.labels[idx];
+        if l.parent == NONE {
+            return Ok(());
+        }
+        let p = self.labels[l.parent as usize];
+        let e = self.edges[l.edge as usize];
+        let pc = self.nodes[self.slot[p.node as usize] as usize].circle;
+        let sweep = angle::turn_2pi(pc.turn.sign() * (e.leave - p.entry_angle));
+        let mut pieces = [None; 3];
+        if sweep > 0.0 {
+            pieces[0] = Some(Segment::Arc(Arc {
+                center: pc.center,
+                radius: pc.radius,
+                turn: pc.turn,
+                start_angle: p.entry_angle,
+                sweep,
+            }));
+        }
+        pieces[1] = Some(Segment::Line(Line {
+            start: e.start,
+            end: e.end,
+        }));
+        if l.terminal && e.tail > 0.0 {
+            let gc = self.nodes[self.slot[l.node as usize] as usize].circle;
+            pieces[2] = Some(Segment::Arc(Arc {
+                center: gc.center,
+                radius: gc.radius,
+                turn: gc.turn,
+                start_angle: l.entry_angle,
+                sweep: e.tail,
+            }));
+        }
+        let mut s = p.g;
+        for seg in pieces.iter().flatten() {
+            t.traffic.segment_clear(seg, s / t.speed, t.speed, q.tol)?;
+            s += seg.length();
+        }
+        Ok(())
+    }
+
+    /// [`Scratch::timed_clear`] for a timed search (always true for a static one), recording
+    /// the mover of a dropped label.
+    fn timed_ok(&self, q: &Query, idx: usize, found: &mut Found) -> bool {
+        let Some(t) = &q.timed else {
+            return true;
+        };
+        match self.timed_clear(q, t, idx) {
+            Ok(()) => true,
+            Err(hit) => {
+                if found.rejected.len() < MAX_REJECTED
+                    && !found.rejected.iter().any(|r| r.mover == hit.mover)
+                {
+                    found.rejected.push(hit);
+                }
+                false
+            }
+        }
+    }
+
     fn path_of(&self, mut idx: usize) -> (Vec<TurnCircle>, Vec<usize>) {
         let mut circles = Vec::new();
         let mut around = Vec::new();
@@ -458,6 +555,14 @@ impl Scratch {
             let l = self.labels[idx];
             if l.terminal {
                 let left = delta - q.t_ref < 0.0;
+                let open = if left {
+                    found.left.is_none()
+                } else {
+                    found.right.is_none()
+                };
+                if open && !self.timed_ok(q, idx, &mut found) {
+                    continue;
+                }
                 let slot = if left {
                     &mut found.left
                 } else {
@@ -485,7 +590,12 @@ impl Scratch {
             let key = (l.node as u64)
                 | ((from as u64 & 0x1F_FFFF) << 21)
                 | (((class + 2.0) as u64) << 42);
-            if !self.settled.insert(key) {
+            if q.timed.is_some() {
+                if self.settled.contains(&key) || !self.timed_ok(q, idx, &mut found) {
+                    continue;
+                }
+                self.settled.insert(key);
+            } else if !self.settled.insert(key) {
                 continue;
             }
             let k = self.node(q, l.node);

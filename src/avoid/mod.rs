@@ -15,14 +15,21 @@
 //!
 //! The entry point is [`Planner::plan`] (buffers reused between calls, for re-planning on
 //! every pointer move) or [`plan_vehicle`].
+//!
+//! **In time** ([`Planner::plan_timed`], module [`dynamic`]): the UAV flies at constant speed
+//! from t = 0 among moving obstacles and other UAVs ([`traffic`]); the same steps run with
+//! every piece of every path checked against the movers over the time it is flown, and the
+//! first conflict in time (static or moving) is the one passed on the left or right.
 
 // `!(x > 0.0)` is deliberate throughout: unlike `x <= 0.0` it is also true for NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod collide;
+pub mod dynamic;
 pub mod graph;
 pub mod index;
 pub mod single;
+pub mod traffic;
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -146,6 +153,9 @@ pub struct VehicleAvoidance {
     pub candidates: Vec<Candidate>,
     /// The path flown, or why there is none.
     pub chosen: Result<Chosen, AvoidError>,
+    /// For a plan in time ([`Planner::plan_timed`]): the moving conflicts and what the
+    /// candidates were built round; `None` for a static plan.
+    pub timed: Option<dynamic::TimedAvoidance>,
 }
 
 impl VehicleAvoidance {
@@ -462,12 +472,14 @@ pub fn path_hits(path: &Path, obstacles: &Obstacles) -> Vec<Hit> {
 pub struct Planner {
     graph: graph::Scratch,
     hits: Vec<Hit>,
+    /// Static obstacles plus ghosts, for a timed plan.
+    ghosted: Obstacles,
 }
 
 /// A candidate before it is kept: path and the obstacles it goes round.
-struct Raw {
-    path: Path,
-    around: Vec<usize>,
+pub(crate) struct Raw {
+    pub(crate) path: Path,
+    pub(crate) around: Vec<usize>,
 }
 
 impl Planner {
@@ -488,41 +500,11 @@ impl Planner {
         goal: Pose,
         rho: f64,
     ) -> Result<VehicleAvoidance, AvoidError> {
-        let dubins = Dubins::new(start, goal, rho)?;
-        let direct = dubins.shortest().to_path();
-        let tol = obstacles.tolerance(&start, &goal, rho);
-        obstacles.hits_into(&direct, tol, &mut self.hits);
-        let hits = self.hits.clone();
-        let mut conflicts: Vec<usize> = Vec::new();
-        for h in &hits {
-            if !conflicts.contains(&h.obstacle) {
-                conflicts.push(h.obstacle);
-            }
+        let (mut out, tol) = self.begin(obstacles, start, goal, rho)?;
+        if out.chosen.is_err() {
+            return Ok(out);
         }
-        let mut out = VehicleAvoidance {
-            direct,
-            hits,
-            conflicts,
-            candidates: Vec::new(),
-            chosen: Ok(Chosen::Direct),
-        };
         let circles = obstacles.circles();
-        if let Some((obstacle, distance)) = obstacles.containing(start.position, tol) {
-            out.chosen = Err(AvoidError::StartInside {
-                obstacle,
-                distance,
-                safety_radius: circles[obstacle].radius,
-            });
-            return Ok(out);
-        }
-        if let Some((obstacle, distance)) = obstacles.containing(goal.position, tol) {
-            out.chosen = Err(AvoidError::GoalInside {
-                obstacle,
-                distance,
-                safety_radius: circles[obstacle].radius,
-            });
-            return Ok(out);
-        }
         let Some(&first) = out.conflicts.first() else {
             return Ok(out);
         };
@@ -559,6 +541,8 @@ impl Planner {
                 pivot,
                 t_ref,
                 full,
+                ghosts_from: obstacles.len(),
+                timed: None,
             });
             limited |= found.limited;
             for (circles, around) in [found.left, found.right].into_iter().flatten() {
@@ -605,11 +589,59 @@ impl Planner {
         Ok(out)
     }
 
+    /// The direct path, its hits and conflicts, and the start and goal checks (an error in
+    /// `chosen` if either is inside a safety circle, else `Ok(Direct)`); and the tolerance.
+    fn begin(
+        &mut self,
+        obstacles: &Obstacles,
+        start: Pose,
+        goal: Pose,
+        rho: f64,
+    ) -> Result<(VehicleAvoidance, f64), AvoidError> {
+        let dubins = Dubins::new(start, goal, rho)?;
+        let direct = dubins.shortest().to_path();
+        let tol = obstacles.tolerance(&start, &goal, rho);
+        obstacles.hits_into(&direct, tol, &mut self.hits);
+        let hits = self.hits.clone();
+        let mut conflicts: Vec<usize> = Vec::new();
+        for h in &hits {
+            if !conflicts.contains(&h.obstacle) {
+                conflicts.push(h.obstacle);
+            }
+        }
+        let mut out = VehicleAvoidance {
+            direct,
+            hits,
+            conflicts,
+            candidates: Vec::new(),
+            chosen: Ok(Chosen::Direct),
+            timed: None,
+        };
+        let circles = obstacles.circles();
+        if let Some((obstacle, distance)) = obstacles.containing(start.position, tol) {
+            out.chosen = Err(AvoidError::StartInside {
+                obstacle,
+                distance,
+                safety_radius: circles[obstacle].radius,
+            });
+            return Ok((out, tol));
+        }
+        if let Some((obstacle, distance)) = obstacles.containing(goal.position, tol) {
+            out.chosen = Err(AvoidError::GoalInside {
+                obstacle,
+                distance,
+                safety_radius: circles[obstacle].radius,
+            });
+            return Ok((out, tol));
+        }
+        Ok((out, tol))
+    }
+
     /// The book's single-obstacle constructions for each conflicting obstacle: five-segment
     /// paths round it on both sides, and where it hits the start or final arc, the grown turn
     /// and the waypoint remedies.
     #[allow(clippy::too_many_arguments)]
-    fn single_obstacle(
+    pub(crate) fn single_obstacle(
         &self,
         out: &VehicleAvoidance,
         obstacles: &Obstacles,

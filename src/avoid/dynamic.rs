@@ -1,0 +1,402 @@
+//! Avoidance in time: [`Planner::plan_timed`] plans a UAV flying at constant speed V from
+//! t = 0 round static obstacles and [`Traffic`] (moving obstacles, other UAVs' flights).
+//!
+//! 1. The direct path is checked against the static safety circles (as in the static case)
+//!    and against every mover over time ([`Traffic::path_hits`]); the **first conflict in
+//!    time** (a static hit at s_enter is met at s_enter / V) is the one whose left and right
+//!    are told apart. For a mover, its *ghost* — its safety circle where it is at the direct
+//!    path's closest approach — is the pivot circle.
+//! 2. Candidates are the static constructions ([`super::single`]: five-segment paths, grown
+//!    turns, waypoints) round the static conflicts and round every ghost, and the best paths
+//!    of the tangent graph ([`super::graph`]) over static obstacles plus ghosts, whose every
+//!    arc and tangent is checked against the movers over the time it is flown. A candidate is
+//!    kept only if it is statically safe and its whole timed flight meets no mover.
+//! 3. Where a side has none, the movers that blocked paths are added as ghosts where they were
+//!    met and the search is repeated (at most [`ROUNDS`] rounds, [`MAX_GHOSTS`] ghosts).
+//! 4. Where neither side has a path, a delayed arrival is tried: one to [`MAX_LOITERS`] full
+//!    loiter circles on a start turn circle, then the direct path (each loop delays arrival
+//!    by 2πρ / V).
+//!
+//! Static obstacles behave exactly as in [`Planner::plan`]: with no movers the result is the
+//! static plan's. Ghost circles and first-arrival labels make the search a heuristic in time:
+//! every path it returns is proven safe, but a safe path may exist that it does not find.
+
+use glam::DVec2;
+
+use super::traffic::{TimedHit, Traffic};
+use super::{
+    collide, graph, side_of, single, winding, winding_between, AvoidError, Candidate, Chosen,
+    Obstacles, Planner, Raw, Side, VehicleAvoidance,
+};
+use crate::error::{GeomError, TimedError};
+use crate::geom::{Circle, Pose, Turn};
+use crate::path::{Arc, Path, Segment};
+
+/// Rounds of "add the movers that blocked paths as ghosts and search again".
+pub const ROUNDS: usize = 4;
+/// The most ghost circles of one plan.
+pub const MAX_GHOSTS: usize = 12;
+/// The most loiter circles tried before the direct path when no detour is found.
+pub const MAX_LOITERS: usize = 3;
+
+/// A moving obstacle's safety circle frozen where it was met: a circle for the planner to fly
+/// round (it does not block statically).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ghost {
+    /// Index of the mover in the traffic.
+    pub mover: usize,
+    /// Its safety circle at `time`.
+    pub circle: Circle,
+    /// When (s).
+    pub time: f64,
+}
+
+/// The conflict whose left and right the candidates pass.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Conflict {
+    /// A static obstacle (index in the obstacles).
+    Obstacle(usize),
+    /// A mover (index in the traffic).
+    Mover(usize),
+}
+
+/// What a plan in time adds to [`VehicleAvoidance`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct TimedAvoidance {
+    /// The UAV's speed (m/s).
+    pub speed: f64,
+    /// The movers the direct path comes inside of, with the first time, ordered by time.
+    pub hits: Vec<TimedHit>,
+    /// The first conflict in time of the direct path (static or moving), if any.
+    pub first: Option<Conflict>,
+    /// When the direct path first meets `first` (s).
+    pub first_time: Option<f64>,
+    /// The ghost circles built. In [`Candidate::around`], index `obstacles.len() + k` is
+    /// `ghosts[k]` (lower indices are static obstacles).
+    pub ghosts: Vec<Ghost>,
+    /// Full loiter circles flown at the start by the chosen path (0 unless a delayed arrival
+    /// was needed).
+    pub loiters: usize,
+}
+
+impl TimedAvoidance {
+    /// The mover behind index `i` of [`Candidate::around`], if it is a ghost.
+    pub fn ghost_mover(&self, i: usize, static_count: usize) -> Option<usize> {
+        i.checked_sub(static_count)
+            .and_then(|k| self.ghosts.get(k))
+            .map(|g| g.mover)
+    }
+}
+
+/// The arc-length spans of `path` strictly inside `c` (in flight order).
+fn spans(path: &Path, c: &Circle) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    let mut s0 = 0.0;
+    for seg in path.segments() {
+        let (sp, n) = collide::segment_spans(seg, c, 0.0);
+        out.extend(sp[..n].iter().map(|&(a, b)| (s0 + a, s0 + b)));
+        s0 += seg.length();
+    }
+    out
+}
+
+/// `loops` full circles on the start's `turn` circle, then `direct` (which starts there too).
+fn loiter(start: Pose, rho: f64, turn: Turn, loops: usize, direct: &Path) -> Path {
+    let half = Arc::from_pose(&start, rho, turn, std::f64::consts::PI);
+    let other = Arc {
+        start_angle: half.start_angle + turn.sign() * std::f64::consts::PI,
+        ..half
+    };
+    let mut segments = Vec::with_capacity(2 * loops + direct.segments().len());
+    for _ in 0..loops {
+        segments.push(Segment::Arc(half));
+        segments.push(Segment::Arc(other));
+    }
+    segments.extend_from_slice(direct.segments());
+    Path::new(start, segments)
+}
+
+impl Planner {
+    /// Plans a vehicle flying at `speed` (m/s, > 0) from `start` at t = 0 to `goal` with turn
+    /// radius `rho`, round the static `obstacles` and the moving `traffic` (see the module
+    /// docs). With empty traffic it is [`Planner::plan`] plus the timing.
+    ///
+    /// `Err` only when the direct path cannot be computed or `speed` is not a positive finite
+    /// number; every other failure is in [`VehicleAvoidance::chosen`]. Candidates'
+    /// `min_clearance` counts the movers too (distance at closest approach − radius).
+    #[allow(clippy::too_many_arguments)]
+    pub fn plan_timed(
+        &mut self,
+        obstacles: &Obstacles,
+        traffic: &Traffic,
+        start: Pose,
+        goal: Pose,
+        rho: f64,
+        speed: f64,
+    ) -> Result<VehicleAvoidance, AvoidError> {
+        if !speed.is_finite() {
+            return Err(GeomError::NonFinite {
+                name: "speed",
+                part: "value",
+                value: speed,
+            }
+            .into());
+        }
+        if !(speed > 0.0) {
+            return Err(GeomError::NotPositive {
+                name: "speed",
+                value: speed,
+            }
+            .into());
+        }
+        let (mut out, tol) = self.begin(obstacles, start, goal, rho)?;
+        let static_first = out.conflicts.first().copied();
+        let static_time = out.hits.first().map(|h| h.s_enter / speed);
+        let mut timed = TimedAvoidance {
+            speed,
+            hits: Vec::new(),
+            first: static_first.map(Conflict::Obstacle),
+            first_time: static_time,
+            ghosts: Vec::new(),
+            loiters: 0,
+        };
+        if traffic.is_empty() {
+            out.timed = Some(timed);
+            return Ok(out);
+        }
+        timed.hits = traffic.path_hits(&out.direct, speed, tol);
+        // Errors of the static plan about the start or goal stand.
+        if out.chosen.is_err() {
+            out.timed = Some(timed);
+            return Ok(out);
+        }
+        for (m, mover) in traffic.movers().iter().enumerate() {
+            if let Some(p) = mover.position_at(0.0) {
+                let distance = (start.position - p).length();
+                if distance < mover.radius - tol {
+                    out.chosen = Err(TimedError::StartInside {
+                        mover: m,
+                        distance,
+                        radius: mover.radius,
+                    }
+                    .into());
+                    out.timed = Some(timed);
+                    return Ok(out);
+                }
+            }
+        }
+        let moving_first = timed.hits.first().copied();
+        let first = match (static_time, moving_first) {
+            (None, None) => {
+                out.chosen = Ok(Chosen::Direct);
+                out.timed = Some(timed);
+                return Ok(out);
+            }
+            (Some(ts), Some(h)) if h.time < ts => Conflict::Mover(h.mover),
+            (None, Some(h)) => Conflict::Mover(h.mover),
+            _ => Conflict::Obstacle(static_first.unwrap_or(0)),
+        };
+        timed.first = Some(first);
+        // The pivot circle: the static obstacle, or the mover's ghost at the closest approach.
+        let pivot_circle = match first {
+            Conflict::Obstacle(o) => obstacles.circles()[o],
+            Conflict::Mover(m) => {
+                let h = moving_first.unwrap_or(TimedHit { mover: m, time: 0.0 });
+                timed.first_time = Some(h.time);
+                let at = traffic
+                    .closest(m, &out.direct, speed, tol)
+                    .map_or(traffic.movers()[m].position_at(h.time), |a| Some(a.other))
+                    .unwrap_or(start.position);
+                let circle = Circle::new(at, traffic.movers()[m].radius);
+                timed.ghosts.push(Ghost {
+                    mover: m,
+                    circle,
+                    time: h.time,
+                });
+                circle
+            }
+        };
+        let pivot = pivot_circle.center;
+        let t_ref = match first {
+            Conflict::Obstacle(o) => {
+                let sp = out.hits.iter().filter(|h| h.obstacle == o);
+                let enter = sp.clone().map(|h| h.s_enter).fold(f64::INFINITY, f64::min);
+                let exit = sp.map(|h| h.s_exit).fold(f64::NEG_INFINITY, f64::max);
+                winding_between(&out.direct, 0.0, enter, pivot)
+                    + winding_between(&out.direct, exit, f64::INFINITY, pivot)
+            }
+            Conflict::Mover(_) => {
+                let sp = spans(&out.direct, &pivot_circle);
+                match (sp.first(), sp.last()) {
+                    (Some(a), Some(b)) => {
+                        winding_between(&out.direct, 0.0, a.0, pivot)
+                            + winding_between(&out.direct, b.1, f64::INFINITY, pivot)
+                    }
+                    _ => winding(&out.direct, pivot),
+                }
+            }
+        };
+
+        let n = obstacles.len();
+        let mut best: [Option<Candidate>; 2] = [None, None];
+        let mut limited = false;
+        let mut raws = Vec::new();
+        // Static single-obstacle constructions round the static conflicts.
+        if !out.conflicts.is_empty() {
+            self.single_obstacle(&out, obstacles, start, goal, rho, tol, &mut raws);
+        }
+        let mut ghosts_tried = 0;
+        for round in 0..ROUNDS {
+            let mut blocked: Vec<TimedHit> = Vec::new();
+            let mut circles: Vec<Circle> = obstacles.circles().to_vec();
+            circles.extend(timed.ghosts.iter().map(|g| g.circle));
+            // Ghost circles come from finite positions and radii: this cannot fail, but an
+            // error would only skip the graph.
+            let ghosted_ok = self.ghosted.set(&circles).is_ok();
+            for (k, g) in timed.ghosts.iter().enumerate().skip(ghosts_tried) {
+                for side in Side::BOTH {
+                    let avoid = single::avoidance_circle(&g.circle, rho, side.turn());
+                    for path in single::five_segment(start, goal, rho, &avoid) {
+                        raws.push(Raw {
+                            path,
+                            around: vec![n + k],
+                        });
+                    }
+                }
+            }
+            ghosts_tried = timed.ghosts.len();
+            if ghosted_ok {
+                let ghosted = std::mem::take(&mut self.ghosted);
+                for full in [false, true] {
+                    if full
+                        && (ghosted.len() <= graph::FULL_GRAPH_MAX
+                            || best.iter().any(Option::is_some))
+                    {
+                        break;
+                    }
+                    if full && ghosted.len() > graph::FALLBACK_MAX {
+                        limited = true;
+                        break;
+                    }
+                    let found = self.graph.search(&graph::Query {
+                        obstacles: &ghosted,
+                        start,
+                        goal,
+                        rho,
+                        tol,
+                        pivot,
+                        t_ref,
+                        full,
+                        ghosts_from: n,
+                        timed: Some(graph::Timed { traffic, speed }),
+                    });
+                    limited |= found.limited;
+                    blocked.extend(found.rejected.iter().copied());
+                    for (cs, around) in [found.left, found.right].into_iter().flatten() {
+                        if let Some(path) = single::chain(start, goal, &cs) {
+                            raws.push(Raw { path, around });
+                        }
+                    }
+                }
+                self.ghosted = ghosted;
+            }
+            for raw in raws.drain(..) {
+                if !obstacles.is_safe(&raw.path, tol) {
+                    continue;
+                }
+                if let Some(h) = traffic.path_first_hit(&raw.path, speed, tol) {
+                    blocked.push(h);
+                    continue;
+                }
+                keep(&mut best, raw, pivot, t_ref);
+            }
+            if best.iter().all(Option::is_some) || round + 1 == ROUNDS {
+                break;
+            }
+            // Ghosts for the movers that blocked paths, where they were met.
+            let before = timed.ghosts.len();
+            for h in blocked {
+                if timed.ghosts.len() >= MAX_GHOSTS || timed.ghosts.len() >= before + 4 {
+                    break;
+                }
+                let mover = &traffic.movers()[h.mover];
+                let Some(at) = mover.position_at(h.time) else {
+                    continue;
+                };
+                let near = timed.ghosts.iter().any(|g| {
+                    g.mover == h.mover && (g.circle.center - at).length() < 0.5 * mover.radius
+                });
+                if !near && mover.radius > 0.0 {
+                    timed.ghosts.push(Ghost {
+                        mover: h.mover,
+                        circle: Circle::new(at, mover.radius),
+                        time: h.time,
+                    });
+                }
+            }
+            if timed.ghosts.len() == before {
+                break;
+            }
+        }
+        // A delayed arrival: loiter at the start, then the direct path.
+        if best.iter().all(Option::is_none) {
+            'loops: for loops in 1..=MAX_LOITERS {
+                for turn in [Turn::Left, Turn::Right] {
+                    let path = loiter(start, rho, turn, loops, &out.direct);
+                    if obstacles.is_safe(&path, tol) && traffic.path_clear(&path, speed, tol) {
+                        timed.loiters = loops;
+                        keep(&mut best, Raw { path, around: Vec::new() }, pivot, t_ref);
+                        break 'loops;
+                    }
+                }
+            }
+        }
+        out.candidates = best.into_iter().flatten().collect();
+        for c in &mut out.candidates {
+            let mut clearance = obstacles.min_clearance(&c.path);
+            for (m, mover) in traffic.movers().iter().enumerate() {
+                if let Some(a) = traffic.closest(m, &c.path, speed, tol) {
+                    clearance = clearance.min(a.distance - mover.radius);
+                }
+            }
+            c.min_clearance = clearance;
+        }
+        out.chosen = match out
+            .candidates
+            .iter()
+            .min_by(|a, b| a.path.length().total_cmp(&b.path.length()))
+        {
+            Some(c) => Ok(c.side.into()),
+            None => Err(match first {
+                Conflict::Obstacle(o) if limited => AvoidError::SearchLimit {
+                    obstacle: o,
+                    limit: graph::WORK_LIMIT,
+                },
+                Conflict::Obstacle(o) => AvoidError::NoSafePath { obstacle: o },
+                Conflict::Mover(m) => TimedError::NoSafePath {
+                    mover: m,
+                    time: timed.first_time.unwrap_or(0.0),
+                }
+                .into(),
+            }),
+        };
+        out.timed = Some(timed);
+        Ok(out)
+    }
+}
+
+/// Keeps `raw` as the best candidate of its side if it is the shortest so far.
+fn keep(best: &mut [Option<Candidate>; 2], raw: Raw, pivot: DVec2, t_ref: f64) {
+    let side = side_of(winding(&raw.path, pivot), t_ref);
+    let k = usize::from(side == Side::Right);
+    let len = raw.path.length();
+    if best[k].as_ref().is_none_or(|b| len < b.path.length()) {
+        best[k] = Some(Candidate {
+            side,
+            rotation: side.rotation(),
+            around: raw.around,
+            min_clearance: 0.0,
+            path: raw.path,
+        });
+    }
+}

@@ -1,0 +1,236 @@
+//! Several UAVs sharing the airspace: prioritized planning in time.
+//!
+//! Vehicles are planned in priority order (the order given). A vehicle with a speed is planned
+//! in time ([`Planner::plan_timed`]) round the static obstacles, the moving obstacles (centre
+//! p0 + v·t) and the vehicles planned before it, each flying its chosen path from t = 0 and to
+//! be kept `separation` away from while it flies (after arriving it has left the airspace).
+//! If that finds no path but one exists round the obstacles alone, that one is flown and the
+//! vehicles it comes too close to are reported as residual conflicts ([`FleetEntry::residual`];
+//! they are reported on both vehicles of the pair).
+//!
+//! A vehicle without a speed cannot be timed: it is planned as before, round every obstacle
+//! at its position at time 0 ([`Planner::plan`]), and it is not traffic for the others.
+//!
+//! For every timed vehicle with a path, [`FleetEntry::approaches`] gives the closest approach
+//! to every moving obstacle and every other timed vehicle, and to every static obstacle that
+//! the path comes within the turn radius ρ of its safety circle ([`crate::timed`]: exact for
+//! lines, proven to [`APPROACH_TOL`] where an arc is involved).
+
+use glam::DVec2;
+
+use crate::avoid::traffic::{closest_to, Traffic, Who};
+use crate::avoid::{collide, AvoidError, Obstacles, Planner, VehicleAvoidance};
+use crate::geom::{Circle, Pose};
+use crate::path::Path;
+use crate::timed::{self, Approach, Piece};
+
+/// The distance tolerance (m) of reported closest approaches that involve an arc.
+pub const APPROACH_TOL: f64 = 1e-6;
+
+/// One vehicle to plan.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FleetVehicle {
+    /// Start pose (at t = 0).
+    pub start: Pose,
+    /// Goal pose.
+    pub goal: Pose,
+    /// Turn radius ρ.
+    pub rho: f64,
+    /// Airspeed (m/s); `None`: not timed.
+    pub speed: Option<f64>,
+}
+
+/// One obstacle: its safety circle at time 0 and its velocity (zero: static).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FleetObstacle {
+    /// Safety circle (centre at t = 0, radius + margin).
+    pub circle: Circle,
+    /// Velocity (m/s).
+    pub velocity: DVec2,
+}
+
+/// A closest approach of a vehicle's chosen path to another object.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Closest {
+    /// The other object (obstacle or vehicle, by its index in the input).
+    pub who: Who,
+    /// When, how close, and where both are.
+    pub approach: Approach,
+    /// `approach.distance` − the safety radius (obstacle) or the separation (vehicle).
+    pub clearance: f64,
+}
+
+/// The result of one vehicle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FleetEntry {
+    /// The avoidance result, or why the direct path could not be computed.
+    pub avoidance: Result<VehicleAvoidance, AvoidError>,
+    /// Whether it was planned in time (it has a speed).
+    pub timed: bool,
+    /// Who each mover of the traffic it was planned against is (indices in
+    /// [`crate::avoid::dynamic::TimedAvoidance`] and [`AvoidError`] refer to this list).
+    pub movers: Vec<Who>,
+    /// Closest approaches of the chosen path, ordered by time (empty when not timed or no
+    /// path).
+    pub approaches: Vec<Closest>,
+    /// Other vehicles the chosen path comes closer to than the separation.
+    pub residual: Vec<Closest>,
+    /// The chosen path ignores the other vehicles (none was found that keeps clear of them).
+    pub ignores_vehicles: bool,
+}
+
+impl FleetEntry {
+    /// The chosen path, if any.
+    pub fn path(&self) -> Option<&Path> {
+        self.avoidance.as_ref().ok().and_then(|a| a.chosen_path())
+    }
+}
+
+/// The plan of every vehicle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fleet {
+    /// One entry per vehicle, in the input order.
+    pub vehicles: Vec<FleetEntry>,
+    /// The input index of each static obstacle: static obstacle k of a timed plan (in
+    /// [`VehicleAvoidance::conflicts`], [`crate::avoid::Candidate::around`], …) is obstacle
+    /// `static_index[k]`. Untimed plans index all obstacles directly.
+    pub static_index: Vec<usize>,
+}
+
+/// Plans `vehicles` in order round `obstacles`, keeping timed vehicles `separation` apart (see
+/// the module docs). `Err` only for obstacles the planner cannot take (non-finite, too many),
+/// naming the obstacle by its input index.
+pub fn plan_fleet(
+    obstacles: &[FleetObstacle],
+    vehicles: &[FleetVehicle],
+    separation: f64,
+) -> Result<Fleet, AvoidError> {
+    let all: Vec<Circle> = obstacles.iter().map(|o| o.circle).collect();
+    let all_set = Obstacles::new(&all)?;
+    // Validation of `all` covers the static subset: its errors cannot occur.
+    let static_index: Vec<usize> = (0..obstacles.len())
+        .filter(|&j| obstacles[j].velocity == DVec2::ZERO)
+        .collect();
+    let fixed_set = if static_index.len() == obstacles.len() {
+        all_set.clone()
+    } else {
+        let fixed: Vec<Circle> = static_index.iter().map(|&j| all[j]).collect();
+        Obstacles::new(&fixed)?
+    };
+    let mut base = Traffic::new();
+    let mut base_who = Vec::new();
+    for (j, o) in obstacles.iter().enumerate() {
+        if o.velocity != DVec2::ZERO {
+            base.add_obstacle(Who::Obstacle(j), o.circle.center, o.velocity, o.circle.radius);
+            base_who.push(Who::Obstacle(j));
+        }
+    }
+    let mut planner = Planner::new();
+    let mut out: Vec<FleetEntry> = Vec::with_capacity(vehicles.len());
+    for v in vehicles {
+        let Some(speed) = v.speed else {
+            out.push(FleetEntry {
+                avoidance: planner.plan(&all_set, v.start, v.goal, v.rho),
+                timed: false,
+                movers: Vec::new(),
+                approaches: Vec::new(),
+                residual: Vec::new(),
+                ignores_vehicles: false,
+            });
+            continue;
+        };
+        let mut traffic = base.clone();
+        let mut movers = base_who.clone();
+        if separation > 0.0 {
+            for (i, e) in out.iter().enumerate() {
+                if let (true, Some(path), Some(s)) = (e.timed, e.path(), vehicles[i].speed) {
+                    traffic.add_flight(Who::Vehicle(i), path, s, separation);
+                    movers.push(Who::Vehicle(i));
+                }
+            }
+        }
+        let mut avoidance = planner.plan_timed(&fixed_set, &traffic, v.start, v.goal, v.rho, speed);
+        let mut ignores_vehicles = false;
+        let failed = avoidance.as_ref().is_ok_and(|a| a.chosen.is_err());
+        if failed && movers.len() > base_who.len() {
+            let alone = planner.plan_timed(&fixed_set, &base, v.start, v.goal, v.rho, speed);
+            if alone.as_ref().is_ok_and(|a| a.chosen.is_ok()) {
+                avoidance = alone;
+                movers = base_who.clone();
+                ignores_vehicles = true;
+            }
+        }
+        out.push(FleetEntry {
+            avoidance,
+            timed: true,
+            movers,
+            approaches: Vec::new(),
+            residual: Vec::new(),
+            ignores_vehicles,
+        });
+    }
+    // Closest approaches and residual conflicts, now that every path is known.
+    let flights: Vec<Option<Vec<Piece>>> = out
+        .iter()
+        .zip(vehicles)
+        .map(|(e, v)| match (e.timed, e.path(), v.speed) {
+            (true, Some(p), Some(s)) => Some(timed::pieces(p, s, 0.0)),
+            _ => None,
+        })
+        .collect();
+    for k in 0..out.len() {
+        let (Some(path), Some(speed)) = (out[k].path().cloned(), vehicles[k].speed) else {
+            continue;
+        };
+        if !out[k].timed {
+            continue;
+        }
+        let mut list = Vec::new();
+        for (j, o) in obstacles.iter().enumerate() {
+            if o.velocity == DVec2::ZERO {
+                let near = path
+                    .segments()
+                    .iter()
+                    .map(|s| collide::distance_to_segment(s, o.circle.center))
+                    .fold(f64::INFINITY, f64::min);
+                if near - o.circle.radius >= vehicles[k].rho {
+                    continue;
+                }
+            }
+            let piece = Piece::linear_from_zero(o.circle.center, o.velocity);
+            if let Some(a) = closest_to(&[piece], &path, speed, APPROACH_TOL) {
+                list.push(Closest {
+                    who: Who::Obstacle(j),
+                    approach: a,
+                    clearance: a.distance - o.circle.radius,
+                });
+            }
+        }
+        let mut residual = Vec::new();
+        for (i, f) in flights.iter().enumerate() {
+            let Some(pieces) = f.as_ref().filter(|_| i != k) else {
+                continue;
+            };
+            if let Some(a) = closest_to(pieces, &path, speed, APPROACH_TOL) {
+                let c = Closest {
+                    who: Who::Vehicle(i),
+                    approach: a,
+                    clearance: a.distance - separation,
+                };
+                // A proven violation: the distance attained is below the separation.
+                let tol = crate::avoid::TOLERANCE * separation.max(1.0);
+                if separation > 0.0 && a.distance < separation - tol {
+                    residual.push(c);
+                }
+                list.push(c);
+            }
+        }
+        list.sort_by(|a, b| a.approach.time.total_cmp(&b.approach.time));
+        out[k].approaches = list;
+        out[k].residual = residual;
+    }
+    Ok(Fleet {
+        vehicles: out,
+        static_index,
+    })
+}
