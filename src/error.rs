@@ -166,9 +166,9 @@ impl AvoidError {
     ) -> String {
         match self {
             AvoidError::Timed(TimedError::StartInside { mover: i, .. })
-            | AvoidError::Timed(TimedError::NoSafePath { mover: i, .. }) => self
-                .to_string()
-                .replacen(&format!("#{i}"), &mover(*i), 1),
+            | AvoidError::Timed(TimedError::NoSafePath { mover: i, .. }) => {
+                self.to_string().replacen(&format!("#{i}"), &mover(*i), 1)
+            }
             _ => self.describe(obstacle),
         }
     }

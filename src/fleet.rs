@@ -121,7 +121,12 @@ pub fn plan_fleet(
     let mut base_who = Vec::new();
     for (j, o) in obstacles.iter().enumerate() {
         if o.velocity != DVec2::ZERO {
-            base.add_obstacle(Who::Obstacle(j), o.circle.center, o.velocity, o.circle.radius);
+            base.add_obstacle(
+                Who::Obstacle(j),
+                o.circle.center,
+                o.velocity,
+                o.circle.radius,
+            );
             base_who.push(Who::Obstacle(j));
         }
     }

@@ -341,7 +341,11 @@ fn vehicle_plan(
             }
         }
     };
-    let n_static = if e.timed { static_index.len() } else { ids.len() };
+    let n_static = if e.timed {
+        static_index.len()
+    } else {
+        ids.len()
+    };
     // Conflicts: static hits and moving obstacles met, by the time (or arc length) first met.
     let mut firsts: Vec<(f64, String)> = Vec::new();
     for &o in &a.conflicts {

@@ -354,7 +354,10 @@ pub fn closest(a: &Piece, b: &Piece, tol: f64) -> Option<Approach> {
             best = dm;
             best_t = m;
         }
-        for half in [bb.interval(iv.a, m, iv.da, dm), bb.interval(m, iv.b, dm, iv.db)] {
+        for half in [
+            bb.interval(iv.a, m, iv.da, dm),
+            bb.interval(m, iv.b, dm, iv.db),
+        ] {
             if half.lb < best {
                 heap.push(half);
             }
@@ -379,7 +382,11 @@ pub fn first_inside(a: &Piece, b: &Piece, radius: f64, tol: f64) -> Option<f64> 
         // |r0 + w τ|² < R²: the earlier root of the quadratic, clamped to the interval.
         let r0 = a.at(t0) - b.at(t0);
         let w = wa - wb;
-        let (qa, qb, qc) = (w.length_squared(), r0.dot(w), r0.length_squared() - radius * radius);
+        let (qa, qb, qc) = (
+            w.length_squared(),
+            r0.dot(w),
+            r0.length_squared() - radius * radius,
+        );
         if qc < 0.0 {
             return Some(t0);
         }

@@ -82,11 +82,25 @@ fn the_documented_plan_is_what_the_planner_writes() {
 fn plan_field_names_are_exactly_the_contract() {
     let planned = plan(&Scenario::from_json(EXAMPLE).unwrap()).unwrap();
     let v: Value = serde_json::from_str(&planned.to_json()).unwrap();
-    assert_eq!(keys(&v), ["vehicles"]);
+    assert_eq!(keys(&v), ["min_separation", "vehicles"]);
     let entry = &v["vehicles"][0];
+    // The fields of issue 7 (time, moving obstacles, several UAVs) are additive.
     assert_eq!(
         keys(entry),
-        ["candidates", "chosen", "conflicts", "direct", "error", "id"]
+        [
+            "arrival_time",
+            "candidates",
+            "chosen",
+            "closest_approaches",
+            "conflicts",
+            "direct",
+            "error",
+            "first_conflict",
+            "id",
+            "residual_conflicts",
+            "separation",
+            "timed"
+        ]
     );
     assert_eq!(entry["error"], Value::Null);
     // The example's direct line passes about 12 m from o1's centre, inside its 40 m safety

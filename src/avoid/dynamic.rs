@@ -149,7 +149,12 @@ impl Planner {
             }
             .into());
         }
-        let (mut out, tol) = self.begin(obstacles, start, goal, rho)?;
+        let (mut out, tol) = if traffic.is_empty() {
+            let out = self.plan(obstacles, start, goal, rho)?;
+            (out, 0.0)
+        } else {
+            self.begin(obstacles, start, goal, rho)?
+        };
         let static_first = out.conflicts.first().copied();
         let static_time = out.hits.first().map(|h| h.s_enter / speed);
         let mut timed = TimedAvoidance {
@@ -201,7 +206,10 @@ impl Planner {
         let pivot_circle = match first {
             Conflict::Obstacle(o) => obstacles.circles()[o],
             Conflict::Mover(m) => {
-                let h = moving_first.unwrap_or(TimedHit { mover: m, time: 0.0 });
+                let h = moving_first.unwrap_or(TimedHit {
+                    mover: m,
+                    time: 0.0,
+                });
                 timed.first_time = Some(h.time);
                 let at = traffic
                     .closest(m, &out.direct, speed, tol)
@@ -345,7 +353,15 @@ impl Planner {
                     let path = loiter(start, rho, turn, loops, &out.direct);
                     if obstacles.is_safe(&path, tol) && traffic.path_clear(&path, speed, tol) {
                         timed.loiters = loops;
-                        keep(&mut best, Raw { path, around: Vec::new() }, pivot, t_ref);
+                        keep(
+                            &mut best,
+                            Raw {
+                                path,
+                                around: Vec::new(),
+                            },
+                            pivot,
+                            t_ref,
+                        );
                         break 'loops;
                     }
                 }

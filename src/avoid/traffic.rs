@@ -118,7 +118,13 @@ impl Traffic {
 
     /// The earliest conflict of the UAV flying `seg` at `speed`, entered at time `t0`: the
     /// mover it first comes inside of (radius shrunk by `tol`) and when.
-    pub fn segment_first_hit(&self, seg: &Segment, t0: f64, speed: f64, tol: f64) -> Option<TimedHit> {
+    pub fn segment_first_hit(
+        &self,
+        seg: &Segment,
+        t0: f64,
+        speed: f64,
+        tol: f64,
+    ) -> Option<TimedHit> {
         let piece = Piece::of_segment(seg, t0, speed);
         let mut best: Option<TimedHit> = None;
         for m in 0..self.movers.len() {
@@ -133,7 +139,13 @@ impl Traffic {
 
     /// Whether the UAV flying `seg` at `speed` from time `t0` stays out of every mover's
     /// radius shrunk by `tol`; the first mover met otherwise.
-    pub fn segment_clear(&self, seg: &Segment, t0: f64, speed: f64, tol: f64) -> Result<(), TimedHit> {
+    pub fn segment_clear(
+        &self,
+        seg: &Segment,
+        t0: f64,
+        speed: f64,
+        tol: f64,
+    ) -> Result<(), TimedHit> {
         let piece = Piece::of_segment(seg, t0, speed);
         for m in 0..self.movers.len() {
             if let Some(time) = self.piece_first_inside(m, &piece, tol) {
