@@ -26,6 +26,9 @@
 //! [`first_inside`] decides, with the same bounds, whether two pieces ever come closer than a
 //! radius, and when first.
 
+// `!(x > 0.0)` is deliberate: unlike `x <= 0.0` it is also true for NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
