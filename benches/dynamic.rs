@@ -9,6 +9,10 @@
 //!
 //! Run: `CARGO_BUILD_JOBS=1 cargo bench --bench dynamic`. After criterion's report it prints
 //! the time per replan (all vehicles of one scene) and the ratio to the static plan.
+//!
+//! Figures (dev container, 2 shared cores, release profile): 10 moving / 4 UAVs 0.198 ms per
+//! replan in time vs 0.058 ms static (3.4×); 100 moving / 10 UAVs 13.0 ms vs 3.9 ms (3.3×);
+//! every UAV planned, no residual conflicts.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
