@@ -513,6 +513,21 @@ impl Scratch {
 
     /// Runs the search: the best path on each side of the pivot.
     pub fn search(&mut self, q: &Query) -> Found {
+        if q.timed.is_some() {
+            self.search_in::<true>(q)
+        } else {
+            self.search_in::<false>(q)
+        }
+    }
+
+    /// [`Scratch::search`] for a static query (`q.timed` is ignored): without the timed checks
+    /// compiled in, so that a build that never plans in time (the web app) does not carry them.
+    pub fn search_static(&mut self, q: &Query) -> Found {
+        self.search_in::<false>(q)
+    }
+
+    /// The search, with the checks against moving obstacles when `TIMED` (and `q.timed` set).
+    fn search_in<const TIMED: bool>(&mut self, q: &Query) -> Found {
         let n = q.obstacles.len();
         self.labels.clear();
         self.heap.clear();
@@ -560,7 +575,7 @@ impl Scratch {
                 } else {
                     found.right.is_none()
                 };
-                if open && !self.timed_ok(q, idx, &mut found) {
+                if open && TIMED && !self.timed_ok(q, idx, &mut found) {
                     continue;
                 }
                 let slot = if left {
@@ -590,7 +605,7 @@ impl Scratch {
             let key = (l.node as u64)
                 | ((from as u64 & 0x1F_FFFF) << 21)
                 | (((class + 2.0) as u64) << 42);
-            if q.timed.is_some() {
+            if TIMED && q.timed.is_some() {
                 if self.settled.contains(&key) || !self.timed_ok(q, idx, &mut found) {
                     continue;
                 }

@@ -532,7 +532,7 @@ impl Planner {
                 limited = true;
                 break;
             }
-            let found = self.graph.search(&graph::Query {
+            let found = self.graph.search_static(&graph::Query {
                 obstacles,
                 start,
                 goal,
