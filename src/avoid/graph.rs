@@ -295,13 +295,30 @@ impl Scratch {
             })
     }
 
+    /// Whether tangent a→b stays out of every safety circle (shrunk by the tolerance) but the
+    /// two it joins. The same test as `collide::line_span(..).is_some()`, with the segment's
+    /// terms computed once for all circles and no square root: the segment meets the open disc
+    /// iff its nearest point to the centre is strictly inside (then a stretch of positive length
+    /// is inside).
     fn line_free(q: &Query, a: DVec2, b: DVec2, skip: [u32; 2]) -> bool {
         let circles = q.obstacles.circles();
+        let d = b - a;
+        let len2 = d.length_squared();
+        if !(len2 > 0.0) {
+            return true;
+        }
         !q.obstacles.grid().any_on_segment(a, b, |i| {
-            i != skip[0]
-                && i != skip[1]
-                && (i as usize) < q.ghosts_from
-                && collide::line_span(a, b, &circles[i as usize], q.tol).is_some()
+            if i == skip[0] || i == skip[1] || (i as usize) >= q.ghosts_from {
+                return false;
+            }
+            let c = &circles[i as usize];
+            let r = c.radius - q.tol;
+            if !(r > 0.0) {
+                return false;
+            }
+            let m = c.center - a;
+            let t = (m.dot(d) / len2).clamp(0.0, 1.0);
+            (m - d * t).length_squared() < r * r
         })
     }
 
