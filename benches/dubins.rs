@@ -5,8 +5,8 @@
 //! and take the shortest path's length: neither allocates (`to_path` is not timed).
 //!
 //! Measured on the shared 2-core VM (noisy; pairs from one run, the quietest of several):
-//! veer/crate 1.14/2.54 ms (0.45×) in the release profile (opt-level "z"), 1.16/2.57 ms (0.45×)
-//! with `CARGO_PROFILE_BENCH_OPT_LEVEL=3`. Before the inlined atan2 and the shorter bound
+//! veer/crate 1.14/2.54 ms (0.45×) at opt-level "z" (the wasm's), 1.16/2.57 ms (0.45×) at
+//! opt-level 3 (the native release profile since; both crates get the same profile). Before the inlined atan2 and the shorter bound
 //! chains, 1.35/2.56 ms (0.53×) and 1.32/2.57 ms (0.51×); before the bounds-first `shortest`,
 //! 0.98× and 0.82×. Instruction counts under callgrind, which do not depend on the noise: 1132
 //! against 2522 per query (0.45×; 1388 before).
