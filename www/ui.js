@@ -140,7 +140,16 @@ export function attach(app) {
       $(`show-${layer}`).checked = p.layers[layer];
     }
     drawProfiles(p);
-    if (committed) save();
+    if (committed) {
+      save();
+      // The page plans at time 0 for now; `veer plan` plans moving obstacles and several UAVs
+      // in time (issue 7). Say so rather than show a plan the CLI would not give.
+      const s = JSON.parse(app.scenarioJson());
+      const moving = s.obstacles.filter((o) => o.velocity && (o.velocity.x || o.velocity.y)).length;
+      setStatus($('timed-note'), moving || s.vehicles.length > 1
+        ? `This page plans each UAV round the obstacles where they are at t = 0${moving ? ` (${moving} of them move)` : ''}${s.vehicles.length > 1 ? ', ignoring the other UAVs' : ''}; \`veer plan\` plans in time.`
+        : '');
+    }
   }
 
   // --- the profile plot: curvature and heading against arc length ---
