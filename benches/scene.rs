@@ -9,9 +9,8 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use veer::avoid::{Obstacles, Planner, VehicleAvoidance};
+use veer::avoid::VehicleAvoidance;
 use veer::camera::Camera;
-use veer::geom::Circle;
 use veer::glam::DVec2;
 use veer::render::readback::OffscreenTarget;
 use veer::render::{headless, Renderer};
@@ -41,16 +40,12 @@ fn scenario(n: usize) -> Scenario {
 /// The scenario of `n` obstacles and its plan.
 fn planned(n: usize) -> (Scenario, Vec<Option<VehicleAvoidance>>) {
     let s = scenario(n);
-    let circles: Vec<Circle> = s.obstacles.iter().map(|o| o.safety_circle()).collect();
-    let obstacles = Obstacles::new(&circles).expect("valid obstacles");
-    let v = &s.vehicles[0];
-    let plan = Planner::new().plan(
-        &obstacles,
-        v.start.to_pose(),
-        v.goal.to_pose(),
-        v.turn_radius,
-    );
-    (s, vec![plan.ok()])
+    let obstacles = veer::plan::static_obstacles(&s).expect("valid obstacles");
+    let plans = veer::plan::static_plans(&s, &obstacles)
+        .into_iter()
+        .map(Result::ok)
+        .collect();
+    (s, plans)
 }
 
 /// A camera on the whole of `scenario`'s obstacle rows.

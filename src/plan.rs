@@ -6,10 +6,12 @@
 use serde::{Deserialize, Serialize};
 
 use crate::avoid::traffic::Who;
-use crate::avoid::{Candidate, MAX_OBSTACLES};
+use crate::avoid::{Candidate, Obstacles, Planner, VehicleAvoidance, MAX_OBSTACLES};
 pub use crate::avoid::{Chosen, Rotation, Side};
+use crate::error::AvoidError;
 use crate::error::ScenarioError;
 use crate::fleet::{self, Closest, FleetEntry, FleetObstacle, FleetVehicle};
+use crate::geom::Circle;
 use crate::geom::Turn;
 use crate::path::{Path, Segment};
 use crate::scenario::Scenario;
@@ -226,6 +228,41 @@ impl From<&Path> for PathJson {
             segments: path.segments().iter().map(SegmentJson::from).collect(),
         }
     }
+}
+
+/// The planner's view of `scenario`'s obstacles at time 0: their safety circles, indexed.
+/// Errors (too many, or values validation would refuse) name the obstacle by its id.
+pub fn static_obstacles(scenario: &Scenario) -> Result<Obstacles, ScenarioError> {
+    let circles: Vec<Circle> = scenario
+        .obstacles
+        .iter()
+        .map(|o| o.safety_circle())
+        .collect();
+    Obstacles::new(&circles).map_err(|e| ScenarioError::Invalid {
+        field: "obstacles".into(),
+        reason: e.describe(|i| scenario.obstacle_name(i)),
+    })
+}
+
+/// Every vehicle of `scenario` planned on its own round `obstacles` at their positions at time
+/// 0 (what the page and the figure draw; [`plan`] plans in time where it can), in order.
+pub fn static_plans(
+    scenario: &Scenario,
+    obstacles: &Obstacles,
+) -> Vec<Result<VehicleAvoidance, AvoidError>> {
+    let mut planner = Planner::new();
+    scenario
+        .vehicles
+        .iter()
+        .map(|v| {
+            planner.plan(
+                obstacles,
+                v.start.to_pose(),
+                v.goal.to_pose(),
+                v.turn_radius,
+            )
+        })
+        .collect()
 }
 
 /// Validates `scenario` and plans every vehicle in order ([`crate::fleet`]): a vehicle with a

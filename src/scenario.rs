@@ -146,6 +146,13 @@ impl Scenario {
         })
     }
 
+    /// The id of obstacle `i`, or `#i` when there is none (for messages naming obstacles).
+    pub fn obstacle_name(&self, i: usize) -> String {
+        self.obstacles
+            .get(i)
+            .map_or_else(|| format!("#{i}"), |o| o.id.clone())
+    }
+
     /// Checks that every number is finite and in range and that ids are unique and non-empty.
     pub fn validate(&self) -> Result<(), ScenarioError> {
         if let Some(sep) = self.min_separation {

@@ -50,12 +50,7 @@ pub fn vehicle(
     plan: Result<&VehicleAvoidance, &AvoidError>,
     obstacles: &Obstacles,
 ) -> VehicleSummary {
-    let name = |i: usize| {
-        scenario
-            .obstacles
-            .get(i)
-            .map_or_else(|| format!("#{i}"), |o| o.id.clone())
-    };
+    let name = |i: usize| scenario.obstacle_name(i);
     let v = &scenario.vehicles[index];
     let plan = match plan {
         Ok(p) => p,

@@ -26,7 +26,7 @@ use std::fmt::Write as _;
 
 use glam::DVec2;
 
-use crate::avoid::{Chosen, Obstacles, Planner, Side, VehicleAvoidance};
+use crate::avoid::{Chosen, Side, VehicleAvoidance};
 use crate::camera::Camera;
 use crate::error::ScenarioError;
 use crate::geom::{Circle, Turn, TurnCircle};
@@ -115,29 +115,10 @@ impl Default for SvgOptions {
 /// draws the figure: what `veer svg` writes.
 pub fn figure_for(scenario: &Scenario, options: &SvgOptions) -> Result<String, ScenarioError> {
     scenario.validate()?;
-    let circles: Vec<Circle> = scenario
-        .obstacles
-        .iter()
-        .map(|o| o.safety_circle())
-        .collect();
-    let obstacles = Obstacles::new(&circles).map_err(|e| ScenarioError::Invalid {
-        field: "obstacles".into(),
-        reason: e.describe(|i| obstacle_name(scenario, i)),
-    })?;
-    let mut planner = Planner::new();
-    let plans: Vec<Option<VehicleAvoidance>> = scenario
-        .vehicles
-        .iter()
-        .map(|v| {
-            planner
-                .plan(
-                    &obstacles,
-                    v.start.to_pose(),
-                    v.goal.to_pose(),
-                    v.turn_radius,
-                )
-                .ok()
-        })
+    let obstacles = crate::plan::static_obstacles(scenario)?;
+    let plans: Vec<Option<VehicleAvoidance>> = crate::plan::static_plans(scenario, &obstacles)
+        .into_iter()
+        .map(Result::ok)
         .collect();
     Ok(figure(scenario, &plans, options))
 }
@@ -283,13 +264,6 @@ fn escape(s: &str) -> String {
         }
     }
     out
-}
-
-fn obstacle_name(scenario: &Scenario, i: usize) -> String {
-    scenario
-        .obstacles
-        .get(i)
-        .map_or_else(|| format!("#{i}"), |o| o.id.clone())
 }
 
 // --- path data -------------------------------------------------------------------------------
@@ -823,13 +797,7 @@ impl Figure<'_> {
 
     /// One sentence or two per vehicle: which path it flies, its word and length, and why.
     fn description(&self) -> String {
-        let circles: Vec<Circle> = self
-            .scenario
-            .obstacles
-            .iter()
-            .map(|o| o.safety_circle())
-            .collect();
-        let obstacles = Obstacles::new(&circles).unwrap_or_default();
+        let obstacles = crate::plan::static_obstacles(self.scenario).unwrap_or_default();
         let mut lines = Vec::new();
         for (i, v) in self.scenario.vehicles.iter().enumerate() {
             let Some(Some(plan)) = self.plans.get(i) else {

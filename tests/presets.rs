@@ -7,9 +7,8 @@
 use std::collections::HashSet;
 
 use glam::DVec2;
-use veer::avoid::{plan_vehicle, Hit, Obstacles, VehicleAvoidance, MAX_OBSTACLES};
+use veer::avoid::{Hit, VehicleAvoidance, MAX_OBSTACLES};
 use veer::error::PresetError;
-use veer::geom::Circle;
 use veer::plan::{plan, Chosen, Side, VehiclePlan};
 use veer::presets::{busy_sky, preset, BUSY_COUNT, PRESETS};
 use veer::scenario::Scenario;
@@ -36,15 +35,8 @@ fn plan_of(s: &Scenario) -> VehiclePlan {
 
 /// The avoidance result of the scene's only vehicle, with the hits' arc lengths.
 fn avoidance(s: &Scenario) -> VehicleAvoidance {
-    let circles: Vec<Circle> = s.obstacles.iter().map(|o| o.safety_circle()).collect();
-    let v = &s.vehicles[0];
-    plan_vehicle(
-        &Obstacles::new(&circles).unwrap(),
-        v.start.to_pose(),
-        v.goal.to_pose(),
-        v.turn_radius,
-    )
-    .unwrap()
+    let obstacles = veer::plan::static_obstacles(s).unwrap();
+    veer::plan::static_plans(s, &obstacles).remove(0).unwrap()
 }
 
 /// The index of the direct path's segment holding the whole hit, and that segment's letter.

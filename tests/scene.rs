@@ -2,30 +2,21 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use glam::DVec2;
-use veer::avoid::{self, Chosen, Obstacles, VehicleAvoidance};
+use veer::avoid::{Chosen, VehicleAvoidance};
 use veer::camera::Camera;
 use veer::draw::{Glyph, StrokeInstance, StrokeShape};
-use veer::geom::Circle;
 use veer::scenario::Scenario;
 use veer::scene::{self, Layer, Options, Scene, Target};
 use veer::theme::Theme;
 
 const EXAMPLE: &str = include_str!("fixtures/scenario.json");
 
+/// Each vehicle's static plan, as the page draws them.
 fn plans(s: &Scenario) -> Vec<Option<VehicleAvoidance>> {
-    let circles: Vec<Circle> = s.obstacles.iter().map(|o| o.safety_circle()).collect();
-    let obstacles = Obstacles::new(&circles).expect("valid obstacles");
-    s.vehicles
-        .iter()
-        .map(|v| {
-            avoid::plan_vehicle(
-                &obstacles,
-                v.start.to_pose(),
-                v.goal.to_pose(),
-                v.turn_radius,
-            )
-            .ok()
-        })
+    let obstacles = veer::plan::static_obstacles(s).expect("valid obstacles");
+    veer::plan::static_plans(s, &obstacles)
+        .into_iter()
+        .map(Result::ok)
         .collect()
 }
 

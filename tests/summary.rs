@@ -1,21 +1,12 @@
 //! The panel's summary: which path is flown and why, each path's marked word, and where a
 //! failure is.
 
-use veer::avoid::{Obstacles, Planner};
-use veer::geom::Circle;
 use veer::scenario::Scenario;
 use veer::summary;
 
 fn summarise(s: &Scenario) -> summary::VehicleSummary {
-    let circles: Vec<Circle> = s.obstacles.iter().map(|o| o.safety_circle()).collect();
-    let obstacles = Obstacles::new(&circles).unwrap();
-    let v = &s.vehicles[0];
-    let plan = Planner::new().plan(
-        &obstacles,
-        v.start.to_pose(),
-        v.goal.to_pose(),
-        v.turn_radius,
-    );
+    let obstacles = veer::plan::static_obstacles(s).unwrap();
+    let plan = veer::plan::static_plans(s, &obstacles).remove(0);
     summary::vehicle(s, 0, plan.as_ref(), &obstacles)
 }
 

@@ -11,8 +11,8 @@ use std::process::{Command, Output, Stdio};
 
 use glam::DVec2;
 use roxmltree::{Document, Node};
-use veer::avoid::{self, Obstacles, VehicleAvoidance};
-use veer::geom::{Circle, Pose, Turn, TurnCircle};
+use veer::avoid::{self, VehicleAvoidance};
+use veer::geom::{Pose, Turn, TurnCircle};
 use veer::path::{Arc, Line, Path, Segment};
 use veer::presets;
 use veer::scenario::Scenario;
@@ -42,20 +42,12 @@ fn cases() -> Vec<(String, Scenario)> {
     out
 }
 
+/// Each vehicle's static plan, as the page draws them.
 fn plans(s: &Scenario) -> Vec<Option<VehicleAvoidance>> {
-    let circles: Vec<Circle> = s.obstacles.iter().map(|o| o.safety_circle()).collect();
-    let obstacles = Obstacles::new(&circles).expect("valid obstacles");
-    s.vehicles
-        .iter()
-        .map(|v| {
-            avoid::plan_vehicle(
-                &obstacles,
-                v.start.to_pose(),
-                v.goal.to_pose(),
-                v.turn_radius,
-            )
-            .ok()
-        })
+    let obstacles = veer::plan::static_obstacles(s).expect("valid obstacles");
+    veer::plan::static_plans(s, &obstacles)
+        .into_iter()
+        .map(Result::ok)
         .collect()
 }
 

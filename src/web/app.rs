@@ -492,21 +492,17 @@ impl AppState {
         probes
     }
 
-    /// The id of obstacle `i` (for messages).
-    pub fn obstacle_id(&self, i: usize) -> String {
-        self.scenario
-            .obstacles
-            .get(i)
-            .map_or_else(|| format!("#{i}"), |o| o.id.clone())
-    }
-
     /// The result in words, for the canvas's accessible label.
     pub fn describe(&self) -> String {
         let mut parts = Vec::new();
         for (i, (v, plan)) in self.scenario.vehicles.iter().zip(&self.plans).enumerate() {
             let text = match plan {
                 None => match self.plan_errors.get(i).and_then(Option::as_ref) {
-                    Some(e) => format!("{}: {}", v.id, e.describe(|k| self.obstacle_id(k))),
+                    Some(e) => format!(
+                        "{}: {}",
+                        v.id,
+                        e.describe(|k| self.scenario.obstacle_name(k))
+                    ),
                     None => format!("{}: no plan", v.id),
                 },
                 Some(p) => match &p.chosen {
@@ -519,7 +515,11 @@ impl AppState {
                         };
                         format!("{} flies {how}, {length:.0} m", v.id)
                     }
-                    Err(e) => format!("{}: {}", v.id, e.describe(|k| self.obstacle_id(k))),
+                    Err(e) => format!(
+                        "{}: {}",
+                        v.id,
+                        e.describe(|k| self.scenario.obstacle_name(k))
+                    ),
                 },
             };
             parts.push(text);
