@@ -19,6 +19,9 @@ use super::gpu::Gpu;
 /// The scenario the page opens with: the formats' example, an obstacle across the direct path.
 pub const DEFAULT_SCENARIO: &str = include_str!("../../tests/fixtures/scenario.json");
 
+/// Radius of an added obstacle, in CSS pixels at the current zoom.
+const NEW_OBSTACLE_PX: f64 = 24.0;
+
 /// Margin round the scene when the camera fits it, in CSS pixels.
 const FIT_MARGIN_CSS: f64 = 40.0;
 
@@ -205,20 +208,11 @@ impl AppState {
     /// Applies `edit` to the scenario as one undo step; replans when it changed something.
     /// Returns whether it did.
     pub fn edit(&mut self, edit: impl FnOnce(&mut Scenario) -> bool) -> Result<bool, String> {
-        let before = self.scenario.clone();
-        if !edit(&mut self.scenario) {
-            self.scenario = before;
+        let mut next = self.scenario.clone();
+        if !edit(&mut next) {
             return Ok(false);
         }
-        if let Err(e) = self.replan() {
-            self.scenario = before;
-            self.replan()?;
-            return Err(e);
-        }
-        self.history.record(before);
-        self.forget_missing_targets();
-        self.notify = Some(true);
-        Ok(true)
+        self.set_scenario(next, true).map(|()| true)
     }
 
     /// Undo (`back`) or redo; returns whether there was a step.
@@ -233,6 +227,28 @@ impl AppState {
             Some(s) => self.set_scenario(s, false).map(|()| true),
             None => Ok(false),
         }
+    }
+
+    /// Adds an obstacle at world point `at` (rounded to the zoom's resolution), 24 CSS px in
+    /// radius with the default margin, as one undo step, and selects it.
+    pub fn add_obstacle_at(&mut self, at: DVec2) -> Result<bool, String> {
+        let m = self.metres_per_css_px();
+        let q = crate::edit::quantum(m);
+        let centre = DVec2::new(
+            crate::edit::round_to(at.x, q),
+            crate::edit::round_to(at.y, q),
+        );
+        let radius = crate::edit::round_to(NEW_OBSTACLE_PX * m, q);
+        let margin = self.default_margin;
+        let mut added = None;
+        let changed = self.edit(|sc| {
+            added = crate::edit::ops::add_obstacle(sc, centre, radius, margin);
+            added.is_some()
+        })?;
+        if let Some(i) = added {
+            self.options.selected = Some(Target::Obstacle(i));
+        }
+        Ok(changed)
     }
 
     /// Starts dragging `target` grabbed at world point `at`.

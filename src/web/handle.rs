@@ -372,23 +372,8 @@ impl App {
     #[wasm_bindgen(js_name = addObstacle)]
     pub fn add_obstacle(&self) -> Result<bool, JsError> {
         let mut s = self.state.borrow_mut();
-        let m = s.metres_per_css_px();
-        let q = edit::quantum(m);
-        let c = s.camera.center;
-        let c = DVec2::new(edit::round_to(c.x, q), edit::round_to(c.y, q));
-        let radius = edit::round_to(24.0 * m, q);
-        let margin = s.default_margin;
-        let mut added = None;
-        let changed = s
-            .edit(|sc| {
-                added = ops::add_obstacle(sc, c, radius, margin);
-                added.is_some()
-            })
-            .map_err(err)?;
-        if let Some(i) = added {
-            s.options.selected = Some(Target::Obstacle(i));
-        }
-        Ok(changed)
+        let centre = s.camera.center;
+        s.add_obstacle_at(centre).map_err(err)
     }
 
     /// Sets a number from the panel: `"turn_radius"` or `"speed"` of the selected vehicle (the

@@ -20,8 +20,6 @@ const TAP_SLOP_PX: f64 = 5.0;
 /// Two taps on empty space within this time (ms) and distance (CSS px) add an obstacle.
 const DOUBLE_TAP_MS: f64 = 450.0;
 const DOUBLE_TAP_PX: f64 = 24.0;
-/// Radius of an added obstacle, in CSS pixels at the current zoom.
-const NEW_OBSTACLE_PX: f64 = 24.0;
 
 /// Hit tolerance in CSS pixels by pointer type: fingers get large targets.
 fn slop_px(pointer_type: &str) -> f64 {
@@ -170,21 +168,7 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
                 if double {
                     ptrs.last_tap = None;
                     ptrs.gesture = Gesture::Idle;
-                    let radius = edit::round_to(NEW_OBSTACLE_PX * m, edit::quantum(m));
-                    let margin = st.default_margin;
-                    let q = edit::quantum(m);
-                    let centre = DVec2::new(edit::round_to(world.x, q), edit::round_to(world.y, q));
-                    let mut added = None;
-                    report(
-                        st.edit(|sc| {
-                            added = edit::ops::add_obstacle(sc, centre, radius, margin);
-                            added.is_some()
-                        })
-                        .map(|_| ()),
-                    );
-                    if let Some(i) = added {
-                        st.options.selected = Some(Target::Obstacle(i));
-                    }
+                    report(st.add_obstacle_at(world).map(|_| ()));
                 } else {
                     ptrs.gesture = Gesture::Pan;
                 }
