@@ -71,7 +71,7 @@ pub fn vehicle(
             .filter_map(|&i| scenario.obstacles.get(i).map(|o| o.center()))
             .collect();
         paths.push(PathSummary {
-            name: side_name(c.side),
+            name: c.side.name(),
             word: marked_word(&c.path, &centres),
             length: c.path.length(),
             min_clearance: c.min_clearance,
@@ -105,14 +105,14 @@ pub fn vehicle(
             let why = match (plan.candidate(side), plan.candidate(other)) {
                 (Some(a), Some(b)) => format!(
                     "passing it on the {} is {:.1} m shorter than on the {}",
-                    side_name(side),
+                    side.name(),
                     b.path.length() - a.path.length(),
-                    side_name(other)
+                    other.name()
                 ),
-                _ => format!("only the {} side has a safe path", side_name(side)),
+                _ => format!("only the {} side has a safe path", side.name()),
             };
             (
-                side_name(side),
+                side.name(),
                 format!("The direct path enters {first}'s safety circle; {why}."),
                 None,
             )
@@ -125,13 +125,6 @@ pub fn vehicle(
         reason,
         paths,
         fault,
-    }
-}
-
-fn side_name(side: Side) -> &'static str {
-    match side {
-        Side::Left => "left",
-        Side::Right => "right",
     }
 }
 

@@ -691,7 +691,7 @@ impl Figure<'_> {
                 if !shown {
                     continue;
                 }
-                let name = side_name(c.side);
+                let name = c.side.name();
                 let attrs = format!(
                     " class=\"path {name}\" data-vehicle=\"{}\" data-path=\"{name}\"",
                     escape(&v.id)
@@ -720,7 +720,7 @@ impl Figure<'_> {
                 Chosen::Left => self.side_stroke(Side::Left, scale),
                 Chosen::Right => self.side_stroke(Side::Right, scale),
             };
-            let side = chosen_name(*chosen);
+            let side = chosen.name();
             let attrs = format!(
                 " class=\"path chosen\" data-vehicle=\"{}\" data-path=\"chosen\" \
                  data-side=\"{side}\"",
@@ -821,21 +821,6 @@ impl Figure<'_> {
             lines.push("No vehicles.".into());
         }
         lines.join(" ")
-    }
-}
-
-fn side_name(side: Side) -> &'static str {
-    match side {
-        Side::Left => "left",
-        Side::Right => "right",
-    }
-}
-
-fn chosen_name(chosen: Chosen) -> &'static str {
-    match chosen {
-        Chosen::Direct => "direct",
-        Chosen::Left => "left",
-        Chosen::Right => "right",
     }
 }
 

@@ -63,6 +63,14 @@ impl Side {
     /// Both sides, left first.
     pub const BOTH: [Side; 2] = [Side::Left, Side::Right];
 
+    /// `"left"` or `"right"`, as the plan JSON writes it.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Side::Left => "left",
+            Side::Right => "right",
+        }
+    }
+
     /// The sense of rotation round the obstacle: left is clockwise.
     pub const fn rotation(self) -> Rotation {
         match self {
@@ -100,6 +108,17 @@ pub enum Chosen {
     Left,
     /// The right candidate.
     Right,
+}
+
+impl Chosen {
+    /// `"direct"`, `"left"` or `"right"`, as the plan JSON writes it.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Chosen::Direct => "direct",
+            Chosen::Left => "left",
+            Chosen::Right => "right",
+        }
+    }
 }
 
 impl From<Side> for Chosen {

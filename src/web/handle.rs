@@ -166,7 +166,7 @@ impl App {
             "probes": probes,
             "obstacles": obstacles,
             "vehicles": poses,
-            "chosen": s.plans.iter().map(|p| p.as_ref().and_then(|p| p.chosen.as_ref().ok()).map(|c| chosen_name(*c))).collect::<Vec<_>>(),
+            "chosen": s.plans.iter().map(|p| p.as_ref().and_then(|p| p.chosen.as_ref().ok()).map(|c| c.name())).collect::<Vec<_>>(),
             "candidates": s.plans.iter().map(|p| p.as_ref().map_or(0, |p| p.candidates.len())).collect::<Vec<_>>(),
             "colors": {
                 "left": s.theme.left_path.css(),
@@ -486,12 +486,7 @@ fn profiles(plan: &crate::avoid::VehicleAvoidance) -> Value {
     let mut out = serde_json::Map::new();
     out.insert("direct".into(), one(&plan.direct));
     for c in &plan.candidates {
-        let name = if c.side == crate::avoid::Side::Left {
-            "left"
-        } else {
-            "right"
-        };
-        out.insert(name.into(), one(&c.path));
+        out.insert(c.side.name().into(), one(&c.path));
     }
     Value::Object(out)
 }
@@ -501,14 +496,6 @@ fn finite_or_null(x: f64) -> Value {
         json!(x)
     } else {
         Value::Null
-    }
-}
-
-fn chosen_name(c: crate::avoid::Chosen) -> &'static str {
-    match c {
-        crate::avoid::Chosen::Direct => "direct",
-        crate::avoid::Chosen::Left => "left",
-        crate::avoid::Chosen::Right => "right",
     }
 }
 
