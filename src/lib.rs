@@ -14,6 +14,7 @@ pub mod edit;
 pub mod error;
 pub mod fleet;
 pub mod geom;
+pub mod json_path;
 pub mod path;
 pub mod plan;
 pub mod presets;

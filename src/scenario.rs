@@ -120,13 +120,9 @@ impl Scenario {
     /// Parses and validates a scenario. Errors name the field, e.g.
     /// `vehicles[0].turn_radius: must be greater than 0, got -5`.
     pub fn from_json(text: &str) -> Result<Self, ScenarioError> {
-        let de = &mut serde_json::Deserializer::from_str(text);
-        let scenario: Scenario = serde_path_to_error::deserialize(de).map_err(|e| {
-            let path = e.path().to_string();
-            ScenarioError::Parse {
-                path,
-                message: e.into_inner().to_string(),
-            }
+        let scenario: Scenario = serde_json::from_str(text).map_err(|e| ScenarioError::Parse {
+            path: crate::json_path::at(text, e.line(), e.column(), e.classify()),
+            message: e.to_string(),
         })?;
         scenario.validate()?;
         Ok(scenario)
