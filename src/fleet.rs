@@ -84,6 +84,92 @@ impl FleetEntry {
     pub fn path(&self) -> Option<&Path> {
         self.avoidance.as_ref().ok().and_then(|a| a.chosen_path())
     }
+
+    /// The avoidance with every obstacle index in the input's numbering, so that it reads like
+    /// a static plan (the page's summary and drawing): static obstacle `k` of a timed plan is
+    /// `static_index[k]`, a ghost of a moving obstacle is that obstacle (a vehicle's ghost is
+    /// left out of `around`), and a moving obstacle met first heads `conflicts`.
+    pub fn input_indexed(&self, static_index: &[usize]) -> Result<VehicleAvoidance, AvoidError> {
+        if !self.timed {
+            return self.avoidance.clone();
+        }
+        let fixed = |k: usize| static_index.get(k).copied().unwrap_or(k);
+        let moving = |m: usize| match self.movers.get(m) {
+            Some(Who::Obstacle(j)) => Some(*j),
+            _ => None,
+        };
+        let mut a = match &self.avoidance {
+            Ok(a) => a.clone(),
+            Err(e) => return Err(input_indexed_error(e, fixed, moving)),
+        };
+        let n_static = static_index.len();
+        for h in &mut a.hits {
+            h.obstacle = fixed(h.obstacle);
+        }
+        for o in &mut a.conflicts {
+            *o = fixed(*o);
+        }
+        if let Some(t) = &a.timed {
+            if let Some(crate::avoid::dynamic::Conflict::Mover(m)) = t.first {
+                if let Some(j) = moving(m) {
+                    a.conflicts.retain(|&o| o != j);
+                    a.conflicts.insert(0, j);
+                }
+            }
+            for c in &mut a.candidates {
+                c.around = c
+                    .around
+                    .iter()
+                    .filter_map(|&i| match t.ghost_mover(i, n_static) {
+                        Some(m) => moving(m),
+                        None => Some(fixed(i)),
+                    })
+                    .collect();
+            }
+        }
+        if let Err(e) = &a.chosen {
+            a.chosen = Err(input_indexed_error(e, fixed, moving));
+        }
+        Ok(a)
+    }
+}
+
+/// `e` with static obstacle indices mapped by `fixed`, and a moving obstacle (mover index `m`,
+/// `moving(m)` its input index) named as that obstacle.
+fn input_indexed_error(
+    e: &AvoidError,
+    fixed: impl Fn(usize) -> usize,
+    moving: impl Fn(usize) -> Option<usize>,
+) -> AvoidError {
+    use crate::error::TimedError;
+    let mut e = e.clone();
+    match &mut e {
+        AvoidError::BadObstacle { index: i, .. }
+        | AvoidError::StartInside { obstacle: i, .. }
+        | AvoidError::GoalInside { obstacle: i, .. }
+        | AvoidError::NoSafePath { obstacle: i }
+        | AvoidError::SearchLimit { obstacle: i, .. } => *i = fixed(*i),
+        AvoidError::Timed(TimedError::StartInside {
+            mover,
+            distance,
+            radius,
+        }) => {
+            if let Some(j) = moving(*mover) {
+                return AvoidError::StartInside {
+                    obstacle: j,
+                    distance: *distance,
+                    safety_radius: *radius,
+                };
+            }
+        }
+        AvoidError::Timed(TimedError::NoSafePath { mover, .. }) => {
+            if let Some(j) = moving(*mover) {
+                return AvoidError::NoSafePath { obstacle: j };
+            }
+        }
+        AvoidError::Geom(_) | AvoidError::TooManyObstacles { .. } => {}
+    }
+    e
 }
 
 /// The plan of every vehicle.
@@ -95,6 +181,30 @@ pub struct Fleet {
     /// [`VehicleAvoidance::conflicts`], [`crate::avoid::Candidate::around`], …) is obstacle
     /// `static_index[k]`. Untimed plans index all obstacles directly.
     pub static_index: Vec<usize>,
+}
+
+/// Plans every vehicle of `scenario` in order ([`plan_fleet`] with its obstacles, vehicles and
+/// separation). The scenario should be valid; errors name obstacles by input index.
+pub fn plan_scenario(scenario: &crate::scenario::Scenario) -> Result<Fleet, AvoidError> {
+    let obstacles: Vec<FleetObstacle> = scenario
+        .obstacles
+        .iter()
+        .map(|o| FleetObstacle {
+            circle: o.safety_circle(),
+            velocity: o.velocity(),
+        })
+        .collect();
+    let vehicles: Vec<FleetVehicle> = scenario
+        .vehicles
+        .iter()
+        .map(|v| FleetVehicle {
+            start: v.start.to_pose(),
+            goal: v.goal.to_pose(),
+            rho: v.turn_radius,
+            speed: v.speed,
+        })
+        .collect();
+    plan_fleet(&obstacles, &vehicles, scenario.separation())
 }
 
 /// Plans `vehicles` in order round `obstacles`, keeping timed vehicles `separation` apart (see

@@ -232,10 +232,14 @@ mod tests {
 
     #[test]
     fn never_panics_on_any_text_or_position() {
-        let pieces = ["{", "}", "[", "]", "\"", "\\", ":", ",", "é", "1", "e", "tru", " ", "\n", "ключ"];
+        let pieces = [
+            "{", "}", "[", "]", "\"", "\\", ":", ",", "é", "1", "e", "tru", " ", "\n", "ключ",
+        ];
         let mut state = 0x9e37_79b9_7f4a_7c15_u64;
         let mut next = |n: usize| {
-            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (state >> 33) as usize % n
         };
         for _ in 0..20_000 {

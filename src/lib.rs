@@ -22,6 +22,7 @@ pub mod scenario;
 pub mod share;
 pub mod summary;
 pub mod timed;
+pub mod timeline;
 
 pub mod theme;
 
@@ -42,3 +43,6 @@ pub mod web;
 // The figure export, a wasm of its own loaded on demand (`--features figure`).
 #[cfg(all(target_arch = "wasm32", feature = "figure"))]
 pub mod figure;
+// Planning in time and the example scenes, a wasm the page fetches after it starts.
+#[cfg(all(target_arch = "wasm32", feature = "extras"))]
+pub mod extras;

@@ -10,7 +10,7 @@ use crate::avoid::{Candidate, Obstacles, Planner, VehicleAvoidance, MAX_OBSTACLE
 pub use crate::avoid::{Chosen, Rotation, Side};
 use crate::error::AvoidError;
 use crate::error::ScenarioError;
-use crate::fleet::{self, Closest, FleetEntry, FleetObstacle, FleetVehicle};
+use crate::fleet::{self, Closest, FleetEntry};
 use crate::geom::Circle;
 use crate::geom::Turn;
 use crate::path::{Path, Segment};
@@ -281,33 +281,18 @@ pub fn plan(scenario: &Scenario) -> Result<Plan, ScenarioError> {
             ),
         });
     }
-    let obstacles: Vec<FleetObstacle> = scenario
-        .obstacles
-        .iter()
-        .map(|o| FleetObstacle {
-            circle: o.safety_circle(),
-            velocity: o.velocity(),
-        })
-        .collect();
-    let vehicles: Vec<FleetVehicle> = scenario
-        .vehicles
-        .iter()
-        .map(|v| FleetVehicle {
-            start: v.start.to_pose(),
-            goal: v.goal.to_pose(),
-            rho: v.turn_radius,
-            speed: v.speed,
-        })
-        .collect();
+    // Validation has checked everything the planner checks.
+    let fleet = fleet::plan_scenario(scenario).map_err(|e| ScenarioError::Invalid {
+        field: "obstacles".into(),
+        reason: e.describe(|i| scenario.obstacle_name(i)),
+    })?;
+    Ok(of_fleet(scenario, &fleet))
+}
+
+/// The plan JSON of `fleet`, planned from `scenario` ([`fleet::plan_scenario`]).
+pub fn of_fleet(scenario: &Scenario, fleet: &fleet::Fleet) -> Plan {
     let ids: Vec<&str> = scenario.obstacles.iter().map(|o| o.id.as_str()).collect();
     let separation = scenario.separation();
-    // Validation has checked everything the planner checks.
-    let fleet = fleet::plan_fleet(&obstacles, &vehicles, separation).map_err(|e| {
-        ScenarioError::Invalid {
-            field: "obstacles".into(),
-            reason: e.describe(|i| ids[i].to_owned()),
-        }
-    })?;
     let vids: Vec<&str> = scenario.vehicles.iter().map(|v| v.id.as_str()).collect();
     let who_name = |w: Who| match w {
         Who::Obstacle(j) => (ids[j].to_owned(), Kind::Obstacle),
@@ -319,10 +304,10 @@ pub fn plan(scenario: &Scenario) -> Result<Plan, ScenarioError> {
         .zip(&scenario.vehicles)
         .map(|(e, v)| vehicle_plan(e, &v.id, &fleet.static_index, &ids, &who_name, v.speed))
         .collect();
-    Ok(Plan {
+    Plan {
         vehicles,
         min_separation: separation,
-    })
+    }
 }
 
 fn approach_json(c: &Closest, who_name: &dyn Fn(Who) -> (String, Kind)) -> ApproachJson {

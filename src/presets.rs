@@ -6,7 +6,7 @@ use std::f64::consts::TAU;
 
 use crate::avoid::MAX_OBSTACLES;
 pub use crate::error::PresetError;
-use crate::scenario::{Obstacle, Scenario, ScenarioPose, Vehicle};
+use crate::scenario::{Obstacle, Scenario, ScenarioPose, Vehicle, Velocity};
 
 /// An example scene, as the app lists it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -50,6 +50,26 @@ pub const PRESETS: &[Preset] = &[
         id: "ring",
         title: "Goal inside a ring",
         description: "A closed ring of obstacles surrounds the goal, so there is no safe path at all.",
+    },
+    Preset {
+        id: "head-on",
+        title: "Head-on intruder",
+        description: "An aircraft flies straight at the UAV along its line, so the UAV turns aside in time.",
+    },
+    Preset {
+        id: "crossing",
+        title: "Crossing intruder",
+        description: "An aircraft crosses the UAV's line from the side; the UAV goes round where it will be, not where it is.",
+    },
+    Preset {
+        id: "swap",
+        title: "Two UAVs swapping places",
+        description: "Two UAVs fly to each other's start; the second one planned keeps clear of the first.",
+    },
+    Preset {
+        id: "gap",
+        title: "Four UAVs through one gap",
+        description: "Four UAVs cross through one gap between two obstacles, each keeping clear of those planned before it.",
     },
     Preset {
         id: "busy",
@@ -110,6 +130,53 @@ pub fn preset(id: &str, seed: u64) -> Result<Scenario, PresetError> {
                 })
                 .collect();
             scene((-1000.0, 0.0, 0.0), (0.0, 0.0, 0.0), &ring)
+        }
+        // tests/fixtures/dynamic/head_on.json: closing at 40 m/s from 1000 m.
+        "head-on" => {
+            let mut s = scene(
+                (0.0, 0.0, 0.0),
+                (1000.0, 0.0, 0.0),
+                &[(1000.0, 0.0, 20.0, 10.0)],
+            );
+            s.obstacles[0].velocity = Some(Velocity { x: -20.0, y: 0.0 });
+            s
+        }
+        // tests/fixtures/dynamic/crossing.json: the intruder reaches the UAV's line at x = 300
+        // at t = 20 s, 5 s after the UAV passes there (its static position is off the line).
+        "crossing" => {
+            let mut s = scene(
+                (0.0, 0.0, 0.0),
+                (1000.0, 0.0, 0.0),
+                &[(300.0, -200.0, 40.0, 10.0)],
+            );
+            s.obstacles[0].velocity = Some(Velocity { x: 0.0, y: 10.0 });
+            s
+        }
+        "swap" => fleet(
+            &[
+                ((0.0, 0.0, 0.0), (1000.0, 0.0, 0.0)),
+                ((1000.0, 0.0, 180.0), (0.0, 0.0, 180.0)),
+            ],
+            &[],
+        ),
+        // A wall of overlapping safety circles (70 m, 130 m apart) on the x = 600 line with one
+        // 160 m gap about y = 0.
+        "gap" => {
+            let wall: Vec<_> = (0..5)
+                .flat_map(|k| {
+                    let y = 150.0 + 130.0 * f64::from(k);
+                    [(600.0, y, 60.0, 10.0), (600.0, -y, 60.0, 10.0)]
+                })
+                .collect();
+            fleet(
+                &[
+                    ((0.0, 120.0, 0.0), (1200.0, -120.0, 0.0)),
+                    ((0.0, -120.0, 0.0), (1200.0, 120.0, 0.0)),
+                    ((-250.0, 40.0, 0.0), (1200.0, -40.0, 0.0)),
+                    ((-250.0, -40.0, 0.0), (1200.0, 40.0, 0.0)),
+                ],
+                &wall,
+            )
         }
         "busy" => busy_sky(seed, BUSY_COUNT),
         _ => {
@@ -211,6 +278,21 @@ fn vehicle(start: PoseSpec, goal: PoseSpec) -> Vehicle {
         turn_radius: TURN_RADIUS,
         speed: Some(SPEED),
     }
+}
+
+/// Vehicles `uav1`, `uav2`, … flying `routes` (start, goal) round `obstacles`, 40 m apart.
+fn fleet(routes: &[(PoseSpec, PoseSpec)], obstacles: &[(f64, f64, f64, f64)]) -> Scenario {
+    let mut s = scene(routes[0].0, routes[0].1, obstacles);
+    s.vehicles = routes
+        .iter()
+        .enumerate()
+        .map(|(k, &(start, goal))| Vehicle {
+            id: format!("uav{}", k + 1),
+            ..vehicle(start, goal)
+        })
+        .collect();
+    s.min_separation = Some(40.0);
+    s
 }
 
 fn scene(start: PoseSpec, goal: PoseSpec, obstacles: &[(f64, f64, f64, f64)]) -> Scenario {

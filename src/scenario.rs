@@ -85,6 +85,11 @@ impl Obstacle {
         DVec2::new(self.x, self.y)
     }
 
+    /// Centre at time `t` (s): `p0 + v·t`, moving at its constant velocity.
+    pub fn center_at(&self, t: f64) -> DVec2 {
+        self.center() + self.velocity() * t
+    }
+
     /// Radius plus margin: how close a path may come to the centre.
     pub fn safety_radius(&self) -> f64 {
         self.radius + self.margin

@@ -111,11 +111,13 @@ pub fn vehicle(
                 ),
                 _ => format!("only the {} side has a safe path", side.name()),
             };
-            (
-                side.name(),
-                format!("The direct path enters {first}'s safety circle; {why}."),
-                None,
-            )
+            let what = if first.is_empty() {
+                // Planned in time round another UAV only (no obstacle is in the way).
+                "comes closer to another UAV in flight than the separation".to_owned()
+            } else {
+                format!("enters {first}'s safety circle")
+            };
+            (side.name(), format!("The direct path {what}; {why}."), None)
         }
         Err(e) => return failed_with_paths(v, e, scenario, &name, paths),
     };

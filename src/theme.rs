@@ -32,7 +32,8 @@ impl Srgba {
             if c <= 0.04045 {
                 c / 12.92
             } else {
-                ((c + 0.055) / 1.055).powf(2.4)
+                // x^2.4 as e^(2.4 ln x): `exp` and `ln` are in the wasm already, `powf` not.
+                (((f64::from(c) + 0.055) / 1.055).ln() * 2.4).exp() as f32
             }
         };
         [decode(r), decode(g), decode(b), a]
@@ -78,8 +79,14 @@ pub struct Theme {
     pub grid: Srgba,
     /// Turn circles and tangent points.
     pub construction: Srgba,
-    /// Hover and selection rings.
+    /// Hover and selection rings; the conflict a detour is for.
     pub highlight: Srgba,
+    /// Moving obstacles' velocity arrows.
+    pub velocity: Srgba,
+    /// A UAV in flight at the timeline's time.
+    pub uav: Srgba,
+    /// Closest-approach marks and the predicted positions (ghosts) there.
+    pub approach: Srgba,
 }
 
 impl Default for Theme {
@@ -102,6 +109,9 @@ impl Default for Theme {
             grid: Srgba::hex(0xe4e4dc),
             construction: Srgba::hex(0x9aa5ad),
             highlight: Srgba::hex(0xf0b400),
+            velocity: Srgba::hex(0x7a3e9d),
+            uav: Srgba::hex(0x202020),
+            approach: Srgba::hex(0x7a3e9d),
         }
     }
 }

@@ -275,3 +275,91 @@ fn history_keeps_a_bounded_depth() {
     }
     assert_eq!(n, edit::history::DEPTH);
 }
+
+/// The example with its obstacle moving at (3, −4) m/s.
+fn moving() -> Scenario {
+    let mut s = example();
+    s.obstacles[0].velocity = Some(veer::scenario::Velocity { x: 3.0, y: -4.0 });
+    s
+}
+
+#[test]
+fn a_moving_obstacle_is_hit_where_it_is_at_the_time_shown() {
+    let s = moving();
+    let o = &s.obstacles[0];
+    let t = 7.0;
+    assert_eq!(o.center_at(t), o.center() + DVec2::new(21.0, -28.0));
+    assert_eq!(
+        edit::hit_at(&s, o.center_at(t), M, 6.0, t),
+        Some(Target::Obstacle(0))
+    );
+    // Its velocity arrow's tip is where it will be VELOCITY_ARROW_S later.
+    let tip = edit::velocity_handle(o, t);
+    assert_eq!(tip, o.center_at(t + edit::VELOCITY_ARROW_S));
+    assert_eq!(edit::hit_at(&s, tip, M, 6.0, t), Some(Target::Velocity(0)));
+    assert_eq!(Target::Velocity(0).object(), Target::Obstacle(0));
+    assert_eq!(Target::Velocity(0).kind(), "velocity");
+    // A static obstacle has no arrow.
+    let still = example();
+    let o = &still.obstacles[0];
+    assert_ne!(
+        edit::hit(&still, o.center() + DVec2::X * 1e-3, M, 6.0),
+        Some(Target::Velocity(0))
+    );
+}
+
+#[test]
+fn dragging_a_moving_obstacle_at_a_time_keeps_it_under_the_pointer() {
+    let mut s = moving();
+    let t = 7.0;
+    let grab = s.obstacles[0].center_at(t);
+    let drag = Drag::begin_at(&s, Target::Obstacle(0), grab, t).unwrap();
+    assert!(drag.update(&mut s, grab + DVec2::new(10.0, 20.0), M));
+    let o = &s.obstacles[0];
+    assert_eq!(o.center_at(t), grab + DVec2::new(10.0, 20.0));
+    assert_eq!(o.velocity(), DVec2::new(3.0, -4.0), "it keeps its velocity");
+}
+
+#[test]
+fn dragging_the_velocity_tip_sets_the_velocity_that_puts_it_there() {
+    let mut s = moving();
+    let t = 5.0;
+    let tip = edit::velocity_handle(&s.obstacles[0], t);
+    let drag = Drag::begin_at(&s, Target::Velocity(0), tip, t).unwrap();
+    let p0 = s.obstacles[0].center();
+    // Pull the tip to 150 m east of the start point: v = 150 / (t + 10 s) = 10 m/s.
+    assert!(drag.update(&mut s, p0 + DVec2::new(150.0, 0.0), M));
+    assert_eq!(s.obstacles[0].velocity(), DVec2::new(10.0, 0.0));
+    assert_eq!(s.obstacles[0].center(), p0, "the start point stays");
+    assert_eq!(
+        edit::velocity_handle(&s.obstacles[0], t),
+        p0 + DVec2::new(150.0, 0.0)
+    );
+    // Onto the start point: it stops (no velocity is written).
+    assert!(drag.update(&mut s, p0, M));
+    assert_eq!(s.obstacles[0].velocity, None);
+    assert!(!drag.update(&mut s, DVec2::NAN, M));
+    // Values are rounded as finely as the pointer moves them: 1 px = 0.5 m → 0.01 m/s here.
+    let drag = Drag::begin_at(&moving(), Target::Velocity(0), tip, t).unwrap();
+    let mut s = moving();
+    drag.update(&mut s, p0 + DVec2::new(150.123, 30.0), M);
+    assert_eq!(s.obstacles[0].velocity(), DVec2::new(10.01, 2.0));
+}
+
+#[test]
+fn the_panel_sets_a_velocity_and_zero_makes_it_static() {
+    let mut s = example();
+    assert!(ops::set(&mut s, ops::Param::VelocityX(0), 4.0).unwrap());
+    assert_eq!(s.obstacles[0].velocity(), DVec2::new(4.0, 0.0));
+    assert!(ops::set(&mut s, ops::Param::VelocityY(0), -2.5).unwrap());
+    assert_eq!(s.obstacles[0].velocity(), DVec2::new(4.0, -2.5));
+    assert!(ops::set(&mut s, ops::Param::VelocityX(0), 0.0).unwrap());
+    assert!(ops::set(&mut s, ops::Param::VelocityY(0), 0.0).unwrap());
+    assert_eq!(s.obstacles[0].velocity, None);
+    // A non-finite velocity is refused whole, naming the field.
+    let before = s.clone();
+    let e = ops::set(&mut s, ops::Param::VelocityX(0), f64::NAN).unwrap_err();
+    assert!(e.to_string().contains("obstacles[0].velocity"), "{e}");
+    assert_eq!(s, before);
+    assert!(ops::set(&mut s, ops::Param::VelocityX(5), 1.0).is_err());
+}

@@ -1,8 +1,10 @@
 #![cfg(not(target_arch = "wasm32"))]
 //! The example scenes (`veer::presets`), as a specification: every preset is a valid scenario
-//! of one vehicle `uav1` (ρ = 50 m, 20 m/s); each book case, planned, shows the situation it is
-//! named for; the busy sky is the same for a seed, another for another seed, has the number of
-//! obstacles asked for, and never puts the start or goal inside a safety circle.
+//! of UAVs with ρ = 50 m and 20 m/s; the static ones have one vehicle `uav1`, and each book
+//! case, planned, shows the situation it is named for; each scene in time (issue 7) shows its
+//! conflict and keeps clear of it in flight; the busy sky is the same for a seed, another for
+//! another seed, has the number of obstacles asked for, and never puts the start or goal inside
+//! a safety circle.
 
 use std::collections::HashSet;
 
@@ -12,6 +14,9 @@ use veer::error::PresetError;
 use veer::plan::{plan, Chosen, Side, VehiclePlan};
 use veer::presets::{busy_sky, preset, BUSY_COUNT, PRESETS};
 use veer::scenario::Scenario;
+
+/// The scenes in time: moving obstacles or several UAVs.
+const TIMED: [&str; 4] = ["head-on", "crossing", "swap", "gap"];
 
 const BOOK: [&str; 6] = [
     "straight",
@@ -64,6 +69,10 @@ fn the_list_has_every_preset_once_in_plain_words() {
             "two",
             "overlap",
             "ring",
+            "head-on",
+            "crossing",
+            "swap",
+            "gap",
             "busy"
         ]
     );
@@ -80,10 +89,18 @@ fn the_list_has_every_preset_once_in_plain_words() {
 }
 
 #[test]
-fn every_preset_is_a_valid_scene_of_uav1() {
+fn every_preset_is_a_valid_scene_and_the_static_ones_are_of_uav1() {
     for p in PRESETS {
         let s = preset(p.id, 0).unwrap();
         s.validate().unwrap();
+        // Reading the JSON back gives the same scene.
+        assert_eq!(Scenario::from_json(&s.to_json()).unwrap(), s);
+        for v in &s.vehicles {
+            assert_eq!((v.turn_radius, v.speed), (50.0, Some(20.0)), "{}", p.id);
+        }
+        if TIMED.contains(&p.id) {
+            continue;
+        }
         assert_eq!(s.vehicles.len(), 1, "{}", p.id);
         let v = &s.vehicles[0];
         assert_eq!(
@@ -97,8 +114,6 @@ fn every_preset_is_a_valid_scene_of_uav1() {
             assert_eq!(o.id, format!("o{}", k + 1), "{}", p.id);
             assert_eq!(o.velocity, None);
         }
-        // Reading the JSON back gives the same scene.
-        assert_eq!(Scenario::from_json(&s.to_json()).unwrap(), s);
     }
 }
 
@@ -108,7 +123,7 @@ fn an_unknown_preset_lists_the_known_ones() {
     assert_eq!(err, PresetError::Unknown { id: "loop".into() });
     assert_eq!(
         err.to_string(),
-        "unknown example scene \"loop\"; the known ones are straight, start-arc, final-arc, two, overlap, ring, busy"
+        "unknown example scene \"loop\"; the known ones are straight, start-arc, final-arc, two, overlap, ring, head-on, crossing, swap, gap, busy"
     );
     // A long id is quoted in part.
     let PresetError::Unknown { id } = preset(&"x".repeat(1000), 0).unwrap_err();
@@ -117,8 +132,8 @@ fn an_unknown_preset_lists_the_known_ones() {
 }
 
 #[test]
-fn the_book_presets_ignore_the_seed() {
-    for id in BOOK {
+fn the_book_and_timed_presets_ignore_the_seed() {
+    for id in BOOK.iter().chain(&TIMED) {
         assert_eq!(preset(id, 1).unwrap(), preset(id, 99).unwrap(), "{id}");
     }
 }
@@ -312,4 +327,89 @@ fn busy_has_as_many_obstacles_as_asked_up_to_the_planner_limit() {
     // 200 obstacles still plan (the app's replan follows every edit).
     let p = plan_of(&busy_sky(7, 200));
     assert!(p.chosen.is_some() || p.error.is_some());
+}
+
+/// Every vehicle of a timed preset is planned in time, with no residual conflict, and keeps
+/// clear of every obstacle and the separation from every other UAV at its closest approaches.
+fn timed_plan(id: &str) -> veer::plan::Plan {
+    let p = plan(&scene(id)).unwrap();
+    for v in &p.vehicles {
+        assert!(v.timed && v.error.is_none(), "{id} {}: {:?}", v.id, v.error);
+        assert!(v.residual_conflicts.is_empty(), "{id} {}", v.id);
+        for a in &v.closest_approaches {
+            assert!(a.clearance >= -1e-6, "{id} {} comes within {a:?}", v.id);
+        }
+    }
+    p
+}
+
+#[test]
+fn head_on_intruder_forces_a_detour_that_keeps_clear_of_it() {
+    let p = timed_plan("head-on");
+    let v = &p.vehicles[0];
+    assert_ne!(v.chosen, Some(Chosen::Direct));
+    let first = v.first_conflict.as_ref().unwrap();
+    // Closing at 40 m/s from 1000 m, the 30 m safety circle is met after (1000 − 30) / 40 s.
+    assert_eq!(first.with, "o1");
+    assert!(
+        (first.time.unwrap() - 970.0 / 40.0).abs() < 1e-6,
+        "{first:?}"
+    );
+}
+
+#[test]
+fn crossing_intruder_is_avoided_where_it_will_be_not_where_it_is() {
+    let s = scene("crossing");
+    // At time 0 the intruder is off the line, so the static plan flies straight through.
+    assert_eq!(avoidance(&s).chosen, Ok(veer::avoid::Chosen::Direct));
+    let p = timed_plan("crossing");
+    let v = &p.vehicles[0];
+    assert_ne!(v.chosen, Some(Chosen::Direct));
+    assert_eq!(v.first_conflict.as_ref().unwrap().with, "o1");
+    assert!(v.closest_approaches.iter().any(|a| a.with == "o1"));
+}
+
+#[test]
+fn two_uavs_swapping_places_keep_the_separation() {
+    let p = timed_plan("swap");
+    assert_eq!(p.vehicles.len(), 2);
+    assert_eq!(p.min_separation, 40.0);
+    let a = p.vehicles[1]
+        .closest_approaches
+        .iter()
+        .find(|a| a.with == "uav1")
+        .unwrap();
+    assert!(a.distance >= 40.0 - 1e-6, "{a:?}");
+    // The second one planned gives way.
+    assert_ne!(p.vehicles[1].chosen, Some(Chosen::Direct));
+}
+
+#[test]
+fn four_uavs_all_fly_through_the_one_gap() {
+    let s = scene("gap");
+    let p = timed_plan("gap");
+    assert_eq!(p.vehicles.len(), 4);
+    let obstacles = veer::plan::static_obstacles(&s).unwrap();
+    let fleet = veer::fleet::plan_scenario(&s).unwrap();
+    for (k, e) in fleet.vehicles.iter().enumerate() {
+        let path = e.path().unwrap();
+        assert!(obstacles.min_clearance(path) >= -1e-6);
+        // Where it crosses the wall's line x = 600, it is inside the gap (|y| < 80).
+        let n = 20_000;
+        let crossing = (0..n)
+            .map(|i| {
+                path.pose_at(path.length() * f64::from(i) / f64::from(n))
+                    .position
+            })
+            .collect::<Vec<DVec2>>()
+            .windows(2)
+            .find(|w| (w[0].x - 600.0) * (w[1].x - 600.0) <= 0.0)
+            .map(|w| w[0])
+            .unwrap();
+        assert!(
+            crossing.y.abs() < 80.0,
+            "uav{} crosses at {crossing}",
+            k + 1
+        );
+    }
 }

@@ -249,3 +249,108 @@ fn ten_thousand_obstacles_build_with_the_same_number_of_draw_calls() {
     assert_eq!(large.strokes(Layer::SafetyCircles).len(), 10_000);
     assert_eq!(small.frame.draw_calls(), large.frame.draw_calls());
 }
+
+#[test]
+fn at_a_time_obstacles_move_uavs_fly_and_movers_show_their_velocity() {
+    let mut s = Scenario::from_json(EXAMPLE).unwrap();
+    s.obstacles[0].velocity = Some(veer::scenario::Velocity { x: 2.0, y: 0.0 });
+    let still = built(&s, &Options::default());
+    // At time 0 (no timeline) the obstacle is where the scenario puts it and no UAV flies.
+    assert_eq!(still.discs(Layer::Obstacles)[0].center, [200.0, 40.0]);
+    let glyphs_at_0 = still.glyphs(Layer::Poses).len();
+    let at = built(
+        &s,
+        &Options {
+            time: Some(5.0),
+            ..Options::default()
+        },
+    );
+    assert_eq!(at.discs(Layer::Obstacles)[0].center, [210.0, 40.0]);
+    let ring = midpoint(&at.strokes(Layer::SafetyCircles)[0]);
+    assert!(
+        (ring - DVec2::new(210.0, 40.0)).length() > 1.0,
+        "the ring moved with it"
+    );
+    // One more glyph: the UAV, 5 s × its speed along its chosen path.
+    let flying: Vec<_> = at
+        .glyphs(Layer::Poses)
+        .iter()
+        .filter(|g| g.color == Theme::default().uav)
+        .collect();
+    assert_eq!(at.glyphs(Layer::Poses).len(), glyphs_at_0 + 1);
+    assert_eq!(flying.len(), 1);
+    let p = plans(&s)[0]
+        .as_ref()
+        .unwrap()
+        .chosen_path()
+        .unwrap()
+        .clone();
+    let speed = s.vehicles[0].speed.unwrap();
+    let expect = p.pose_at(5.0 * speed).position;
+    assert!(
+        (DVec2::new(
+            f64::from(flying[0].center[0]),
+            f64::from(flying[0].center[1])
+        ) - expect)
+            .length()
+            < 1e-3
+    );
+    // The velocity arrow: a shaft from the obstacle to its knob 10 s ahead, and two barbs.
+    let theme = Theme::default();
+    let arrow: Vec<_> = at
+        .strokes(Layer::Poses)
+        .iter()
+        .filter(|k| k.color == theme.velocity)
+        .collect();
+    assert_eq!(arrow.len(), 3);
+    let tip = veer::edit::velocity_handle(&s.obstacles[0], 5.0);
+    assert!(at
+        .discs(Layer::Poses)
+        .iter()
+        .any(|d| d.center == [tip.x as f32, tip.y as f32]));
+    // Static obstacles have none.
+    assert!(
+        built(&Scenario::from_json(EXAMPLE).unwrap(), &Options::default())
+            .strokes(Layer::Poses)
+            .iter()
+            .all(|k| k.color != theme.velocity)
+    );
+}
+
+#[test]
+fn closest_approaches_are_marked_in_the_highlights() {
+    let s = veer::presets::preset("crossing", 0).unwrap();
+    let tl = veer::timeline::Timeline::plan(&s).unwrap();
+    let marks = tl.marks(&s);
+    let mut scene = built(&s, &Options::default());
+    let before = scene.discs(Layer::Highlights).len();
+    let camera = Camera::fit(
+        DVec2::new(-100.0, -300.0),
+        DVec2::new(1100.0, 300.0),
+        [900, 600],
+        20.0,
+    );
+    scene::mark_approaches(
+        &mut scene,
+        &marks,
+        &camera,
+        &Theme::default(),
+        &Options::default(),
+    );
+    // A dot at each end, a ring where the intruder will be, the line between: in the top layer.
+    assert_eq!(scene.discs(Layer::Highlights).len(), before + 2);
+    let strokes = scene.strokes(Layer::Highlights);
+    assert_eq!(strokes.len(), 2);
+    let ring = strokes
+        .iter()
+        .find(|k| matches!(k.shape, StrokeShape::Arc { .. }))
+        .unwrap();
+    let StrokeShape::Arc { center, radius, .. } = ring.shape else {
+        unreachable!()
+    };
+    assert_eq!(center, [marks[0].other.x as f32, marks[0].other.y as f32]);
+    assert_eq!(radius, s.obstacles[0].safety_radius() as f32);
+    // It is the conflict the detour is for: drawn in the highlight colour.
+    assert!(marks[0].caused_detour);
+    assert_eq!(ring.color.with_alpha(255), Theme::default().highlight);
+}

@@ -3,8 +3,8 @@
 
 use glam::DVec2;
 
-use super::{quantum, round_heading, round_to, Target};
-use crate::scenario::Scenario;
+use super::{quantum, round_heading, round_to, Target, VELOCITY_ARROW_S};
+use crate::scenario::{Scenario, Velocity};
 
 /// A drag in progress.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -13,17 +13,28 @@ pub struct Drag {
     pub target: Target,
     /// Target point minus pointer at the grab (world metres).
     offset: DVec2,
+    /// The time (s) the scene is shown at: obstacles are dragged where they are then.
+    t: f64,
 }
 
 impl Drag {
-    /// Grabs `target` with the pointer at `at` (world metres); `None` if it does not exist.
+    /// Grabs `target` in the scene at time 0; see [`Drag::begin_at`].
     pub fn begin(scenario: &Scenario, target: Target, at: DVec2) -> Option<Drag> {
+        Self::begin_at(scenario, target, at, 0.0)
+    }
+
+    /// Grabs `target` with the pointer at `at` (world metres) in the scene shown at time `t`
+    /// (s, finite); `None` if it does not exist.
+    pub fn begin_at(scenario: &Scenario, target: Target, at: DVec2, t: f64) -> Option<Drag> {
+        let t = if t.is_finite() { t.max(0.0) } else { 0.0 };
         let anchor = match target {
-            Target::Obstacle(i) => scenario.obstacles.get(i)?.center(),
+            Target::Obstacle(i) => scenario.obstacles.get(i)?.center_at(t),
             Target::Start(i) => scenario.vehicles.get(i)?.start.to_pose().position,
             Target::Goal(i) => scenario.vehicles.get(i)?.goal.to_pose().position,
             // Edges and headings follow the pointer itself.
-            Target::ObstacleEdge(i) => scenario.obstacles.get(i).map(|_| at)?,
+            Target::ObstacleEdge(i) | Target::Velocity(i) => {
+                scenario.obstacles.get(i).map(|_| at)?
+            }
             Target::StartHeading(i) | Target::GoalHeading(i) => {
                 scenario.vehicles.get(i).map(|_| at)?
             }
@@ -31,11 +42,14 @@ impl Drag {
         Some(Drag {
             target,
             offset: anchor - at,
+            t,
         })
     }
 
     /// Moves the target to follow the pointer at `at`; returns whether the scenario changed.
-    /// `metres_per_css_px` sets the rounding. Non-finite input changes nothing.
+    /// `metres_per_css_px` sets the rounding. Non-finite input changes nothing. A moving
+    /// obstacle keeps its velocity, and its start point moves so that it is under the pointer
+    /// at the drag's time; a velocity tip sets the velocity that puts the tip there.
     pub fn update(&self, scenario: &mut Scenario, at: DVec2, metres_per_css_px: f64) -> bool {
         if !at.is_finite() {
             return false;
@@ -48,15 +62,35 @@ impl Drag {
                 let Some(o) = scenario.obstacles.get_mut(i) else {
                     return false;
                 };
+                let p0 = to - o.velocity() * self.t;
+                let (x, y) = (round_to(p0.x, q), round_to(p0.y, q));
                 let changed = (o.x, o.y) != (x, y);
                 (o.x, o.y) = (x, y);
+                changed
+            }
+            Target::Velocity(i) => {
+                let Some(o) = scenario.obstacles.get_mut(i) else {
+                    return false;
+                };
+                // velocity_handle: tip = p0 + v·(t + A), solved for v and rounded as finely as
+                // one CSS pixel of tip movement changes it.
+                let span = self.t + VELOCITY_ARROW_S;
+                let v = (to - o.center()) / span;
+                let qv = quantum(metres_per_css_px / span);
+                let v = Velocity {
+                    x: round_to(v.x, qv),
+                    y: round_to(v.y, qv),
+                };
+                let v = (v.x != 0.0 || v.y != 0.0).then_some(v);
+                let changed = o.velocity != v;
+                o.velocity = v;
                 changed
             }
             Target::ObstacleEdge(i) => {
                 let Some(o) = scenario.obstacles.get_mut(i) else {
                     return false;
                 };
-                let margin = round_to((to.distance(o.center()) - o.radius).max(0.0), q);
+                let margin = round_to((to.distance(o.center_at(self.t)) - o.radius).max(0.0), q);
                 let changed = o.margin != margin;
                 o.margin = margin;
                 changed

@@ -5,7 +5,7 @@ use glam::DVec2;
 
 use super::Target;
 use crate::geom::Pose;
-use crate::scenario::Scenario;
+use crate::scenario::{Obstacle, Scenario};
 
 /// Distance from a pose's centre to its heading handle, in CSS pixels (beyond the glyph).
 pub const HEADING_HANDLE_PX: f64 = 34.0;
@@ -17,13 +17,40 @@ pub fn heading_handle(pose: Pose, metres_per_css_px: f64) -> DVec2 {
     pose.position + pose.direction() * HEADING_HANDLE_PX * metres_per_css_px
 }
 
-/// The target at world point `p`, or `None` for empty space. `slop_px` is the pointer's
-/// tolerance in CSS pixels (e.g. 6 for a mouse, 16 for touch). Heading handles come first,
-/// then poses, then obstacle edges and bodies; among obstacles the top-most (last) wins.
+/// Seconds of flight a velocity arrow spans: its tip is where the obstacle will be that much
+/// later, so the arrow's length shows the speed on the map's own scale.
+pub const VELOCITY_ARROW_S: f64 = 10.0;
+
+/// Where the tip of moving obstacle `o`'s velocity arrow is drawn and grabbed at time `t` (s):
+/// its centre [`VELOCITY_ARROW_S`] later, `p0 + v·(t + VELOCITY_ARROW_S)`.
+pub fn velocity_handle(o: &Obstacle, t: f64) -> DVec2 {
+    o.center_at(t + VELOCITY_ARROW_S)
+}
+
+/// The target at world point `p` in the scene at time 0; see [`hit_at`].
 pub fn hit(scenario: &Scenario, p: DVec2, metres_per_css_px: f64, slop_px: f64) -> Option<Target> {
+    hit_at(scenario, p, metres_per_css_px, slop_px, 0.0)
+}
+
+/// The target at world point `p` with the obstacles where they are at time `t` (s), or `None`
+/// for empty space. `slop_px` is the pointer's tolerance in CSS pixels (e.g. 6 for a mouse, 16
+/// for touch). Handles come first (heading knobs, velocity tips), then poses, then obstacle
+/// edges and bodies; among obstacles the top-most (last) wins.
+pub fn hit_at(
+    scenario: &Scenario,
+    p: DVec2,
+    metres_per_css_px: f64,
+    slop_px: f64,
+    t: f64,
+) -> Option<Target> {
     let m = metres_per_css_px;
     let slop = slop_px * m;
     let mut best = Nearest::default();
+    for (i, o) in scenario.obstacles.iter().enumerate() {
+        if o.is_moving() {
+            best.consider(p.distance(velocity_handle(o, t)), slop, Target::Velocity(i));
+        }
+    }
     for (i, v) in scenario.vehicles.iter().enumerate() {
         let (start, goal) = (v.start.to_pose(), v.goal.to_pose());
         best.consider(
@@ -57,7 +84,7 @@ pub fn hit(scenario: &Scenario, p: DVec2, metres_per_css_px: f64, slop_px: f64) 
         return Some(t);
     }
     for (i, o) in scenario.obstacles.iter().enumerate().rev() {
-        let d = p.distance(o.center());
+        let d = p.distance(o.center_at(t));
         let sr = o.safety_radius();
         // The edge ring, on its outer side always and inside it while clear of the body's core.
         if (d - sr).abs() <= slop && d >= 0.6 * sr {

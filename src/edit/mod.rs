@@ -9,7 +9,7 @@ pub mod ops;
 
 pub use drag::Drag;
 pub use history::History;
-pub use hit::{heading_handle, hit, HEADING_HANDLE_PX};
+pub use hit::{heading_handle, hit, hit_at, velocity_handle, HEADING_HANDLE_PX, VELOCITY_ARROW_S};
 
 /// Something the user can grab or select.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -26,6 +26,8 @@ pub enum Target {
     StartHeading(usize),
     /// The heading handle of a goal pose.
     GoalHeading(usize),
+    /// The tip of a moving obstacle's velocity arrow: dragging sets its velocity.
+    Velocity(usize),
 }
 
 impl Target {
@@ -33,7 +35,7 @@ impl Target {
     /// that selection and keyboard edits act on the whole object.
     pub fn object(self) -> Target {
         match self {
-            Target::ObstacleEdge(i) => Target::Obstacle(i),
+            Target::ObstacleEdge(i) | Target::Velocity(i) => Target::Obstacle(i),
             Target::StartHeading(i) => Target::Start(i),
             Target::GoalHeading(i) => Target::Goal(i),
             t => t,
@@ -50,7 +52,7 @@ impl Target {
     }
 
     /// Machine-readable kind for the page: `"obstacle"`, `"edge"`, `"start"`, `"goal"`,
-    /// `"start-heading"`, `"goal-heading"`.
+    /// `"start-heading"`, `"goal-heading"`, `"velocity"`.
     pub fn kind(self) -> &'static str {
         match self {
             Target::Obstacle(_) => "obstacle",
@@ -59,6 +61,7 @@ impl Target {
             Target::Goal(_) => "goal",
             Target::StartHeading(_) => "start-heading",
             Target::GoalHeading(_) => "goal-heading",
+            Target::Velocity(_) => "velocity",
         }
     }
 
@@ -70,7 +73,8 @@ impl Target {
             | Target::Start(i)
             | Target::Goal(i)
             | Target::StartHeading(i)
-            | Target::GoalHeading(i) => i,
+            | Target::GoalHeading(i)
+            | Target::Velocity(i) => i,
         }
     }
 }

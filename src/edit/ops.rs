@@ -157,6 +157,10 @@ pub enum Param {
     AllMargins,
     /// `obstacles[i].radius`.
     Radius(usize),
+    /// `obstacles[i].velocity.x` (m/s); both components 0 make it static.
+    VelocityX(usize),
+    /// `obstacles[i].velocity.y` (m/s).
+    VelocityY(usize),
 }
 
 /// Sets `param` to `value`; on a value the scenario format refuses, returns that error (naming
@@ -197,6 +201,19 @@ pub fn set(scenario: &mut Scenario, param: Param, value: f64) -> Result<bool, Sc
                 .radius = value
         }
         Param::AllMargins => scenario.obstacles.iter_mut().for_each(|o| o.margin = value),
+        Param::VelocityX(i) | Param::VelocityY(i) => {
+            let o = scenario
+                .obstacles
+                .get_mut(i)
+                .ok_or_else(|| missing("obstacles", i))?;
+            let v = o.velocity();
+            let (x, y) = if matches!(param, Param::VelocityX(_)) {
+                (value, v.y)
+            } else {
+                (v.x, value)
+            };
+            o.velocity = (x != 0.0 || y != 0.0).then_some(crate::scenario::Velocity { x, y });
+        }
     }
     if let Err(e) = scenario.validate() {
         *scenario = before;

@@ -24,12 +24,38 @@ pub struct GridLabel {
 /// The smallest of 1, 2, 5 × 10ᵏ metres that is at least `min_px` pixels on screen.
 pub fn spacing(pixels_per_metre: f64, min_px: f64) -> f64 {
     let raw = min_px / pixels_per_metre;
-    let decade = 10f64.powf(raw.log10().floor());
+    let decade = power_of_ten(decade_of(raw));
     [1.0, 2.0, 5.0, 10.0]
         .into_iter()
         .map(|m| m * decade)
         .find(|s| *s >= raw * (1.0 - 1e-12))
         .unwrap_or(10.0 * decade)
+}
+
+/// The largest k with 10ᵏ ≤ `x` (within ±300; 0 for a value that is not a positive number).
+/// Counted, not `log10`, which would bring libm's `log10` and `pow` into the wasm.
+fn decade_of(x: f64) -> i32 {
+    if !(x.is_finite() && x > 0.0) {
+        return 0;
+    }
+    let mut k = 0;
+    while k < 300 && power_of_ten(k + 1) <= x {
+        k += 1;
+    }
+    while k > -300 && power_of_ten(k) > x {
+        k -= 1;
+    }
+    k
+}
+
+/// 10ᵏ, correctly rounded for |k| ≤ 22 (exact integers, and 1/10ⁿ rounds once).
+fn power_of_ten(k: i32) -> f64 {
+    let p = (0..k.unsigned_abs()).fold(1.0, |p, _| p * 10.0);
+    if k < 0 {
+        1.0 / p
+    } else {
+        p
+    }
 }
 
 /// Grid line coordinates visible in `[lo, hi]` at `step` spacing (at most [`MAX_LINES`]).
@@ -42,11 +68,7 @@ pub fn lines(lo: f64, hi: f64, step: f64) -> impl Iterator<Item = f64> {
 
 /// Formats a coordinate for a label: no trailing zeros, no "-0".
 pub fn label(value: f64, step: f64) -> String {
-    let decimals = if step >= 1.0 {
-        0
-    } else {
-        (-step.log10().floor()) as usize
-    };
+    let decimals = (-decade_of(step)).max(0) as usize;
     // Snap to the grid (coordinates are multiples of the step) and drop the sign of zero.
     let v = (value / step).round() * step + 0.0;
     format!("{v:.decimals$} m")
@@ -76,6 +98,27 @@ pub fn labels(camera: &Camera, step: f64, out: &mut Vec<GridLabel>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn decades_are_counted_exactly() {
+        for (x, k) in [
+            (1.0, 0),
+            (9.99, 0),
+            (10.0, 1),
+            (0.1, -1),
+            (0.099, -2),
+            (2e5, 5),
+            (5e-4, -4),
+        ] {
+            assert_eq!(decade_of(x), k, "{x}");
+        }
+        assert_eq!(
+            [decade_of(0.0), decade_of(f64::NAN), decade_of(-5.0)],
+            [0, 0, 0]
+        );
+        assert_eq!(power_of_ten(-3), 1e-3);
+        assert_eq!(power_of_ten(22), 1e22);
+    }
 
     #[test]
     fn spacing_is_the_smallest_round_step_wide_enough() {

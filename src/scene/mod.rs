@@ -69,6 +69,9 @@ pub struct Options {
     pub selected: Option<Target>,
     /// A point of a path to mark (the profile plot's cursor), world metres.
     pub marker: Option<DVec2>,
+    /// The timeline's time (s): obstacles are drawn where they are then, and each UAV with a
+    /// speed where it is along its chosen path. `None`: the picture at time 0, without UAVs.
+    pub time: Option<f64>,
     /// Physical pixels per CSS pixel: theme widths are CSS pixels.
     pub pixel_ratio: f32,
 }
@@ -84,6 +87,7 @@ impl Default for Options {
             hover: None,
             selected: None,
             marker: None,
+            time: None,
             pixel_ratio: 1.0,
         }
     }
@@ -245,6 +249,7 @@ pub fn build(
     options: &Options,
 ) {
     let px = options.pixel_ratio;
+    let t = options.time.unwrap_or(0.0);
     let frame = &mut scene.frame;
     frame.clear();
     scene.layers.clear();
@@ -282,7 +287,7 @@ pub fn build(
     scene.layers.push(Layer::Obstacles);
     for o in &scenario.obstacles {
         frame.discs.push(DiscInstance {
-            center: [o.x as f32, o.y as f32],
+            center: f32s(o.center_at(t)),
             radius: o.radius as f32,
             stroke_px: 0.0,
             fill: theme.obstacle_fill,
@@ -299,7 +304,7 @@ pub fn build(
     for o in &scenario.obstacles {
         frame
             .strokes
-            .push(full_circle(o.center(), o.safety_radius(), ring));
+            .push(full_circle(o.center_at(t), o.safety_radius(), ring));
     }
 
     // Construction: both turn circles of each start and goal pose, and the chosen path's joins.
@@ -464,6 +469,46 @@ pub fn build(
         }
     }
 
+    // Moving obstacles' velocity arrows, to the knob that sets the velocity.
+    let arrow = Style {
+        color: theme.velocity,
+        half_width_px: 0.75 * px,
+        dash_px: [0.0; 2],
+    };
+    for o in scenario.obstacles.iter().filter(|o| o.is_moving()) {
+        let (from, tip) = (o.center_at(t), edit::velocity_handle(o, t));
+        frame.strokes.push(line(from, tip, arrow));
+        let back = (from - tip).normalize_or_zero() * 9.0 * metres_per_css_px;
+        for turn in [0.45f64, -0.45] {
+            let (sin, cos) = turn.sin_cos();
+            let barb = DVec2::new(back.x * cos - back.y * sin, back.x * sin + back.y * cos);
+            frame.strokes.push(line(tip, tip + barb, arrow));
+        }
+        frame.discs.push(DiscInstance {
+            center: f32s(tip),
+            radius: (HANDLE_KNOB_PX * metres_per_css_px) as f32,
+            stroke_px: 1.5 * px,
+            fill: theme.background,
+            stroke: theme.velocity,
+        });
+    }
+    // Each UAV with a speed where it is at the timeline's time (at the goal once arrived).
+    if let Some(t) = options.time {
+        for (v, plan) in scenario.vehicles.iter().zip(plans) {
+            let path = plan.as_ref().and_then(|p| p.chosen_path());
+            if let (Some(path), Some(speed)) = (path, v.speed) {
+                let pose = path.pose_at((speed * t).clamp(0.0, path.length()));
+                frame.glyphs.push(GlyphInstance {
+                    glyph: Glyph::Aircraft,
+                    center: f32s(pose.position),
+                    heading: pose.heading as f32,
+                    size_px: theme.pose_glyph_px * px,
+                    color: theme.uav,
+                });
+            }
+        }
+    }
+
     // Highlights: a ring round what the pointer is over, a bolder one round the selection.
     frame.new_layer();
     scene.layers.push(Layer::Highlights);
@@ -479,7 +524,11 @@ pub fn build(
         let knob_r = HANDLE_KNOB_PX * metres_per_css_px;
         let (center, radius) = match target {
             Target::Obstacle(i) | Target::ObstacleEdge(i) => match scenario.obstacles.get(i) {
-                Some(o) => (o.center(), o.safety_radius()),
+                Some(o) => (o.center_at(t), o.safety_radius()),
+                None => continue,
+            },
+            Target::Velocity(i) => match scenario.obstacles.get(i) {
+                Some(o) => (edit::velocity_handle(o, t), knob_r),
                 None => continue,
             },
             Target::Start(i) | Target::Goal(i) => {
@@ -511,5 +560,60 @@ pub fn build(
             fill: theme.background,
             stroke: theme.highlight,
         });
+    }
+}
+
+/// A closest approach to mark: where the UAV and the other object (obstacle or UAV) are at
+/// that instant, and the other's safety radius (an obstacle's, or the separation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ApproachMark {
+    pub uav: DVec2,
+    pub other: DVec2,
+    pub radius: f64,
+    /// It is the conflict the chosen path detours for (drawn in the highlight colour).
+    pub caused_detour: bool,
+}
+
+/// Appends `marks` to a scene [`build`] made (into its top layer, the highlights): each the
+/// other object's predicted safety circle at the closest approach (a faint ghost), a dot where
+/// the UAV is then, and the line between them.
+pub fn mark_approaches(
+    scene: &mut Scene,
+    marks: &[ApproachMark],
+    camera: &Camera,
+    theme: &Theme,
+    options: &Options,
+) {
+    let px = options.pixel_ratio;
+    let dot = 3.5 * px / camera.pixels_per_metre as f32;
+    for m in marks {
+        let color = if m.caused_detour {
+            theme.highlight
+        } else {
+            theme.approach
+        };
+        let thin = Style {
+            color,
+            half_width_px: if m.caused_detour { 1.25 } else { 0.75 } * px,
+            dash_px: [3.0 * px, 3.0 * px],
+        };
+        scene.frame.strokes.push(full_circle(
+            m.other,
+            m.radius,
+            Style {
+                color: color.with_alpha(150),
+                ..thin
+            },
+        ));
+        scene.frame.strokes.push(line(m.uav, m.other, thin));
+        for p in [m.uav, m.other] {
+            scene.frame.discs.push(DiscInstance {
+                center: f32s(p),
+                radius: dot,
+                stroke_px: 0.0,
+                fill: color,
+                stroke: color,
+            });
+        }
     }
 }

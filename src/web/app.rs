@@ -66,6 +66,20 @@ pub struct AppState {
     pub observed_size: Option<CanvasSize>,
     /// Arc length marked on the first vehicle's chosen path (the profile plot's cursor).
     pub marker_s: Option<f64>,
+    /// The scene planned in time, when it has movers or several UAVs (see [`crate::timeline`]).
+    pub timeline: Option<TimelineView>,
+    /// The timeline's time (s) the page asked for; shown clamped to the duration.
+    pub time: f64,
+}
+
+/// A plan in time as the app shows it (from the timeline wasm).
+pub struct TimelineView {
+    pub plans: Vec<Result<VehicleAvoidance, AvoidError>>,
+    pub marks: Vec<scene::ApproachMark>,
+    /// The latest arrival (s).
+    pub duration: f64,
+    /// The scenario revision it was planned for.
+    pub revision: u64,
 }
 
 /// Recent replan and frame times (ms), bounded.
@@ -132,6 +146,8 @@ impl AppState {
             replan_pending: false,
             observed_size: None,
             marker_s: None,
+            timeline: None,
+            time: 0.0,
         };
         if let Some(o) = state.scenario.obstacles.first() {
             state.default_margin = o.margin;
@@ -154,32 +170,89 @@ impl AppState {
             .map_err(|e| e.to_string())?;
         self.plans.clear();
         self.plan_errors.clear();
-        for v in &self.scenario.vehicles {
-            let plan = self.planner.plan(
-                &self.obstacles,
-                v.start.to_pose(),
-                v.goal.to_pose(),
-                v.turn_radius,
-            );
-            match plan {
-                Ok(p) => {
-                    self.plans.push(Some(p));
-                    self.plan_errors.push(None);
+        if crate::timeline::is_timed(&self.scenario) {
+            // Planned in time by the page's timeline wasm, which hands the result to
+            // `set_timeline`; until then the last plans in time stay on show.
+            let n = self.scenario.vehicles.len();
+            match &self.timeline {
+                Some(tl) if tl.plans.len() == n => {
+                    self.plans
+                        .extend(tl.plans.iter().map(|p| p.as_ref().ok().cloned()));
+                    self.plan_errors
+                        .extend(tl.plans.iter().map(|p| p.as_ref().err().cloned()));
                 }
-                Err(e) => {
-                    self.plans.push(None);
-                    self.plan_errors.push(Some(e));
+                _ => {
+                    self.plans.resize(n, None);
+                    self.plan_errors.resize(n, None);
                 }
+            }
+        } else {
+            self.timeline = None;
+            for v in &self.scenario.vehicles {
+                let plan = self.planner.plan(
+                    &self.obstacles,
+                    v.start.to_pose(),
+                    v.goal.to_pose(),
+                    v.turn_radius,
+                );
+                self.plan_errors.push(plan.as_ref().err().cloned());
+                self.plans.push(plan.ok());
             }
         }
         self.plan_ms = now_ms() - t0;
+        self.revision += 1;
+        self.after_plan();
+        Timings::push(&mut self.timings.replan_ms, self.plan_ms);
+        Ok(())
+    }
+
+    /// Whether the scene needs planning in time and the timeline shown is not of this revision
+    /// (the page then plans it with its timeline wasm and calls [`AppState::set_timeline`]).
+    pub fn needs_timeline(&self) -> bool {
+        crate::timeline::is_timed(&self.scenario)
+            && self
+                .timeline
+                .as_ref()
+                .is_none_or(|t| t.revision != self.revision)
+    }
+
+    /// Takes the plan in time of scenario revision `revision` (numbers from the timeline wasm,
+    /// see [`crate::timeline::wire`]). Returns false, changing nothing, for a stale revision.
+    pub fn set_timeline(&mut self, wire: &[f64], revision: u64) -> Result<bool, String> {
+        if revision != self.revision || !crate::timeline::is_timed(&self.scenario) {
+            return Ok(false);
+        }
+        let decoded = crate::timeline::wire::decode(wire).map_err(|e| e.to_string())?;
+        if decoded.plans.len() != self.scenario.vehicles.len() {
+            return Err("the plan in time is for another scene".into());
+        }
+        self.plans.clear();
+        self.plan_errors.clear();
+        self.plans
+            .extend(decoded.plans.iter().map(|p| p.as_ref().ok().cloned()));
+        self.plan_errors
+            .extend(decoded.plans.iter().map(|p| p.as_ref().err().cloned()));
+        self.timeline = Some(TimelineView {
+            plans: decoded.plans,
+            marks: decoded.marks,
+            duration: decoded.duration,
+            revision,
+        });
+        self.after_plan();
+        self.notify.get_or_insert(false);
+        Ok(true)
+    }
+
+    /// Follows new plans: the timeline's time and the profile marker.
+    fn after_plan(&mut self) {
+        self.options.time = self
+            .timeline
+            .as_ref()
+            .map(|tl| self.time.clamp(0.0, tl.duration));
         if let Some(s) = self.marker_s {
             self.options.marker = self.profiled_path().map(|p| p.pose_at(s).position);
         }
-        Timings::push(&mut self.timings.replan_ms, self.plan_ms);
-        self.revision += 1;
         self.dirty = true;
-        Ok(())
     }
 
     /// The obstacles as the planner sees them (for clearances).
@@ -251,9 +324,28 @@ impl AppState {
         Ok(changed)
     }
 
+    /// The time the scene is shown at (s): the timeline's, or 0 for a static scene.
+    pub fn shown_time(&self) -> f64 {
+        self.options.time.unwrap_or(0.0)
+    }
+
+    /// Shows the scene at time `t` (s, clamped to the timeline); ignored for a static scene.
+    pub fn set_time(&mut self, t: f64) {
+        let Some(tl) = &self.timeline else { return };
+        if !t.is_finite() {
+            return;
+        }
+        self.time = t.clamp(0.0, tl.duration);
+        if self.options.time != Some(self.time) {
+            self.options.time = Some(self.time);
+            self.dirty = true;
+            self.notify.get_or_insert(false);
+        }
+    }
+
     /// Starts dragging `target` grabbed at world point `at`.
     pub fn begin_drag(&mut self, target: Target, at: DVec2) {
-        if let Some(drag) = Drag::begin(&self.scenario, target, at) {
+        if let Some(drag) = Drag::begin_at(&self.scenario, target, at, self.shown_time()) {
             self.drag = Some((drag, self.scenario.clone()));
             self.options.selected = Some(target.object());
             self.dirty = true;
@@ -414,6 +506,15 @@ impl AppState {
             &self.theme,
             &self.options,
         );
+        if let Some(tl) = &self.timeline {
+            scene::mark_approaches(
+                &mut self.scene,
+                &tl.marks,
+                &self.camera,
+                &self.theme,
+                &self.options,
+            );
+        }
         let texture = match self.gpu.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t)
             | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,

@@ -12,7 +12,7 @@ use wasm_bindgen::prelude::*;
 use super::app::AppState;
 use crate::edit::{self, ops, Target};
 use crate::scenario::Scenario;
-use crate::{presets, share, summary};
+use crate::{share, summary};
 
 /// The running app, handed to JavaScript.
 #[wasm_bindgen]
@@ -103,6 +103,7 @@ impl App {
             "marker_s": s.marker_s,
             "hover": o.hover.map(|t| json!({"kind": t.kind(), "index": t.index()})),
             "vehicles": vehicles,
+            "timeline": timeline(&s),
             "description": s.describe(),
         })
         .to_string()
@@ -130,7 +131,8 @@ impl App {
             .map(|o| {
                 json!({
                     "id": o.id,
-                    "css": css(o.center()),
+                    "css": css(o.center_at(s.shown_time())),
+                    "velocity_handle": o.is_moving().then(|| css(edit::velocity_handle(o, s.shown_time()))),
                     "radius_css": o.radius * px_per_m_css,
                     "safety_css": o.safety_radius() * px_per_m_css,
                 })
@@ -196,6 +198,35 @@ impl App {
         self.state.borrow_mut().observed_size = size;
     }
 
+    /// Whether the scene needs planning in time for its current revision: the page then calls
+    /// the timeline wasm's `plan(scenarioJson())` and hands the result to `setTimeline`.
+    #[wasm_bindgen(js_name = needsTimeline)]
+    pub fn needs_timeline(&self) -> bool {
+        self.state.borrow().needs_timeline()
+    }
+
+    /// The scenario's revision (it grows with every change).
+    pub fn revision(&self) -> f64 {
+        self.state.borrow().revision as f64
+    }
+
+    /// Takes the plan in time (`Planned.wire` of the timeline wasm) of scenario revision
+    /// `revision`; false, changing nothing, when the scene has changed since.
+    #[wasm_bindgen(js_name = setTimeline)]
+    pub fn set_timeline(&self, wire: &[f64], revision: f64) -> Result<bool, JsError> {
+        self.state
+            .borrow_mut()
+            .set_timeline(wire, revision as u64)
+            .map_err(err)
+    }
+
+    /// Shows the scene at time `t` (s), clamped to the timeline (`panel().timeline.duration`);
+    /// a static scene has no timeline and ignores it.
+    #[wasm_bindgen(js_name = setTime)]
+    pub fn set_time(&self, t: f64) {
+        self.state.borrow_mut().set_time(t);
+    }
+
     /// Marks arc length `s` (metres) of the first vehicle's chosen path on the canvas, or
     /// nothing for `undefined`/NaN (the profile plot's cursor).
     #[wasm_bindgen(js_name = setMarker)]
@@ -257,30 +288,6 @@ impl App {
     pub fn load_link(&self, fragment: &str) -> Result<(), JsError> {
         let scenario = share::decode(fragment).map_err(err)?;
         self.load(scenario)
-    }
-
-    /// Replaces the scene with a preset (`presets()` lists them); `seed` for the random ones.
-    #[wasm_bindgen(js_name = loadPreset)]
-    pub fn load_preset(&self, id: &str, seed: u32) -> Result<(), JsError> {
-        let scenario = presets::preset(id, u64::from(seed)).map_err(err)?;
-        self.load(scenario)
-    }
-
-    /// A busy sky of `count` obstacles (benchmarks).
-    #[wasm_bindgen(js_name = loadBusySky)]
-    pub fn load_busy_sky(&self, seed: u32, count: u32) -> Result<(), JsError> {
-        self.load(presets::busy_sky(u64::from(seed), count as usize))
-    }
-
-    /// The presets as JSON: `[{id, title, description}]`.
-    pub fn presets(&self) -> String {
-        Value::Array(
-            presets::PRESETS
-                .iter()
-                .map(|p| json!({"id": p.id, "title": p.title, "description": p.description}))
-                .collect(),
-        )
-        .to_string()
     }
 
     /// Undoes the last edit; false when there is none.
@@ -377,8 +384,9 @@ impl App {
     }
 
     /// Sets a number from the panel: `"turn_radius"` or `"speed"` of the selected vehicle (the
-    /// first when none), `"margin"` or `"radius"` of the selected obstacle, `"all_margins"` for
-    /// every obstacle and new ones. Refused values leave the scene unchanged.
+    /// first when none), `"margin"`, `"radius"`, `"velocity_x"` or `"velocity_y"` of the
+    /// selected obstacle, `"all_margins"` for every obstacle and new ones. Refused values leave
+    /// the scene unchanged.
     pub fn set(&self, param: &str, value: f64) -> Result<bool, JsError> {
         let mut s = self.state.borrow_mut();
         let vehicle = match s.options.selected {
@@ -395,6 +403,8 @@ impl App {
             "speed" => ops::Param::Speed(vehicle),
             "margin" => ops::Param::Margin(obstacle.ok_or_else(need_obstacle)?),
             "radius" => ops::Param::Radius(obstacle.ok_or_else(need_obstacle)?),
+            "velocity_x" => ops::Param::VelocityX(obstacle.ok_or_else(need_obstacle)?),
+            "velocity_y" => ops::Param::VelocityY(obstacle.ok_or_else(need_obstacle)?),
             "all_margins" => ops::Param::AllMargins,
             other => return Err(JsError::new(&format!("unknown parameter {other:?}"))),
         };
@@ -468,6 +478,19 @@ impl App {
     }
 }
 
+/// The panel's timeline, or null for a static scene: the time shown, the duration, and the
+/// scenario revision the plan in time shown is of (the page shows that plan's JSON).
+fn timeline(s: &AppState) -> Value {
+    if !crate::timeline::is_timed(&s.scenario) {
+        return Value::Null;
+    }
+    json!({
+        "time": s.shown_time(),
+        "duration": s.timeline.as_ref().map(|t| t.duration),
+        "planned_revision": s.timeline.as_ref().map(|t| t.revision),
+    })
+}
+
 /// Each path's curvature profile for the plot: `[start heading (deg), [[σ, length, radius], …]]`
 /// with σ = +1 left, −1 right, 0 straight (radius 0): curvature σ/radius, heading growing by
 /// σ·length/radius along each segment.
@@ -504,8 +527,9 @@ fn describe_target(s: &Scenario, t: Target) -> Option<Value> {
     Some(match t.object() {
         Target::Obstacle(i) => {
             let o = s.obstacles.get(i)?;
+            let v = o.velocity();
             json!({"kind": "obstacle", "index": i, "id": o.id, "x": o.x, "y": o.y,
-                   "radius": o.radius, "margin": o.margin})
+                   "radius": o.radius, "margin": o.margin, "velocity": [v.x, v.y]})
         }
         Target::Start(i) | Target::Goal(i) => {
             let v = s.vehicles.get(i)?;

@@ -152,7 +152,13 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
         ptrs.moved = false;
         let world = st.camera.screen_to_world(at);
         let m = st.metres_per_css_px();
-        match edit::hit(&st.scenario, world, m, slop_px(&e.pointer_type())) {
+        match edit::hit_at(
+            &st.scenario,
+            world,
+            m,
+            slop_px(&e.pointer_type()),
+            st.shown_time(),
+        ) {
             Some(target) => {
                 st.begin_drag(target, world);
                 st.options.hover = Some(target);
@@ -187,7 +193,13 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
             // No button down: hover shows what a drag would take.
             let world = st.camera.screen_to_world(at);
             let m = st.metres_per_css_px();
-            let hover = edit::hit(&st.scenario, world, m, slop_px(&e.pointer_type()));
+            let hover = edit::hit_at(
+                &st.scenario,
+                world,
+                m,
+                slop_px(&e.pointer_type()),
+                st.shown_time(),
+            );
             if hover.is_none() {
                 st.hover_path(world, slop_px(&e.pointer_type()));
             }

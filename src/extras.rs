@@ -1,0 +1,73 @@
+//! What the page fetches after it has started, as a wasm of its own (`--features extras`,
+//! without the app and GPU code), so that the app's first download stays within its budget:
+//! planning in time (moving obstacles, several UAVs) and the example scenes.
+//!
+//! [`plan`] plans once and returns the result twice: as numbers for the app to draw
+//! ([`crate::timeline::wire`]) and as the CLI's plan JSON for the panel, so the page shows
+//! exactly what `veer plan` prints.
+
+use wasm_bindgen::prelude::*;
+
+use crate::presets;
+use crate::scenario::Scenario;
+use crate::timeline::{wire, Timeline};
+
+/// A scene planned in time.
+#[wasm_bindgen]
+pub struct Planned {
+    wire: Vec<f64>,
+    json: String,
+}
+
+#[wasm_bindgen]
+impl Planned {
+    /// The timeline for `App.setTimeline`.
+    #[wasm_bindgen(getter)]
+    pub fn wire(&self) -> Vec<f64> {
+        self.wire.clone()
+    }
+
+    /// The plan JSON, as `veer plan` prints it.
+    #[wasm_bindgen(getter)]
+    pub fn json(&self) -> String {
+        self.json.clone()
+    }
+}
+
+/// Plans `scenario` (the CLI's JSON) in time.
+#[wasm_bindgen]
+pub fn plan(scenario: &str) -> Result<Planned, JsError> {
+    let scenario = Scenario::from_json(scenario).map_err(|e| JsError::new(&e.to_string()))?;
+    let fleet = crate::fleet::plan_scenario(&scenario)
+        .map_err(|e| JsError::new(&e.describe(|i| scenario.obstacle_name(i))))?;
+    let timeline = Timeline::of_fleet(&scenario, &fleet);
+    let marks = timeline.marks(&scenario);
+    Ok(Planned {
+        wire: wire::encode(&timeline, &marks),
+        json: crate::plan::of_fleet(&scenario, &fleet).to_json(),
+    })
+}
+
+/// The example scenes as JSON: `[{id, title, description}]`, in the order the page lists them.
+#[wasm_bindgen]
+pub fn presets() -> String {
+    let list: Vec<serde_json::Value> = presets::PRESETS
+        .iter()
+        .map(|p| serde_json::json!({"id": p.id, "title": p.title, "description": p.description}))
+        .collect();
+    serde_json::Value::Array(list).to_string()
+}
+
+/// Example scene `id` as scenario JSON; `seed` chooses the random ones.
+#[wasm_bindgen]
+pub fn preset(id: &str, seed: u32) -> Result<String, JsError> {
+    presets::preset(id, u64::from(seed))
+        .map(|s| s.to_json())
+        .map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// A busy sky of `count` obstacles from `seed`, as scenario JSON (benchmarks).
+#[wasm_bindgen(js_name = busySky)]
+pub fn busy_sky(seed: u32, count: u32) -> String {
+    presets::busy_sky(u64::from(seed), count as usize).to_json()
+}
