@@ -43,7 +43,7 @@ use glam::DVec2;
 use super::collide::{self, Blocked};
 use super::traffic::{TimedHit, Traffic};
 use super::Obstacles;
-use crate::geom::{angle, tangent, Pose, Turn, TurnCircle};
+use crate::geom::{angle, tangent, Circle, Pose, Turn, TurnCircle};
 use crate::path::{Arc, Line, Segment};
 
 /// Up to this many obstacles, every obstacle is a tangent target (the exact graph).
@@ -176,6 +176,38 @@ impl Ord for Item {
     }
 }
 
+/// The circles that blocked the latest tangents from one circle, latest first (NONE: empty):
+/// the first ones [`Scratch::line_free`] tries.
+#[derive(Clone, Copy)]
+struct Recent([u32; RECENT]);
+
+/// How many blockers [`Recent`] keeps.
+const RECENT: usize = 4;
+
+impl Default for Recent {
+    fn default() -> Self {
+        Recent([NONE; RECENT])
+    }
+}
+
+impl Recent {
+    /// Whether a listed circle passes `test` (tried latest first); the first that does moves to
+    /// the front.
+    fn any(&mut self, mut test: impl FnMut(u32) -> bool) -> bool {
+        let hit = self.0.iter().position(|&i| i != NONE && test(i));
+        if let Some(k) = hit {
+            self.0[..=k].rotate_right(1);
+        }
+        hit.is_some()
+    }
+
+    /// Puts `i` (not yet listed) first, dropping the oldest.
+    fn push(&mut self, i: u32) {
+        self.0.copy_within(0..RECENT - 1, 1);
+        self.0[0] = i;
+    }
+}
+
 /// A multiplicative hash for the u64 state keys (no dependency, no DoS concern here).
 #[derive(Default, Clone, Copy)]
 pub struct KeyHasher(u64);
@@ -295,31 +327,52 @@ impl Scratch {
             })
     }
 
+    /// Whether the segment from `a` along `d` (|d|² = `len2` > 0) comes strictly inside safety
+    /// circle `c` shrunk by `tol`. The same test as `collide::line_span(..).is_some()`, with no
+    /// square root: the segment meets the open disc iff its nearest point to the centre is
+    /// strictly inside (then a stretch of positive length is inside).
+    #[inline]
+    fn enters(a: DVec2, d: DVec2, len2: f64, c: &Circle, tol: f64) -> bool {
+        let r = c.radius - tol;
+        if !(r > 0.0) {
+            return false;
+        }
+        let m = c.center - a;
+        let t = (m.dot(d) / len2).clamp(0.0, 1.0);
+        (m - d * t).length_squared() < r * r
+    }
+
     /// Whether tangent a→b stays out of every safety circle (shrunk by the tolerance) but the
-    /// two it joins. The same test as `collide::line_span(..).is_some()`, with the segment's
-    /// terms computed once for all circles and no square root: the segment meets the open disc
-    /// iff its nearest point to the centre is strictly inside (then a stretch of positive length
-    /// is inside).
-    fn line_free(q: &Query, a: DVec2, b: DVec2, skip: [u32; 2]) -> bool {
+    /// two it joins (`skip`). Tries the circles that blocked this node's latest tangents first
+    /// (`recent`): most tangents are blocked, mostly by the same few neighbours of the circle
+    /// they leave, and one test is far cheaper than setting up the grid walk. A circle that
+    /// blocks is on the walk too, so the answer is the walk's; a new blocker goes to the front.
+    fn line_free(q: &Query, a: DVec2, b: DVec2, skip: [u32; 2], recent: &mut Recent) -> bool {
         let circles = q.obstacles.circles();
         let d = b - a;
         let len2 = d.length_squared();
         if !(len2 > 0.0) {
             return true;
         }
-        !q.obstacles.grid().any_on_segment(a, b, |i| {
+        if recent.any(|i| i != skip[1] && Self::enters(a, d, len2, &circles[i as usize], q.tol)) {
+            return false;
+        }
+        let mut blocker = NONE;
+        q.obstacles.grid().any_on_segment(a, b, |i| {
             if i == skip[0] || i == skip[1] || (i as usize) >= q.ghosts_from {
                 return false;
             }
-            let c = &circles[i as usize];
-            let r = c.radius - q.tol;
-            if !(r > 0.0) {
-                return false;
+            let hit = Self::enters(a, d, len2, &circles[i as usize], q.tol);
+            if hit {
+                blocker = i;
             }
-            let m = c.center - a;
-            let t = (m.dot(d) / len2).clamp(0.0, 1.0);
-            (m - d * t).length_squared() < r * r
-        })
+            hit
+        });
+        if blocker == NONE {
+            return true;
+        }
+        recent.push(blocker);
+        false
     }
 
     /// Builds the out-edges of node record `k` (node id `id`); returns the work done.
@@ -344,6 +397,7 @@ impl Scratch {
             self.ids.dedup();
         }
         let e0 = self.edges.len() as u32;
+        let mut recent = Recent::default();
         let targets = std::mem::take(&mut self.ids);
         for &i in &targets {
             if i == from.obstacle {
@@ -359,7 +413,7 @@ impl Scratch {
                 let Some(t) = tangent(&from.circle, &circle) else {
                     continue;
                 };
-                if !Self::line_free(q, t.start, t.end, [from.obstacle, i]) {
+                if !Self::line_free(q, t.start, t.end, [from.obstacle, i], &mut recent) {
                     continue;
                 }
                 self.edges.push(Edge {
@@ -382,7 +436,7 @@ impl Scratch {
             let Some(t) = tangent(&from.circle, &goal_node.circle) else {
                 continue;
             };
-            if !Self::line_free(q, t.start, t.end, [from.obstacle, NONE]) {
+            if !Self::line_free(q, t.start, t.end, [from.obstacle, NONE], &mut recent) {
                 continue;
             }
             let entry = goal_node.circle.circle().angle_of(t.end);
