@@ -271,6 +271,27 @@ pub struct Scratch {
     ranges: Vec<(f64, f64)>,
     edges: Vec<Edge>,
     ids: Vec<u32>,
+    /// The safety circles shrunk by the query's tolerance, for the tangent tests.
+    shrunk: Vec<Shrunk>,
+}
+
+/// A safety circle shrunk by the tolerance, as the tangent test wants it: centre and squared
+/// radius, −1 where the shrunk radius is not positive (no point is strictly inside). Computed
+/// once per query rather than in each of a plan's ~10⁵ tests.
+#[derive(Clone, Copy, Debug)]
+struct Shrunk {
+    center: DVec2,
+    r2: f64,
+}
+
+impl Shrunk {
+    fn new(c: &Circle, tol: f64) -> Self {
+        let r = c.radius - tol;
+        Shrunk {
+            center: c.center,
+            r2: if r > 0.0 { r * r } else { -1.0 },
+        }
+    }
 }
 
 impl Scratch {
@@ -360,34 +381,38 @@ impl Scratch {
             })
     }
 
-    /// Whether the segment from `a` along `d` (|d|² = `len2` > 0) comes strictly inside safety
-    /// circle `c` shrunk by `tol`. The same test as `collide::line_span(..).is_some()`, with no
-    /// square root: the segment meets the open disc iff its nearest point to the centre is
-    /// strictly inside (then a stretch of positive length is inside).
+    /// Whether the segment from `a` along `d` (|d|² = `len2` > 0) comes strictly inside a
+    /// safety circle shrunk by the tolerance (`c`). The same test as
+    /// `collide::line_span(..).is_some()`, with no square root: the segment meets the open disc
+    /// iff its nearest point to the centre is strictly inside (then a stretch of positive length
+    /// is inside).
     #[inline]
-    fn enters(a: DVec2, d: DVec2, len2: f64, c: &Circle, tol: f64) -> bool {
-        let r = c.radius - tol;
-        if !(r > 0.0) {
-            return false;
-        }
+    fn enters(a: DVec2, d: DVec2, len2: f64, c: &Shrunk) -> bool {
         let m = c.center - a;
         let t = (m.dot(d) / len2).clamp(0.0, 1.0);
-        (m - d * t).length_squared() < r * r
+        (m - d * t).length_squared() < c.r2
     }
 
-    /// Whether tangent a→b stays out of every safety circle (shrunk by the tolerance) but the
-    /// two it joins (`skip`). Tries the circles that blocked this node's latest tangents first
-    /// (`recent`): most tangents are blocked, mostly by the same few neighbours of the circle
-    /// they leave, and one test is far cheaper than setting up the grid walk. A circle that
-    /// blocks is on the walk too, so the answer is the walk's; a new blocker goes to the front.
-    fn line_free(q: &Query, a: DVec2, b: DVec2, skip: [u32; 2], recent: &mut Recent) -> bool {
-        let circles = q.obstacles.circles();
+    /// Whether tangent a→b stays out of every safety circle (shrunk by the tolerance:
+    /// `shrunk`) but the two it joins (`skip`). Tries the circles that blocked this node's
+    /// latest tangents first (`recent`): most tangents are blocked, mostly by the same few
+    /// neighbours of the circle they leave, and one test is far cheaper than setting up the grid
+    /// walk. A circle that blocks is on the walk too, so the answer is the walk's; a new blocker
+    /// goes to the front.
+    fn line_free(
+        q: &Query,
+        shrunk: &[Shrunk],
+        a: DVec2,
+        b: DVec2,
+        skip: [u32; 2],
+        recent: &mut Recent,
+    ) -> bool {
         let d = b - a;
         let len2 = d.length_squared();
         if !(len2 > 0.0) {
             return true;
         }
-        if recent.any(|i| i != skip[1] && Self::enters(a, d, len2, &circles[i as usize], q.tol)) {
+        if recent.any(|i| i != skip[1] && Self::enters(a, d, len2, &shrunk[i as usize])) {
             return false;
         }
         let mut blocker = NONE;
@@ -395,7 +420,7 @@ impl Scratch {
             if i == skip[0] || i == skip[1] || (i as usize) >= q.ghosts_from {
                 return false;
             }
-            let hit = Self::enters(a, d, len2, &circles[i as usize], q.tol);
+            let hit = Self::enters(a, d, len2, &shrunk[i as usize]);
             if hit {
                 blocker = i;
             }
@@ -446,7 +471,14 @@ impl Scratch {
                 let Some(t) = leg(&from.circle, &circle) else {
                     continue;
                 };
-                if !Self::line_free(q, t.start, t.end, [from.obstacle, i], &mut recent) {
+                if !Self::line_free(
+                    q,
+                    &self.shrunk,
+                    t.start,
+                    t.end,
+                    [from.obstacle, i],
+                    &mut recent,
+                ) {
                     continue;
                 }
                 self.edges.push(Edge {
@@ -469,7 +501,14 @@ impl Scratch {
             let Some(t) = leg(&from.circle, &goal_node.circle) else {
                 continue;
             };
-            if !Self::line_free(q, t.start, t.end, [from.obstacle, NONE], &mut recent) {
+            if !Self::line_free(
+                q,
+                &self.shrunk,
+                t.start,
+                t.end,
+                [from.obstacle, NONE],
+                &mut recent,
+            ) {
                 continue;
             }
             let entry = goal_node.circle.circle().angle_of(t.end);
@@ -641,6 +680,9 @@ impl Scratch {
         self.edges.clear();
         self.slot.clear();
         self.slot.resize(2 * n + 4, NONE);
+        self.shrunk.clear();
+        let shrunk = q.obstacles.circles().iter().map(|c| Shrunk::new(c, q.tol));
+        self.shrunk.extend(shrunk);
         let goal = q.goal.position;
         for s in 0..2u32 {
             let id = 2 * n as u32 + s;
