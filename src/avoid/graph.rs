@@ -41,6 +41,7 @@ use std::hash::{BuildHasherDefault, Hasher};
 use glam::DVec2;
 
 use super::collide::{self, Blocked};
+use super::single;
 use super::traffic::{TimedHit, Traffic};
 use super::Obstacles;
 use crate::geom::{angle, Circle, Pose, Turn, TurnCircle};
@@ -176,39 +177,6 @@ impl Ord for Item {
     }
 }
 
-/// [`crate::geom::tangent`]'s existence tolerance (its `TOUCH_EPS`, private to `geom`).
-const TOUCH_EPS: f64 = 1e-12;
-
-/// A tangent without its heading: where it leaves and reaches the circles, and its length.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Leg {
-    start: DVec2,
-    end: DVec2,
-    length: f64,
-}
-
-/// [`crate::geom::tangent`] without the heading, which the search never uses: its atan2 (a call neither the
-/// native nor the wasm build removes) was a fifth of a plan's instructions on the busy sky. The
-/// same arithmetic, so the same bits (a unit test compares the two).
-fn leg(from: &TurnCircle, to: &TurnCircle) -> Option<Leg> {
-    let d_vec = to.center - from.center;
-    let d = d_vec.length();
-    let k = to.signed_radius() - from.signed_radius();
-    let l2 = (d - k) * (d + k);
-    let scale = d + k.abs();
-    if scale.is_nan() || scale <= 0.0 || l2 < -TOUCH_EPS * scale * scale {
-        return None;
-    }
-    let l = if l2 > 0.0 { l2.sqrt() } else { 0.0 };
-    let dir = DVec2::new(l * d_vec.x + k * d_vec.y, l * d_vec.y - k * d_vec.x);
-    let n = (dir / dir.length()).perp();
-    Some(Leg {
-        start: from.center - from.signed_radius() * n,
-        end: to.center - to.signed_radius() * n,
-        length: l,
-    })
-}
-
 /// The circles that blocked the latest tangents from one circle, latest first (NONE: empty):
 /// the first ones [`Scratch::line_free`] tries.
 #[derive(Clone, Copy)]
@@ -227,16 +195,27 @@ impl Recent {
     /// Whether a listed circle passes `test` (tried latest first); the first that does moves to
     /// the front.
     fn any(&mut self, mut test: impl FnMut(u32) -> bool) -> bool {
-        let hit = self.0.iter().position(|&i| i != NONE && test(i));
-        if let Some(k) = hit {
-            self.0[..=k].rotate_right(1);
+        for k in 0..RECENT {
+            let i = self.0[k];
+            if i != NONE && test(i) {
+                self.to_front(k, i);
+                return true;
+            }
         }
-        hit.is_some()
+        false
     }
 
     /// Puts `i` (not yet listed) first, dropping the oldest.
     fn push(&mut self, i: u32) {
-        self.0.copy_within(0..RECENT - 1, 1);
+        self.to_front(RECENT - 1, i);
+    }
+
+    /// Shifts entries `0..k` one place back over entry `k` and puts `i` first (a plain loop:
+    /// `rotate_right` would bring the slice rotation code into the wasm).
+    fn to_front(&mut self, k: usize, i: u32) {
+        for j in (0..k).rev() {
+            self.0[j + 1] = self.0[j];
+        }
         self.0[0] = i;
     }
 }
@@ -468,7 +447,7 @@ impl Scratch {
                     q.rho,
                     turn,
                 );
-                let Some(t) = leg(&from.circle, &circle) else {
+                let Some(t) = single::leg(&from.circle, &circle) else {
                     continue;
                 };
                 if !Self::line_free(
@@ -498,7 +477,7 @@ impl Scratch {
             let id = 2 * n as u32 + 2 + g;
             let gk = self.node(q, id);
             let goal_node = self.nodes[gk];
-            let Some(t) = leg(&from.circle, &goal_node.circle) else {
+            let Some(t) = single::leg(&from.circle, &goal_node.circle) else {
                 continue;
             };
             if !Self::line_free(
@@ -800,66 +779,5 @@ impl Scratch {
             }
         }
         found
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::geom::tangent;
-
-    /// `leg` is `tangent` less the heading, to the bit: random circle pairs of both turns,
-    /// including touching, nested, equal and concentric ones.
-    #[test]
-    fn leg_matches_tangent() {
-        let mut seed = 0x5EED_u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 200.0 - 100.0
-        };
-        let mut pairs = Vec::new();
-        for _ in 0..20_000 {
-            let a = DVec2::new(next(), next());
-            let b = DVec2::new(next(), next()).round() * 0.25;
-            let (ra, rb) = (next().abs() + 1e-3, next().abs() + 1e-3);
-            pairs.push((a, ra, b, rb));
-            // Touching from outside and inside, equal, concentric.
-            let d = (b - a).length();
-            pairs.push((a, ra, b, (d - ra).abs()));
-            pairs.push((a, ra, b, d + ra));
-            pairs.push((a, ra, a, ra));
-            pairs.push((a, ra, a, rb));
-        }
-        for (a, ra, b, rb) in pairs {
-            for (ta, tb) in [
-                (Turn::Left, Turn::Left),
-                (Turn::Left, Turn::Right),
-                (Turn::Right, Turn::Left),
-                (Turn::Right, Turn::Right),
-            ] {
-                let (from, to) = (TurnCircle::new(a, ra, ta), TurnCircle::new(b, rb, tb));
-                let want = tangent(&from, &to).map(|t| Leg {
-                    start: t.start,
-                    end: t.end,
-                    length: t.length,
-                });
-                let got = leg(&from, &to);
-                assert_eq!(
-                    got.map(|l| (
-                        l.start.to_array().map(f64::to_bits),
-                        l.end.to_array().map(f64::to_bits),
-                        l.length.to_bits()
-                    )),
-                    want.map(|l| (
-                        l.start.to_array().map(f64::to_bits),
-                        l.end.to_array().map(f64::to_bits),
-                        l.length.to_bits()
-                    )),
-                    "{from:?} -> {to:?}"
-                );
-            }
-        }
     }
 }
