@@ -41,9 +41,10 @@ use std::hash::{BuildHasherDefault, Hasher};
 use glam::DVec2;
 
 use super::collide::{self, Blocked};
+use super::single;
 use super::traffic::{TimedHit, Traffic};
 use super::Obstacles;
-use crate::geom::{angle, tangent, Pose, Turn, TurnCircle};
+use crate::geom::{angle, Circle, Pose, Turn, TurnCircle};
 use crate::path::{Arc, Line, Segment};
 
 /// Up to this many obstacles, every obstacle is a tangent target (the exact graph).
@@ -176,6 +177,49 @@ impl Ord for Item {
     }
 }
 
+/// The circles that blocked the latest tangents from one circle, latest first (NONE: empty):
+/// the first ones [`Scratch::line_free`] tries.
+#[derive(Clone, Copy)]
+struct Recent([u32; RECENT]);
+
+/// How many blockers [`Recent`] keeps.
+const RECENT: usize = 4;
+
+impl Default for Recent {
+    fn default() -> Self {
+        Recent([NONE; RECENT])
+    }
+}
+
+impl Recent {
+    /// Whether a listed circle passes `test` (tried latest first); the first that does moves to
+    /// the front.
+    fn any(&mut self, mut test: impl FnMut(u32) -> bool) -> bool {
+        for k in 0..RECENT {
+            let i = self.0[k];
+            if i != NONE && test(i) {
+                self.to_front(k, i);
+                return true;
+            }
+        }
+        false
+    }
+
+    /// Puts `i` (not yet listed) first, dropping the oldest.
+    fn push(&mut self, i: u32) {
+        self.to_front(RECENT - 1, i);
+    }
+
+    /// Shifts entries `0..k` one place back over entry `k` and puts `i` first (a plain loop:
+    /// `rotate_right` would bring the slice rotation code into the wasm).
+    fn to_front(&mut self, k: usize, i: u32) {
+        for j in (0..k).rev() {
+            self.0[j + 1] = self.0[j];
+        }
+        self.0[0] = i;
+    }
+}
+
 /// A multiplicative hash for the u64 state keys (no dependency, no DoS concern here).
 #[derive(Default, Clone, Copy)]
 pub struct KeyHasher(u64);
@@ -206,6 +250,27 @@ pub struct Scratch {
     ranges: Vec<(f64, f64)>,
     edges: Vec<Edge>,
     ids: Vec<u32>,
+    /// The safety circles shrunk by the query's tolerance, for the tangent tests.
+    shrunk: Vec<Shrunk>,
+}
+
+/// A safety circle shrunk by the tolerance, as the tangent test wants it: centre and squared
+/// radius, −1 where the shrunk radius is not positive (no point is strictly inside). Computed
+/// once per query rather than in each of a plan's ~10⁵ tests.
+#[derive(Clone, Copy, Debug)]
+struct Shrunk {
+    center: DVec2,
+    r2: f64,
+}
+
+impl Shrunk {
+    fn new(c: &Circle, tol: f64) -> Self {
+        let r = c.radius - tol;
+        Shrunk {
+            center: c.center,
+            r2: if r > 0.0 { r * r } else { -1.0 },
+        }
+    }
 }
 
 impl Scratch {
@@ -295,31 +360,56 @@ impl Scratch {
             })
     }
 
-    /// Whether tangent a→b stays out of every safety circle (shrunk by the tolerance) but the
-    /// two it joins. The same test as `collide::line_span(..).is_some()`, with the segment's
-    /// terms computed once for all circles and no square root: the segment meets the open disc
+    /// Whether the segment from `a` along `d` (|d|² = `len2` > 0) comes strictly inside a
+    /// safety circle shrunk by the tolerance (`c`). The same test as
+    /// `collide::line_span(..).is_some()`, with no square root: the segment meets the open disc
     /// iff its nearest point to the centre is strictly inside (then a stretch of positive length
     /// is inside).
-    fn line_free(q: &Query, a: DVec2, b: DVec2, skip: [u32; 2]) -> bool {
-        let circles = q.obstacles.circles();
+    #[inline]
+    fn enters(a: DVec2, d: DVec2, len2: f64, c: &Shrunk) -> bool {
+        let m = c.center - a;
+        let t = (m.dot(d) / len2).clamp(0.0, 1.0);
+        (m - d * t).length_squared() < c.r2
+    }
+
+    /// Whether tangent a→b stays out of every safety circle (shrunk by the tolerance:
+    /// `shrunk`) but the two it joins (`skip`). Tries the circles that blocked this node's
+    /// latest tangents first (`recent`): most tangents are blocked, mostly by the same few
+    /// neighbours of the circle they leave, and one test is far cheaper than setting up the grid
+    /// walk. A circle that blocks is on the walk too, so the answer is the walk's; a new blocker
+    /// goes to the front.
+    fn line_free(
+        q: &Query,
+        shrunk: &[Shrunk],
+        a: DVec2,
+        b: DVec2,
+        skip: [u32; 2],
+        recent: &mut Recent,
+    ) -> bool {
         let d = b - a;
         let len2 = d.length_squared();
         if !(len2 > 0.0) {
             return true;
         }
-        !q.obstacles.grid().any_on_segment(a, b, |i| {
+        if recent.any(|i| i != skip[1] && Self::enters(a, d, len2, &shrunk[i as usize])) {
+            return false;
+        }
+        let mut blocker = NONE;
+        q.obstacles.grid().any_on_segment(a, b, |i| {
             if i == skip[0] || i == skip[1] || (i as usize) >= q.ghosts_from {
                 return false;
             }
-            let c = &circles[i as usize];
-            let r = c.radius - q.tol;
-            if !(r > 0.0) {
-                return false;
+            let hit = Self::enters(a, d, len2, &shrunk[i as usize]);
+            if hit {
+                blocker = i;
             }
-            let m = c.center - a;
-            let t = (m.dot(d) / len2).clamp(0.0, 1.0);
-            (m - d * t).length_squared() < r * r
-        })
+            hit
+        });
+        if blocker == NONE {
+            return true;
+        }
+        recent.push(blocker);
+        false
     }
 
     /// Builds the out-edges of node record `k` (node id `id`); returns the work done.
@@ -344,6 +434,7 @@ impl Scratch {
             self.ids.dedup();
         }
         let e0 = self.edges.len() as u32;
+        let mut recent = Recent::default();
         let targets = std::mem::take(&mut self.ids);
         for &i in &targets {
             if i == from.obstacle {
@@ -356,10 +447,17 @@ impl Scratch {
                     q.rho,
                     turn,
                 );
-                let Some(t) = tangent(&from.circle, &circle) else {
+                let Some(t) = single::leg(&from.circle, &circle) else {
                     continue;
                 };
-                if !Self::line_free(q, t.start, t.end, [from.obstacle, i]) {
+                if !Self::line_free(
+                    q,
+                    &self.shrunk,
+                    t.start,
+                    t.end,
+                    [from.obstacle, i],
+                    &mut recent,
+                ) {
                     continue;
                 }
                 self.edges.push(Edge {
@@ -379,10 +477,17 @@ impl Scratch {
             let id = 2 * n as u32 + 2 + g;
             let gk = self.node(q, id);
             let goal_node = self.nodes[gk];
-            let Some(t) = tangent(&from.circle, &goal_node.circle) else {
+            let Some(t) = single::leg(&from.circle, &goal_node.circle) else {
                 continue;
             };
-            if !Self::line_free(q, t.start, t.end, [from.obstacle, NONE]) {
+            if !Self::line_free(
+                q,
+                &self.shrunk,
+                t.start,
+                t.end,
+                [from.obstacle, NONE],
+                &mut recent,
+            ) {
                 continue;
             }
             let entry = goal_node.circle.circle().angle_of(t.end);
@@ -554,6 +659,9 @@ impl Scratch {
         self.edges.clear();
         self.slot.clear();
         self.slot.resize(2 * n + 4, NONE);
+        self.shrunk.clear();
+        let shrunk = q.obstacles.circles().iter().map(|c| Shrunk::new(c, q.tol));
+        self.shrunk.extend(shrunk);
         let goal = q.goal.position;
         for s in 0..2u32 {
             let id = 2 * n as u32 + s;
