@@ -1,6 +1,11 @@
 // The page around the canvas: the panel (results and controls), keys, undo/redo, presets,
 // links, files and local storage. Everything that edits goes through the wasm `App`, which
-// validates it: a refused value or file shows a message here and changes nothing.
+// validates it: a refused value or file shows a message here and changes nothing. The
+// timeline of scenes in time is in timeline.js; the extras wasm (presets, planning in time)
+// is fetched by extras.js once the app runs.
+
+import { extras } from './extras.js';
+import { attachTimeline } from './timeline.js';
 
 const STORAGE_KEY = 'veer.scenario.v1';
 const MAX_FILE_BYTES = 1_000_000;
@@ -46,15 +51,24 @@ export function attach(app) {
     }
   }
 
-  // --- presets ---
+  // --- presets (from the extras wasm, fetched now that the app runs) ---
   const presetSelect = $('preset');
-  for (const p of JSON.parse(app.presets())) {
-    const option = document.createElement('option');
-    option.value = p.id;
-    option.textContent = p.title;
-    option.title = p.description;
-    presetSelect.append(option);
-  }
+  extras().then(
+    (m) => {
+      for (const p of JSON.parse(m.presets())) {
+        const option = document.createElement('option');
+        option.value = p.id;
+        option.textContent = p.title;
+        option.title = p.description;
+        presetSelect.append(option);
+      }
+    },
+    (e) => setStatus(fileStatus, `The example scenes could not be fetched: ${message(e)}`),
+  );
+  // For benchmarks and the console: a busy sky of `count` obstacles.
+  window.veerLoadBusySky = async (seed, count) => app.loadScenario((await extras()).busySky(seed, count));
+
+  const timeline = attachTimeline(app);
 
   // --- the panel, refreshed after every frame that follows a change ---
   function setStatus(el, text) {
@@ -116,7 +130,8 @@ export function attach(app) {
     placeFault(fault);
     // Over a frame's time the page stays responsive (drags plan once per frame, on the latest
     // state) but lags: say so.
-    setStatus($('plan-time'), `planned in ${fmt(p.plan_ms, 2)} ms${p.plan_ms > 16 ? ' (slower than a frame: dragging plans once per frame)' : ''}`);
+    const ms = p.timeline ? timeline.planMs() : p.plan_ms;
+    setStatus($('plan-time'), ms === null ? 'planning…' : `planned${p.timeline ? ' in time' : ''} in ${fmt(ms, 2)} ms${ms > 16 ? ' (slower than a frame: dragging plans once per frame)' : ''}`);
     setStatus($('backend'), p.backend);
     $('undo').disabled = !p.can_undo;
     $('redo').disabled = !p.can_redo;
@@ -136,20 +151,14 @@ export function attach(app) {
       : 'Nothing selected';
     setInput($('radius'), isObstacle ? sel.radius : '');
     setInput($('margin'), isObstacle ? sel.margin : '');
+    setInput($('velocity-x'), isObstacle ? sel.velocity[0] : '');
+    setInput($('velocity-y'), isObstacle ? sel.velocity[1] : '');
     for (const layer of ['direct', 'left', 'right', 'construction']) {
       $(`show-${layer}`).checked = p.layers[layer];
     }
     drawProfiles(p);
-    if (committed) {
-      save();
-      // The page plans at time 0 for now; `veer plan` plans moving obstacles and several UAVs
-      // in time (issue 7). Say so rather than show a plan the CLI would not give.
-      const s = JSON.parse(app.scenarioJson());
-      const moving = s.obstacles.filter((o) => o.velocity && (o.velocity.x || o.velocity.y)).length;
-      setStatus($('timed-note'), moving || s.vehicles.length > 1
-        ? `This page plans each UAV round the obstacles where they are at t = 0${moving ? ` (${moving} of them move)` : ''}${s.vehicles.length > 1 ? ', ignoring the other UAVs' : ''}; \`veer plan\` plans in time.`
-        : '');
-    }
+    timeline.update(p);
+    if (committed) save();
   }
 
   // --- the profile plot: curvature and heading against arc length ---
@@ -276,6 +285,8 @@ export function attach(app) {
     ['all-margins', 'all_margins'],
     ['radius', 'radius'],
     ['margin', 'margin'],
+    ['velocity-x', 'velocity_x'],
+    ['velocity-y', 'velocity_y'],
   ]) {
     $(id).addEventListener('change', (e) => {
       const text = e.target.value.trim();
@@ -291,8 +302,15 @@ export function attach(app) {
   $('add').addEventListener('click', () => attempt(() => app.addObstacle()));
   $('delete').addEventListener('click', () => attempt(() => app.deleteSelected()));
   $('fit').addEventListener('click', () => app.fit());
-  $('load-preset').addEventListener('click', () =>
-    attempt(() => app.loadPreset(presetSelect.value, Math.max(0, Math.floor(Number($('seed').value) || 0)))));
+  $('load-preset').addEventListener('click', async () => {
+    const seed = Math.max(0, Math.floor(Number($('seed').value) || 0));
+    try {
+      const m = await extras();
+      attempt(() => app.loadScenario(m.preset(presetSelect.value, seed)));
+    } catch (e) {
+      setStatus(inputError, `The example scene could not be fetched: ${message(e)}`);
+    }
+  });
 
   // --- files ---
   const fileStatus = $('file-status');
@@ -422,6 +440,9 @@ export function attach(app) {
     } else if (key === 'Escape') {
       app.clearSelection();
       tabLeaves = true;
+    } else if (key === ' ' && !(e.target instanceof HTMLButtonElement)) {
+      // (A focused button keeps Space for its own click.)
+      handled = timeline.toggle();
     } else if (key === '?') {
       $('keys').showModal();
     } else {
@@ -453,5 +474,7 @@ export function attach(app) {
 
   app.onChange(refresh);
   refresh(true);
+  // For tests and the console: the plan in time shown (as `veer plan` prints it).
+  window.veerTimeline = timeline;
   if (opening) setStatus(fileStatus, opening);
 }

@@ -329,6 +329,22 @@ impl AppState {
         self.options.time.unwrap_or(0.0)
     }
 
+    /// Where each UAV is at the time shown, along its chosen path at its speed (at the goal
+    /// once arrived); `None` without a path or a speed, or for a static scene.
+    pub fn flying(&self) -> Vec<Option<DVec2>> {
+        let t = self.options.time;
+        self.scenario
+            .vehicles
+            .iter()
+            .zip(&self.plans)
+            .map(|(v, plan)| {
+                let path = plan.as_ref()?.chosen_path()?;
+                let s = (v.speed? * t?).clamp(0.0, path.length());
+                Some(path.pose_at(s).position)
+            })
+            .collect()
+    }
+
     /// Shows the scene at time `t` (s, clamped to the timeline); ignored for a static scene.
     pub fn set_time(&mut self, t: f64) {
         let Some(tl) = &self.timeline else { return };

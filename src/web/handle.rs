@@ -163,6 +163,8 @@ impl App {
             "background": s.theme.background.css(),
             "draw_calls": s.scene.frame.draw_calls(),
             "marker_css": s.options.marker.map(css),
+            "time": s.options.time,
+            "uavs_css": s.flying().iter().map(|p| p.map(css)).collect::<Vec<_>>(),
             "description": s.describe(),
             "pixels_per_metre": s.camera.pixels_per_metre,
             "probes": probes,
@@ -176,6 +178,8 @@ impl App {
                 "direct": s.theme.direct_path.css(),
                 "chosen_direct": s.theme.chosen_direct.css(),
                 "highlight": s.theme.highlight.css(),
+                "uav": s.theme.uav.css(),
+                "velocity": s.theme.velocity.css(),
             },
         })
         .to_string()
@@ -478,8 +482,9 @@ impl App {
     }
 }
 
-/// The panel's timeline, or null for a static scene: the time shown, the duration, and the
-/// scenario revision the plan in time shown is of (the page shows that plan's JSON).
+/// The panel's timeline, or null for a static scene: the time shown, the duration, the
+/// scenario revision the plan in time shown is of (the page shows that plan's JSON), and where
+/// each UAV is at the time shown (world metres; null without a path or speed).
 fn timeline(s: &AppState) -> Value {
     if !crate::timeline::is_timed(&s.scenario) {
         return Value::Null;
@@ -488,6 +493,7 @@ fn timeline(s: &AppState) -> Value {
         "time": s.shown_time(),
         "duration": s.timeline.as_ref().map(|t| t.duration),
         "planned_revision": s.timeline.as_ref().map(|t| t.revision),
+        "uavs": s.flying().iter().map(|p| p.map(|p| p.to_array())).collect::<Vec<_>>(),
     })
 }
 

@@ -20,12 +20,19 @@ async function assertDrawsTheScene(page, state, scale) {
   assert.ok(checked >= 2, `only ${checked} probes were on the canvas`);
 }
 
+/** The extras wasm (presets, planning in time), fetched after the app starts. */
+const EXTRAS = '/pkg/extras/veer_bg.wasm';
+/** The app builds requested, without the extras. */
+const appBuilds = (wasm) => wasm.filter((w) => w !== EXTRAS);
+
 test('draws the scene with WebGPU where the browser offers an adapter', async () => {
   const { page, context, errors, wasm } = await open();
   const state = await firstFrame(page);
   assert.equal(state.backend, 'WebGPU');
-  // WebGPU users download only the small build.
-  assert.deepEqual(wasm, ['/pkg/webgpu/veer_bg.wasm']);
+  // WebGPU users download only the small build, then (once it runs) the extras.
+  assert.deepEqual(appBuilds(wasm), ['/pkg/webgpu/veer_bg.wasm']);
+  await page.locator('#preset option').first().waitFor({ state: 'attached' });
+  assert.deepEqual(wasm, ['/pkg/webgpu/veer_bg.wasm', EXTRAS]);
   assert.equal(await page.locator('#status').textContent(), 'Backend: WebGPU');
   await assertDrawsTheScene(page, state, 1);
   assert.deepEqual(errors, []);
@@ -37,7 +44,7 @@ test('falls back to WebGL2 without WebGPU and draws the same picture', async () 
   const { page, context, errors, wasm } = await open({ init: () => delete Navigator.prototype.gpu });
   const state = await firstFrame(page);
   assert.equal(state.backend, 'WebGL2');
-  assert.deepEqual(wasm, ['/pkg/webgl/veer_bg.wasm']);
+  assert.deepEqual(appBuilds(wasm), ['/pkg/webgl/veer_bg.wasm']);
   assert.equal(await page.locator('#status').textContent(), 'Backend: WebGL2');
   await assertDrawsTheScene(page, state, 1);
   assert.deepEqual(errors, []);
@@ -54,7 +61,7 @@ test('falls back to the WebGL2 build when the WebGPU build cannot open a device'
   const state = await firstFrame(page);
   assert.equal(state.backend, 'WebGL2');
   assert.equal(await page.evaluate(() => window.veerBuild), 'webgl');
-  assert.deepEqual(wasm, ['/pkg/webgpu/veer_bg.wasm', '/pkg/webgl/veer_bg.wasm']);
+  assert.deepEqual(appBuilds(wasm), ['/pkg/webgpu/veer_bg.wasm', '/pkg/webgl/veer_bg.wasm']);
   await assertDrawsTheScene(page, state, 1);
   assert.deepEqual(errors, []);
   await context.close();

@@ -18,7 +18,7 @@ const ms = (x) => `${x.toFixed(2)} ms`;
 test('replan latency: 100 pointer moves over a 200-obstacle scene', async () => {
   const { page, context, errors } = await open();
   await firstFrame(page);
-  await page.evaluate(() => window.veer.loadBusySky(1, 200));
+  await page.evaluate(() => window.veerLoadBusySky(1, 200));
   let state = await nextFrame(page);
   const box = await contentBox(page);
   // Grab the obstacle nearest the canvas centre and drag it round a circle.

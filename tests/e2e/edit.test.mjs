@@ -273,10 +273,10 @@ test('the panel sets parameters, refuses bad values and names the fault in the p
   const box = await fault.boundingBox();
   const goal = await at(page, 400, 100);
   assert.ok(Math.hypot(box.x - goal[0], box.y - goal[1]) < 40, `fault label at ${box.x},${box.y}; goal at ${goal}`);
-  // A moving obstacle: the page says it plans at t = 0 (the CLI plans in time).
-  assert.equal(await page.locator('#timed-note').textContent(), '');
+  // A moving obstacle: the scene is planned in time and gets a timeline (timeline.test.mjs).
+  assert.ok(await page.locator('#timeline').isHidden());
   await load(page, { ...CLEAR, obstacles: [{ ...CLEAR.obstacles[0], velocity: { x: -5, y: 0 } }] });
-  assert.match(await page.locator('#timed-note').textContent(), /at t = 0 \(1 of them move\).*veer plan/);
+  await page.locator('#timeline').waitFor({ state: 'visible' });
   // Presets load.
   await page.selectOption('#preset', 'ring');
   await page.click('#load-preset');

@@ -16,7 +16,22 @@ const ASSETS: &[(&str, &[&str])] = &[
     ("pkg/webgl/veer.js", &[]),
     ("pkg/figure/veer_bg.wasm", &[]),
     ("pkg/figure/veer.js", &[]),
-    ("ui.js", &["pkg/figure/veer.js", "pkg/figure/veer_bg.wasm"]),
+    ("pkg/extras/veer_bg.wasm", &[]),
+    ("pkg/extras/veer.js", &[]),
+    (
+        "extras.js",
+        &["pkg/extras/veer.js", "pkg/extras/veer_bg.wasm"],
+    ),
+    ("timeline.js", &[]),
+    (
+        "ui.js",
+        &[
+            "pkg/figure/veer.js",
+            "pkg/figure/veer_bg.wasm",
+            "extras.js",
+            "timeline.js",
+        ],
+    ),
     ("style.css", &[]),
     ("favicon.svg", &[]),
     (

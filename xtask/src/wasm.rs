@@ -15,16 +15,24 @@ pub enum Variant {
     WebGpuOnly,
     /// The SVG export alone (no app, no GPU), loaded when a figure is exported.
     Figure,
+    /// Planning in time and the example scenes (no app, no GPU), fetched after the app starts.
+    Extras,
 }
 
 impl Variant {
-    pub const ALL: [Variant; 3] = [Variant::WebGpuOnly, Variant::WebGl2Only, Variant::Figure];
+    pub const ALL: [Variant; 4] = [
+        Variant::WebGpuOnly,
+        Variant::WebGl2Only,
+        Variant::Figure,
+        Variant::Extras,
+    ];
 
     pub fn label(self) -> &'static str {
         match self {
             Variant::WebGl2Only => "WebGL2 only",
             Variant::WebGpuOnly => "WebGPU only",
             Variant::Figure => "SVG export",
+            Variant::Extras => "extras",
         }
     }
 
@@ -35,6 +43,7 @@ impl Variant {
             Variant::WebGl2Only => "webgl",
             Variant::WebGpuOnly => "webgpu",
             Variant::Figure => "figure",
+            Variant::Extras => "extras",
         }
     }
 
@@ -44,6 +53,7 @@ impl Variant {
             Variant::WebGl2Only => "webgl",
             Variant::WebGpuOnly => "webgpu",
             Variant::Figure => "figure",
+            Variant::Extras => "extras",
         }
     }
 
@@ -53,8 +63,9 @@ impl Variant {
         match self {
             Variant::WebGl2Only => 800_000,
             Variant::WebGpuOnly => 150_000,
-            // Loaded on demand; a ceiling against growth.
+            // Loaded on demand or after the start; ceilings against growth.
             Variant::Figure => 120_000,
+            Variant::Extras => 120_000,
         }
     }
 }
@@ -87,7 +98,7 @@ impl Built {
     }
 }
 
-/// Builds every variant into `site/pkg/{webgpu,webgl,figure}/` and returns their sizes.
+/// Builds every variant into `site/pkg/{webgpu,webgl,figure,extras}/` and returns their sizes.
 pub fn build_site(
     toolchain: &WasmToolchain,
     wasm_bindgen: &Path,

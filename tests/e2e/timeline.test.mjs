@@ -1,0 +1,141 @@
+// End-to-end time (issue 7): scenes with moving obstacles and several UAVs are planned in time
+// by the extras wasm and played on a timeline; the page shows the same closest approaches as
+// `veer plan`, and dragging a velocity arrow replans.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { tmpdir } from 'node:os';
+import { open, firstFrame, nextFrame, contentBox, canvasPixels, pixel, hex } from './support.mjs';
+
+const panel = (page) => page.evaluate(() => JSON.parse(window.veer.panel()));
+const scene = (page) => page.evaluate(() => JSON.parse(window.veer.scenarioJson()));
+
+async function start(options) {
+  const opened = await open(options);
+  await firstFrame(opened.page);
+  return opened;
+}
+
+/** Waits until the scene shown is planned in time for its current revision. */
+async function planned(page) {
+  await page.waitForFunction(() => {
+    const p = JSON.parse(window.veer.panel());
+    return p.timeline && p.timeline.planned_revision === p.revision && window.veerTimeline.plan();
+  }, null, { timeout: 30_000 });
+  return nextFrame(page);
+}
+
+async function preset(page, id) {
+  await page.selectOption('#preset', id);
+  await page.click('#load-preset');
+  // The panel's button scrolled the page: bring the canvas back into view.
+  await page.evaluate(() => window.scrollTo(0, 0));
+  return planned(page);
+}
+
+/** `veer plan` of the page's scene. */
+async function cliPlan(page) {
+  const cli = process.env.VEER_CLI;
+  assert.ok(cli, 'VEER_CLI must name the built `veer` binary (cargo xtask test sets it)');
+  const file = join(mkdtempSync(join(tmpdir(), 'veer-time-')), 'scene.json');
+  writeFileSync(file, await page.evaluate(() => window.veer.scenarioJson()));
+  return JSON.parse(execFileSync(cli, ['plan', file], { encoding: 'utf8' }));
+}
+
+async function pageXY(page, css) {
+  const box = await contentBox(page);
+  return [box.x + css[0], box.y + css[1]];
+}
+
+test('the crossing intruder plays out, and at its closest approach the page shows the plan\'s distance', async () => {
+  const { page, context, errors } = await start();
+  assert.ok(await page.locator('#timeline').isHidden(), 'a static scene has no timeline');
+  let state = await preset(page, 'crossing');
+  assert.ok(await page.locator('#timeline').isVisible());
+  assert.ok(await page.locator('#in-time').isVisible());
+  // In time the UAV detours, though at t = 0 the intruder is off its line.
+  assert.notEqual(state.chosen[0], 'direct');
+  const cli = await cliPlan(page);
+  const shown = await page.evaluate(() => window.veerTimeline.plan());
+  assert.equal(shown.vehicles[0].chosen, cli.vehicles[0].chosen, 'the page plans what `veer plan` plans');
+  assert.equal(state.chosen[0], cli.vehicles[0].chosen);
+
+  // Play: time runs and the UAV is drawn where the app says it is.
+  await page.click('#play');
+  await page.waitForFunction(() => JSON.parse(window.veer.panel()).timeline.time > 1, null, { timeout: 20_000 });
+  await page.click('#play');
+  state = await nextFrame(page);
+  const t = (await panel(page)).timeline.time;
+  assert.ok(t > 1 && t < cli.vehicles[0].arrival_time, `t = ${t}`);
+  const png = await canvasPixels(page);
+  const [ux, uy] = state.uavs_css[0];
+  const [r, g, b] = pixel(png, ux, uy);
+  const want = hex(state.colors.uav);
+  assert.ok(Math.max(Math.abs(r - want[0]), Math.abs(g - want[1]), Math.abs(b - want[2])) <= 8, `rgb(${r},${g},${b}) at the UAV`);
+
+  // Scrub to the closest approach to the intruder (its button in the list).
+  const approach = cli.vehicles[0].closest_approaches.find((a) => a.with === 'o1');
+  await page.locator('#approaches button').first().click();
+  await nextFrame(page);
+  const p = await panel(page);
+  assert.ok(Math.abs(p.timeline.time - approach.time) < 1e-9, `${p.timeline.time} vs ${approach.time}`);
+  const row = page.locator('#separation tr[data-with="o1"]');
+  const distance = Number(await row.getAttribute('data-distance'));
+  assert.ok(Math.abs(distance - approach.distance) < 1e-6, `shown ${distance}, planned ${approach.distance}`);
+  assert.match(await row.textContent(), new RegExp(`${approach.distance.toFixed(2)} m`));
+  assert.match(await page.locator('#approaches').textContent(), new RegExp(`uav1 – o1: ${approach.distance.toFixed(2)} m`));
+  // The slider can scrub too.
+  await page.locator('#time').fill('0');
+  await nextFrame(page);
+  assert.equal((await panel(page)).timeline.time, 0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('dragging a velocity arrow changes the velocity and the plan in time', async () => {
+  const { page, context } = await start();
+  let state = await preset(page, 'crossing');
+  const before = await page.evaluate(() => window.veerTimeline.plan());
+  const tip = await pageXY(page, state.obstacles[0].velocity_handle);
+  const to = [tip[0] + 60, tip[1] + 40];
+  await page.mouse.move(...tip);
+  await page.mouse.down();
+  await page.mouse.move(...to, { steps: 8 });
+  await page.mouse.up();
+  state = await planned(page);
+  const s = await scene(page);
+  assert.notDeepEqual(s.obstacles[0].velocity, { x: 0, y: 10 }, 'the velocity changed');
+  const after = await page.evaluate(() => window.veerTimeline.plan());
+  assert.notDeepEqual(after.vehicles[0].closest_approaches, before.vehicles[0].closest_approaches, 'replanned');
+  // The knob is now where the pointer let go.
+  const knob = await pageXY(page, state.obstacles[0].velocity_handle);
+  assert.ok(Math.hypot(knob[0] - to[0], knob[1] - to[1]) < 2, `knob at ${knob}, pointer at ${to}`);
+  assert.deepEqual(await cliPlan(page).then((c) => c.vehicles[0].chosen), after.vehicles[0].chosen);
+  // One undo step.
+  await page.click('#undo');
+  await planned(page);
+  assert.deepEqual((await scene(page)).obstacles[0].velocity, { x: 0, y: 10 });
+  await context.close();
+});
+
+test('two UAVs swapping places fly apart; Space plays, and reduced motion plays in steps', async () => {
+  const { page, context } = await start();
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  let state = await preset(page, 'swap');
+  assert.equal(state.uavs_css.length, 2);
+  const plan = await page.evaluate(() => window.veerTimeline.plan());
+  assert.ok(plan.vehicles.every((v) => v.residual_conflicts.length === 0));
+  await page.locator('#view').focus();
+  await page.keyboard.press('Space');
+  await page.waitForFunction(() => JSON.parse(window.veer.panel()).timeline.time >= 2, null, { timeout: 20_000 });
+  await page.keyboard.press('Space');
+  const t = (await panel(page)).timeline.time;
+  // Whole seconds only: steps, not smooth motion.
+  assert.equal(t, Math.round(t), `t = ${t}`);
+  state = await nextFrame(page);
+  const [a, b] = state.uavs_css;
+  assert.ok(Math.hypot(a[0] - b[0], a[1] - b[1]) > 0, 'two UAVs in flight');
+  await context.close();
+});

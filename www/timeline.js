@@ -1,0 +1,230 @@
+// The timeline of a scene in time (moving obstacles or several UAVs): planning it with the
+// extras wasm whenever the scene changes, the play / pause / scrub / speed controls, and the
+// panel's "In time" section (the separation now, the closest approaches of `veer plan`).
+//
+// The app draws; this file only keeps the time. Playing respects prefers-reduced-motion: the
+// time then moves in steps of a second, once a second, instead of smoothly.
+
+import { extras, extrasNow } from './extras.js';
+
+const $ = (id) => document.getElementById(id);
+
+function message(e) {
+  return e instanceof Error ? e.message : String(e);
+}
+
+const fmt = (x, digits = 1) => Number(x).toFixed(digits);
+
+export function attachTimeline(app) {
+  const bar = $('timeline');
+  const section = $('in-time');
+  const play = $('play');
+  const slider = $('time');
+  const clock = $('clock');
+  const speed = $('play-speed');
+  const status = $('timeline-status');
+  const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)');
+
+  let plan = null; // the plan JSON (as `veer plan` prints it) of the revision shown
+  let planMs = null; // how long planning in time took (ms), scene to plan JSON
+  let playing = false;
+  let last = null; // the previous animation frame's time stamp (ms)
+  let stepDue = 0; // reduced motion: when the next step is due (ms)
+  let duration = 0;
+  let time = 0;
+
+  /** Plans the scene in time if it needs it; returns whether a new plan was taken. */
+  function planNow(m) {
+    if (!app.needsTimeline()) return false;
+    const revision = app.revision();
+    try {
+      const t0 = performance.now();
+      const planned = m.plan(app.scenarioJson());
+      planMs = performance.now() - t0;
+      if (app.setTimeline(planned.wire, revision)) {
+        plan = JSON.parse(planned.json);
+        status.textContent = '';
+        return true;
+      }
+    } catch (e) {
+      status.textContent = `The scene could not be planned in time: ${message(e)}`;
+    }
+    return false;
+  }
+
+  /** After each change: plan in time (at once when the extras are here, else once they are). */
+  function request() {
+    if (!app.needsTimeline()) return;
+    const m = extrasNow();
+    if (m) {
+      planNow(m);
+      return;
+    }
+    status.textContent = 'Planning in time…';
+    extras().then(planNow, (e) => {
+      status.textContent = `Planning in time is not available: ${message(e)}`;
+    });
+  }
+
+  function setTime(t) {
+    time = Math.min(Math.max(t, 0), duration);
+    app.setTime(time);
+  }
+
+  function setPlaying(on) {
+    playing = on && duration > 0;
+    play.textContent = playing ? 'Pause' : 'Play';
+    play.setAttribute('aria-pressed', String(playing));
+    last = null;
+    if (playing) {
+      if (time >= duration) setTime(0);
+      requestAnimationFrame(tick);
+    }
+  }
+
+  function tick(now) {
+    if (!playing) return;
+    const rate = Number(speed.value) || 1;
+    if (reduced?.matches) {
+      // Steps of a second (× the speed), once a second.
+      if (now >= stepDue) {
+        if (last !== null) setTime(time + rate);
+        stepDue = now + 1000;
+      }
+      last = now;
+    } else {
+      if (last !== null) setTime(time + ((now - last) / 1000) * rate);
+      last = now;
+    }
+    if (time >= duration) {
+      setPlaying(false);
+      return;
+    }
+    requestAnimationFrame(tick);
+  }
+
+  play.addEventListener('click', () => setPlaying(!playing));
+  slider.addEventListener('input', () => {
+    setPlaying(false);
+    setTime(Number(slider.value));
+  });
+
+  /** Distances now: each UAV to its nearest moving obstacle and its nearest other UAV. */
+  function separationRows(panel, scenario) {
+    const t = panel.timeline.time;
+    const uavs = panel.timeline.uavs;
+    const rows = [];
+    scenario.vehicles.forEach((v, i) => {
+      const at = uavs[i];
+      if (!at) return;
+      const candidates = [];
+      for (const o of scenario.obstacles) {
+        if (!o.velocity || (!o.velocity.x && !o.velocity.y)) continue;
+        const c = [o.x + o.velocity.x * t, o.y + o.velocity.y * t];
+        candidates.push({ with: o.id, distance: Math.hypot(at[0] - c[0], at[1] - c[1]), keep: o.radius + o.margin });
+      }
+      const separation = plan?.min_separation ?? 0;
+      const others = [];
+      scenario.vehicles.forEach((w, j) => {
+        const b = uavs[j];
+        if (j === i || !b) return;
+        others.push({ with: w.id, distance: Math.hypot(at[0] - b[0], at[1] - b[1]), keep: separation });
+      });
+      for (const list of [candidates, others]) {
+        if (!list.length) continue;
+        const near = list.reduce((a, b) => (b.distance < a.distance ? b : a));
+        const tr = document.createElement('tr');
+        const cells = [v.id, near.with, `${fmt(near.distance, 2)} m`, `${fmt(near.distance - near.keep, 2)} m`];
+        for (const text of cells) {
+          const td = document.createElement('td');
+          td.textContent = text;
+          tr.append(td);
+        }
+        tr.dataset.with = near.with;
+        tr.dataset.distance = String(near.distance);
+        if (near.distance < near.keep) tr.cells[3].className = 'conflict';
+        rows.push(tr);
+      }
+    });
+    return rows;
+  }
+
+  function approachItems() {
+    const items = [];
+    const order = new Map((plan?.vehicles ?? []).map((v, i) => [v.id, i]));
+    for (const v of plan?.vehicles ?? []) {
+      if (v.error) {
+        const li = document.createElement('li');
+        li.textContent = `${v.id}: ${v.error}`;
+        items.push(li);
+        continue;
+      }
+      for (const a of v.closest_approaches ?? []) {
+        // The moving ones and the UAVs: static obstacles are passed where the path touches.
+        const moving = a.kind === 'vehicle' || plan.moving?.has(a.with);
+        // A pair of UAVs once, under the first of them.
+        const listed = a.kind === 'vehicle' && order.get(a.with) < order.get(v.id);
+        if (!moving || listed) continue;
+        const li = document.createElement('li');
+        const go = document.createElement('button');
+        go.type = 'button';
+        go.textContent = `t = ${fmt(a.time)} s`;
+        go.title = 'Show this moment';
+        go.dataset.time = String(a.time);
+        go.addEventListener('click', () => {
+          setPlaying(false);
+          setTime(a.time);
+        });
+        const clear = a.clearance < 0 ? `inside by ${fmt(-a.clearance, 2)} m` : `${fmt(a.clearance, 2)} m clear`;
+        li.append(go, ` ${v.id} – ${a.with}: ${fmt(a.distance, 2)} m (${clear})`);
+        li.dataset.distance = String(a.distance);
+        items.push(li);
+      }
+      for (const r of v.residual_conflicts ?? []) {
+        const li = document.createElement('li');
+        li.className = 'conflict';
+        li.textContent = `${v.id} and ${r.with} come ${fmt(r.distance, 2)} m apart at t = ${fmt(r.time)} s: closer than the separation, no path found that keeps it`;
+        items.push(li);
+      }
+    }
+    return items;
+  }
+
+  /** Follows the panel (after every change). */
+  function update(panel) {
+    const tl = panel.timeline;
+    bar.hidden = !tl;
+    section.hidden = !tl;
+    if (!tl) {
+      setPlaying(false);
+      plan = null;
+      return;
+    }
+    request();
+    duration = tl.duration ?? 0;
+    time = tl.time;
+    slider.max = String(duration || 1);
+    if (document.activeElement !== slider) slider.value = String(time);
+    clock.textContent = `t = ${fmt(time)} s of ${fmt(duration)} s`;
+    const scenario = JSON.parse(app.scenarioJson());
+    if (plan) {
+      plan.moving = new Set(scenario.obstacles.filter((o) => o.velocity && (o.velocity.x || o.velocity.y)).map((o) => o.id));
+    }
+    $('separation').tBodies[0].replaceChildren(...separationRows(panel, scenario));
+    $('approaches').replaceChildren(...approachItems());
+  }
+
+  return {
+    update,
+    /** Space: play or pause, when there is a timeline. */
+    toggle() {
+      if (bar.hidden) return false;
+      setPlaying(!playing);
+      return true;
+    },
+    /** For tests: the plan JSON shown. */
+    plan: () => plan,
+    /** How long the last planning in time took (ms), or null. */
+    planMs: () => planMs,
+  };
+}
