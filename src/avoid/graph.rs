@@ -198,7 +198,7 @@ impl Recent {
         for k in 0..RECENT {
             let i = self.0[k];
             if i != NONE && test(i) {
-                self.to_front(k, i);
+                self.move_to_front(k, i);
                 return true;
             }
         }
@@ -207,12 +207,12 @@ impl Recent {
 
     /// Puts `i` (not yet listed) first, dropping the oldest.
     fn push(&mut self, i: u32) {
-        self.to_front(RECENT - 1, i);
+        self.move_to_front(RECENT - 1, i);
     }
 
     /// Shifts entries `0..k` one place back over entry `k` and puts `i` first (a plain loop:
     /// `rotate_right` would bring the slice rotation code into the wasm).
-    fn to_front(&mut self, k: usize, i: u32) {
+    fn move_to_front(&mut self, k: usize, i: u32) {
         for j in (0..k).rev() {
             self.0[j + 1] = self.0[j];
         }
