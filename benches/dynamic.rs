@@ -3,9 +3,10 @@
 //! the static plan of the same scene (every obstacle frozen at t = 0, the same vehicles without
 //! a speed, so each planned on its own) measured in the same run.
 //!
-//! Scenes: obstacles over a square field of side 400·√n m, safety radii 15–45 m, speeds
-//! 5–25 m/s in random directions; vehicles (ρ = 30 m, 20 m/s) cross the field, alternately
-//! west→east and east→west, at evenly spaced heights; separation 30 m. 8 scenes per size.
+//! Scenes: `presets::busy_traffic` (obstacles over a square field of side 400·√n m, safety
+//! radii 15–45 m, speeds 5–25 m/s in random directions; vehicles with ρ = 30 m at 20 m/s
+//! crossing the field, alternately west→east and east→west; separation 30 m), seeds 1–8. The
+//! browser runs the same scenes through the extras wasm (`tests/e2e/bench.test.mjs`).
 //!
 //! Run: `CARGO_BUILD_JOBS=1 cargo bench --bench dynamic`. After criterion's report it prints
 //! the time per replan (all vehicles of one scene) and the ratio to the static plan.
@@ -20,71 +21,21 @@ use std::time::{Duration, Instant};
 use criterion::{criterion_group, Criterion};
 use glam::DVec2;
 use veer::fleet::{plan_fleet, FleetObstacle, FleetVehicle};
-use veer::geom::{Circle, Pose};
+use veer::presets::{busy_traffic, TRAFFIC_UAV};
 
 const SIZES: [(usize, usize); 2] = [(10, 4), (100, 10)];
-const SCENES: usize = 8;
-const RHO: f64 = 30.0;
-const SPEED: f64 = 20.0;
-const SEPARATION: f64 = 30.0;
+const SCENES: u64 = 8;
+const SEPARATION: f64 = TRAFFIC_UAV.2;
 
 struct Scene {
     obstacles: Vec<FleetObstacle>,
     vehicles: Vec<FleetVehicle>,
 }
 
-fn rng(seed: &mut u64) -> f64 {
-    *seed = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    let mut z = *seed;
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-}
-
 fn scenes(n: usize, uavs: usize) -> Vec<Scene> {
-    let mut seed = 0xD1A ^ (n as u64) << 8 ^ uavs as u64;
-    (0..SCENES)
-        .map(|_| {
-            let side = 400.0 * (n as f64).sqrt().max(2.0);
-            let vehicles: Vec<FleetVehicle> = (0..uavs)
-                .map(|i| {
-                    let y = side * (i as f64 + 0.5) / uavs as f64;
-                    let (a, b) = (Pose::from_xy(0.0, y, 0.0), Pose::from_xy(side, y, 0.0));
-                    let (start, goal) = if i % 2 == 0 {
-                        (a, b)
-                    } else {
-                        (
-                            Pose::new(b.position, std::f64::consts::PI),
-                            Pose::new(a.position, std::f64::consts::PI),
-                        )
-                    };
-                    FleetVehicle {
-                        start,
-                        goal,
-                        rho: RHO,
-                        speed: Some(SPEED),
-                    }
-                })
-                .collect();
-            let mut obstacles = Vec::with_capacity(n);
-            while obstacles.len() < n {
-                let c = Circle::new(
-                    DVec2::new(rng(&mut seed) * side, rng(&mut seed) * side),
-                    15.0 + 30.0 * rng(&mut seed),
-                );
-                let dir = std::f64::consts::TAU * rng(&mut seed);
-                let v = (5.0 + 20.0 * rng(&mut seed)) * DVec2::new(dir.cos(), dir.sin());
-                let clear = |p: DVec2| (p - c.center).length() > c.radius + 2.5 * RHO;
-                if vehicles
-                    .iter()
-                    .all(|u| clear(u.start.position) && clear(u.goal.position))
-                {
-                    obstacles.push(FleetObstacle {
-                        circle: c,
-                        velocity: v,
-                    });
-                }
-            }
+    (1..=SCENES)
+        .map(|seed| {
+            let (obstacles, vehicles) = veer::fleet::inputs(&busy_traffic(seed, n, uavs));
             Scene {
                 obstacles,
                 vehicles,
@@ -173,7 +124,7 @@ fn summary() {
             t.as_secs_f64() * 1e3,
             base.as_secs_f64() * 1e3,
             t.as_secs_f64() / base.as_secs_f64(),
-            u * SCENES
+            u * SCENES as usize
         );
     }
 }

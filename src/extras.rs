@@ -71,3 +71,10 @@ pub fn preset(id: &str, seed: u32) -> Result<String, JsError> {
 pub fn busy_sky(seed: u32, count: u32) -> String {
     presets::busy_sky(u64::from(seed), count as usize).to_json()
 }
+
+/// Busy traffic of `movers` moving obstacles and `uavs` UAVs from `seed`, as scenario JSON
+/// (the browser's benchmark of planning in time; see `presets::busy_traffic`).
+#[wasm_bindgen(js_name = busyTraffic)]
+pub fn busy_traffic(seed: u32, movers: u32, uavs: u32) -> String {
+    presets::busy_traffic(u64::from(seed), movers as usize, uavs.min(64) as usize).to_json()
+}

@@ -186,7 +186,13 @@ pub struct Fleet {
 /// Plans every vehicle of `scenario` in order ([`plan_fleet`] with its obstacles, vehicles and
 /// separation). The scenario should be valid; errors name obstacles by input index.
 pub fn plan_scenario(scenario: &crate::scenario::Scenario) -> Result<Fleet, AvoidError> {
-    let obstacles: Vec<FleetObstacle> = scenario
+    let (obstacles, vehicles) = inputs(scenario);
+    plan_fleet(&obstacles, &vehicles, scenario.separation())
+}
+
+/// `scenario`'s obstacles and vehicles as [`plan_fleet`] takes them.
+pub fn inputs(scenario: &crate::scenario::Scenario) -> (Vec<FleetObstacle>, Vec<FleetVehicle>) {
+    let obstacles = scenario
         .obstacles
         .iter()
         .map(|o| FleetObstacle {
@@ -194,7 +200,7 @@ pub fn plan_scenario(scenario: &crate::scenario::Scenario) -> Result<Fleet, Avoi
             velocity: o.velocity(),
         })
         .collect();
-    let vehicles: Vec<FleetVehicle> = scenario
+    let vehicles = scenario
         .vehicles
         .iter()
         .map(|v| FleetVehicle {
@@ -204,7 +210,7 @@ pub fn plan_scenario(scenario: &crate::scenario::Scenario) -> Result<Fleet, Avoi
             speed: v.speed,
         })
         .collect();
-    plan_fleet(&obstacles, &vehicles, scenario.separation())
+    (obstacles, vehicles)
 }
 
 /// Plans `vehicles` in order round `obstacles`, keeping timed vehicles `separation` apart (see

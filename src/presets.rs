@@ -244,6 +244,71 @@ pub fn busy_sky(seed: u64, count: usize) -> Scenario {
     }
 }
 
+/// Turn radius (m), speed (m/s) and separation (m) of [`busy_traffic`]'s UAVs.
+pub const TRAFFIC_UAV: (f64, f64, f64) = (30.0, 20.0, 30.0);
+
+/// Busy traffic, the benchmark of planning in time (`benches/dynamic.rs` and the browser's
+/// `tests/e2e/bench.test.mjs`): `movers` obstacles `o1`, `o2`, … over a square field of side
+/// 400·√movers m (at least 800 m), safety radii 15–45 m, speeds 5–25 m/s in random directions,
+/// none within its safety radius + 2.5ρ of a start or goal; `uavs` UAVs `uav1`, … crossing the
+/// field alternately west→east and east→west at evenly spaced heights ([`TRAFFIC_UAV`]).
+/// Centres and radii are whole metres and velocities whole cm/s, so the scene reads the same
+/// in JSON and (its directions come from the platform's `sin`/`cos`, then rounding) on every
+/// platform but for a rounding tie.
+pub fn busy_traffic(seed: u64, movers: usize, uavs: usize) -> Scenario {
+    let (rho, speed, separation) = TRAFFIC_UAV;
+    let movers = movers.min(MAX_OBSTACLES);
+    let side = 400.0 * (movers as f64).sqrt().max(2.0);
+    let vehicles: Vec<Vehicle> = (0..uavs)
+        .map(|i| {
+            let y = (side * (i as f64 + 0.5) / uavs as f64).round();
+            let (west, east) = ((0.0, y, 0.0), (side.round(), y, 0.0));
+            let (start, goal) = if i % 2 == 0 {
+                (west, east)
+            } else {
+                ((east.0, y, 180.0), (west.0, y, 180.0))
+            };
+            Vehicle {
+                id: format!("uav{}", i + 1),
+                turn_radius: rho,
+                speed: Some(speed),
+                ..vehicle(start, goal)
+            }
+        })
+        .collect();
+    let mut rng = SplitMix64(seed);
+    let mut obstacles = Vec::with_capacity(movers);
+    while obstacles.len() < movers {
+        let (x, y) = (rng.range(0.0, side).round(), rng.range(0.0, side).round());
+        let radius = rng.range(15.0, 45.0).round();
+        let dir = rng.range(0.0, TAU);
+        let v = rng.range(5.0, 25.0);
+        let cm = |x: f64| (x * 100.0).round() / 100.0;
+        let clear = |p: &ScenarioPose| {
+            let (dx, dy) = (p.x - x, p.y - y);
+            (dx * dx + dy * dy).sqrt() > radius + 2.5 * rho
+        };
+        if vehicles.iter().all(|u| clear(&u.start) && clear(&u.goal)) {
+            obstacles.push(Obstacle {
+                id: format!("o{}", obstacles.len() + 1),
+                x,
+                y,
+                radius,
+                margin: 0.0,
+                velocity: Some(Velocity {
+                    x: cm(v * dir.cos()),
+                    y: cm(v * dir.sin()),
+                }),
+            });
+        }
+    }
+    Scenario {
+        vehicles,
+        obstacles,
+        min_separation: Some(separation),
+    }
+}
+
 /// Steele, Lea & Flood's SplitMix64 ("Fast splittable pseudorandom number generators", OOPSLA
 /// 2014), as in `java.util.SplittableRandom`: a Weyl sequence (step 0x9E3779B97F4A7C15) hashed by
 /// two xor-shift-multiply rounds. Tiny and exact (u64 arithmetic only), so a seed gives the same

@@ -413,3 +413,31 @@ fn four_uavs_all_fly_through_the_one_gap() {
         );
     }
 }
+
+#[test]
+fn busy_traffic_has_the_movers_and_uavs_asked_for_clear_of_every_pose() {
+    let s = veer::presets::busy_traffic(3, 100, 10);
+    s.validate().unwrap();
+    assert_eq!((s.obstacles.len(), s.vehicles.len()), (100, 10));
+    assert_eq!(s.min_separation, Some(veer::presets::TRAFFIC_UAV.2));
+    assert_eq!(
+        s,
+        veer::presets::busy_traffic(3, 100, 10),
+        "the same for a seed"
+    );
+    assert_ne!(s, veer::presets::busy_traffic(4, 100, 10));
+    for (k, o) in s.obstacles.iter().enumerate() {
+        assert_eq!(o.id, format!("o{}", k + 1));
+        let v = o.velocity();
+        assert!((5.0 - 0.01..=25.0 + 0.01).contains(&v.length()), "{v}");
+        for u in &s.vehicles {
+            for p in [u.start.to_pose().position, u.goal.to_pose().position] {
+                assert!(p.distance(o.center()) > o.safety_radius() + 2.5 * u.turn_radius);
+            }
+        }
+    }
+    assert_eq!(Scenario::from_json(&s.to_json()).unwrap(), s);
+    // Every UAV is planned in time, as the benchmark counts.
+    let fleet = veer::fleet::plan_scenario(&veer::presets::busy_traffic(1, 10, 4)).unwrap();
+    assert!(fleet.vehicles.iter().all(|e| e.path().is_some()));
+}

@@ -65,8 +65,9 @@ export function attach(app) {
     },
     (e) => setStatus(fileStatus, `The example scenes could not be fetched: ${message(e)}`),
   );
-  // For benchmarks and the console: a busy sky of `count` obstacles.
+  // For benchmarks and the console: a busy sky of `count` obstacles, and the extras module.
   window.veerLoadBusySky = async (seed, count) => app.loadScenario((await extras()).busySky(seed, count));
+  window.veerExtras = extras;
 
   const timeline = attachTimeline(app);
 

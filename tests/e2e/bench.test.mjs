@@ -4,6 +4,9 @@
 // 2. Frame time and draw calls (issue 5) at 10, 1,000 and 10,000 obstacles (the scene of
 //    benches/scene.rs: the same paths at every size): CPU time per frame
 //    (scene build, buffer fill, encoding, submit) while the view zooms. Draw calls must not grow.
+// 3. Planning in time (issue 7) in the extras wasm, as the page runs it on every change
+//    (scenario JSON in, the app's numbers and the plan JSON out): 10 moving obstacles and 4
+//    UAVs, and 100 and 10, the scenes of benches/dynamic.rs (presets::busy_traffic, seeds 1–8).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { open, firstFrame, nextFrame, contentBox } from './support.mjs';
@@ -87,5 +90,36 @@ test('frame time and draw calls at 10, 1,000 and 10,000 obstacles', async () => 
   assert.ok(rows.every((r) => r.frames >= 30), JSON.stringify(rows));
   // Draw calls do not grow with the number of obstacles.
   assert.ok(rows.every((r) => r.draws === rows[0].draws), `draw calls ${rows.map((r) => r.draws)}`);
+  await context.close();
+});
+
+test('planning in time: 10 moving obstacles and 4 UAVs, 100 and 10', async () => {
+  const { page, context, errors } = await open();
+  await firstFrame(page);
+  const rows = await page.evaluate(async () => {
+    const m = await window.veerExtras();
+    const out = [];
+    for (const [movers, uavs, rounds] of [[10, 4, 8], [100, 10, 1]]) {
+      const scenes = Array.from({ length: 8 }, (_, k) => m.busyTraffic(k + 1, movers, uavs));
+      m.plan(scenes[0]);
+      const times = [];
+      let planned = 0;
+      for (let r = 0; r < rounds; r += 1) {
+        for (const json of scenes) {
+          const t0 = performance.now();
+          const p = m.plan(json);
+          times.push(performance.now() - t0);
+          if (r === 0) planned += JSON.parse(p.json).vehicles.filter((v) => v.chosen).length;
+        }
+      }
+      out.push({ movers, uavs, times, planned });
+    }
+    return out;
+  });
+  for (const r of rows) {
+    console.log(`planning in time, ${String(r.movers).padStart(3)} moving obstacles, ${String(r.uavs).padStart(2)} UAVs: p50 ${ms(percentile(r.times, 50))} p95 ${ms(percentile(r.times, 95))} over ${r.times.length} replans (target for 10/4: one 60 Hz frame, 16.7 ms); ${r.planned}/${8 * r.uavs} UAVs planned`);
+  }
+  assert.ok(rows.every((r) => r.planned > 0), JSON.stringify(rows.map((r) => r.planned)));
+  assert.deepEqual(errors, []);
   await context.close();
 });

@@ -53,7 +53,8 @@ test('dist/ has hashed asset names and only index.html unhashed', async () => {
   for (const f of all.filter((f) => f !== 'index.html')) {
     assert.match(f, /\.[0-9a-f]{10}\.(js|wasm|css|svg)$/, f);
   }
-  assert.equal(all.filter((f) => f.endsWith('.wasm')).length, 3, all.join(' '));
+  // The two app builds, the SVG export and the extras.
+  assert.equal(all.filter((f) => f.endsWith('.wasm')).length, 4, all.join(' '));
   const html = await readFile(join(dist, 'index.html'), 'utf8');
   assert.match(html, /Content-Security-Policy/);
   assert.doesNotMatch(html, /<script>(?!<\/script>)/, 'no inline script');

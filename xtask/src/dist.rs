@@ -22,7 +22,7 @@ const ASSETS: &[(&str, &[&str])] = &[
         "extras.js",
         &["pkg/extras/veer.js", "pkg/extras/veer_bg.wasm"],
     ),
-    ("timeline.js", &[]),
+    ("timeline.js", &["extras.js"]),
     (
         "ui.js",
         &[
