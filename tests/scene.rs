@@ -185,9 +185,119 @@ fn toggles_hide_what_they_name() {
             ..Options::default()
         },
     );
-    // Two turn circles at each of the two poses, and a dot at each join of the chosen path.
-    assert_eq!(with.strokes(Layer::Construction).len(), 4);
-    assert!(!with.discs(Layer::Construction).is_empty());
+    // Two turn circles at each of the two poses, the flown ones wider; for each candidate its
+    // avoidance circles with an arrowhead (two barbs) on the arc, and a dot at each join.
+    let plan = plans(&s)[0].clone().unwrap();
+    let construction = with.strokes(Layer::Construction);
+    let turn_circles = &construction[..4];
+    assert_eq!(
+        turn_circles
+            .iter()
+            .filter(|c| c.half_width_px > 0.5)
+            .count(),
+        2,
+        "the first and last arcs of the chosen path are on two of them"
+    );
+    let middle_arcs: usize = plan
+        .candidates
+        .iter()
+        .map(|c| {
+            let segs = c.path.segments();
+            segs[1..segs.len() - 1]
+                .iter()
+                .filter(|s| matches!(s, veer::path::Segment::Arc(_)))
+                .count()
+        })
+        .sum();
+    assert!(middle_arcs >= 2, "both candidates go round the obstacle");
+    assert_eq!(construction.len(), 4 + 3 * middle_arcs);
+    let joins: usize = plan
+        .candidates
+        .iter()
+        .map(|c| c.path.segments().len())
+        .sum();
+    assert_eq!(with.discs(Layer::Construction).len(), joins);
+    // The avoidance circles are centred on the obstacle.
+    let o = s.obstacles[0].center();
+    let avoidance: Vec<_> = construction[4..]
+        .iter()
+        .filter_map(|k| match k.shape {
+            StrokeShape::Arc { center, radius, .. } => Some((center, radius)),
+            StrokeShape::Line { .. } => None,
+        })
+        .collect();
+    assert_eq!(avoidance.len(), middle_arcs);
+    for (center, radius) in avoidance {
+        assert!((DVec2::new(f64::from(center[0]), f64::from(center[1])) - o).length() < 1e-3);
+        assert!(f64::from(radius) >= s.obstacles[0].safety_radius() - 1e-3);
+    }
+    // Notes: the chosen path's segments, letter and length, beside each (none without the
+    // construction layer).
+    let chosen = plan.chosen_path().unwrap();
+    assert!(built(&s, &Options::default()).notes.is_empty());
+    assert!(!with.notes.is_empty() && with.notes.len() <= chosen.segments().len());
+    for n in &with.notes {
+        let (letter, rest) = n.text.split_once(' ').unwrap();
+        assert!(["L", "R", "S"].contains(&letter), "{}", n.text);
+        let length: f64 = rest.trim_end_matches(" m").parse().unwrap();
+        assert!(
+            chosen
+                .segments()
+                .iter()
+                .any(|seg| seg.letter().to_string() == letter
+                    && (seg.length() - length).abs() <= 0.05)
+        );
+    }
+}
+
+#[test]
+fn the_explain_steps_can_build_candidates_segment_by_segment_and_hold_back_the_choice() {
+    let s = Scenario::from_json(EXAMPLE).unwrap();
+    let theme = Theme::default();
+    let all = built(&s, &Options::default());
+    let plan = plans(&s)[0].clone().unwrap();
+    let left = plan.candidate(veer::avoid::Side::Left).unwrap();
+    let lefts = |scene: &Scene| {
+        scene
+            .strokes(Layer::Candidates)
+            .iter()
+            .filter(|k| k.color == theme.left_path)
+            .map(length)
+            .sum::<f64>()
+    };
+    for k in 0..=left.path.segments().len() {
+        let scene = built(
+            &s,
+            &Options {
+                reveal: [k, 0],
+                ..Options::default()
+            },
+        );
+        let want: f64 = left.path.segments()[..k].iter().map(|s| s.length()).sum();
+        assert!(
+            (lefts(&scene) - want).abs() < 1e-2,
+            "{k} segments: {} vs {want}",
+            lefts(&scene)
+        );
+        assert!(scene
+            .strokes(Layer::Candidates)
+            .iter()
+            .all(|c| c.color != theme.right_path));
+    }
+    assert!((lefts(&all) - left.path.length()).abs() < 1e-2);
+    // The choice held back, and an obstacle ringed.
+    let held = built(
+        &s,
+        &Options {
+            show_chosen: false,
+            emphasis: Some(0),
+            ..Options::default()
+        },
+    );
+    assert!(held.strokes(Layer::Chosen).is_empty() && !all.strokes(Layer::Chosen).is_empty());
+    let rings = held.discs(Layer::Highlights);
+    assert_eq!(rings.len(), 1);
+    assert_eq!(rings[0].center, [200.0, 40.0]);
 }
 
 #[test]

@@ -341,7 +341,8 @@ export function attach(app) {
   async function exportSvg() {
     const [x0, y0, x1, y1, width, height] = app.viewBox();
     const p = JSON.parse(app.panel());
-    const options = { view: [x0, y0, x1, y1], size: [width, height], ...p.layers };
+    const { direct, left, right, construction } = p.layers;
+    const options = { view: [x0, y0, x1, y1], size: [width, height], direct, left, right, construction };
     const m = await figureModule();
     return m.svg(app.scenarioJson(), JSON.stringify(options));
   }

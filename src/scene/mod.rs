@@ -65,6 +65,13 @@ pub struct Options {
     pub show_left: bool,
     pub show_right: bool,
     pub show_construction: bool,
+    /// The chosen path emphasised (off while the Explain steps build the candidates).
+    pub show_chosen: bool,
+    /// How many segments of the left and of the right candidate to draw (the Explain steps
+    /// build them segment by segment); `usize::MAX`: all.
+    pub reveal: [usize; 2],
+    /// An obstacle to ring (the Explain step that shows where the direct path hits).
+    pub emphasis: Option<usize>,
     pub hover: Option<Target>,
     pub selected: Option<Target>,
     /// A point of a path to mark (the profile plot's cursor), world metres.
@@ -84,6 +91,9 @@ impl Default for Options {
             show_left: true,
             show_right: true,
             show_construction: false,
+            show_chosen: true,
+            reveal: [usize::MAX; 2],
+            emphasis: None,
             hover: None,
             selected: None,
             marker: None,
@@ -99,6 +109,19 @@ pub const RIGHT_DASH_PX: [f32; 2] = [10.0, 5.0];
 /// Dash pattern of the unsafe stretches of the direct path (CSS px).
 pub const UNSAFE_DASH_PX: [f32; 2] = [4.0, 4.0];
 
+/// A construction note: text centred on a screen point (physical pixels, y down).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Note {
+    pub screen: DVec2,
+    /// E.g. "L 78.5 m".
+    pub text: String,
+}
+
+/// How far a note sits from its segment, in CSS pixels (beside the stroke, not on it).
+pub const NOTE_OFFSET_PX: f64 = 14.0;
+/// Segments shorter than this on screen (CSS pixels) get no note: it would not fit beside them.
+pub const NOTE_MIN_SEGMENT_PX: f64 = 44.0;
+
 /// A built scene; reuse it across frames ([`build`] clears it and keeps the buffers).
 #[derive(Clone, Debug, Default)]
 pub struct Scene {
@@ -106,6 +129,8 @@ pub struct Scene {
     /// The frame's layers, bottom first: always [`Layer::ALL`].
     pub layers: Vec<Layer>,
     pub labels: Vec<GridLabel>,
+    /// The construction's notes: each segment of a chosen path, its letter and length.
+    pub notes: Vec<Note>,
     /// Unsafe stretches of the current vehicle's direct path (scratch).
     spans: Vec<(f64, f64)>,
 }
@@ -221,6 +246,43 @@ fn full_circle(center: DVec2, radius: f64, style: Style) -> StrokeInstance {
     }
 }
 
+/// An arrowhead at `tip`: two barbs along `back` (pointing away from the tip, its length the
+/// barbs'), turned ±26° from it.
+fn arrow_head(out: &mut Vec<StrokeInstance>, tip: DVec2, back: DVec2, style: Style) {
+    // cos and sin of 0.45 rad.
+    let (cos, sin) = (0.900_447_102_352_677, 0.434_965_534_111_230_2);
+    for sin in [sin, -sin] {
+        let barb = DVec2::new(back.x * cos - back.y * sin, back.x * sin + back.y * cos);
+        out.push(line(tip, tip + barb, style));
+    }
+}
+
+/// Notes each segment of `path` long enough on screen with its letter and length, beside its
+/// middle: outside an arc (away from its centre), left of a line, [`NOTE_OFFSET_PX`] away.
+fn note_segments(out: &mut Vec<Note>, path: &Path, camera: &Camera, pixel_ratio: f64) {
+    let metres_per_px = pixel_ratio / camera.pixels_per_metre;
+    for seg in path.segments() {
+        let len = seg.length();
+        if len < NOTE_MIN_SEGMENT_PX * metres_per_px {
+            continue;
+        }
+        let (mid, side) = match seg {
+            Segment::Arc(a) => {
+                let p = a.pose_at(len / 2.0).position;
+                (p, (p - a.center).normalize_or_zero())
+            }
+            Segment::Line(l) => {
+                let d = (l.end - l.start).normalize_or_zero();
+                ((l.start + l.end) / 2.0, d.perp())
+            }
+        };
+        out.push(Note {
+            screen: camera.world_to_screen(mid + side * NOTE_OFFSET_PX * metres_per_px),
+            text: format!("{} {:.1} m", seg.letter(), len),
+        });
+    }
+}
+
 /// Merges the (enter, exit) arc-length intervals of `avoidance`'s hits into `out`, sorted.
 fn unsafe_spans(avoidance: &VehicleAvoidance, out: &mut Vec<(f64, f64)>) {
     out.clear();
@@ -254,6 +316,7 @@ pub fn build(
     frame.clear();
     scene.layers.clear();
     scene.labels.clear();
+    scene.notes.clear();
     frame.background = Some(theme.background);
 
     // Grid.
@@ -307,7 +370,9 @@ pub fn build(
             .push(full_circle(o.center_at(t), o.safety_radius(), ring));
     }
 
-    // Construction: both turn circles of each start and goal pose, and the chosen path's joins.
+    // Construction: both turn circles of each start and goal pose (the ones the chosen path
+    // flies wider); for each candidate its avoidance circles (dashed), the sense it turns round
+    // each (an arrowhead on the arc), and its tangent points; the chosen path's segments noted.
     frame.new_layer();
     scene.layers.push(Layer::Construction);
     if options.show_construction {
@@ -316,25 +381,52 @@ pub fn build(
             half_width_px: 0.5 * px,
             dash_px: [0.0; 2],
         };
-        for v in &scenario.vehicles {
-            for pose in [v.start.to_pose(), v.goal.to_pose()] {
+        let used = Style {
+            half_width_px: 1.25 * px,
+            ..thin
+        };
+        for (v, plan) in scenario.vehicles.iter().zip(plans) {
+            let chosen = plan.as_ref().and_then(|p| p.chosen_path());
+            let ends = chosen.map(|p| (p.segments().first(), p.segments().last()));
+            for (pose, end) in [
+                (v.start.to_pose(), ends.and_then(|e| e.0)),
+                (v.goal.to_pose(), ends.and_then(|e| e.1)),
+            ] {
                 for turn in [Turn::Left, Turn::Right] {
                     let c = TurnCircle::of_pose(&pose, v.turn_radius, turn);
-                    frame.strokes.push(full_circle(c.center, c.radius, thin));
+                    let flown = matches!(end, Some(Segment::Arc(a)) if a.turn == turn);
+                    let style = if flown { used } else { thin };
+                    frame.strokes.push(full_circle(c.center, c.radius, style));
                 }
             }
         }
+        let dashed = Style {
+            dash_px: [5.0 * px, 4.0 * px],
+            ..thin
+        };
+        let dot = 3.0 * px / camera.pixels_per_metre as f32;
+        let metres_per_px = f64::from(px) / camera.pixels_per_metre;
         for plan in plans.iter().flatten() {
-            if let Some(path) = plan.chosen_path() {
-                for seg in path.segments() {
+            for c in &plan.candidates {
+                let segs = c.path.segments();
+                for (k, seg) in segs.iter().enumerate() {
+                    if let (Segment::Arc(a), true) = (seg, k > 0 && k + 1 < segs.len()) {
+                        frame.strokes.push(full_circle(a.center, a.radius, dashed));
+                        let mid = a.pose_at(a.length() / 2.0);
+                        let back = -mid.direction() * 8.0 * metres_per_px;
+                        arrow_head(&mut frame.strokes, mid.position, back, used);
+                    }
                     frame.discs.push(DiscInstance {
                         center: f32s(seg.start()),
-                        radius: 3.0 * px / camera.pixels_per_metre as f32,
+                        radius: dot,
                         stroke_px: 0.0,
                         fill: theme.construction,
                         stroke: theme.construction,
                     });
                 }
+            }
+            if let Some(path) = plan.chosen_path() {
+                note_segments(&mut scene.notes, path, camera, f64::from(px));
             }
         }
     }
@@ -387,13 +479,24 @@ pub fn build(
                 Side::Right => options.show_right,
             };
             if shown {
-                push_path(
-                    &mut frame.strokes,
-                    &c.path,
-                    0.0,
-                    f64::INFINITY,
-                    side_style(c.side, 1.0),
-                );
+                let segments = options.reveal[usize::from(c.side == Side::Right)];
+                let to = if segments >= c.path.segments().len() {
+                    f64::INFINITY
+                } else {
+                    c.path.segments()[..segments]
+                        .iter()
+                        .map(Segment::length)
+                        .sum()
+                };
+                if segments > 0 {
+                    push_path(
+                        &mut frame.strokes,
+                        &c.path,
+                        0.0,
+                        to,
+                        side_style(c.side, 1.0),
+                    );
+                }
             }
         }
     }
@@ -402,7 +505,7 @@ pub fn build(
     // when no detour is needed).
     frame.new_layer();
     scene.layers.push(Layer::Chosen);
-    for plan in plans.iter().flatten() {
+    for plan in plans.iter().flatten().filter(|_| options.show_chosen) {
         let (path, style) = match plan.chosen {
             Ok(Chosen::Direct) => (
                 Some(&plan.direct),
@@ -479,11 +582,7 @@ pub fn build(
         let (from, tip) = (o.center_at(t), edit::velocity_handle(o, t));
         frame.strokes.push(line(from, tip, arrow));
         let back = (from - tip).normalize_or_zero() * 9.0 * metres_per_css_px;
-        for turn in [0.45f64, -0.45] {
-            let (sin, cos) = turn.sin_cos();
-            let barb = DVec2::new(back.x * cos - back.y * sin, back.x * sin + back.y * cos);
-            frame.strokes.push(line(tip, tip + barb, arrow));
-        }
+        arrow_head(&mut frame.strokes, tip, back, arrow);
         frame.discs.push(DiscInstance {
             center: f32s(tip),
             radius: (HANDLE_KNOB_PX * metres_per_css_px) as f32,
@@ -512,7 +611,12 @@ pub fn build(
     // Highlights: a ring round what the pointer is over, a bolder one round the selection.
     frame.new_layer();
     scene.layers.push(Layer::Highlights);
-    for (target, ring_px) in [(options.hover, 2.0), (options.selected, 3.0)] {
+    let emphasis = options.emphasis.map(Target::Obstacle);
+    for (target, ring_px) in [
+        (options.hover, 2.0),
+        (options.selected, 3.0),
+        (emphasis, 3.0),
+    ] {
         let Some(target) = target else { continue };
         let pose_of = |i: usize, start: bool| {
             scenario

@@ -70,6 +70,8 @@ pub struct AppState {
     pub timeline: Option<TimelineView>,
     /// The timeline's time (s) the page asked for; shown clamped to the duration.
     pub time: f64,
+    /// The size and view to go back to after an export's scaled frame ([`AppState::render_scaled`]).
+    scaled: Option<(CanvasSize, Camera)>,
 }
 
 /// A plan in time as the app shows it (from the timeline wasm).
@@ -148,6 +150,7 @@ impl AppState {
             marker_s: None,
             timeline: None,
             time: 0.0,
+            scaled: None,
         };
         if let Some(o) = state.scenario.obstacles.first() {
             state.default_margin = o.margin;
@@ -559,6 +562,46 @@ impl AppState {
         self.frames += 1;
         self.dirty = false;
         Ok(())
+    }
+
+    /// Draws the current view into the canvas at `scale` physical pixels per CSS pixel, for a
+    /// PNG export the page reads from the canvas at once; [`AppState::end_scaled`] (or the next
+    /// frame) goes back. Returns the size drawn, in pixels.
+    pub fn render_scaled(&mut self, scale: f64) -> Result<[u32; 2], String> {
+        if !(scale.is_finite() && (0.25..=8.0).contains(&scale)) {
+            return Err(format!("an image scale is from 0.25 to 8, not {scale}"));
+        }
+        self.end_scaled();
+        let [w, h] = self.size.css.map(|c| (c * scale).round().max(1.0) as u32);
+        let max = self.gpu.device.limits().max_texture_dimension_2d;
+        if w.max(h) > max {
+            return Err(format!(
+                "{w} × {h} px is more than this GPU draws ({max} px a side); choose a smaller scale"
+            ));
+        }
+        let zoom = f64::from(w) / f64::from(self.gpu.config.width);
+        self.scaled = Some((self.size, self.camera));
+        self.size = CanvasSize {
+            pixel_ratio: scale,
+            device_px: Some([w, h]),
+            ..self.size
+        };
+        self.gpu.resize(w, h);
+        self.camera.resize([w, h]);
+        self.camera.pixels_per_metre *= zoom;
+        self.render()?;
+        Ok([w, h])
+    }
+
+    /// Back to the canvas's own size and view after [`AppState::render_scaled`].
+    pub fn end_scaled(&mut self) {
+        if let Some((size, camera)) = self.scaled.take() {
+            self.size = size;
+            let [w, h] = size.physical();
+            self.gpu.resize(w, h);
+            self.camera = camera;
+            self.dirty = true;
+        }
     }
 
     /// CSS pixel (origin top-left of the canvas) of a world point.

@@ -65,6 +65,8 @@ pub struct Gpu {
     pub queue: wgpu::Queue,
     pub config: wgpu::SurfaceConfiguration,
     pub backend: Backend,
+    /// The canvas, whose backing store follows the surface's size.
+    canvas: HtmlCanvasElement,
 }
 
 /// Opens the GPU for `canvas` with a `width`×`height` (physical pixels) surface.
@@ -138,6 +140,7 @@ pub async fn open(
     };
     surface.configure(&device, &config);
     Ok(Gpu {
+        canvas: canvas.clone(),
         surface,
         adapter,
         device,
@@ -153,6 +156,8 @@ impl Gpu {
         let max = self.device.limits().max_texture_dimension_2d;
         self.config.width = width.clamp(1, max);
         self.config.height = height.clamp(1, max);
+        self.canvas.set_width(self.config.width);
+        self.canvas.set_height(self.config.height);
         self.surface.configure(&self.device, &self.config);
     }
 }

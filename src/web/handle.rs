@@ -6,13 +6,13 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use glam::DVec2;
-use serde_json::{json, Value};
 use wasm_bindgen::prelude::*;
 
 use super::app::AppState;
+use super::report;
 use crate::edit::{self, ops, Target};
 use crate::scenario::Scenario;
-use crate::{share, summary};
+use crate::share;
 
 /// The running app, handed to JavaScript.
 #[wasm_bindgen]
@@ -51,138 +51,16 @@ impl App {
         s.notify = Some(true);
     }
 
-    /// What the panel shows, as JSON (see `www/ui.js`).
+    /// What the panel shows, as JSON (see `www/ui.js` and [`super::report::Panel`]).
     pub fn panel(&self) -> String {
-        let s = self.state.borrow();
-        let vehicles: Vec<Value> = (0..s.scenario.vehicles.len())
-            .map(|i| {
-                let plan = match (&s.plans[i], &s.plan_errors[i]) {
-                    (Some(p), _) => Ok(p),
-                    (None, Some(e)) => Err(e),
-                    (None, None) => return Value::Null,
-                };
-                let sum = summary::vehicle(&s.scenario, i, plan, s.obstacles());
-                json!({
-                    "id": sum.id,
-                    "chosen": sum.chosen,
-                    "reason": sum.reason,
-                    "profiles": plan.ok().map(profiles),
-                    "paths": sum.paths.iter().map(|p| json!({
-                        "name": p.name,
-                        "word": p.word,
-                        "length": p.length,
-                        "min_clearance": finite_or_null(p.min_clearance),
-                        "chosen": p.chosen,
-                    })).collect::<Vec<_>>(),
-                    "fault": sum.fault.map(|f| json!({
-                        "message": f.message,
-                        "css": s.world_to_css(f.at).to_array(),
-                    })),
-                })
-            })
-            .collect();
-        let o = &s.options;
-        json!({
-            "revision": s.revision,
-            "backend": s.gpu.backend.label(),
-            "plan_ms": s.plan_ms,
-            "can_undo": s.history.can_undo(),
-            "can_redo": s.history.can_redo(),
-            "obstacles": s.scenario.obstacles.len(),
-            "default_margin": s.default_margin,
-            "layers": {
-                "direct": o.show_direct,
-                "left": o.show_left,
-                "right": o.show_right,
-                "construction": o.show_construction,
-            },
-            "vehicle": s.scenario.vehicles.first().map(|v| json!({
-                "id": v.id, "turn_radius": v.turn_radius, "speed": v.speed,
-            })),
-            "selected": o.selected.and_then(|t| describe_target(&s.scenario, t)),
-            "marker_s": s.marker_s,
-            "hover": o.hover.map(|t| json!({"kind": t.kind(), "index": t.index()})),
-            "vehicles": vehicles,
-            "timeline": timeline(&s),
-            "description": s.describe(),
-        })
-        .to_string()
+        report::to_json(&report::panel(&self.state.borrow()))
     }
 
-    /// What the app drew, as JSON: backend, frame count, canvas size, draw calls, the result in
-    /// words, probe points (CSS pixel positions with the colour drawn there), and where each
-    /// object and handle is on screen. End-to-end tests compare these to the pixels and aim
-    /// their pointer moves with them.
+    /// What the app drew, as JSON ([`super::report::Debug`]): end-to-end tests compare it to
+    /// the pixels and aim their pointer moves with it.
     #[wasm_bindgen(js_name = debugState)]
     pub fn debug_state(&self) -> String {
-        let s = self.state.borrow();
-        let css = |p: DVec2| s.world_to_css(p).to_array();
-        let px_per_m_css = 1.0 / s.metres_per_css_px();
-        let m = s.metres_per_css_px();
-        let probes: Vec<_> = s
-            .probes()
-            .iter()
-            .map(|p| json!({"name": p.name, "css": css(p.world), "color": p.color.css()}))
-            .collect();
-        let obstacles: Vec<_> = s
-            .scenario
-            .obstacles
-            .iter()
-            .map(|o| {
-                json!({
-                    "id": o.id,
-                    "css": css(o.center_at(s.shown_time())),
-                    "velocity_handle": o.is_moving().then(|| css(edit::velocity_handle(o, s.shown_time()))),
-                    "radius_css": o.radius * px_per_m_css,
-                    "safety_css": o.safety_radius() * px_per_m_css,
-                })
-            })
-            .collect();
-        let poses: Vec<_> = s
-            .scenario
-            .vehicles
-            .iter()
-            .map(|v| {
-                let (a, b) = (v.start.to_pose(), v.goal.to_pose());
-                json!({
-                    "id": v.id,
-                    "start": css(a.position),
-                    "goal": css(b.position),
-                    "start_handle": css(edit::heading_handle(a, m)),
-                    "goal_handle": css(edit::heading_handle(b, m)),
-                })
-            })
-            .collect();
-        json!({
-            "backend": s.gpu.backend.label(),
-            "frames": s.frames,
-            "revision": s.revision,
-            "canvas_px": [s.gpu.config.width, s.gpu.config.height],
-            "pixel_ratio": s.size.pixel_ratio,
-            "size_from": if s.size.device_px.is_some() { "resize-observer" } else { "css" },
-            "background": s.theme.background.css(),
-            "draw_calls": s.scene.frame.draw_calls(),
-            "marker_css": s.options.marker.map(css),
-            "time": s.options.time,
-            "uavs_css": s.flying().iter().map(|p| p.map(css)).collect::<Vec<_>>(),
-            "description": s.describe(),
-            "pixels_per_metre": s.camera.pixels_per_metre,
-            "probes": probes,
-            "obstacles": obstacles,
-            "vehicles": poses,
-            "chosen": s.plans.iter().map(|p| p.as_ref().and_then(|p| p.chosen.as_ref().ok()).map(|c| c.name())).collect::<Vec<_>>(),
-            "candidates": s.plans.iter().map(|p| p.as_ref().map_or(0, |p| p.candidates.len())).collect::<Vec<_>>(),
-            "colors": {
-                "left": s.theme.left_path.css(),
-                "right": s.theme.right_path.css(),
-                "direct": s.theme.direct_path.css(),
-                "chosen_direct": s.theme.chosen_direct.css(),
-                "highlight": s.theme.highlight.css(),
-                "uav": s.theme.uav.css(),
-                "velocity": s.theme.velocity.css(),
-            },
-        })
-        .to_string()
+        report::to_json(&report::debug(&self.state.borrow()))
     }
 
     /// The canvas's size from the page's ResizeObserver: CSS content box, device-pixel content
@@ -431,7 +309,8 @@ impl App {
         Ok(changed)
     }
 
-    /// Shows or hides a layer: `"direct"`, `"left"`, `"right"` or `"construction"`.
+    /// Shows or hides a layer: `"direct"`, `"left"`, `"right"`, `"construction"` or `"chosen"`
+    /// (the chosen path's emphasis).
     #[wasm_bindgen(js_name = setLayer)]
     pub fn set_layer(&self, name: &str, on: bool) -> Result<(), JsError> {
         let mut s = self.state.borrow_mut();
@@ -441,12 +320,47 @@ impl App {
             "left" => &mut o.show_left,
             "right" => &mut o.show_right,
             "construction" => &mut o.show_construction,
+            "chosen" => &mut o.show_chosen,
             other => return Err(JsError::new(&format!("unknown layer {other:?}"))),
         };
         *flag = on;
         s.dirty = true;
         s.notify.get_or_insert(false);
         Ok(())
+    }
+
+    /// Draws only the first `left` and `right` segments of the left and right candidates (the
+    /// Explain steps; negative: all of them).
+    #[wasm_bindgen(js_name = setReveal)]
+    pub fn set_reveal(&self, left: i32, right: i32) {
+        let mut s = self.state.borrow_mut();
+        s.options.reveal = [left, right].map(|n| usize::try_from(n).unwrap_or(usize::MAX));
+        s.dirty = true;
+        s.notify.get_or_insert(false);
+    }
+
+    /// Rings obstacle `index` (the Explain step that shows the hit; negative: none).
+    #[wasm_bindgen(js_name = setEmphasis)]
+    pub fn set_emphasis(&self, index: i32) {
+        let mut s = self.state.borrow_mut();
+        s.options.emphasis = usize::try_from(index).ok();
+        s.dirty = true;
+        s.notify.get_or_insert(false);
+    }
+
+    /// Draws the current view into the canvas at `scale` pixels per CSS pixel (1, 2, 4: the PNG
+    /// export, which reads the canvas at once and then calls `endScaled`). Returns
+    /// `[width, height]`; refuses a scale out of 0.25–8 or larger than the GPU draws.
+    #[wasm_bindgen(js_name = renderScaled)]
+    pub fn render_scaled(&self, scale: f64) -> Result<Vec<u32>, JsError> {
+        let mut s = self.state.borrow_mut();
+        s.render_scaled(scale).map(|wh| wh.to_vec()).map_err(err)
+    }
+
+    /// Back to the canvas's size and view after `renderScaled` (the next frame does it too).
+    #[wasm_bindgen(js_name = endScaled)]
+    pub fn end_scaled(&self) {
+        self.state.borrow_mut().end_scaled();
     }
 
     /// Aims the camera at the whole scene.
@@ -459,7 +373,15 @@ impl App {
     /// Recent replan and frame CPU times in ms, as JSON `{replan_ms: [...], frame_ms: [...]}`.
     pub fn timings(&self) -> String {
         let s = self.state.borrow();
-        json!({"replan_ms": s.timings.replan_ms, "frame_ms": s.timings.frame_ms}).to_string()
+        #[derive(serde::Serialize)]
+        struct Timings<'a> {
+            replan_ms: &'a [f64],
+            frame_ms: &'a [f64],
+        }
+        report::to_json(&Timings {
+            replan_ms: &s.timings.replan_ms,
+            frame_ms: &s.timings.frame_ms,
+        })
     }
 
     /// Forgets the recorded timings.
@@ -480,73 +402,4 @@ impl App {
         s.fit();
         Ok(())
     }
-}
-
-/// The panel's timeline, or null for a static scene: the time shown, the duration, the
-/// scenario revision the plan in time shown is of (the page shows that plan's JSON), and where
-/// each UAV is at the time shown (world metres; null without a path or speed).
-fn timeline(s: &AppState) -> Value {
-    if !crate::timeline::is_timed(&s.scenario) {
-        return Value::Null;
-    }
-    json!({
-        "time": s.shown_time(),
-        "duration": s.timeline.as_ref().map(|t| t.duration),
-        "planned_revision": s.timeline.as_ref().map(|t| t.revision),
-        "uavs": s.flying().iter().map(|p| p.map(|p| p.to_array())).collect::<Vec<_>>(),
-    })
-}
-
-/// Each path's curvature profile for the plot: `[start heading (deg), [[σ, length, radius], …]]`
-/// with σ = +1 left, −1 right, 0 straight (radius 0): curvature σ/radius, heading growing by
-/// σ·length/radius along each segment.
-fn profiles(plan: &crate::avoid::VehicleAvoidance) -> Value {
-    let one = |path: &crate::path::Path| {
-        let segs: Vec<Value> = path
-            .segments()
-            .iter()
-            .map(|seg| match seg {
-                crate::path::Segment::Arc(a) => json!([a.turn.sign(), a.length(), a.radius]),
-                crate::path::Segment::Line(l) => json!([0, l.length(), 0]),
-            })
-            .collect();
-        json!([path.start().heading.to_degrees(), segs])
-    };
-    let mut out = serde_json::Map::new();
-    out.insert("direct".into(), one(&plan.direct));
-    for c in &plan.candidates {
-        out.insert(c.side.name().into(), one(&c.path));
-    }
-    Value::Object(out)
-}
-
-fn finite_or_null(x: f64) -> Value {
-    if x.is_finite() {
-        json!(x)
-    } else {
-        Value::Null
-    }
-}
-
-/// The selected object's editable values.
-fn describe_target(s: &Scenario, t: Target) -> Option<Value> {
-    Some(match t.object() {
-        Target::Obstacle(i) => {
-            let o = s.obstacles.get(i)?;
-            let v = o.velocity();
-            json!({"kind": "obstacle", "index": i, "id": o.id, "x": o.x, "y": o.y,
-                   "radius": o.radius, "margin": o.margin, "velocity": [v.x, v.y]})
-        }
-        Target::Start(i) | Target::Goal(i) => {
-            let v = s.vehicles.get(i)?;
-            let (kind, p) = if matches!(t.object(), Target::Start(_)) {
-                ("start", v.start)
-            } else {
-                ("goal", v.goal)
-            };
-            json!({"kind": kind, "index": i, "id": v.id, "x": p.x, "y": p.y, "heading": p.heading,
-                   "turn_radius": v.turn_radius, "speed": v.speed})
-        }
-        _ => return None,
-    })
 }

@@ -1,10 +1,10 @@
-//! Grid labels ("200 m") as page text over the canvas, placed where the scene says; the spans
-//! are reused from frame to frame.
+//! Grid labels ("200 m") and construction notes ("L 78.5 m") as page text over the canvas,
+//! placed where the scene says; the spans are reused from frame to frame.
 
 use wasm_bindgen::JsCast;
 use web_sys::{Document, HtmlElement};
 
-use crate::scene::GridLabel;
+use crate::scene::{GridLabel, Note};
 
 /// The id of the overlay element that holds the labels (see `www/index.html`).
 pub const LABELS_ELEMENT_ID: &str = "labels";
@@ -15,15 +15,15 @@ pub struct Labels {
 }
 
 impl Labels {
-    /// Shows `labels` (screen positions in physical pixels) at `pixel_ratio`.
-    pub fn update(&mut self, labels: &[GridLabel], pixel_ratio: f64) {
+    /// Shows `labels` and `notes` (screen positions in physical pixels) at `pixel_ratio`.
+    pub fn update(&mut self, labels: &[GridLabel], notes: &[Note], pixel_ratio: f64) {
         let Some(document) = web_sys::window().and_then(|w| w.document()) else {
             return;
         };
         let Some(overlay) = document.get_element_by_id(LABELS_ELEMENT_ID) else {
             return;
         };
-        while self.spans.len() < labels.len() {
+        while self.spans.len() < labels.len() + notes.len() {
             let Some(span) = new_span(&document) else {
                 return;
             };
@@ -32,28 +32,38 @@ impl Labels {
             }
             self.spans.push(span);
         }
-        for (i, span) in self.spans.iter().enumerate() {
-            let style = span.style();
-            match labels.get(i) {
-                Some(label) => {
-                    let (x, y) = (label.screen.x / pixel_ratio, label.screen.y / pixel_ratio);
-                    // Vertical lines are labelled along the bottom edge, horizontal ones on the left.
-                    let (dx, dy) = if label.vertical {
+        // Vertical grid lines are labelled along the bottom edge, horizontal ones on the left;
+        // a note is centred on its point.
+        let placed = labels
+            .iter()
+            .map(|l| {
+                (
+                    l.screen,
+                    &l.text,
+                    if l.vertical {
                         (3.0, -16.0)
                     } else {
                         (3.0, -14.0)
-                    };
-                    span.set_text_content(Some(&label.text));
-                    let _ = style.set_property(
-                        "transform",
-                        &format!("translate({:.1}px, {:.1}px)", x + dx, y + dy),
-                    );
-                    let _ = style.set_property("display", "block");
-                }
-                None => {
-                    let _ = style.set_property("display", "none");
-                }
-            }
+                    },
+                    "",
+                )
+            })
+            .chain(
+                notes
+                    .iter()
+                    .map(|n| (n.screen, &n.text, (0.0, 0.0), "note")),
+            );
+        let mut spans = self.spans.iter();
+        for ((screen, text, (dx, dy), class), span) in placed.zip(&mut spans) {
+            let (x, y) = (screen.x / pixel_ratio + dx, screen.y / pixel_ratio + dy);
+            span.set_text_content(Some(text));
+            span.set_class_name(class);
+            let style = span.style();
+            let _ = style.set_property("transform", &format!("translate({x:.1}px, {y:.1}px)"));
+            let _ = style.set_property("display", "block");
+        }
+        for span in spans {
+            let _ = span.style().set_property("display", "none");
         }
     }
 }

@@ -10,6 +10,7 @@ mod handle;
 mod input;
 mod labels;
 pub mod panic;
+mod report;
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -59,7 +60,9 @@ pub async fn start(canvas: HtmlCanvasElement, backend: Option<String>) -> Result
 fn draw(canvas: &HtmlCanvasElement, state: &mut AppState) -> Result<(), String> {
     state.render()?;
     let ratio = state.size.pixel_ratio;
-    state.labels.update(&state.scene.labels, ratio);
+    state
+        .labels
+        .update(&state.scene.labels, &state.scene.notes, ratio);
     let _ = canvas.set_attribute("aria-label", &state.describe());
     Ok(())
 }
@@ -71,6 +74,7 @@ fn animate(canvas: HtmlCanvasElement, state: Rc<RefCell<AppState>>) {
     let again = tick.clone();
     *tick.borrow_mut() = Some(Closure::new(move || {
         let mut s = state.borrow_mut();
+        s.end_scaled();
         let size = s.observed_size.unwrap_or_else(|| CanvasSize::read(&canvas));
         if size != s.size {
             let [w, h] = size.physical();
