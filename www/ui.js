@@ -4,6 +4,7 @@
 // timeline of scenes in time is in timeline.js; the extras wasm (presets, planning in time)
 // is fetched by extras.js once the app runs.
 
+import { attachExplain } from './explain.js';
 import { extras } from './extras.js';
 import { attachTimeline } from './timeline.js';
 
@@ -70,6 +71,7 @@ export function attach(app) {
   window.veerExtras = extras;
 
   const timeline = attachTimeline(app);
+  const explain = attachExplain(app, { onClose: () => canvas.focus({ preventScroll: true }) });
 
   // --- the panel, refreshed after every frame that follows a change ---
   function setStatus(el, text) {
@@ -159,6 +161,7 @@ export function attach(app) {
     }
     drawProfiles(p);
     timeline.update(p);
+    explain.update(p);
     if (committed) save();
   }
 
@@ -361,6 +364,56 @@ export function attach(app) {
     }
   });
 
+  /** The current view as a PNG at `scale` pixels per CSS pixel, with the page's labels. */
+  async function exportPng(scale) {
+    const [w, h] = app.renderScaled(scale);
+    let frame;
+    try {
+      // The canvas holds the scaled frame until this task ends: toBlob copies it at the call.
+      frame = new Promise((resolve, reject) => canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the canvas gave no image'))), 'image/png'));
+    } finally {
+      app.endScaled();
+    }
+    const image = await createImageBitmap(await frame);
+    const out = document.createElement('canvas');
+    [out.width, out.height] = [w, h];
+    const g = out.getContext('2d');
+    g.drawImage(image, 0, 0);
+    // The grid labels and construction notes are page text over the canvas: draw them too.
+    g.scale(scale, scale);
+    g.textBaseline = 'top';
+    for (const span of $('labels').children) {
+      if (span.style.display === 'none' || !span.textContent) continue;
+      const m = /translate\(([-\d.]+)px, ([-\d.]+)px\)/.exec(span.style.transform);
+      if (!m) continue;
+      const style = getComputedStyle(span);
+      g.font = `${style.fontSize} ${style.fontFamily}`;
+      let [x, y] = [Number(m[1]), Number(m[2])];
+      if (span.classList.contains('note')) {
+        const width = g.measureText(span.textContent).width;
+        [x, y] = [x - width / 2, y - parseFloat(style.fontSize) / 2];
+        g.fillStyle = 'rgb(255 255 255 / 0.8)';
+        g.fillRect(x - 2, y - 1, width + 4, parseFloat(style.fontSize) + 2);
+      }
+      g.fillStyle = style.color;
+      g.fillText(span.textContent, x, y);
+    }
+    return new Promise((resolve, reject) => out.toBlob((b) => (b ? resolve(b) : reject(new Error('no PNG'))), 'image/png'));
+  }
+
+  $('export-png').addEventListener('click', async () => {
+    try {
+      const blob = await exportPng(Number($('png-scale').value));
+      const a = document.createElement('a');
+      a.href = URL.createObjectURL(blob);
+      a.download = 'veer-figure.png';
+      a.click();
+      setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+    } catch (e) {
+      setStatus(fileStatus, `The image could not be made: ${message(e)}`);
+    }
+  });
+
   async function importFile(file) {
     if (!file) return;
     if (file.size > MAX_FILE_BYTES) {
@@ -429,6 +482,8 @@ export function attach(app) {
       // moves on (no keyboard trap, however many obstacles there are).
       handled = e.target === canvas && !tabLeaves && app.selectNext(e.shiftKey);
       tabLeaves = false;
+    } else if ((key === 'ArrowLeft' || key === 'ArrowRight') && explain.active() && !app.hasSelection()) {
+      explain.go(key === 'ArrowLeft' ? -1 : 1);
     } else if (key.startsWith('Arrow') && app.hasSelection()) {
       const [dx, dy] = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] }[key];
       attempt(() => app.nudge(dx, dy, e.shiftKey));
@@ -440,6 +495,7 @@ export function attach(app) {
     } else if ((key === 'Delete' || key === 'Backspace') && app.hasSelection()) {
       attempt(() => app.deleteSelected());
     } else if (key === 'Escape') {
+      if (!app.hasSelection() && explain.close()) return e.preventDefault();
       app.clearSelection();
       tabLeaves = true;
     } else if (key === ' ' && !(e.target instanceof HTMLButtonElement)) {
@@ -476,7 +532,8 @@ export function attach(app) {
 
   app.onChange(refresh);
   refresh(true);
-  // For tests and the console: the plan in time shown (as `veer plan` prints it).
+  // For tests and the console: the plan in time shown (as `veer plan` prints it), Explain.
   window.veerTimeline = timeline;
+  window.veerExplain = explain;
   if (opening) setStatus(fileStatus, opening);
 }

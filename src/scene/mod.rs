@@ -117,8 +117,12 @@ pub struct Note {
     pub text: String,
 }
 
-/// How far a note sits from its segment, in CSS pixels (beside the stroke, not on it).
+/// How far a note's centre sits from its segment, in CSS pixels (beside the stroke, not on
+/// it), plus [`NOTE_HALF_WIDTH_PX`] times the sideways part of the offset (a note is wider than
+/// tall, e.g. "L 78.5 m").
 pub const NOTE_OFFSET_PX: f64 = 14.0;
+/// About half a note's width, in CSS pixels.
+pub const NOTE_HALF_WIDTH_PX: f64 = 26.0;
 /// Segments shorter than this on screen (CSS pixels) get no note: it would not fit beside them.
 pub const NOTE_MIN_SEGMENT_PX: f64 = 44.0;
 
@@ -246,6 +250,14 @@ fn full_circle(center: DVec2, radius: f64, style: Style) -> StrokeInstance {
     }
 }
 
+/// Whether `options` show the candidate on `side`.
+fn shows(options: &Options, side: Side) -> bool {
+    match side {
+        Side::Left => options.show_left,
+        Side::Right => options.show_right,
+    }
+}
+
 /// An arrowhead at `tip`: two barbs along `back` (pointing away from the tip, its length the
 /// barbs'), turned ±26° from it.
 fn arrow_head(out: &mut Vec<StrokeInstance>, tip: DVec2, back: DVec2, style: Style) {
@@ -258,10 +270,17 @@ fn arrow_head(out: &mut Vec<StrokeInstance>, tip: DVec2, back: DVec2, style: Sty
 }
 
 /// Notes each segment of `path` long enough on screen with its letter and length, beside its
-/// middle: outside an arc (away from its centre), left of a line, [`NOTE_OFFSET_PX`] away.
-fn note_segments(out: &mut Vec<Note>, path: &Path, camera: &Camera, pixel_ratio: f64) {
+/// middle: outside an arc (away from its centre), left of a line, clear of the stroke
+/// ([`NOTE_OFFSET_PX`], [`NOTE_HALF_WIDTH_PX`]).
+fn note_segments(
+    out: &mut Vec<Note>,
+    path: &Path,
+    first: usize,
+    camera: &Camera,
+    pixel_ratio: f64,
+) {
     let metres_per_px = pixel_ratio / camera.pixels_per_metre;
-    for seg in path.segments() {
+    for seg in path.segments().iter().take(first) {
         let len = seg.length();
         if len < NOTE_MIN_SEGMENT_PX * metres_per_px {
             continue;
@@ -276,8 +295,9 @@ fn note_segments(out: &mut Vec<Note>, path: &Path, camera: &Camera, pixel_ratio:
                 ((l.start + l.end) / 2.0, d.perp())
             }
         };
+        let offset = NOTE_OFFSET_PX + NOTE_HALF_WIDTH_PX * side.x.abs();
         out.push(Note {
-            screen: camera.world_to_screen(mid + side * NOTE_OFFSET_PX * metres_per_px),
+            screen: camera.world_to_screen(mid + side * offset * metres_per_px),
             text: format!("{} {:.1} m", seg.letter(), len),
         });
     }
@@ -425,8 +445,17 @@ pub fn build(
                     });
                 }
             }
-            if let Some(path) = plan.chosen_path() {
-                note_segments(&mut scene.notes, path, camera, f64::from(px));
+            // Notes on what is drawn: the chosen path, or (while the Explain steps hold the
+            // choice back) the candidates' segments shown so far.
+            if options.show_chosen {
+                if let Some(path) = plan.chosen_path() {
+                    note_segments(&mut scene.notes, path, usize::MAX, camera, f64::from(px));
+                }
+            } else {
+                for c in plan.candidates.iter().filter(|c| shows(options, c.side)) {
+                    let n = options.reveal[usize::from(c.side == Side::Right)];
+                    note_segments(&mut scene.notes, &c.path, n, camera, f64::from(px));
+                }
             }
         }
     }
@@ -474,11 +503,7 @@ pub fn build(
     scene.layers.push(Layer::Candidates);
     for plan in plans.iter().flatten() {
         for c in &plan.candidates {
-            let shown = match c.side {
-                Side::Left => options.show_left,
-                Side::Right => options.show_right,
-            };
-            if shown {
+            if shows(options, c.side) {
                 let segments = options.reveal[usize::from(c.side == Side::Right)];
                 let to = if segments >= c.path.segments().len() {
                     f64::INFINITY

@@ -23,6 +23,7 @@ const ASSETS: &[(&str, &[&str])] = &[
         &["pkg/extras/veer.js", "pkg/extras/veer_bg.wasm"],
     ),
     ("timeline.js", &["extras.js"]),
+    ("explain.js", &[]),
     (
         "ui.js",
         &[
@@ -30,6 +31,7 @@ const ASSETS: &[(&str, &[&str])] = &[
             "pkg/figure/veer_bg.wasm",
             "extras.js",
             "timeline.js",
+            "explain.js",
         ],
     ),
     ("style.css", &[]),

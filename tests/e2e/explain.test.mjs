@@ -1,0 +1,137 @@
+// End-to-end teaching mode (issue 8): Explain walks the construction step by step, each step
+// drawing what it says (the app's layer counts and the pixels), and back returns exactly; the
+// PNG export writes the view at 2× with the page's labels.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { PNG } from 'pngjs';
+import { open, firstFrame, nextFrame, canvasPixels, countColor, pixel, hex } from './support.mjs';
+
+/** Instances per layer, by name, from the debug state. */
+const LAYERS = ['grid', 'obstacles', 'safety', 'construction', 'direct', 'candidates', 'chosen', 'poses', 'highlights'];
+function layers(state) {
+  return Object.fromEntries(state.layers.map(([i, discs, strokes, glyphs]) => [LAYERS[i], discs + strokes + glyphs]));
+}
+
+async function step(page, button) {
+  await page.click(button);
+  // The buttons are below the canvas: bring it back into view for the screenshots.
+  await page.evaluate(() => window.scrollTo(0, 0));
+  return nextFrame(page);
+}
+
+test('Explain steps through the construction, each step drawing what it says, and back returns exactly', async () => {
+  const { page, context, errors } = await open({});
+  const start = await firstFrame(page);
+  const before = layers(start);
+  assert.ok(before.candidates > 0 && before.chosen > 0, 'the default scene detours');
+  let state = await step(page, '#explain-open');
+  const where = () => page.evaluate(() => window.veerExplain.where());
+  let w = await where();
+  assert.equal(w.index, 0);
+  assert.match(await page.locator('#explain-title').textContent(), /direct Dubins path/);
+  assert.match(await page.locator('#explain-formula').textContent(), /L = ρ·α₁ \+ d \+ ρ·α₂/);
+  // Step 1: the direct path and the turn circles; no candidate, no emphasis of a choice.
+  let l = layers(state);
+  assert.ok(l.direct > 0 && l.construction > 0, JSON.stringify(l));
+  assert.equal(l.candidates, 0);
+  assert.equal(l.chosen, 0);
+  const first = await canvasPixels(page);
+  assert.equal(countColor(first, state.colors.left), 0, 'no left path drawn');
+  assert.equal(countColor(first, state.colors.right), 0, 'no right path drawn');
+  const firstLayers = l;
+
+  // Step 2: the obstacle hit is ringed.
+  state = await step(page, '#explain-next');
+  assert.match(await page.locator('#explain-title').textContent(), /Where it meets o1/);
+  assert.equal(layers(state).highlights, firstLayers.highlights + 1);
+
+  // The left path, segment by segment: each step draws one segment more, in the left colour.
+  let drawn = 0;
+  let leftPixels = 0;
+  for (;;) {
+    state = await step(page, '#explain-next');
+    w = await where();
+    if (!/left path/.test(w.step.title)) break;
+    l = layers(state);
+    assert.ok(l.candidates > drawn, `step ${w.index}: ${l.candidates} candidate strokes after ${drawn}`);
+    drawn = l.candidates;
+    assert.equal(l.chosen, 0);
+    const png = await canvasPixels(page);
+    const n = countColor(png, state.colors.left);
+    assert.ok(n >= leftPixels, `the left path grows (${n} < ${leftPixels})`);
+    leftPixels = n;
+    assert.equal(countColor(png, state.colors.right), 0);
+    // Each step's notes name what is drawn so far.
+    assert.ok(state.notes.length <= w.step.reveal[0]);
+  }
+  assert.ok(leftPixels > 100, 'the whole left path is drawn');
+  assert.match(w.step.title, /right path, segment 1/);
+  // Then the right one, then the choice with its reason.
+  while (!/The choice/.test(w.step.title)) {
+    state = await step(page, '#explain-next');
+    w = await where();
+  }
+  assert.equal(w.index, w.count - 1);
+  assert.ok(await page.locator('#explain-next').isDisabled());
+  l = layers(state);
+  assert.ok(l.chosen > 0 && l.candidates === before.candidates, JSON.stringify(l));
+  assert.match(await page.locator('#explain-caption').textContent(), /shorter than on the/);
+
+  // Back with the arrow keys to the first step: the same state and the same pixels.
+  await page.locator('#view').focus();
+  for (let i = w.count - 1; i > 0; i -= 1) await page.keyboard.press('ArrowLeft');
+  state = await nextFrame(page);
+  assert.equal((await where()).index, 0);
+  assert.deepEqual(layers(state), firstLayers);
+  const again = await canvasPixels(page);
+  assert.ok(Buffer.compare(first.data, again.data) === 0, 'the first step looks exactly as before');
+
+  // Escape leaves Explain: the layers as they were.
+  await page.keyboard.press('Escape');
+  state = await nextFrame(page);
+  assert.ok(await page.locator('#explain').isHidden());
+  assert.deepEqual(layers(state), before);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('Export PNG writes the view at 2×, with the labels', async () => {
+  const { page, context } = await open({});
+  let state = await firstFrame(page);
+  await page.check('#show-construction');
+  state = await nextFrame(page);
+  assert.ok(state.notes.length > 0, 'construction notes are shown');
+  await page.selectOption('#png-scale', '2');
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-png')]);
+  assert.equal(download.suggestedFilename(), 'veer-figure.png');
+  const png = PNG.sync.read(readFileSync(await download.path()));
+  const [cw, ch] = state.canvas_px.map((px) => px / state.pixel_ratio);
+  assert.deepEqual([png.width, png.height], [cw * 2, ch * 2]);
+  // What the app drew, at twice the coordinates.
+  let checked = 0;
+  for (const probe of state.probes) {
+    const [x, y] = probe.css.map((c) => c * 2);
+    if (x < 0 || y < 0 || x >= png.width || y >= png.height) continue;
+    const [r, g, b] = pixel(png, x, y);
+    const want = hex(probe.color);
+    assert.ok(Math.max(Math.abs(r - want[0]), Math.abs(g - want[1]), Math.abs(b - want[2])) <= 3, `${probe.name}: rgb(${r},${g},${b})`);
+    checked += 1;
+  }
+  assert.ok(checked >= 3);
+  // The labels are in the image: dark text pixels at a note's place (the canvas has none there).
+  const note = state.notes[0];
+  let dark = 0;
+  for (let dy = -8; dy <= 8; dy += 1) {
+    for (let dx = -30; dx <= 30; dx += 1) {
+      const [r, g, b] = pixel(png, note.css[0] * 2 + dx, note.css[1] * 2 + dy);
+      if (r + g + b < 200) dark += 1;
+    }
+  }
+  assert.ok(dark > 10, `${dark} dark pixels at the note "${note.text}"`);
+  // The canvas is back to its own size and view.
+  const after = await nextFrame(page);
+  assert.deepEqual(after.canvas_px, state.canvas_px);
+  assert.equal(after.pixels_per_metre, state.pixels_per_metre);
+  await context.close();
+});
