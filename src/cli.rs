@@ -1,5 +1,6 @@
-//! The native CLI: `veer plan SCENARIO.json|-`, `veer svg SCENARIO.json|-` (a vector figure)
-//! and `veer dubins` (batch Dubins lengths).
+//! The native CLI: `veer plan SCENARIO.json|-`, `veer svg SCENARIO.json|-` (a vector figure),
+//! `veer png SCENARIO.json|-` (the same view as an image) and `veer dubins` (batch Dubins
+//! lengths).
 
 use std::io::{self, BufRead, BufWriter, Read, Write};
 use std::process::ExitCode;
@@ -33,36 +34,76 @@ enum Command {
     Svg {
         /// The scenario file, or `-` for standard input.
         scenario: String,
-        /// Leave out the direct (Dubins) paths.
-        #[arg(long)]
-        no_direct: bool,
-        /// Leave out the left candidates.
-        #[arg(long)]
-        no_left: bool,
-        /// Leave out the right candidates.
-        #[arg(long)]
-        no_right: bool,
-        /// Show the construction: turn circles at start and goal, segment joins.
-        #[arg(long)]
-        construction: bool,
-        /// The world rectangle to show, `X0,Y0,X1,Y1` in metres (lower-left, upper-right; the
-        /// page's current view); without it the figure fits the scene.
-        #[arg(long, value_parser = parse_view, allow_hyphen_values = true)]
-        view: Option<svg::ViewBox>,
-        /// Figure width in pixels.
-        #[arg(long, default_value_t = svg::DEFAULT_SIZE_PX[0], value_parser = clap::value_parser!(u32).range(1..=MAX_SIZE_PX))]
-        width: u32,
-        /// Figure height in pixels.
-        #[arg(long, default_value_t = svg::DEFAULT_SIZE_PX[1], value_parser = clap::value_parser!(u32).range(1..=MAX_SIZE_PX))]
-        height: u32,
+        #[command(flatten)]
+        figure: FigureArgs,
+    },
+    /// Plan a scenario and print a PNG image of it: the canvas's picture of `veer svg`'s view,
+    /// drawn on a headless GPU (Mesa's lavapipe where there is none), without text labels.
+    Png {
+        /// The scenario file, or `-` for standard input.
+        scenario: String,
+        #[command(flatten)]
+        figure: FigureArgs,
+        /// Pixels per figure pixel: 1, 2 or 4.
+        #[arg(long, default_value_t = 1, value_parser = parse_scale)]
+        scale: u32,
     },
     /// Read lines `x0 y0 h0 x1 y1 h1 rho` (headings in degrees) from standard input and print
     /// `length word` for the shortest Dubins path of each.
     Dubins,
 }
 
+/// What a figure shows: `veer svg`'s and `veer png`'s options.
+#[derive(clap::Args)]
+struct FigureArgs {
+    /// Leave out the direct (Dubins) paths.
+    #[arg(long)]
+    no_direct: bool,
+    /// Leave out the left candidates.
+    #[arg(long)]
+    no_left: bool,
+    /// Leave out the right candidates.
+    #[arg(long)]
+    no_right: bool,
+    /// Show the construction: turn circles at start and goal, avoidance circles, segment joins.
+    #[arg(long)]
+    construction: bool,
+    /// The world rectangle to show, `X0,Y0,X1,Y1` in metres (lower-left, upper-right; the
+    /// page's current view); without it the figure fits the scene.
+    #[arg(long, value_parser = parse_view, allow_hyphen_values = true)]
+    view: Option<svg::ViewBox>,
+    /// Figure width in pixels.
+    #[arg(long, default_value_t = svg::DEFAULT_SIZE_PX[0], value_parser = clap::value_parser!(u32).range(1..=MAX_SIZE_PX))]
+    width: u32,
+    /// Figure height in pixels.
+    #[arg(long, default_value_t = svg::DEFAULT_SIZE_PX[1], value_parser = clap::value_parser!(u32).range(1..=MAX_SIZE_PX))]
+    height: u32,
+}
+
+impl FigureArgs {
+    fn options(&self) -> SvgOptions {
+        SvgOptions {
+            show_direct: !self.no_direct,
+            show_left: !self.no_left,
+            show_right: !self.no_right,
+            show_construction: self.construction,
+            size_px: [self.width, self.height],
+            view: self.view,
+            ..SvgOptions::default()
+        }
+    }
+}
+
 /// The largest figure side `veer svg` accepts (px).
 const MAX_SIZE_PX: i64 = svg::MAX_SIZE_PX as i64;
+
+/// `--scale 1|2|4`.
+fn parse_scale(text: &str) -> Result<u32, String> {
+    text.parse::<u32>()
+        .ok()
+        .filter(|s| veer::raster::SCALES.contains(s))
+        .ok_or_else(|| format!("the scale is 1, 2 or 4, not {text:?}"))
+}
 
 /// `--view X0,Y0,X1,Y1`.
 fn parse_view(text: &str) -> Result<svg::ViewBox, String> {
@@ -88,27 +129,12 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Plan { scenario } => run_plan(&scenario),
-        Command::Svg {
+        Command::Svg { scenario, figure } => run_svg(&scenario, &figure.options()),
+        Command::Png {
             scenario,
-            no_direct,
-            no_left,
-            no_right,
-            construction,
-            view,
-            width,
-            height,
-        } => {
-            let options = SvgOptions {
-                show_direct: !no_direct,
-                show_left: !no_left,
-                show_right: !no_right,
-                show_construction: construction,
-                size_px: [width, height],
-                view,
-                ..SvgOptions::default()
-            };
-            run_svg(&scenario, &options)
-        }
+            figure,
+            scale,
+        } => run_png(&scenario, &figure.options(), scale),
         Command::Dubins => run_dubins(io::stdin().lock(), &mut io::stdout().lock()),
     };
     match result {
@@ -151,6 +177,16 @@ fn run_svg(source: &str, options: &SvgOptions) -> Result<(), String> {
     out.write_all(figure.as_bytes())
         .and_then(|()| out.flush())
         .map_err(|e| format!("writing the figure: {e}"))
+}
+
+fn run_png(source: &str, options: &SvgOptions, scale: u32) -> Result<(), String> {
+    let (scenario, name) = read_scenario(source)?;
+    let image =
+        veer::raster::png_for(&scenario, options, scale).map_err(|e| format!("{name}: {e}"))?;
+    let mut out = io::stdout().lock();
+    out.write_all(&image)
+        .and_then(|()| out.flush())
+        .map_err(|e| format!("writing the image: {e}"))
 }
 
 const FIELDS: [&str; 7] = ["x0", "y0", "h0", "x1", "y1", "h1", "rho"];

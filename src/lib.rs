@@ -35,6 +35,9 @@ pub mod svg;
 
 // wgpu; native for pixel tests, WebGPU/WebGL2 in the browser.
 pub mod render;
+// `veer png`: the figure rendered on a headless GPU (native only).
+#[cfg(not(target_arch = "wasm32"))]
+pub mod raster;
 
 // --- browser-only layer --------------------------------------------------------------------
 // The app, in the builds with a graphics backend.

@@ -142,8 +142,13 @@ pub fn figure(
     fig.document()
 }
 
-/// The camera the figure is seen through: the options' view box, or the scene fitted.
-fn camera(scenario: &Scenario, plans: &[Option<VehicleAvoidance>], options: &SvgOptions) -> Camera {
+/// The camera the figure is seen through: the options' view box, or the scene fitted (the PNG
+/// export sees the same, `crate::raster`).
+pub fn camera(
+    scenario: &Scenario,
+    plans: &[Option<VehicleAvoidance>],
+    options: &SvgOptions,
+) -> Camera {
     let size = options.size_px.map(|v| v.max(1));
     match options.view {
         Some(v) if v.lo.is_finite() && v.hi.is_finite() => {
