@@ -593,26 +593,41 @@ impl Figure<'_> {
             .collect()
     }
 
-    /// Both turn circles of each start and goal pose (dashed), and dots at the chosen path's
-    /// segment joins.
+    /// Both turn circles of each start and goal pose (dashed; the flown ones wider), dots at
+    /// the chosen path's segment joins, each candidate's avoidance circles, rotation arrows and
+    /// tangent points, and the chosen path's segment notes.
     fn construction(&self) -> Vec<String> {
         let style = self.stroke(Stroke {
             color: self.theme.construction,
             width_px: 1.0,
             dash_px: Some(CONSTRUCTION_DASH_PX),
         });
+        // The circles the chosen path turns on at either end, wider (as on the canvas).
+        let flown = self.stroke(Stroke {
+            color: self.theme.construction,
+            width_px: 2.5,
+            dash_px: Some(CONSTRUCTION_DASH_PX),
+        });
         let mut out = Vec::new();
-        for v in &self.scenario.vehicles {
-            for (which, pose) in [("start", v.start.to_pose()), ("goal", v.goal.to_pose())] {
+        for (v, plan) in self.scenario.vehicles.iter().zip(self.plans) {
+            let chosen = plan.as_ref().and_then(|p| p.chosen_path());
+            let ends = chosen.map(|p| (p.segments().first(), p.segments().last()));
+            for (which, pose, end) in [
+                ("start", v.start.to_pose(), ends.and_then(|e| e.0)),
+                ("goal", v.goal.to_pose(), ends.and_then(|e| e.1)),
+            ] {
                 for turn in [Turn::Left, Turn::Right] {
                     let c = TurnCircle::of_pose(&pose, v.turn_radius, turn);
+                    let used = matches!(end, Some(Segment::Arc(a)) if a.turn == turn);
                     let attrs = format!(
                         " class=\"turn-circle\" data-vehicle=\"{}\" data-pose=\"{which}\" \
-                         data-turn=\"{}\"",
+                         data-turn=\"{}\"{}",
                         escape(&v.id),
-                        turn.letter()
+                        turn.letter(),
+                        if used { " data-flown=\"true\"" } else { "" }
                     );
-                    out.extend(self.circle(c.center, c.radius, &attrs, &style));
+                    let style = if used { &flown } else { &style };
+                    out.extend(self.circle(c.center, c.radius, &attrs, style));
                 }
             }
         }
@@ -622,6 +637,109 @@ impl Figure<'_> {
                 let attrs = format!(" class=\"join\" data-vehicle=\"{}\"", escape(&v.id));
                 out.extend(self.circle(seg.start(), 3.0 * self.metres_per_px, &attrs, &dot));
             }
+            out.extend(self.avoidance(v, plan));
+            out.extend(self.notes(plan));
+        }
+        out
+    }
+
+    /// As on the canvas: each candidate's avoidance circles (the arcs between its first and
+    /// last segment, as whole circles), an arrowhead on each such arc for the sense of rotation,
+    /// and its tangent points.
+    fn avoidance(&self, v: &Vehicle, plan: &VehicleAvoidance) -> Vec<String> {
+        let thin = Stroke {
+            color: self.theme.construction,
+            width_px: 1.0,
+            dash_px: Some(CONSTRUCTION_DASH_PX),
+        };
+        let solid = self.stroke(Stroke {
+            dash_px: None,
+            width_px: 2.5,
+            ..thin
+        });
+        let dashed = self.stroke(thin);
+        let dot = paint("fill", self.theme.construction);
+        let mut out = Vec::new();
+        for c in &plan.candidates {
+            let attrs = |class: &str| {
+                format!(
+                    " class=\"{class}\" data-vehicle=\"{}\" data-side=\"{}\"",
+                    escape(&v.id),
+                    c.side.name()
+                )
+            };
+            let segs = c.path.segments();
+            for (k, seg) in segs.iter().enumerate() {
+                out.extend(self.circle(
+                    seg.start(),
+                    3.0 * self.metres_per_px,
+                    &attrs("tangent-point"),
+                    &dot,
+                ));
+                let Segment::Arc(a) = seg else { continue };
+                if k == 0 || k + 1 == segs.len() {
+                    continue;
+                }
+                out.extend(self.circle(a.center, a.radius, &attrs("avoidance"), &dashed));
+                let mid = a.pose_at(a.length() / 2.0);
+                let back = -mid.direction() * 8.0 * self.metres_per_px;
+                // The barbs ±0.45 rad from `back`, as the canvas draws them.
+                let (cos, sin) = (0.900_447_102_352_677, 0.434_965_534_111_230_2);
+                let barb = |sin: f64| {
+                    mid.position
+                        + DVec2::new(back.x * cos - back.y * sin, back.x * sin + back.y * cos)
+                };
+                if let (Some(p), Some(q), Some(t)) =
+                    (point(barb(sin)), point(barb(-sin)), point(mid.position))
+                {
+                    out.push(format!(
+                        "<path{} d=\"M {p} L {t} L {q}\"{solid}/>",
+                        attrs("rotation")
+                    ));
+                }
+            }
+        }
+        out
+    }
+
+    /// The chosen path's segments, each its letter and length beside its middle, where it is
+    /// long enough in the figure (as the canvas notes them): upright text, so each is placed
+    /// with its own transform out of the world's flipped one.
+    fn notes(&self, plan: &VehicleAvoidance) -> Vec<String> {
+        let Some(path) = plan.chosen_path() else {
+            return Vec::new();
+        };
+        let ink = paint("fill", self.theme.chosen_direct);
+        let size = number(11.0 * self.metres_per_px).unwrap_or_else(|| "1".into());
+        let mut out = Vec::new();
+        for seg in path.segments() {
+            let len = seg.length();
+            if len < crate::scene::NOTE_MIN_SEGMENT_PX * self.metres_per_px {
+                continue;
+            }
+            let (mid, side) = match seg {
+                Segment::Arc(a) => {
+                    let p = a.pose_at(len / 2.0).position;
+                    (p, (p - a.center).normalize_or_zero())
+                }
+                Segment::Line(l) => (
+                    (l.start + l.end) / 2.0,
+                    (l.end - l.start).normalize_or_zero().perp(),
+                ),
+            };
+            let offset =
+                crate::scene::NOTE_OFFSET_PX + crate::scene::NOTE_HALF_WIDTH_PX * side.x.abs();
+            let Some(at) = point(mid + side * offset * self.metres_per_px) else {
+                continue;
+            };
+            out.push(format!(
+                "<text class=\"note\" transform=\"translate({}) scale(1 -1)\" font-size=\"{size}\" \
+                 font-family=\"system-ui, sans-serif\" text-anchor=\"middle\" \
+                 dominant-baseline=\"central\"{ink}>{} {:.1} m</text>",
+                at,
+                seg.letter(),
+                len
+            ));
         }
         out
     }

@@ -770,6 +770,88 @@ fn the_construction_shows_both_turn_circles_of_start_and_goal() {
 }
 
 #[test]
+fn the_construction_shows_avoidance_circles_rotation_tangent_points_and_notes() {
+    let s = example();
+    let text = figure(
+        &s,
+        &SvgOptions {
+            show_construction: true,
+            ..SvgOptions::default()
+        },
+    );
+    let doc = parse(&text);
+    let plan = plans(&s)[0].clone().unwrap();
+    let class = |c: &str| -> Vec<Node> {
+        doc.descendants()
+            .filter(|n| n.attribute("class") == Some(c))
+            .collect()
+    };
+    // Two of the four turn circles are flown by the chosen path.
+    let flown = class("turn-circle")
+        .into_iter()
+        .filter(|n| n.attribute("data-flown") == Some("true"))
+        .count();
+    assert_eq!(flown, 2);
+    // Each candidate's arcs between its ends are avoidance circles, exactly the arcs' circles.
+    for c in &plan.candidates {
+        let segs = c.path.segments();
+        let arcs: Vec<_> = segs[1..segs.len() - 1]
+            .iter()
+            .filter_map(|seg| match seg {
+                Segment::Arc(a) => Some(*a),
+                Segment::Line(_) => None,
+            })
+            .collect();
+        let side = c.side.name();
+        let circles: Vec<Node> = class("avoidance")
+            .into_iter()
+            .filter(|n| n.attribute("data-side") == Some(side))
+            .collect();
+        assert_eq!(circles.len(), arcs.len(), "{side}");
+        for (n, a) in circles.iter().zip(&arcs) {
+            assert!(near(DVec2::new(num(*n, "cx"), num(*n, "cy")), a.center));
+            assert!((num(*n, "r") - a.radius).abs() <= TOL);
+            assert_eq!(layer_of(*n), Some("construction"));
+        }
+        let arrows = class("rotation")
+            .into_iter()
+            .filter(|n| n.attribute("data-side") == Some(side))
+            .count();
+        assert_eq!(arrows, arcs.len());
+        let points = class("tangent-point")
+            .into_iter()
+            .filter(|n| n.attribute("data-side") == Some(side))
+            .count();
+        assert_eq!(points, segs.len());
+    }
+    // Notes: letter and length of the chosen path's segments, as the canvas notes them.
+    let chosen = plan.chosen_path().unwrap();
+    let notes = class("note");
+    assert!(!notes.is_empty() && notes.len() <= chosen.segments().len());
+    for n in notes {
+        let text = n.text().unwrap();
+        let (letter, rest) = text.split_once(' ').unwrap();
+        let length: f64 = rest.trim_end_matches(" m").parse().unwrap();
+        assert!(
+            chosen
+                .segments()
+                .iter()
+                .any(|seg| seg.letter().to_string() == letter
+                    && (seg.length() - length).abs() <= 0.05)
+        );
+        assert!(
+            n.attribute("transform").unwrap().ends_with("scale(1 -1)"),
+            "upright"
+        );
+    }
+    // Without the construction, none of it.
+    let plain = figure(&s, &SvgOptions::default());
+    for c in ["avoidance", "rotation", "tangent-point", "note"] {
+        assert!(!plain.contains(&format!("class=\"{c}\"")), "{c}");
+    }
+}
+
+#[test]
 fn the_figure_uses_the_themes_colours_and_widths() {
     let s = example();
     let options = SvgOptions::default();
