@@ -495,7 +495,8 @@ export function attach(app) {
     } else if ((key === 'Delete' || key === 'Backspace') && app.hasSelection()) {
       attempt(() => app.deleteSelected());
     } else if (key === 'Escape') {
-      if (!app.hasSelection() && explain.close()) return e.preventDefault();
+      // In Explain's box, Escape leaves Explain; on the canvas it lets Tab move on.
+      if (e.target instanceof Element && e.target.closest('#explain') && explain.close()) return e.preventDefault();
       app.clearSelection();
       tabLeaves = true;
     } else if (key === ' ' && !(e.target instanceof HTMLButtonElement)) {

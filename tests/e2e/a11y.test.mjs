@@ -4,22 +4,30 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { open, firstFrame } from './support.mjs';
 
-test('every control is labelled and reachable with Tab', async () => {
-  const { page, context } = await open();
-  await firstFrame(page);
+/** A scene in time with Explain open: the timeline, "In time" and Explain controls show. */
+async function everythingShown(page) {
+  await page.selectOption('#preset', 'crossing');
+  await page.click('#load-preset');
+  await page.locator('#approaches button').first().waitFor({ state: 'visible', timeout: 30_000 });
+  await page.click('#explain-open');
+  await page.locator('#explain').waitFor({ state: 'visible' });
+  await page.evaluate(() => window.scrollTo(0, 0));
+}
+
+async function assertControlsReachable(page, least) {
   const controls = await page.evaluate(() =>
     [...document.querySelectorAll('button, input, select, canvas#view')].map((el) => {
       const label = el.labels?.[0]?.textContent?.trim() || el.getAttribute('aria-label') || el.textContent.trim() || el.title;
       return { id: el.id || el.tagName, name: label, hidden: el.offsetParent === null && el.type !== 'file', disabled: el.disabled || Boolean(el.closest('fieldset:disabled')) };
     }),
   );
-  assert.ok(controls.length >= 15, `${controls.length} controls`);
+  assert.ok(controls.length >= least, `${controls.length} controls`);
   for (const c of controls) assert.ok(c.name, `${c.id} has no accessible name`);
   // Tab from the top reaches every visible, enabled control.
   const wanted = new Set(controls.filter((c) => !c.hidden && !c.disabled).map((c) => c.id));
   const reached = new Set();
   await page.evaluate(() => document.activeElement?.blur());
-  for (let i = 0; i < 80 && reached.size < wanted.size; i += 1) {
+  for (let i = 0; i < 150 && [...wanted].some((id) => !reached.has(id)); i += 1) {
     await page.keyboard.press('Tab');
     const id = await page.evaluate(() => document.activeElement?.id || document.activeElement?.tagName);
     reached.add(id);
@@ -28,12 +36,27 @@ test('every control is labelled and reachable with Tab', async () => {
   }
   const missed = [...wanted].filter((id) => !reached.has(id));
   assert.deepEqual(missed, [], `not reached by Tab: ${missed}`);
+}
+
+test('every control is labelled and reachable with Tab', async () => {
+  const { page, context } = await open();
+  await firstFrame(page);
+  await assertControlsReachable(page, 15);
   await context.close();
 });
 
-test('page text has at least 4.5:1 contrast', async () => {
+test('with a timeline and Explain open too, every control is labelled and reachable', async () => {
   const { page, context } = await open();
   await firstFrame(page);
+  await everythingShown(page);
+  await assertControlsReachable(page, 25);
+  await context.close();
+});
+
+for (const [what, prepare] of [['', async () => {}], [' (timeline and Explain shown)', everythingShown]]) test(`page text has at least 4.5:1 contrast${what}`, async () => {
+  const { page, context } = await open();
+  await firstFrame(page);
+  await prepare(page);
   const worst = await page.evaluate(() => {
     const rgb = (c) => c.match(/[\d.]+/g).map(Number);
     const lum = ([r, g, b]) => {

@@ -87,7 +87,8 @@ test('Explain steps through the construction, each step drawing what it says, an
   const again = await canvasPixels(page);
   assert.ok(Buffer.compare(first.data, again.data) === 0, 'the first step looks exactly as before');
 
-  // Escape leaves Explain: the layers as they were.
+  // Escape in Explain's box leaves it: the layers as they were.
+  await page.locator('#explain-next').focus();
   await page.keyboard.press('Escape');
   state = await nextFrame(page);
   assert.ok(await page.locator('#explain').isHidden());
