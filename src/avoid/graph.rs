@@ -440,7 +440,10 @@ impl Scratch {
             if i == from.obstacle {
                 continue;
             }
-            for turn in [Turn::Right, Turn::Left] {
+            // Not `for turn in [Right, Left]`: the size-optimised wasm calls the array
+            // iterator's `next` out of line, twice per tangent.
+            for k in 0..2u8 {
+                let turn = if k == 0 { Turn::Right } else { Turn::Left };
                 work += 1;
                 let circle = super::single::avoidance_circle(
                     &q.obstacles.circles()[i as usize],

@@ -120,15 +120,18 @@ impl Grid {
         }
     }
 
-    /// The cell column of x, clamped to the grid.
+    /// The cell column of x, clamped to the grid. The float-to-int cast saturates (negative
+    /// and NaN give 0), which clamps below without `f64::max`: in the wasm that is a call to
+    /// `fmax` on every cell step of a segment walk.
     #[inline]
     fn col(&self, x: f64) -> usize {
-        (((x - self.origin.x) * self.inv).floor().max(0.0) as usize).min(self.nx - 1)
+        (((x - self.origin.x) * self.inv).floor() as usize).min(self.nx - 1)
     }
 
+    /// The cell row of y, clamped to the grid (as [`Grid::col`]).
     #[inline]
     fn row(&self, y: f64) -> usize {
-        (((y - self.origin.y) * self.inv).floor().max(0.0) as usize).min(self.ny - 1)
+        (((y - self.origin.y) * self.inv).floor() as usize).min(self.ny - 1)
     }
 
     /// The cells (x0, y0, x1, y1), inclusive, that the box lo..hi overlaps (clamped).
@@ -191,27 +194,13 @@ impl Grid {
         // Clip a→b to the grid's box (Liang–Barsky).
         let far = self.origin + DVec2::new(self.nx as f64, self.ny as f64) * self.cell;
         let d = b - a;
-        let (mut t0, mut t1) = (0.0f64, 1.0f64);
-        for (p, q) in [
-            (-d.x, a.x - self.origin.x),
-            (d.x, far.x - a.x),
-            (-d.y, a.y - self.origin.y),
-            (d.y, far.y - a.y),
-        ] {
-            if p == 0.0 {
-                if q < 0.0 {
-                    return false;
-                }
-            } else {
-                let r = q / p;
-                if p < 0.0 {
-                    t0 = t0.max(r);
-                } else {
-                    t1 = t1.min(r);
-                }
-            }
-        }
-        if !(t0 <= t1) {
+        let mut t = (0.0f64, 1.0f64);
+        let inside = clip(-d.x, a.x - self.origin.x, &mut t)
+            && clip(d.x, far.x - a.x, &mut t)
+            && clip(-d.y, a.y - self.origin.y, &mut t)
+            && clip(d.y, far.y - a.y, &mut t);
+        let (t0, t1) = t;
+        if !(inside && t0 <= t1) {
             return false;
         }
         let p0 = a + d * t0;
@@ -259,4 +248,24 @@ impl Grid {
         }
         false
     }
+}
+
+/// One boundary of the Liang–Barsky clip: narrows the parameter range `t` of the segment
+/// a + t·d to the side q − t·p ≥ 0 of a grid edge; false when the segment is wholly outside a
+/// boundary it runs parallel to. Plain comparisons rather than `f64::max`/`min`, which the
+/// wasm calls out of line (`fmax`/`fmin`); like them, a NaN bound leaves `t` as it is.
+#[inline]
+fn clip(p: f64, q: f64, t: &mut (f64, f64)) -> bool {
+    if p == 0.0 {
+        return !(q < 0.0);
+    }
+    let r = q / p;
+    if p < 0.0 {
+        if r > t.0 {
+            t.0 = r;
+        }
+    } else if r < t.1 {
+        t.1 = r;
+    }
+    true
 }
