@@ -139,6 +139,131 @@ struct Edge {
     tail: f64,
 }
 
+/// The most obstacles changed between two static searches for [`Memo`] to replay the first
+/// one's tries (a drag moves one).
+const MEMO_MAX_CHANGED: usize = 4;
+
+/// What blocked the tangents tried from each node in the latest static search over every
+/// obstacle, kept for the next one: the web app replans on every pointer move, and a drag
+/// changes one circle, while most tangents are blocked, each by a circle that stays. In a
+/// search of the same query (ρ, tolerance, start, goal and obstacle count, bit for bit), a
+/// tangent between two unchanged circles that an unchanged circle blocked is blocked again
+/// (it enters that circle, which the grid walk finds): the same answer as trying it afresh,
+/// without the walk. The others are tried afresh, so edges come out as before, in order.
+#[derive(Default)]
+struct Memo {
+    /// ρ, tolerance, start and goal as bits, and the circles: what the recorded tries were
+    /// made with.
+    head: [u64; 8],
+    circles: Vec<Circle>,
+    /// The obstacles changed since the previous search (the first `changes`), when
+    /// [`Memo::replay`].
+    changed: [u32; MEMO_MAX_CHANGED],
+    changes: usize,
+    /// The previous search's tries may be replayed.
+    replay: bool,
+    /// The running search records its tries.
+    recording: bool,
+    /// The previous search's record: each node id's range of tries at entries 2·id and
+    /// 2·id + 1 (NONE: not built), then each try's blocker ([`NONE`]: none).
+    old: Vec<u32>,
+    /// The running search's.
+    new: Vec<u32>,
+}
+
+/// A circle's centre and radius as bits (a change of sign of a zero is a change).
+fn bits(c: &Circle) -> [u64; 3] {
+    [
+        c.center.x.to_bits(),
+        c.center.y.to_bits(),
+        c.radius.to_bits(),
+    ]
+}
+
+impl Memo {
+    /// Starts a search: what it may replay and whether it records (`cacheable`: a static
+    /// search with every obstacle a target and none a ghost).
+    fn begin(&mut self, q: &Query, cacheable: bool) {
+        std::mem::swap(&mut self.old, &mut self.new);
+        let (s, g) = (q.start, q.goal);
+        let head = [
+            q.rho.to_bits(),
+            q.tol.to_bits(),
+            s.position.x.to_bits(),
+            s.position.y.to_bits(),
+            s.heading.to_bits(),
+            g.position.x.to_bits(),
+            g.position.y.to_bits(),
+            g.heading.to_bits(),
+        ];
+        let circles = q.obstacles.circles();
+        let mut replay = self.recording && self.head == head && self.circles.len() == circles.len();
+        self.head = head;
+        self.changes = 0;
+        for (i, (was, now)) in self.circles.iter().zip(circles).enumerate() {
+            if replay && bits(was) != bits(now) {
+                replay = self.changes < MEMO_MAX_CHANGED;
+                if replay {
+                    self.changed[self.changes] = i as u32;
+                    self.changes += 1;
+                }
+            }
+        }
+        self.replay = replay;
+        self.circles.clear();
+        self.circles.extend_from_slice(circles);
+        self.recording = cacheable;
+        self.new.clear();
+        if cacheable {
+            self.new.resize(2 * (2 * circles.len() + 4), NONE);
+        }
+    }
+
+    /// Indices in `old` of the previous search's tries from node `id` (of obstacle
+    /// `obstacle`), if they may be replayed.
+    fn recorded(&self, id: u32, obstacle: u32) -> std::ops::Range<usize> {
+        let k = 2 * id as usize;
+        match self.old.get(k..k + 2) {
+            Some(&[a, b]) if self.replay && a != NONE && !self.has_changed(obstacle) => {
+                a as usize..b as usize
+            }
+            _ => 0..0,
+        }
+    }
+
+    /// Whether a replayed try to obstacle `to` that `blocker` blocked is still blocked.
+    fn stands(&self, blocker: u32, to: u32) -> bool {
+        blocker != NONE && !self.has_changed(blocker) && !self.has_changed(to)
+    }
+
+    /// Whether obstacle `i` changed since the previous search (a plain loop: the few entries do
+    /// not need `<[u32]>::contains`'s chunked search, 1 KB of wasm).
+    fn has_changed(&self, i: u32) -> bool {
+        self.changed[..self.changes].iter().any(|&m| m == i)
+    }
+
+    /// Records the blocker of a try of the running search.
+    fn record(&mut self, blocker: u32) {
+        if self.recording {
+            self.new.push(blocker);
+        }
+    }
+
+    /// The index the next recorded try gets.
+    fn next(&self) -> u32 {
+        self.new.len() as u32
+    }
+
+    /// Closes the tries of node `id`, recorded from index `first` on.
+    fn close(&mut self, id: u32, first: u32) {
+        if self.recording {
+            let k = 2 * id as usize;
+            self.new[k] = first;
+            self.new[k + 1] = self.next();
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug)]
 struct Label {
     node: u32,
@@ -178,7 +303,7 @@ impl Ord for Item {
 }
 
 /// The circles that blocked the latest tangents from one circle, latest first (NONE: empty):
-/// the first ones [`Scratch::line_free`] tries.
+/// the first ones [`Scratch::line_blocker`] tries.
 #[derive(Clone, Copy)]
 struct Recent([u32; RECENT]);
 
@@ -252,6 +377,8 @@ pub struct Scratch {
     ids: Vec<u32>,
     /// The safety circles shrunk by the query's tolerance, for the tangent tests.
     shrunk: Vec<Shrunk>,
+    /// The previous search's tangent tries, for the next replan.
+    memo: Memo,
 }
 
 /// A safety circle shrunk by the tolerance, as the tangent test wants it: centre and squared
@@ -373,28 +500,32 @@ impl Scratch {
     }
 
     /// Whether tangent a→b stays out of every safety circle (shrunk by the tolerance:
-    /// `shrunk`) but the two it joins (`skip`). Tries the circles that blocked this node's
-    /// latest tangents first (`recent`): most tangents are blocked, mostly by the same few
-    /// neighbours of the circle they leave, and one test is far cheaper than setting up the grid
-    /// walk. A circle that blocks is on the walk too, so the answer is the walk's; a new blocker
-    /// goes to the front.
-    fn line_free(
+    /// `shrunk`) but the two it joins (`skip`): [`NONE`] if so, else a circle it enters. Tries
+    /// the circles that blocked this node's latest tangents first (`recent`): most tangents are
+    /// blocked, mostly by the same few neighbours of the circle they leave, and one test is far
+    /// cheaper than setting up the grid walk. A circle that blocks is on the walk too, so the
+    /// answer is the walk's; a new blocker goes to the front.
+    fn line_blocker(
         q: &Query,
         shrunk: &[Shrunk],
         a: DVec2,
         b: DVec2,
         skip: [u32; 2],
         recent: &mut Recent,
-    ) -> bool {
+    ) -> u32 {
         let d = b - a;
         let len2 = d.length_squared();
         if !(len2 > 0.0) {
-            return true;
-        }
-        if recent.any(|i| i != skip[1] && Self::enters(a, d, len2, &shrunk[i as usize])) {
-            return false;
+            return NONE;
         }
         let mut blocker = NONE;
+        if recent.any(|i| {
+            blocker = i;
+            i != skip[1] && Self::enters(a, d, len2, &shrunk[i as usize])
+        }) {
+            return blocker;
+        }
+        blocker = NONE;
         q.obstacles.grid().any_on_segment(a, b, |i| {
             if i == skip[0] || i == skip[1] || (i as usize) >= q.ghosts_from {
                 return false;
@@ -405,15 +536,42 @@ impl Scratch {
             }
             hit
         });
-        if blocker == NONE {
-            return true;
+        if blocker != NONE {
+            recent.push(blocker);
         }
-        recent.push(blocker);
-        false
+        blocker
+    }
+
+    /// Tries the tangent from `from` to obstacle `i` flown `turn`: the circle that blocks it,
+    /// or [`NONE`] (then it is pushed to `edges`, if it exists).
+    fn try_tangent(
+        q: &Query,
+        shrunk: &[Shrunk],
+        from: &Node,
+        (i, turn): (u32, Turn),
+        recent: &mut Recent,
+        edges: &mut Vec<Edge>,
+    ) -> u32 {
+        let circle = single::avoidance_circle(&q.obstacles.circles()[i as usize], q.rho, turn);
+        let Some(t) = single::leg(&from.circle, &circle) else {
+            return NONE;
+        };
+        let blocker = Self::line_blocker(q, shrunk, t.start, t.end, [from.obstacle, i], recent);
+        if blocker == NONE {
+            edges.push(Edge {
+                to: Self::obstacle_node(i as usize, turn),
+                leave: from.circle.circle().angle_of(t.start),
+                start: t.start,
+                end: t.end,
+                length: t.length,
+                tail: f64::NAN,
+            });
+        }
+        blocker
     }
 
     /// Builds the out-edges of node record `k` (node id `id`); returns the work done.
-    fn build_edges(&mut self, q: &Query, k: usize) -> usize {
+    fn build_edges(&mut self, q: &Query, k: usize, id: u32) -> usize {
         let n = q.obstacles.len();
         let from = self.nodes[k];
         let mut work = 0;
@@ -436,6 +594,8 @@ impl Scratch {
         let e0 = self.edges.len() as u32;
         let mut recent = Recent::default();
         let targets = std::mem::take(&mut self.ids);
+        let mut old = self.memo.recorded(id, from.obstacle);
+        let first = self.memo.next();
         for &i in &targets {
             if i == from.obstacle {
                 continue;
@@ -445,34 +605,17 @@ impl Scratch {
             for k in 0..2u8 {
                 let turn = if k == 0 { Turn::Right } else { Turn::Left };
                 work += 1;
-                let circle = super::single::avoidance_circle(
-                    &q.obstacles.circles()[i as usize],
-                    q.rho,
-                    turn,
-                );
-                let Some(t) = single::leg(&from.circle, &circle) else {
-                    continue;
+                let was = old.next().map_or(NONE, |r| self.memo.old[r]);
+                let blocker = if self.memo.stands(was, i) {
+                    was
+                } else {
+                    let (shrunk, edges) = (&self.shrunk, &mut self.edges);
+                    Self::try_tangent(q, shrunk, &from, (i, turn), &mut recent, edges)
                 };
-                if !Self::line_free(
-                    q,
-                    &self.shrunk,
-                    t.start,
-                    t.end,
-                    [from.obstacle, i],
-                    &mut recent,
-                ) {
-                    continue;
-                }
-                self.edges.push(Edge {
-                    to: Self::obstacle_node(i as usize, turn),
-                    leave: from.circle.circle().angle_of(t.start),
-                    start: t.start,
-                    end: t.end,
-                    length: t.length,
-                    tail: f64::NAN,
-                });
+                self.memo.record(blocker);
             }
         }
+        self.memo.close(id, first);
         self.ids = targets;
         let goal_angle_of = |c: &TurnCircle| c.angle_for_heading(q.goal.heading);
         for g in 0..2u32 {
@@ -483,14 +626,15 @@ impl Scratch {
             let Some(t) = single::leg(&from.circle, &goal_node.circle) else {
                 continue;
             };
-            if !Self::line_free(
+            if Self::line_blocker(
                 q,
                 &self.shrunk,
                 t.start,
                 t.end,
                 [from.obstacle, NONE],
                 &mut recent,
-            ) {
+            ) != NONE
+            {
                 continue;
             }
             let entry = goal_node.circle.circle().angle_of(t.end);
@@ -659,12 +803,15 @@ impl Scratch {
         self.settled.clear();
         self.nodes.clear();
         self.ranges.clear();
-        self.edges.clear();
         self.slot.clear();
         self.slot.resize(2 * n + 4, NONE);
         self.shrunk.clear();
         let shrunk = q.obstacles.circles().iter().map(|c| Shrunk::new(c, q.tol));
         self.shrunk.extend(shrunk);
+        let all_targets = q.full || n <= FULL_GRAPH_MAX;
+        let cacheable = !TIMED && q.ghosts_from == n && all_targets;
+        self.edges.clear();
+        self.memo.begin(q, cacheable);
         let goal = q.goal.position;
         for s in 0..2u32 {
             let id = 2 * n as u32 + s;
@@ -743,7 +890,7 @@ impl Scratch {
             }
             let k = self.node(q, l.node);
             if !self.nodes[k].built {
-                work += self.build_edges(q, k);
+                work += self.build_edges(q, k, l.node);
             }
             let node = self.nodes[k];
             if node.dead {
