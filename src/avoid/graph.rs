@@ -238,6 +238,7 @@ impl Memo {
 
     /// Whether obstacle `i` changed since the previous search (a plain loop: the few entries do
     /// not need `<[u32]>::contains`'s chunked search, 1 KB of wasm).
+    #[allow(clippy::manual_contains)]
     fn has_changed(&self, i: u32) -> bool {
         self.changed[..self.changes].iter().any(|&m| m == i)
     }
