@@ -97,9 +97,10 @@ test('Explain steps through the construction, each step drawing what it says, an
   await context.close();
 });
 
-test('Export PNG writes the view at 2×, with the labels', async () => {
-  const { page, context } = await open({});
+for (const [backend, init] of [['WebGPU', undefined], ['WebGL2', () => delete Navigator.prototype.gpu]]) test(`Export PNG writes the view at 2×, with the labels (${backend})`, async () => {
+  const { page, context } = await open({ init });
   let state = await firstFrame(page);
+  assert.equal(state.backend, backend);
   await page.check('#show-construction');
   state = await nextFrame(page);
   assert.ok(state.notes.length > 0, 'construction notes are shown');
