@@ -11,9 +11,10 @@
 //! Run: `CARGO_BUILD_JOBS=1 cargo bench --bench dynamic`. After criterion's report it prints
 //! the time per replan (all vehicles of one scene) and the ratio to the static plan.
 //!
-//! Figures (dev container, 2 shared cores, release profile): 10 moving / 4 UAVs 0.198 ms per
-//! replan in time vs 0.058 ms static (3.4×); 100 moving / 10 UAVs 13.0 ms vs 3.9 ms (3.3×);
-//! every UAV planned, no residual conflicts.
+//! Figures (dev container, 2 shared cores, release profile, busy_traffic seeds 1–8): 10 moving
+//! / 4 UAVs 0.083 ms per replan in time vs 0.059 ms static (1.4×); 100 moving / 10 UAVs 6.7 ms
+//! vs 2.3 ms (2.9×); every UAV planned, no residual conflicts. In the browser (extras wasm,
+//! opt-level "z", scenario JSON in and out): p50 0.7–0.9 ms and 18–26 ms.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
