@@ -554,7 +554,7 @@ impl Scratch {
         edges: &mut Vec<Edge>,
     ) -> u32 {
         let circle = single::avoidance_circle(&q.obstacles.circles()[i as usize], q.rho, turn);
-        let Some(t) = single::leg(&from.circle, &circle) else {
+        let Some(t) = crate::geom::leg(&from.circle, &circle) else {
             return NONE;
         };
         let blocker = Self::line_blocker(q, shrunk, t.start, t.end, [from.obstacle, i], recent);
@@ -624,7 +624,7 @@ impl Scratch {
             let id = 2 * n as u32 + 2 + g;
             let gk = self.node(q, id);
             let goal_node = self.nodes[gk];
-            let Some(t) = single::leg(&from.circle, &goal_node.circle) else {
+            let Some(t) = crate::geom::leg(&from.circle, &goal_node.circle) else {
                 continue;
             };
             if Self::line_blocker(

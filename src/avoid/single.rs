@@ -12,7 +12,7 @@
 use glam::DVec2;
 
 use crate::dubins;
-use crate::geom::{angle, Circle, Pose, Turn, TurnCircle};
+use crate::geom::{angle, leg, Circle, Pose, Turn, TurnCircle};
 use crate::path::{Arc, Line, Path, Segment};
 
 /// The arc flown on `c` from point `a` to point `b` (both on the circle).
@@ -58,40 +58,6 @@ pub fn chain(start: Pose, goal: Pose, circles: &[TurnCircle]) -> Option<Path> {
         }
     }
     Some(Path::new(start, segments))
-}
-
-/// [`crate::geom::tangent`]'s existence tolerance (its `TOUCH_EPS`, private to `geom`).
-const TOUCH_EPS: f64 = 1e-12;
-
-/// A tangent without its heading: where it leaves and reaches the circles, and its length.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Leg {
-    pub(crate) start: DVec2,
-    pub(crate) end: DVec2,
-    pub(crate) length: f64,
-}
-
-/// [`crate::geom::tangent`] without the heading, which neither [`chain`] nor the graph search
-/// uses: its atan2 (a call neither the native nor the wasm build removes) was a fifth of a
-/// plan's instructions on the busy sky. The same arithmetic, so the same bits (a unit test
-/// compares the two).
-pub(crate) fn leg(from: &TurnCircle, to: &TurnCircle) -> Option<Leg> {
-    let d_vec = to.center - from.center;
-    let d = d_vec.length();
-    let k = to.signed_radius() - from.signed_radius();
-    let l2 = (d - k) * (d + k);
-    let scale = d + k.abs();
-    if scale.is_nan() || scale <= 0.0 || l2 < -TOUCH_EPS * scale * scale {
-        return None;
-    }
-    let l = if l2 > 0.0 { l2.sqrt() } else { 0.0 };
-    let dir = DVec2::new(l * d_vec.x + k * d_vec.y, l * d_vec.y - k * d_vec.x);
-    let n = (dir / dir.length()).perp();
-    Some(Leg {
-        start: from.center - from.signed_radius() * n,
-        end: to.center - to.signed_radius() * n,
-        length: l,
-    })
 }
 
 /// The avoidance circle of a safety circle for turn radius `rho`: the safety circle itself, or
@@ -193,65 +159,4 @@ pub fn waypoint(
         .copied()
         .collect();
     Some(Path::new(start, segments))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::geom::tangent;
-
-    /// `leg` is `tangent` less the heading, to the bit: random circle pairs of both turns,
-    /// including touching, nested, equal and concentric ones.
-    #[test]
-    fn leg_matches_tangent() {
-        let mut seed = 0x5EED_u64;
-        let mut next = || {
-            seed = seed
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            ((seed >> 11) as f64 / (1u64 << 53) as f64) * 200.0 - 100.0
-        };
-        let mut pairs = Vec::new();
-        for _ in 0..20_000 {
-            let a = DVec2::new(next(), next());
-            let b = DVec2::new(next(), next()).round() * 0.25;
-            let (ra, rb) = (next().abs() + 1e-3, next().abs() + 1e-3);
-            pairs.push((a, ra, b, rb));
-            // Touching from outside and inside, equal, concentric.
-            let d = (b - a).length();
-            pairs.push((a, ra, b, (d - ra).abs()));
-            pairs.push((a, ra, b, d + ra));
-            pairs.push((a, ra, a, ra));
-            pairs.push((a, ra, a, rb));
-        }
-        for (a, ra, b, rb) in pairs {
-            for (ta, tb) in [
-                (Turn::Left, Turn::Left),
-                (Turn::Left, Turn::Right),
-                (Turn::Right, Turn::Left),
-                (Turn::Right, Turn::Right),
-            ] {
-                let (from, to) = (TurnCircle::new(a, ra, ta), TurnCircle::new(b, rb, tb));
-                let want = tangent(&from, &to).map(|t| Leg {
-                    start: t.start,
-                    end: t.end,
-                    length: t.length,
-                });
-                let got = leg(&from, &to);
-                assert_eq!(
-                    got.map(|l| (
-                        l.start.to_array().map(f64::to_bits),
-                        l.end.to_array().map(f64::to_bits),
-                        l.length.to_bits()
-                    )),
-                    want.map(|l| (
-                        l.start.to_array().map(f64::to_bits),
-                        l.end.to_array().map(f64::to_bits),
-                        l.length.to_bits()
-                    )),
-                    "{from:?} -> {to:?}"
-                );
-            }
-        }
-    }
 }

@@ -11,4 +11,4 @@ mod tangent;
 
 pub use circle::{Circle, Turn, TurnCircle};
 pub use pose::Pose;
-pub use tangent::{tangent, Tangent};
+pub use tangent::{leg, tangent, Leg, Tangent};
