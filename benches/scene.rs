@@ -40,11 +40,7 @@ fn scenario(n: usize) -> Scenario {
 /// The scenario of `n` obstacles and its plan.
 fn planned(n: usize) -> (Scenario, Vec<Option<VehicleAvoidance>>) {
     let s = scenario(n);
-    let obstacles = veer::plan::static_obstacles(&s).expect("valid obstacles");
-    let plans = veer::plan::static_plans(&s, &obstacles)
-        .into_iter()
-        .map(Result::ok)
-        .collect();
+    let plans = veer::plan::drawn_plans(&s).expect("valid obstacles");
     (s, plans)
 }
 

@@ -265,6 +265,16 @@ pub fn static_plans(
         .collect()
 }
 
+/// Every vehicle of `scenario` planned at time 0 as the page and the figures draw it
+/// ([`static_obstacles`], [`static_plans`]): `None` where planning failed outright.
+pub fn drawn_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>, ScenarioError> {
+    let obstacles = static_obstacles(scenario)?;
+    Ok(static_plans(scenario, &obstacles)
+        .into_iter()
+        .map(Result::ok)
+        .collect())
+}
+
 /// Validates `scenario` and plans every vehicle in order ([`crate::fleet`]): a vehicle with a
 /// `speed` in time round static and moving obstacles and the vehicles before it; one without
 /// round the obstacles at their positions at time 0. A vehicle that cannot be planned (start

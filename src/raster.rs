@@ -4,7 +4,6 @@
 //! `png` crate. Text (grid labels) is the page's, not the renderer's: for a labelled figure use
 //! the page's Export PNG or `veer svg`.
 
-use crate::avoid::VehicleAvoidance;
 use crate::error::ScenarioError;
 use crate::render::headless::{self, HeadlessError};
 use crate::render::readback::{OffscreenTarget, ReadbackError};
@@ -44,11 +43,7 @@ pub fn png_for(
         return Err(RasterError::Scale(scale));
     }
     scenario.validate()?;
-    let obstacles = crate::plan::static_obstacles(scenario)?;
-    let plans: Vec<Option<VehicleAvoidance>> = crate::plan::static_plans(scenario, &obstacles)
-        .into_iter()
-        .map(Result::ok)
-        .collect();
+    let plans = crate::plan::drawn_plans(scenario)?;
     let [width, height] = options.size_px.map(|v| v.max(1) * scale);
     let gpu = pollster::block_on(headless::open())?;
     let max = gpu.device.limits().max_texture_dimension_2d;

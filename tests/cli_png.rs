@@ -43,11 +43,7 @@ fn draws_the_svg_view_at_the_scale_asked_in_the_theme_colours() {
     assert_eq!((w, h), (600, 400));
     // Where `veer svg` puts the obstacle's centre (its camera), twice as far in pixels.
     let s = Scenario::from_json(&std::fs::read_to_string(SCENARIO).unwrap()).unwrap();
-    let obstacles = veer::plan::static_obstacles(&s).unwrap();
-    let plans: Vec<_> = veer::plan::static_plans(&s, &obstacles)
-        .into_iter()
-        .map(Result::ok)
-        .collect();
+    let plans = veer::plan::drawn_plans(&s).unwrap();
     let options = SvgOptions {
         size_px: [300, 200],
         ..SvgOptions::default()

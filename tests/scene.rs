@@ -13,11 +13,7 @@ const EXAMPLE: &str = include_str!("fixtures/scenario.json");
 
 /// Each vehicle's static plan, as the page draws them.
 fn plans(s: &Scenario) -> Vec<Option<VehicleAvoidance>> {
-    let obstacles = veer::plan::static_obstacles(s).expect("valid obstacles");
-    veer::plan::static_plans(s, &obstacles)
-        .into_iter()
-        .map(Result::ok)
-        .collect()
+    veer::plan::drawn_plans(s).expect("valid obstacles")
 }
 
 fn built(s: &Scenario, options: &Options) -> Scene {

@@ -44,11 +44,7 @@ fn cases() -> Vec<(String, Scenario)> {
 
 /// Each vehicle's static plan, as the page draws them.
 fn plans(s: &Scenario) -> Vec<Option<VehicleAvoidance>> {
-    let obstacles = veer::plan::static_obstacles(s).expect("valid obstacles");
-    veer::plan::static_plans(s, &obstacles)
-        .into_iter()
-        .map(Result::ok)
-        .collect()
+    veer::plan::drawn_plans(s).expect("valid obstacles")
 }
 
 fn figure(s: &Scenario, options: &SvgOptions) -> String {
