@@ -29,10 +29,10 @@ use glam::DVec2;
 use crate::avoid::{Chosen, Side, VehicleAvoidance};
 use crate::camera::Camera;
 use crate::error::ScenarioError;
-use crate::geom::{Circle, Turn, TurnCircle};
+use crate::geom::{Circle, Turn};
 use crate::path::{Arc, Path, Segment};
 use crate::scenario::{Scenario, Vehicle};
-use crate::scene::{grid, Layer, RIGHT_DASH_PX, UNSAFE_DASH_PX};
+use crate::scene::{self, grid, Layer, RIGHT_DASH_PX, UNSAFE_DASH_PX};
 use crate::summary;
 use crate::theme::{Srgba, Theme};
 
@@ -115,12 +115,11 @@ impl Default for SvgOptions {
 /// draws the figure: what `veer svg` writes.
 pub fn figure_for(scenario: &Scenario, options: &SvgOptions) -> Result<String, ScenarioError> {
     scenario.validate()?;
-    let obstacles = crate::plan::static_obstacles(scenario)?;
-    let plans: Vec<Option<VehicleAvoidance>> = crate::plan::static_plans(scenario, &obstacles)
-        .into_iter()
-        .map(Result::ok)
-        .collect();
-    Ok(figure(scenario, &plans, options))
+    Ok(figure(
+        scenario,
+        &crate::plan::drawn_plans(scenario)?,
+        options,
+    ))
 }
 
 /// The figure of `scenario` with one plan per vehicle (`None` where planning failed outright,
@@ -611,24 +610,16 @@ impl Figure<'_> {
         let mut out = Vec::new();
         for (v, plan) in self.scenario.vehicles.iter().zip(self.plans) {
             let chosen = plan.as_ref().and_then(|p| p.chosen_path());
-            let ends = chosen.map(|p| (p.segments().first(), p.segments().last()));
-            for (which, pose, end) in [
-                ("start", v.start.to_pose(), ends.and_then(|e| e.0)),
-                ("goal", v.goal.to_pose(), ends.and_then(|e| e.1)),
-            ] {
-                for turn in [Turn::Left, Turn::Right] {
-                    let c = TurnCircle::of_pose(&pose, v.turn_radius, turn);
-                    let used = matches!(end, Some(Segment::Arc(a)) if a.turn == turn);
-                    let attrs = format!(
-                        " class=\"turn-circle\" data-vehicle=\"{}\" data-pose=\"{which}\" \
-                         data-turn=\"{}\"{}",
-                        escape(&v.id),
-                        turn.letter(),
-                        if used { " data-flown=\"true\"" } else { "" }
-                    );
-                    let style = if used { &flown } else { &style };
-                    out.extend(self.circle(c.center, c.radius, &attrs, style));
-                }
+            for (which, c, used) in scene::turn_circles(v, chosen) {
+                let attrs = format!(
+                    " class=\"turn-circle\" data-vehicle=\"{}\" data-pose=\"{which}\" \
+                     data-turn=\"{}\"{}",
+                    escape(&v.id),
+                    c.turn.letter(),
+                    if used { " data-flown=\"true\"" } else { "" }
+                );
+                let style = if used { &flown } else { &style };
+                out.extend(self.circle(c.center, c.radius, &attrs, style));
             }
         }
         let dot = paint("fill", self.theme.construction);
@@ -668,30 +659,18 @@ impl Figure<'_> {
                     c.side.name()
                 )
             };
-            let segs = c.path.segments();
-            for (k, seg) in segs.iter().enumerate() {
+            for seg in c.path.segments() {
                 out.extend(self.circle(
                     seg.start(),
                     3.0 * self.metres_per_px,
                     &attrs("tangent-point"),
                     &dot,
                 ));
-                let Segment::Arc(a) = seg else { continue };
-                if k == 0 || k + 1 == segs.len() {
-                    continue;
-                }
+            }
+            for a in scene::avoidance_arcs(&c.path) {
                 out.extend(self.circle(a.center, a.radius, &attrs("avoidance"), &dashed));
-                let mid = a.pose_at(a.length() / 2.0);
-                let back = -mid.direction() * 8.0 * self.metres_per_px;
-                // The barbs ±0.45 rad from `back`, as the canvas draws them.
-                let (cos, sin) = (0.900_447_102_352_677, 0.434_965_534_111_230_2);
-                let barb = |sin: f64| {
-                    mid.position
-                        + DVec2::new(back.x * cos - back.y * sin, back.x * sin + back.y * cos)
-                };
-                if let (Some(p), Some(q), Some(t)) =
-                    (point(barb(sin)), point(barb(-sin)), point(mid.position))
-                {
+                let (tip, [p, q]) = scene::rotation_arrow(a, self.metres_per_px);
+                if let (Some(p), Some(q), Some(t)) = (point(p), point(q), point(tip)) {
                     out.push(format!(
                         "<path{} d=\"M {p} L {t} L {q}\"{solid}/>",
                         attrs("rotation")
@@ -713,32 +692,17 @@ impl Figure<'_> {
         let size = number(11.0 * self.metres_per_px).unwrap_or_else(|| "1".into());
         let mut out = Vec::new();
         for seg in path.segments() {
-            let len = seg.length();
-            if len < crate::scene::NOTE_MIN_SEGMENT_PX * self.metres_per_px {
+            let Some((at, text)) = scene::segment_note(seg, self.metres_per_px) else {
                 continue;
-            }
-            let (mid, side) = match seg {
-                Segment::Arc(a) => {
-                    let p = a.pose_at(len / 2.0).position;
-                    (p, (p - a.center).normalize_or_zero())
-                }
-                Segment::Line(l) => (
-                    (l.start + l.end) / 2.0,
-                    (l.end - l.start).normalize_or_zero().perp(),
-                ),
             };
-            let offset =
-                crate::scene::NOTE_OFFSET_PX + crate::scene::NOTE_HALF_WIDTH_PX * side.x.abs();
-            let Some(at) = point(mid + side * offset * self.metres_per_px) else {
+            let Some(at) = point(at) else {
                 continue;
             };
             out.push(format!(
-                "<text class=\"note\" transform=\"translate({}) scale(1 -1)\" font-size=\"{size}\" \
+                "<text class=\"note\" transform=\"translate({at}) scale(1 -1)\" font-size=\"{size}\" \
                  font-family=\"system-ui, sans-serif\" text-anchor=\"middle\" \
-                 dominant-baseline=\"central\"{ink}>{} {:.1} m</text>",
-                at,
-                seg.letter(),
-                len
+                 dominant-baseline=\"central\"{ink}>{}</text>",
+                escape(&text)
             ));
         }
         out

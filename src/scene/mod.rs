@@ -10,9 +10,9 @@ use crate::avoid::{Chosen, Side, VehicleAvoidance};
 use crate::camera::Camera;
 use crate::draw::{DiscInstance, FrameData, Glyph, GlyphInstance, StrokeInstance, StrokeShape};
 use crate::edit;
-use crate::geom::{Turn, TurnCircle};
-use crate::path::{Path, Segment};
-use crate::scenario::Scenario;
+use crate::geom::{Pose, Turn, TurnCircle};
+use crate::path::{Arc, Path, Segment};
+use crate::scenario::{Scenario, Vehicle};
 use crate::theme::{Srgba, Theme};
 pub use grid::GridLabel;
 
@@ -258,20 +258,90 @@ fn shows(options: &Options, side: Side) -> bool {
     }
 }
 
-/// An arrowhead at `tip`: two barbs along `back` (pointing away from the tip, its length the
-/// barbs'), turned ±26° from it.
-fn arrow_head(out: &mut Vec<StrokeInstance>, tip: DVec2, back: DVec2, style: Style) {
+/// The ends of an arrowhead's two barbs at `tip`: `back` (pointing away from the tip, its
+/// length the barbs') turned ±0.45 rad (26°).
+pub fn arrow_barbs(tip: DVec2, back: DVec2) -> [DVec2; 2] {
     // cos and sin of 0.45 rad.
     let (cos, sin) = (0.900_447_102_352_677, 0.434_965_534_111_230_2);
-    for sin in [sin, -sin] {
-        let barb = DVec2::new(back.x * cos - back.y * sin, back.x * sin + back.y * cos);
-        out.push(line(tip, tip + barb, style));
-    }
+    let barb =
+        |sin: f64| tip + DVec2::new(back.x * cos - back.y * sin, back.x * sin + back.y * cos);
+    [barb(sin), barb(-sin)]
 }
 
-/// Notes each segment of `path` long enough on screen with its letter and length, beside its
-/// middle: outside an arc (away from its centre), left of a line, clear of the stroke
-/// ([`NOTE_OFFSET_PX`], [`NOTE_HALF_WIDTH_PX`]).
+/// Two strokes from `tip`: an arrowhead ([`arrow_barbs`]).
+fn arrow_head(out: &mut Vec<StrokeInstance>, tip: DVec2, back: DVec2, style: Style) {
+    let [a, b] = arrow_barbs(tip, back);
+    out.push(line(tip, a, style));
+    out.push(line(tip, b, style));
+}
+
+/// The turn circles of a vehicle's start and goal, both ways, each with whether `chosen` flies
+/// it (its first or last segment is an arc on it): what the construction shows, on the canvas
+/// and in the figure. Items: ("start" or "goal", the circle, flown).
+pub fn turn_circles(v: &Vehicle, chosen: Option<&Path>) -> [(&'static str, TurnCircle, bool); 4] {
+    let segs = chosen.map_or(&[][..], Path::segments);
+    let circle = |which, pose: Pose, end: Option<&Segment>, turn| {
+        let flown = matches!(end, Some(Segment::Arc(a)) if a.turn == turn);
+        (
+            which,
+            TurnCircle::of_pose(&pose, v.turn_radius, turn),
+            flown,
+        )
+    };
+    let (start, goal) = (v.start.to_pose(), v.goal.to_pose());
+    [
+        circle("start", start, segs.first(), Turn::Left),
+        circle("start", start, segs.first(), Turn::Right),
+        circle("goal", goal, segs.last(), Turn::Left),
+        circle("goal", goal, segs.last(), Turn::Right),
+    ]
+}
+
+/// The arcs of a candidate round avoidance circles: every arc but its first and last segment.
+pub fn avoidance_arcs(path: &Path) -> impl Iterator<Item = &Arc> {
+    let segs = path.segments();
+    let inner = segs.get(1..segs.len().saturating_sub(1)).unwrap_or(&[]);
+    inner.iter().filter_map(|seg| match seg {
+        Segment::Arc(a) => Some(a),
+        Segment::Line(_) => None,
+    })
+}
+
+/// The arrow showing the sense of rotation on avoidance arc `a`: its tip at the arc's middle,
+/// pointing along the flight, and its barbs' ends, 8 px long at `metres_per_px`.
+pub fn rotation_arrow(a: &Arc, metres_per_px: f64) -> (DVec2, [DVec2; 2]) {
+    let mid = a.pose_at(a.length() / 2.0);
+    let back = -mid.direction() * 8.0 * metres_per_px;
+    (mid.position, arrow_barbs(mid.position, back))
+}
+
+/// The note of `seg` at `metres_per_px`: where it goes (world), beside the segment's middle,
+/// outside an arc (away from its centre) or left of a line, clear of the stroke
+/// ([`NOTE_OFFSET_PX`], [`NOTE_HALF_WIDTH_PX`]), and its letter and length; `None` for a segment
+/// shorter on screen than [`NOTE_MIN_SEGMENT_PX`].
+pub fn segment_note(seg: &Segment, metres_per_px: f64) -> Option<(DVec2, String)> {
+    let len = seg.length();
+    if len < NOTE_MIN_SEGMENT_PX * metres_per_px {
+        return None;
+    }
+    let (mid, side) = match seg {
+        Segment::Arc(a) => {
+            let p = a.pose_at(len / 2.0).position;
+            (p, (p - a.center).normalize_or_zero())
+        }
+        Segment::Line(l) => (
+            (l.start + l.end) / 2.0,
+            (l.end - l.start).normalize_or_zero().perp(),
+        ),
+    };
+    let offset = NOTE_OFFSET_PX + NOTE_HALF_WIDTH_PX * side.x.abs();
+    Some((
+        mid + side * offset * metres_per_px,
+        format!("{} {:.1} m", seg.letter(), len),
+    ))
+}
+
+/// Notes the first `first` segments of `path` ([`segment_note`]).
 fn note_segments(
     out: &mut Vec<Note>,
     path: &Path,
@@ -281,25 +351,12 @@ fn note_segments(
 ) {
     let metres_per_px = pixel_ratio / camera.pixels_per_metre;
     for seg in path.segments().iter().take(first) {
-        let len = seg.length();
-        if len < NOTE_MIN_SEGMENT_PX * metres_per_px {
-            continue;
+        if let Some((at, text)) = segment_note(seg, metres_per_px) {
+            out.push(Note {
+                screen: camera.world_to_screen(at),
+                text,
+            });
         }
-        let (mid, side) = match seg {
-            Segment::Arc(a) => {
-                let p = a.pose_at(len / 2.0).position;
-                (p, (p - a.center).normalize_or_zero())
-            }
-            Segment::Line(l) => {
-                let d = (l.end - l.start).normalize_or_zero();
-                ((l.start + l.end) / 2.0, d.perp())
-            }
-        };
-        let offset = NOTE_OFFSET_PX + NOTE_HALF_WIDTH_PX * side.x.abs();
-        out.push(Note {
-            screen: camera.world_to_screen(mid + side * offset * metres_per_px),
-            text: format!("{} {:.1} m", seg.letter(), len),
-        });
     }
 }
 
@@ -407,17 +464,9 @@ pub fn build(
         };
         for (v, plan) in scenario.vehicles.iter().zip(plans) {
             let chosen = plan.as_ref().and_then(|p| p.chosen_path());
-            let ends = chosen.map(|p| (p.segments().first(), p.segments().last()));
-            for (pose, end) in [
-                (v.start.to_pose(), ends.and_then(|e| e.0)),
-                (v.goal.to_pose(), ends.and_then(|e| e.1)),
-            ] {
-                for turn in [Turn::Left, Turn::Right] {
-                    let c = TurnCircle::of_pose(&pose, v.turn_radius, turn);
-                    let flown = matches!(end, Some(Segment::Arc(a)) if a.turn == turn);
-                    let style = if flown { used } else { thin };
-                    frame.strokes.push(full_circle(c.center, c.radius, style));
-                }
+            for (_, c, flown) in &turn_circles(v, chosen) {
+                let style = if *flown { used } else { thin };
+                frame.strokes.push(full_circle(c.center, c.radius, style));
             }
         }
         let dashed = Style {
@@ -428,14 +477,13 @@ pub fn build(
         let metres_per_px = f64::from(px) / camera.pixels_per_metre;
         for plan in plans.iter().flatten() {
             for c in &plan.candidates {
-                let segs = c.path.segments();
-                for (k, seg) in segs.iter().enumerate() {
-                    if let (Segment::Arc(a), true) = (seg, k > 0 && k + 1 < segs.len()) {
-                        frame.strokes.push(full_circle(a.center, a.radius, dashed));
-                        let mid = a.pose_at(a.length() / 2.0);
-                        let back = -mid.direction() * 8.0 * metres_per_px;
-                        arrow_head(&mut frame.strokes, mid.position, back, used);
-                    }
+                for a in avoidance_arcs(&c.path) {
+                    frame.strokes.push(full_circle(a.center, a.radius, dashed));
+                    let (tip, [p, q]) = rotation_arrow(a, metres_per_px);
+                    frame.strokes.push(line(tip, p, used));
+                    frame.strokes.push(line(tip, q, used));
+                }
+                for seg in c.path.segments() {
                     frame.discs.push(DiscInstance {
                         center: f32s(seg.start()),
                         radius: dot,
