@@ -177,18 +177,15 @@ impl AppState {
             // Planned in time by the page's timeline wasm, which hands the result to
             // `set_timeline`; until then the last plans in time stay on show.
             let n = self.scenario.vehicles.len();
-            match &self.timeline {
-                Some(tl) if tl.plans.len() == n => {
-                    self.plans
-                        .extend(tl.plans.iter().map(|p| p.as_ref().ok().cloned()));
-                    self.plan_errors
-                        .extend(tl.plans.iter().map(|p| p.as_ref().err().cloned()));
-                }
+            let stale = self.timeline.take();
+            match &stale {
+                Some(tl) if tl.plans.len() == n => self.show_plans(&tl.plans),
                 _ => {
                     self.plans.resize(n, None);
                     self.plan_errors.resize(n, None);
                 }
             }
+            self.timeline = stale;
         } else {
             self.timeline = None;
             for v in &self.scenario.vehicles {
@@ -229,12 +226,7 @@ impl AppState {
         if decoded.plans.len() != self.scenario.vehicles.len() {
             return Err("the plan in time is for another scene".into());
         }
-        self.plans.clear();
-        self.plan_errors.clear();
-        self.plans
-            .extend(decoded.plans.iter().map(|p| p.as_ref().ok().cloned()));
-        self.plan_errors
-            .extend(decoded.plans.iter().map(|p| p.as_ref().err().cloned()));
+        self.show_plans(&decoded.plans);
         self.timeline = Some(TimelineView {
             plans: decoded.plans,
             marks: decoded.marks,
@@ -244,6 +236,23 @@ impl AppState {
         self.after_plan();
         self.notify.get_or_insert(false);
         Ok(true)
+    }
+
+    /// Something on show changed, not the scenario (a layer, the selection, the time): draw
+    /// it at the next frame and tell the page then.
+    pub fn redraw(&mut self) {
+        self.dirty = true;
+        self.notify.get_or_insert(false);
+    }
+
+    /// Shows `plans` (one per vehicle): each as a plan or as why there is none.
+    fn show_plans(&mut self, plans: &[Result<VehicleAvoidance, AvoidError>]) {
+        self.plans.clear();
+        self.plan_errors.clear();
+        for plan in plans {
+            self.plans.push(plan.as_ref().ok().cloned());
+            self.plan_errors.push(plan.as_ref().err().cloned());
+        }
     }
 
     /// Follows new plans: the timeline's time and the profile marker.
@@ -357,8 +366,7 @@ impl AppState {
         self.time = t.clamp(0.0, tl.duration);
         if self.options.time != Some(self.time) {
             self.options.time = Some(self.time);
-            self.dirty = true;
-            self.notify.get_or_insert(false);
+            self.redraw();
         }
     }
 
@@ -387,8 +395,7 @@ impl AppState {
             // Planned at the next frame, once for however many moves came in between: a big
             // scene plans on the latest state only.
             self.replan_pending = true;
-            self.dirty = true;
-            self.notify.get_or_insert(false);
+            self.redraw();
         }
         Ok(())
     }
@@ -433,8 +440,7 @@ impl AppState {
         );
         if (s, point) != (self.marker_s, self.options.marker) {
             (self.marker_s, self.options.marker) = (s, point);
-            self.dirty = true;
-            self.notify.get_or_insert(false);
+            self.redraw();
         }
     }
 

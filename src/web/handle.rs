@@ -189,8 +189,7 @@ impl App {
         let mut s = self.state.borrow_mut();
         let next = ops::cycle(&s.scenario, s.options.selected, back);
         s.options.selected = next;
-        s.dirty = true;
-        s.notify.get_or_insert(false);
+        s.redraw();
         next.is_some()
     }
 
@@ -205,8 +204,7 @@ impl App {
     pub fn clear_selection(&self) {
         let mut s = self.state.borrow_mut();
         s.options.selected = None;
-        s.dirty = true;
-        s.notify.get_or_insert(false);
+        s.redraw();
     }
 
     /// Moves the selection one step in screen direction (`dx`, `dy`: −1, 0 or 1; `dy` = 1 is
@@ -324,8 +322,7 @@ impl App {
             other => return Err(JsError::new(&format!("unknown layer {other:?}"))),
         };
         *flag = on;
-        s.dirty = true;
-        s.notify.get_or_insert(false);
+        s.redraw();
         Ok(())
     }
 
@@ -335,8 +332,7 @@ impl App {
     pub fn set_reveal(&self, left: i32, right: i32) {
         let mut s = self.state.borrow_mut();
         s.options.reveal = [left, right].map(|n| usize::try_from(n).unwrap_or(usize::MAX));
-        s.dirty = true;
-        s.notify.get_or_insert(false);
+        s.redraw();
     }
 
     /// Rings obstacle `index` (the Explain step that shows the hit; negative: none).
@@ -344,8 +340,7 @@ impl App {
     pub fn set_emphasis(&self, index: i32) {
         let mut s = self.state.borrow_mut();
         s.options.emphasis = usize::try_from(index).ok();
-        s.dirty = true;
-        s.notify.get_or_insert(false);
+        s.redraw();
     }
 
     /// Draws the current view into the canvas at `scale` pixels per CSS pixel (1, 2, 4: the PNG

@@ -116,8 +116,7 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
         };
         st.camera
             .zoom_about(at, (-e.delta_y() * unit * WHEEL_ZOOM_PER_PX).exp());
-        st.dirty = true;
-        st.notify.get_or_insert(false);
+        st.redraw();
     });
     let options = web_sys::AddEventListenerOptions::new();
     options.set_passive(false);
@@ -205,8 +204,7 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
             }
             if hover != st.options.hover {
                 st.options.hover = hover;
-                st.dirty = true;
-                st.notify.get_or_insert(false);
+                st.redraw();
                 set_cursor(&c, cursor(hover, false));
             }
             return;
@@ -229,13 +227,11 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
                     st.camera.zoom_about((at + other) / 2.0, d1 / d0);
                 }
                 st.camera.pan_by_screen((at - before) / 2.0);
-                st.dirty = true;
-                st.notify.get_or_insert(false);
+                st.redraw();
             }
             Gesture::Pan => {
                 st.camera.pan_by_screen(at - before);
-                st.dirty = true;
-                st.notify.get_or_insert(false);
+                st.redraw();
             }
             _ => {}
         }
@@ -260,8 +256,7 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
                 Gesture::Pan if keep && !ptrs.moved => {
                     // A tap on empty space: deselect, and remember it for a double tap.
                     if st.options.selected.take().is_some() {
-                        st.dirty = true;
-                        st.notify.get_or_insert(false);
+                        st.redraw();
                     }
                     ptrs.last_tap = Some((now_ms(), at));
                 }
