@@ -4,8 +4,7 @@
 // candidate, the obstacle ringed) and says in words what it is, with the formula involved.
 // Leaving Explain puts the layers back as they were.
 
-const $ = (id) => document.getElementById(id);
-const fmt = (x, digits = 1) => Number(x).toFixed(digits);
+import { $, fmt } from './dom.js';
 
 const TURN = { 1: 'left (counter-clockwise)', '-1': 'right (clockwise)' };
 

@@ -5,6 +5,7 @@
 // browser really hands out an adapter (navigator.gpu alone is not enough). If the WebGPU build
 // still fails to start, the canvas is replaced (a canvas keeps its first context type) and the
 // WebGL2 build tries. Failures are shown in the page.
+import { message } from './dom.js';
 import { attach } from './ui.js';
 
 const status = document.getElementById('status');
@@ -46,9 +47,6 @@ window.addEventListener('error', (event) => {
   }
 });
 
-function message(e) {
-  return e instanceof Error ? e.message : String(e);
-}
 
 async function main() {
   let app;

@@ -5,15 +5,8 @@
 // The app draws; this file only keeps the time. Playing respects prefers-reduced-motion: the
 // time then moves in steps of a second, once a second, instead of smoothly.
 
+import { $, fmt, message } from './dom.js';
 import { extras, extrasNow } from './extras.js';
-
-const $ = (id) => document.getElementById(id);
-
-function message(e) {
-  return e instanceof Error ? e.message : String(e);
-}
-
-const fmt = (x, digits = 1) => Number(x).toFixed(digits);
 
 export function attachTimeline(app) {
   const bar = $('timeline');
@@ -27,6 +20,7 @@ export function attachTimeline(app) {
 
   let plan = null; // the plan JSON (as `veer plan` prints it) of the revision shown
   let planMs = null; // how long planning in time took (ms), scene to plan JSON
+  let shown = null; // { revision, plan, scenario } the panel's list is of
   let playing = false;
   let last = null; // the previous animation frame's time stamp (ms)
   let stepDue = 0; // reduced motion: when the next step is due (ms)
@@ -149,7 +143,8 @@ export function attachTimeline(app) {
     return rows;
   }
 
-  function approachItems() {
+  /** The plan's closest approaches to `moving` obstacles (ids) and to UAVs, as list items. */
+  function approachItems(moving) {
     const items = [];
     const order = new Map((plan?.vehicles ?? []).map((v, i) => [v.id, i]));
     for (const v of plan?.vehicles ?? []) {
@@ -161,10 +156,10 @@ export function attachTimeline(app) {
       }
       for (const a of v.closest_approaches ?? []) {
         // The moving ones and the UAVs: static obstacles are passed where the path touches.
-        const moving = a.kind === 'vehicle' || plan.moving?.has(a.with);
+        const shownHere = a.kind === 'vehicle' || moving.has(a.with);
         // A pair of UAVs once, under the first of them.
         const listed = a.kind === 'vehicle' && order.get(a.with) < order.get(v.id);
-        if (!moving || listed) continue;
+        if (!shownHere || listed) continue;
         const li = document.createElement('li');
         const go = document.createElement('button');
         go.type = 'button';
@@ -206,12 +201,15 @@ export function attachTimeline(app) {
     slider.max = String(duration || 1);
     if (document.activeElement !== slider) slider.value = String(time);
     clock.textContent = `t = ${fmt(time)} s of ${fmt(duration)} s`;
-    const scenario = JSON.parse(app.scenarioJson());
-    if (plan) {
-      plan.moving = new Set(scenario.obstacles.filter((o) => o.velocity && (o.velocity.x || o.velocity.y)).map((o) => o.id));
+    // The scene and the approach list change with the scene or its plan, not with the time:
+    // while playing, only the distances now are redone.
+    if (shown?.revision !== panel.revision || shown.plan !== plan) {
+      const scenario = JSON.parse(app.scenarioJson());
+      const moving = new Set(scenario.obstacles.filter((o) => o.velocity && (o.velocity.x || o.velocity.y)).map((o) => o.id));
+      shown = { revision: panel.revision, plan, scenario };
+      $('approaches').replaceChildren(...approachItems(moving));
     }
-    $('separation').tBodies[0].replaceChildren(...separationRows(panel, scenario));
-    $('approaches').replaceChildren(...approachItems());
+    $('separation').tBodies[0].replaceChildren(...separationRows(panel, shown.scenario));
   }
 
   return {

@@ -4,22 +4,13 @@
 // timeline of scenes in time is in timeline.js; the extras wasm (presets, planning in time)
 // is fetched by extras.js once the app runs.
 
+import { $, download, fmt, message } from './dom.js';
 import { attachExplain } from './explain.js';
 import { extras } from './extras.js';
 import { attachTimeline } from './timeline.js';
 
 const STORAGE_KEY = 'veer.scenario.v1';
 const MAX_FILE_BYTES = 1_000_000;
-
-const $ = (id) => document.getElementById(id);
-
-function message(e) {
-  return e instanceof Error ? e.message : String(e);
-}
-
-function fmt(x, digits = 1) {
-  return x === null || x === undefined ? '∞' : Number(x).toFixed(digits);
-}
 
 /** Is the key going to a form control (which keeps its own keys)? */
 function typing(target) {
@@ -319,12 +310,7 @@ export function attach(app) {
   // --- files ---
   const fileStatus = $('file-status');
   $('export').addEventListener('click', () => {
-    const blob = new Blob([app.scenarioJson()], { type: 'application/json' });
-    const a = document.createElement('a');
-    a.href = URL.createObjectURL(blob);
-    a.download = 'veer-scenario.json';
-    a.click();
-    setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+    download(new Blob([app.scenarioJson()], { type: 'application/json' }), 'veer-scenario.json');
   });
 
   // The SVG export is a wasm of its own (the same code as `veer svg`), fetched on first use.
@@ -353,12 +339,7 @@ export function attach(app) {
 
   $('export-svg').addEventListener('click', async () => {
     try {
-      const text = await exportSvg();
-      const a = document.createElement('a');
-      a.href = URL.createObjectURL(new Blob([text], { type: 'image/svg+xml' }));
-      a.download = 'veer-figure.svg';
-      a.click();
-      setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+      download(new Blob([await exportSvg()], { type: 'image/svg+xml' }), 'veer-figure.svg');
     } catch (e) {
       setStatus(fileStatus, `The figure could not be made: ${message(e)}`);
     }
@@ -403,12 +384,7 @@ export function attach(app) {
 
   $('export-png').addEventListener('click', async () => {
     try {
-      const blob = await exportPng(Number($('png-scale').value));
-      const a = document.createElement('a');
-      a.href = URL.createObjectURL(blob);
-      a.download = 'veer-figure.png';
-      a.click();
-      setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+      download(await exportPng(Number($('png-scale').value)), 'veer-figure.png');
     } catch (e) {
       setStatus(fileStatus, `The image could not be made: ${message(e)}`);
     }

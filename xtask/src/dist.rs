@@ -16,19 +16,21 @@ const ASSETS: &[(&str, &[&str])] = &[
     ("pkg/webgl/veer.js", &[]),
     ("pkg/figure/veer_bg.wasm", &[]),
     ("pkg/figure/veer.js", &[]),
+    ("dom.js", &[]),
     ("pkg/extras/veer_bg.wasm", &[]),
     ("pkg/extras/veer.js", &[]),
     (
         "extras.js",
         &["pkg/extras/veer.js", "pkg/extras/veer_bg.wasm"],
     ),
-    ("timeline.js", &["extras.js"]),
-    ("explain.js", &[]),
+    ("timeline.js", &["dom.js", "extras.js"]),
+    ("explain.js", &["dom.js"]),
     (
         "ui.js",
         &[
             "pkg/figure/veer.js",
             "pkg/figure/veer_bg.wasm",
+            "dom.js",
             "extras.js",
             "timeline.js",
             "explain.js",
@@ -39,6 +41,7 @@ const ASSETS: &[(&str, &[&str])] = &[
     (
         "main.js",
         &[
+            "dom.js",
             "ui.js",
             "pkg/webgpu/veer.js",
             "pkg/webgpu/veer_bg.wasm",
