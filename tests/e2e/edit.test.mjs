@@ -2,7 +2,7 @@
 // and redo, links, files, touch and keyboard, each checked on the app's state and its pixels.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { open, firstFrame, nextFrame, contentBox, canvasPixels, countColor, pixel, hex } from './support.mjs';
+import { start, panel, scene, pageXY, open, firstFrame, nextFrame, contentBox, canvasPixels, countColor, pixel, hex } from './support.mjs';
 
 /** The formats' example with its obstacle moved clear of the direct path (at y = 130). */
 const CLEAR = {
@@ -10,14 +10,7 @@ const CLEAR = {
   obstacles: [{ id: 'o1', x: 200, y: 130, radius: 30, margin: 10 }],
 };
 
-const scene = (page) => page.evaluate(() => JSON.parse(window.veer.scenarioJson()));
-const panel = (page) => page.evaluate(() => JSON.parse(window.veer.panel()));
 
-async function start(options) {
-  const opened = await open(options);
-  await firstFrame(opened.page);
-  return opened;
-}
 
 async function load(page, scenario) {
   await page.evaluate((s) => window.veer.loadScenario(JSON.stringify(s)), scenario);
@@ -31,10 +24,6 @@ async function at(page, x, y) {
   return [box.x + cx, box.y + cy];
 }
 
-async function pageXY(page, css) {
-  const box = await contentBox(page);
-  return [box.x + css[0], box.y + css[1]];
-}
 
 async function drag(page, from, to, steps = 12) {
   await page.mouse.move(...from);

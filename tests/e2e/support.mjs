@@ -35,6 +35,17 @@ export async function open({ init, scale = 1, path = '', hasTouch = false, conte
   return { page, context, errors, wasm };
 }
 
+/** Opens the app and waits for its first frame. */
+export async function start(options) {
+  const opened = await open(options);
+  await firstFrame(opened.page);
+  return opened;
+}
+
+/** The app's panel state and its scenario, parsed. */
+export const panel = (page) => page.evaluate(() => JSON.parse(window.veer.panel()));
+export const scene = (page) => page.evaluate(() => JSON.parse(window.veer.scenarioJson()));
+
 export async function firstFrame(page) {
   await page.waitForFunction(() => window.veer && window.veer.frames() >= 1, null, { timeout: 90_000 });
   return JSON.parse(await page.evaluate(() => window.veer.debugState()));
@@ -58,6 +69,12 @@ export async function contentBox(page) {
     const r = el.getBoundingClientRect();
     return { x: r.left + el.clientLeft, y: r.top + el.clientTop, width: el.clientWidth, height: el.clientHeight };
   });
+}
+
+/** Page CSS position of a CSS position in the canvas's content box. */
+export async function pageXY(page, css) {
+  const box = await contentBox(page);
+  return [box.x + css[0], box.y + css[1]];
 }
 
 /** Screenshot of the canvas's content box (no border), decoded: what the user sees. */

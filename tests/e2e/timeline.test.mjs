@@ -7,16 +7,9 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { tmpdir } from 'node:os';
-import { open, firstFrame, nextFrame, contentBox, canvasPixels, pixel, hex } from './support.mjs';
+import { start, panel, scene, pageXY, nextFrame, canvasPixels, pixel, hex } from './support.mjs';
 
-const panel = (page) => page.evaluate(() => JSON.parse(window.veer.panel()));
-const scene = (page) => page.evaluate(() => JSON.parse(window.veer.scenarioJson()));
 
-async function start(options) {
-  const opened = await open(options);
-  await firstFrame(opened.page);
-  return opened;
-}
 
 /** Waits until the scene shown is planned in time for its current revision. */
 async function planned(page) {
@@ -44,10 +37,6 @@ async function cliPlan(page) {
   return JSON.parse(execFileSync(cli, ['plan', file], { encoding: 'utf8' }));
 }
 
-async function pageXY(page, css) {
-  const box = await contentBox(page);
-  return [box.x + css[0], box.y + css[1]];
-}
 
 test('the crossing intruder plays out, and at its closest approach the page shows the plan\'s distance', async () => {
   const { page, context, errors } = await start();
