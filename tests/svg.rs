@@ -777,13 +777,9 @@ fn the_construction_shows_avoidance_circles_rotation_tangent_points_and_notes() 
     );
     let doc = parse(&text);
     let plan = plans(&s)[0].clone().unwrap();
-    let class = |c: &str| -> Vec<Node> {
-        doc.descendants()
-            .filter(|n| n.attribute("class") == Some(c))
-            .collect()
-    };
+    let class = |tag: &str, c: &str| elements(&doc, tag, "class", c);
     // Two of the four turn circles are flown by the chosen path.
-    let flown = class("turn-circle")
+    let flown = class("circle", "turn-circle")
         .into_iter()
         .filter(|n| n.attribute("data-flown") == Some("true"))
         .count();
@@ -799,7 +795,7 @@ fn the_construction_shows_avoidance_circles_rotation_tangent_points_and_notes() 
             })
             .collect();
         let side = c.side.name();
-        let circles: Vec<Node> = class("avoidance")
+        let circles: Vec<Node> = class("circle", "avoidance")
             .into_iter()
             .filter(|n| n.attribute("data-side") == Some(side))
             .collect();
@@ -809,12 +805,12 @@ fn the_construction_shows_avoidance_circles_rotation_tangent_points_and_notes() 
             assert!((num(*n, "r") - a.radius).abs() <= TOL);
             assert_eq!(layer_of(*n), Some("construction"));
         }
-        let arrows = class("rotation")
+        let arrows = class("path", "rotation")
             .into_iter()
             .filter(|n| n.attribute("data-side") == Some(side))
             .count();
         assert_eq!(arrows, arcs.len());
-        let points = class("tangent-point")
+        let points = class("circle", "tangent-point")
             .into_iter()
             .filter(|n| n.attribute("data-side") == Some(side))
             .count();
@@ -822,7 +818,7 @@ fn the_construction_shows_avoidance_circles_rotation_tangent_points_and_notes() 
     }
     // Notes: letter and length of the chosen path's segments, as the canvas notes them.
     let chosen = plan.chosen_path().unwrap();
-    let notes = class("note");
+    let notes = class("text", "note");
     assert!(!notes.is_empty() && notes.len() <= chosen.segments().len());
     for n in notes {
         let text = n.text().unwrap();
