@@ -77,9 +77,7 @@ fn animate(canvas: HtmlCanvasElement, state: Rc<RefCell<AppState>>) {
         s.end_scaled();
         let size = s.observed_size.unwrap_or_else(|| CanvasSize::read(&canvas));
         if size != s.size {
-            let [w, h] = size.physical();
-            canvas.set_width(w);
-            canvas.set_height(h);
+            // (The backing store follows the surface: `Gpu::resize`.)
             s.resize(size);
         }
         if let Err(e) = s.replan_if_pending() {
