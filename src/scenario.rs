@@ -10,6 +10,18 @@ use serde::{Deserialize, Serialize};
 use crate::error::ScenarioError;
 use crate::geom::{Circle, Pose};
 
+/// The largest |x| or |y| of any position (m): a scene up to 20 000 km across, where f64
+/// rounding (~10⁻⁹ m) stays far below the touching tolerance.
+pub const MAX_COORDINATE: f64 = 1e7;
+/// The smallest turn radius (m) accepted.
+pub const MIN_TURN_RADIUS: f64 = 1e-3;
+/// The largest turn radius (m) accepted.
+pub const MAX_TURN_RADIUS: f64 = 1e6;
+/// The largest obstacle radius, margin or minimum separation (m).
+pub const MAX_RADIUS: f64 = 1e7;
+/// The largest speed, or velocity component, (m/s).
+pub const MAX_SPEED: f64 = 1e4;
+
 /// A planning problem: vehicles to route and obstacles to avoid.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -154,7 +166,10 @@ impl Scenario {
             .map_or_else(|| format!("#{i}"), |o| o.id.clone())
     }
 
-    /// Checks that every number is finite and in range and that ids are unique and non-empty.
+    /// Checks that every number is finite and in its supported range (see docs/formats.md:
+    /// |x|, |y| ≤ [`MAX_COORDINATE`], [`MIN_TURN_RADIUS`] ≤ ρ ≤ [`MAX_TURN_RADIUS`], radii,
+    /// margins and separation ≤ [`MAX_RADIUS`], speeds ≤ [`MAX_SPEED`]) and that ids are
+    /// unique and non-empty.
     pub fn validate(&self) -> Result<(), ScenarioError> {
         if let Some(sep) = self.min_separation {
             finite(sep, "min_separation")?;
@@ -164,29 +179,43 @@ impl Scenario {
                     format!("must be at least 0, got {sep}"),
                 ));
             }
+            at_most(sep, MAX_RADIUS, "min_separation")?;
         }
         let mut ids = HashSet::new();
         for (i, v) in self.vehicles.iter().enumerate() {
             let at = |f: &str| format!("vehicles[{i}].{f}");
             check_id(&v.id, &mut ids, &at("id"))?;
             for (name, pose) in [("start", &v.start), ("goal", &v.goal)] {
-                finite(pose.x, &at(&format!("{name}.x")))?;
-                finite(pose.y, &at(&format!("{name}.y")))?;
+                coordinate(pose.x, &at(&format!("{name}.x")))?;
+                coordinate(pose.y, &at(&format!("{name}.y")))?;
                 finite(pose.heading, &at(&format!("{name}.heading")))?;
             }
             positive(v.turn_radius, &at("turn_radius"))?;
+            if v.turn_radius < MIN_TURN_RADIUS {
+                return Err(invalid(
+                    &at("turn_radius"),
+                    format!(
+                        "must be at least {MIN_TURN_RADIUS} m (the supported range), got {}",
+                        shown(v.turn_radius)
+                    ),
+                ));
+            }
+            at_most(v.turn_radius, MAX_TURN_RADIUS, &at("turn_radius"))?;
             if let Some(speed) = v.speed {
                 positive(speed, &at("speed"))?;
+                at_most(speed, MAX_SPEED, &at("speed"))?;
             }
         }
         let mut ids = HashSet::new();
         for (i, o) in self.obstacles.iter().enumerate() {
             let at = |f: &str| format!("obstacles[{i}].{f}");
             check_id(&o.id, &mut ids, &at("id"))?;
-            finite(o.x, &at("x"))?;
-            finite(o.y, &at("y"))?;
+            coordinate(o.x, &at("x"))?;
+            coordinate(o.y, &at("y"))?;
             positive(o.radius, &at("radius"))?;
+            at_most(o.radius, MAX_RADIUS, &at("radius"))?;
             finite(o.margin, &at("margin"))?;
+            at_most(o.margin, MAX_RADIUS, &at("margin"))?;
             if o.margin < 0.0 {
                 return Err(invalid(
                     &at("margin"),
@@ -199,6 +228,8 @@ impl Scenario {
             if let Some(vel) = o.velocity {
                 finite(vel.x, &at("velocity.x"))?;
                 finite(vel.y, &at("velocity.y"))?;
+                at_most(vel.x.abs(), MAX_SPEED, &at("velocity.x"))?;
+                at_most(vel.y.abs(), MAX_SPEED, &at("velocity.y"))?;
             }
         }
         Ok(())
@@ -219,6 +250,46 @@ fn finite(value: f64, field: &str) -> Result<(), ScenarioError> {
         Err(invalid(
             field,
             format!("must be a finite number, got {value}"),
+        ))
+    }
+}
+
+/// `value` as a message shows it: in exponent form where plain digits would be long.
+fn shown(value: f64) -> String {
+    if value != 0.0 && !(1e-4..1e15).contains(&value.abs()) {
+        format!("{value:e}")
+    } else {
+        format!("{value}")
+    }
+}
+
+/// A finite position coordinate within ±[`MAX_COORDINATE`].
+fn coordinate(value: f64, field: &str) -> Result<(), ScenarioError> {
+    finite(value, field)?;
+    if value.abs() <= MAX_COORDINATE {
+        Ok(())
+    } else {
+        Err(invalid(
+            field,
+            format!(
+                "must be within ±{MAX_COORDINATE} m (the supported range), got {}",
+                shown(value)
+            ),
+        ))
+    }
+}
+
+/// A finite value (or magnitude) of at most `max`.
+fn at_most(value: f64, max: f64, field: &str) -> Result<(), ScenarioError> {
+    if value <= max {
+        Ok(())
+    } else {
+        Err(invalid(
+            field,
+            format!(
+                "must be at most {max} (the supported range), got {}",
+                shown(value)
+            ),
         ))
     }
 }

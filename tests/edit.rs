@@ -175,17 +175,24 @@ fn keyboard_edits_move_rotate_resize_add_and_delete() {
 fn edits_that_would_break_the_scenario_are_refused_whole() {
     let mut s = example();
     let before = s.clone();
-    // 200 + MAX rounds to MAX, still finite; once more overflows to infinity: refused.
-    assert!(ops::move_by(
+    // Beyond the supported range (|x| ≤ 10⁷ m) or overflowing to infinity: refused whole.
+    assert!(!ops::move_by(
         &mut s,
         Target::Obstacle(0),
         DVec2::new(f64::MAX, 0.0)
+    ));
+    assert_eq!(s, before);
+    // To the edge of the range (o1 is at x = 200) is fine; a metre further is not.
+    assert!(ops::move_by(
+        &mut s,
+        Target::Obstacle(0),
+        DVec2::new(1e7 - 200.0, 0.0)
     ));
     let far = s.clone();
     assert!(!ops::move_by(
         &mut s,
         Target::Obstacle(0),
-        DVec2::new(f64::MAX, 0.0)
+        DVec2::new(1.0, 0.0)
     ));
     assert_eq!(s, far);
     s = before.clone();

@@ -313,6 +313,80 @@ fn values_out_of_range_are_rejected_by_field() {
     assert_eq!(msg, "obstacles[0].radius: must be greater than 0, got -30");
 }
 
+/// The example with one field (a JSON pointer) set to `value`, parsed and validated.
+fn with_value(pointer: &str, value: Value) -> Result<Scenario, ScenarioError> {
+    let mut v: Value = serde_json::from_str(EXAMPLE).unwrap();
+    *v.pointer_mut(pointer).expect("the field exists") = value;
+    Scenario::from_json(&v.to_string())
+}
+
+/// Values beyond the supported range (docs/formats.md) are refused with the field named, not
+/// planned into a wrong answer: far beyond any airspace, ρ = 3 planned a direct path of length
+/// 0.0 (start x = 1e200, goal x = −1e200), and ρ = 1e300 printed `"length": null`.
+#[test]
+fn values_beyond_the_supported_range_are_refused_by_field() {
+    use serde_json::json;
+    let refused =
+        |pointer: &str, value: Value, field: &str| match with_value(pointer, value.clone()) {
+            Err(ScenarioError::Invalid { field: f, reason }) => {
+                assert_eq!(f, field, "{pointer} = {value}");
+                assert!(reason.contains("supported range"), "{reason}");
+            }
+            other => panic!("{pointer} = {value}: {other:?}"),
+        };
+    refused("/vehicles/0/start/x", json!(1e200), "vehicles[0].start.x");
+    refused("/vehicles/0/goal/x", json!(-1e200), "vehicles[0].goal.x");
+    refused(
+        "/vehicles/0/goal/y",
+        json!(1.0000001e7),
+        "vehicles[0].goal.y",
+    );
+    refused(
+        "/vehicles/0/turn_radius",
+        json!(1e300),
+        "vehicles[0].turn_radius",
+    );
+    refused(
+        "/vehicles/0/turn_radius",
+        json!(1e-4),
+        "vehicles[0].turn_radius",
+    );
+    refused("/vehicles/0/speed", json!(2e4), "vehicles[0].speed");
+    refused("/obstacles/0/x", json!(-3e7), "obstacles[0].x");
+    refused("/obstacles/0/radius", json!(1e8), "obstacles[0].radius");
+    refused("/obstacles/0/margin", json!(1e8), "obstacles[0].margin");
+    refused(
+        "/obstacles/0/velocity/y",
+        json!(-1e5),
+        "obstacles[0].velocity.y",
+    );
+    let e = with_value("/vehicles/0/start/x", json!(1e200)).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "vehicles[0].start.x: must be within ±10000000 m (the supported range), got 1e200"
+    );
+    // The limits themselves are inside the range, and plan to finite numbers.
+    for (pointer, value) in [
+        ("/vehicles/0/start/x", json!(-1e7)),
+        ("/vehicles/0/goal/x", json!(1e7)),
+        ("/vehicles/0/turn_radius", json!(1e-3)),
+        ("/vehicles/0/turn_radius", json!(1e6)),
+    ] {
+        let s = with_value(pointer, value).expect("in range");
+        let text = plan(&s).expect("plans").to_json();
+        let v: Value = serde_json::from_str(&text).unwrap();
+        let direct = &v["vehicles"][0]["direct"]["length"];
+        let (a, b) = (&s.vehicles[0].start, &s.vehicles[0].goal);
+        let straight = (b.x - a.x).hypot(b.y - a.y);
+        assert!(
+            direct
+                .as_f64()
+                .is_some_and(|l| l >= straight * (1.0 - 1e-12)),
+            "{pointer}: {direct}"
+        );
+    }
+}
+
 #[test]
 fn ids_must_be_unique() {
     let mut s = Scenario::from_json(EXAMPLE).unwrap();
@@ -362,17 +436,16 @@ fn non_finite_values_built_in_code_are_rejected() {
     assert!(plan(&s).is_err());
 }
 
+/// A query that would overflow (start and goal 2·10³⁰⁸ apart) is beyond the supported range:
+/// refused naming the field, before the planner (whose own overflow error is tested in
+/// tests/dubins_words.rs).
 #[test]
-fn a_vehicle_whose_query_overflows_gets_an_error_entry_not_a_panic() {
+fn a_query_that_would_overflow_is_refused_by_field() {
     let mut s = Scenario::from_json(EXAMPLE).unwrap();
     s.vehicles[0].goal.x = 1e308;
     s.vehicles[0].start.x = -1e308;
-    let p = plan(&s).unwrap();
-    let entry = &p.vehicles[0];
-    assert!(entry.direct.is_none() && entry.chosen.is_none());
-    assert!(
-        entry.error.as_deref().is_some_and(|e| e.contains("finite")),
-        "{:?}",
-        entry.error
-    );
+    match plan(&s) {
+        Err(ScenarioError::Invalid { field, .. }) => assert_eq!(field, "vehicles[0].start.x"),
+        other => panic!("{other:?}"),
+    }
 }

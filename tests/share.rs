@@ -40,14 +40,14 @@ fn awkward() -> Scenario {
             Vehicle {
                 id: "uav \"1\" é ✈".into(),
                 start: pose(0.1 + 0.2, 1e-300, -0.0),
-                goal: pose(1e300, -1.7976931348623157e308, 359.99999999999994),
-                turn_radius: 5e-324,
+                goal: pose(9999999.999999998, -1e7, 359.99999999999994),
+                turn_radius: 0.0010000000000000002,
                 speed: None,
             },
             Vehicle {
                 id: "uav2".into(),
                 start: pose(1685.7346560423657, -4.9e-324, 1e22),
-                goal: pose(123456789.12345679, 2.2250738585072014e-308, 1e23),
+                goal: pose(1234567.8912345679, 2.2250738585072014e-308, 1e23),
                 turn_radius: 50.0,
                 speed: Some(20.000000000000004),
             },
@@ -55,7 +55,7 @@ fn awkward() -> Scenario {
         obstacles: vec![
             Obstacle {
                 id: "o1".into(),
-                x: 1e15 + 0.5,
+                x: 4503599.627370497,
                 y: -0.0,
                 radius: 1e-10,
                 margin: 0.0,
@@ -64,9 +64,9 @@ fn awkward() -> Scenario {
             Obstacle {
                 id: "o2".into(),
                 x: 0.30000000000000004,
-                y: 1e300,
-                radius: 8e307,
-                margin: 8e307,
+                y: -9999999.999999998,
+                radius: 9999999.999999998,
+                margin: 1e7,
                 velocity: None,
             },
         ],
@@ -102,7 +102,8 @@ fn the_round_trip_is_exact_for_awkward_numbers() {
     );
     assert_eq!(back.obstacles[0].y.to_bits(), (-0.0f64).to_bits());
     assert_eq!(back.vehicles[0].start.x, 0.1 + 0.2);
-    assert_eq!(back.vehicles[0].turn_radius, 5e-324);
+    assert_eq!(back.vehicles[0].turn_radius, 0.0010000000000000002);
+    assert_eq!(back.vehicles[0].start.y, 1e-300);
 }
 
 #[test]
@@ -444,14 +445,26 @@ fn import_of_broken_json_names_the_line_and_field() {
 // --- properties -------------------------------------------------------------------------
 
 /// Any finite f64, every bit pattern class (subnormals, ±0, huge).
-fn finite() -> impl Strategy<Value = f64> + Clone {
+fn any_finite() -> impl Strategy<Value = f64> + Clone {
     use proptest::num::f64::{NEGATIVE, NORMAL, POSITIVE, SUBNORMAL, ZERO};
     POSITIVE | NEGATIVE | NORMAL | SUBNORMAL | ZERO
 }
 
-/// A positive f64 whose sum with another stays finite.
+/// A finite f64 of every bit pattern class within the supported range of positions (±10⁷):
+/// any finite value, scaled down into it where it is larger.
+fn finite() -> impl Strategy<Value = f64> + Clone {
+    any_finite().prop_map(|x| if x.abs() <= 1e7 { x } else { x % 1e7 })
+}
+
+/// A velocity component of every bit pattern class within the supported range (±10⁴ m/s).
+fn speed() -> impl Strategy<Value = f64> + Clone {
+    any_finite().prop_map(|x| if x.abs() <= 1e4 { x } else { x % 1e4 })
+}
+
+/// A positive f64 within the supported range of turn radii (10⁻³ to 10⁶ m), awkward digits
+/// included.
 fn positive() -> impl Strategy<Value = f64> {
-    prop_oneof![1e-300..1e300f64, 1.0..1000.0f64]
+    prop_oneof![1e-3..1e6f64, 1.0..1000.0f64]
 }
 
 fn scenario() -> impl Strategy<Value = Scenario> {
@@ -469,7 +482,7 @@ fn scenario() -> impl Strategy<Value = Scenario> {
         finite(),
         positive(),
         prop_oneof![Just(0.0), positive()],
-        proptest::option::of((finite(), finite()).prop_map(|(x, y)| Velocity { x, y })),
+        proptest::option::of((speed(), speed()).prop_map(|(x, y)| Velocity { x, y })),
     );
     (
         proptest::collection::vec(vehicle, 0..4),
