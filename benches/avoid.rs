@@ -10,7 +10,10 @@
 //!
 //! Run: `CARGO_BUILD_JOBS=1 cargo bench --bench avoid` (the job limit avoids a link failure of
 //! the cdylib + rlib on some machines). After criterion's report it prints a summary: time per
-//! replan per size and the ratio to the no-obstacle plan.
+//! replan per size, the ratio to the no-obstacle plan, and the shortest planner
+//! ([`Planner::plan`]: touching and free turns) against its first answer
+//! ([`Planner::plan_first`]: the book's constructions and the tangent graph) in time and length,
+//! measured side by side.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
@@ -72,11 +75,34 @@ fn scenes(n: usize) -> Vec<Scene> {
         .collect()
 }
 
+/// Which planner a measurement runs.
+#[derive(Clone, Copy, PartialEq)]
+enum Which {
+    /// [`Planner::plan`].
+    Shortest,
+    /// [`Planner::plan_first`].
+    First,
+}
+
 fn replan_all(planner: &mut Planner, obstacles: &mut Obstacles, scenes: &[Scene]) -> f64 {
+    replan_with(planner, obstacles, scenes, Which::Shortest)
+}
+
+/// Replans every scene; the sum of the chosen paths' lengths.
+fn replan_with(
+    planner: &mut Planner,
+    obstacles: &mut Obstacles,
+    scenes: &[Scene],
+    which: Which,
+) -> f64 {
     let mut total = 0.0;
     for s in scenes {
         obstacles.set(&s.circles).unwrap();
-        let a = planner.plan(obstacles, s.start, s.goal, RHO).unwrap();
+        let a = match which {
+            Which::Shortest => planner.plan(obstacles, s.start, s.goal, RHO),
+            Which::First => planner.plan_first(obstacles, s.start, s.goal, RHO),
+        }
+        .unwrap();
         total += a.chosen_path().map_or(0.0, |p| p.length());
     }
     total
@@ -112,13 +138,18 @@ fn bench(c: &mut Criterion) {
 
 /// Mean time per replan over repeated passes of the scene set, for at least `budget`.
 fn per_replan(scenes: &[Scene], budget: Duration) -> Duration {
+    per_replan_with(scenes, budget, Which::Shortest)
+}
+
+/// [`per_replan`] of one planner.
+fn per_replan_with(scenes: &[Scene], budget: Duration, which: Which) -> Duration {
     let mut planner = Planner::new();
     let mut obstacles = Obstacles::default();
-    replan_all(&mut planner, &mut obstacles, scenes);
+    replan_with(&mut planner, &mut obstacles, scenes, which);
     let t = Instant::now();
     let mut passes = 0u32;
     while t.elapsed() < budget || passes < 3 {
-        black_box(replan_all(&mut planner, &mut obstacles, scenes));
+        black_box(replan_with(&mut planner, &mut obstacles, scenes, which));
         passes += 1;
     }
     t.elapsed() / (passes * scenes.len() as u32)
@@ -141,6 +172,13 @@ fn summary() {
                 .sum()
         };
         let t = per_replan(&set, budget);
+        let first = per_replan_with(&set, budget, Which::First);
+        let mut p = Planner::new();
+        let mut o = Obstacles::default();
+        let (len, len_first) = (
+            replan_with(&mut p, &mut o, &set, Which::Shortest),
+            replan_with(&mut p, &mut o, &set, Which::First),
+        );
         let growth = prev.map_or(String::new(), |p: Duration| {
             format!(
                 ", x{:.1} from the previous size",
@@ -152,6 +190,13 @@ fn summary() {
             t.as_secs_f64() * 1e3,
             t.as_secs_f64() / base.as_secs_f64(),
             conflicts as f64 / SCENES as f64
+        );
+        println!(
+            "         shortest vs first answer: {:.3} ms vs {:.3} ms per replan (x{:.2}), total length x{:.4}",
+            t.as_secs_f64() * 1e3,
+            first.as_secs_f64() * 1e3,
+            t.as_secs_f64() / first.as_secs_f64(),
+            len / len_first
         );
         prev = Some(t);
     }

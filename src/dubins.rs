@@ -148,6 +148,11 @@ impl DubinsPath {
 
     /// The path as three segments (some possibly of zero length), flown from the start.
     pub fn to_path(&self) -> Path {
+        Path::new(self.start, self.segments().to_vec())
+    }
+
+    /// The three segments of [`DubinsPath::to_path`], without the allocation.
+    pub fn segments(&self) -> [Segment; 3] {
         let [t, p, q] = self.params;
         let rho = self.radius;
         let (first, last) = self.word.ends();
@@ -161,7 +166,7 @@ impl DubinsPath {
             (m.into(), Pose::new(m.end, pose1.heading))
         };
         let c = Arc::from_pose(&pose2, rho, last, q);
-        Path::new(self.start, vec![a.into(), middle, c.into()])
+        [a.into(), middle, c.into()]
     }
 
     /// The pose at the end (the goal, up to rounding).

@@ -245,7 +245,9 @@ pub fn static_obstacles(scenario: &Scenario) -> Result<Obstacles, ScenarioError>
 }
 
 /// Every vehicle of `scenario` planned on its own round `obstacles` at their positions at time
-/// 0 (what the page and the figure draw; [`plan`] plans in time where it can), in order.
+/// 0, in order: what the page and the figures draw, the planner's first answer (the book's
+/// constructions and the tangent graph, [`Planner::plan_first`]). [`plan`] plans in time where
+/// it can, and gives the shortest paths ([`Planner::plan`]: touching and free turns too).
 pub fn static_plans(
     scenario: &Scenario,
     obstacles: &Obstacles,
@@ -255,7 +257,7 @@ pub fn static_plans(
         .vehicles
         .iter()
         .map(|v| {
-            planner.plan(
+            planner.plan_first(
                 obstacles,
                 v.start.to_pose(),
                 v.goal.to_pose(),

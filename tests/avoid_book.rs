@@ -2,12 +2,14 @@
 //! The book's cases (Tsourdos, White & Shanmugavel 2011, ch. 4) as hand-built scenes with known
 //! answers. Expected lengths come from an independent construction in this file: tangent lines
 //! found from the normal form of a line (n·x = p at distance ±r from each centre) and checked
-//! against the direction of flight, not from the crate's tangent formula.
+//! against the direction of flight, not from the crate's tangent formula. The book's
+//! construction is the planner's first answer ([`Planner::plan_first`]); every case also
+//! checks that the shortest plan is no longer on either side.
 
 use std::f64::consts::{PI, TAU};
 
 use glam::DVec2;
-use veer::avoid::{plan_vehicle, AvoidError, Chosen, Obstacles, Side, VehicleAvoidance};
+use veer::avoid::{plan_vehicle, AvoidError, Chosen, Obstacles, Planner, Side, VehicleAvoidance};
 use veer::geom::{Circle, Pose};
 use veer::path::Segment;
 
@@ -88,8 +90,26 @@ fn turn_circle(p: &Pose, rho: f64, ccw: bool) -> C {
     }
 }
 
+/// The book's construction: the planner's first answer ([`Planner::plan_first`]). The
+/// shortest plan ([`plan_vehicle`]) is checked on the way to be no longer on either side.
 fn plan(start: Pose, goal: Pose, rho: f64, obstacles: &[Circle]) -> VehicleAvoidance {
-    plan_vehicle(&Obstacles::new(obstacles).unwrap(), start, goal, rho).unwrap()
+    let o = Obstacles::new(obstacles).unwrap();
+    let book = Planner::new().plan_first(&o, start, goal, rho).unwrap();
+    let shortest = plan_vehicle(&o, start, goal, rho).unwrap();
+    assert_eq!(shortest.conflicts, book.conflicts);
+    for c in &book.candidates {
+        let s = shortest
+            .candidate(c.side)
+            .expect("the shortest plan has that side too");
+        assert!(
+            s.path.length() <= c.path.length() + 1e-9,
+            "{:?}: {} longer than the book's {}",
+            c.side,
+            s.path.length(),
+            c.path.length()
+        );
+    }
+    book
 }
 
 fn close(a: f64, b: f64, what: &str) {

@@ -79,22 +79,49 @@ fn obstacle_on_the_straight_segment() {
     assert_eq!(strs(&v["candidates"][0]["around"]), ["o1"]);
 }
 
+/// Whether `seg` is a turn of radius `rho` whose circle contains the safety circle (centre
+/// `c`, radius `r` < ρ) and touches it: its centre ρ − r from the obstacle's.
+fn touching_turn(seg: &Value, c: [f64; 2], r: f64, rho: f64) -> bool {
+    let center = &seg["center"];
+    let (x, y) = (center[0].as_f64().unwrap(), center[1].as_f64().unwrap());
+    seg["kind"] == "arc"
+        && (seg["radius"].as_f64().unwrap() - rho).abs() < 1e-9
+        && ((x - c[0]).hypot(y - c[1]) - (rho - r)).abs() < 1e-6
+}
+
+/// The book grows the start turn until it encloses the obstacle (462.9 m, `tests/avoid_book.rs`);
+/// the shortest path turns left first, then passes the obstacle on a touching turn.
 #[test]
 fn obstacle_on_the_start_arc() {
     let p = plan("start_arc");
     let v = avoided(&p, &["o1"]);
-    // The left candidate grows the first (right) turn past the turn radius.
-    let first = &v["candidates"][0]["segments"][0];
-    assert_eq!(first["turn"], "R");
-    assert!(first["radius"].as_f64().unwrap() > 50.0);
+    let left = &v["candidates"][0];
+    assert_eq!(left["word"], "LSRSR");
+    assert!(
+        left["length"].as_f64().unwrap() < 462.9,
+        "{}",
+        left["length"]
+    );
+    let segs = left["segments"].as_array().unwrap();
+    let o = [14.644660940672622, 35.35533905932738];
+    assert!(touching_turn(&segs[2], o, 10.0, 50.0), "{}", segs[2]);
 }
 
+/// The mirror image in time: the touching turn is the last but one segment.
 #[test]
 fn obstacle_on_the_final_arc() {
     let p = plan("final_arc");
     let v = avoided(&p, &["o1"]);
-    let segs = v["candidates"][0]["segments"].as_array().unwrap();
-    assert!(segs.last().unwrap()["radius"].as_f64().unwrap() > 50.0);
+    let left = &v["candidates"][0];
+    assert_eq!(left["word"], "RSRSL");
+    assert!(
+        left["length"].as_f64().unwrap() < 462.9,
+        "{}",
+        left["length"]
+    );
+    let segs = left["segments"].as_array().unwrap();
+    let o = [-14.644660940672622, 35.35533905932738];
+    assert!(touching_turn(&segs[2], o, 10.0, 50.0), "{}", segs[2]);
 }
 
 #[test]

@@ -28,6 +28,7 @@ pub mod collide;
 pub mod dynamic;
 pub mod graph;
 pub mod index;
+pub mod shortest;
 pub mod single;
 pub mod traffic;
 
@@ -348,7 +349,13 @@ impl Obstacles {
 
     /// Whether `path` enters no safety circle shrunk by `tol`.
     pub fn is_safe(&self, path: &Path, tol: f64) -> bool {
-        path.segments().iter().all(|seg| {
+        self.segments_safe(path.segments(), tol)
+    }
+
+    /// Whether `segments` enter no safety circle shrunk by `tol` ([`Obstacles::is_safe`] of
+    /// a path's pieces).
+    pub fn segments_safe(&self, segments: &[Segment], tol: f64) -> bool {
+        segments.iter().all(|seg| {
             !self.near_segment(seg, |i| collide::segment_hits(seg, &self.circles[i], tol))
         })
     }
@@ -486,6 +493,88 @@ pub fn path_hits(path: &Path, obstacles: &Obstacles) -> Vec<Hit> {
     obstacles.hits(path, tol)
 }
 
+/// Keeps in `best` (left, right) the shortest safe path of `raws` on each side of the pivot.
+fn keep_best(
+    best: &mut [Option<Candidate>; 2],
+    raws: Vec<Raw>,
+    obstacles: &Obstacles,
+    tol: f64,
+    pivot: DVec2,
+    t_ref: f64,
+) {
+    for raw in raws {
+        if !obstacles.is_safe(&raw.path, tol) {
+            continue;
+        }
+        let side = side_of(winding(&raw.path, pivot), t_ref);
+        let k = usize::from(side == Side::Right);
+        let len = raw.path.length();
+        if best[k].as_ref().is_none_or(|b| len < b.path.length()) {
+            best[k] = Some(Candidate {
+                side,
+                rotation: side.rotation(),
+                around: raw.around,
+                min_clearance: 0.0,
+                path: raw.path,
+            });
+        }
+    }
+}
+
+/// The shortest routes with touching and free turns ([`shortest`]): the best sampled route on
+/// each side of the pivot, and the routes of the `best` candidates so far, each refined
+/// continuously.
+fn shortest_raws(
+    ctx: &shortest::Ctx,
+    conflicts: &[usize],
+    pivot: DVec2,
+    t_ref: f64,
+    best: &[Option<Candidate>; 2],
+) -> Vec<Raw> {
+    let mut first: Vec<usize> = conflicts.iter().copied().take(4).collect();
+    for c in best.iter().flatten() {
+        first.extend_from_slice(&c.around);
+    }
+    let relevant = ctx.relevant(&first);
+    let found = ctx.search(&relevant, pivot, t_ref);
+    // Refined: the sampled routes that may beat the best so far on their side, and the routes
+    // of the best so far that touch a circle tighter than ρ (flown on the concentric circle,
+    // not touching it). A route of tangents and arcs on followable circles alone is already
+    // exact.
+    let mut routes: Vec<Vec<shortest::Contact>> = Vec::with_capacity(4);
+    for (k, found) in [found.left, found.right].into_iter().enumerate() {
+        let bound = best[k].as_ref().map_or(f64::INFINITY, |c| c.path.length());
+        if let Some((route, len)) = found {
+            if len <= bound * (1.0 + shortest::REFINE_MARGIN) {
+                routes.push(route);
+            }
+        }
+    }
+    for c in best.iter().flatten() {
+        let route = ctx.route_of(&c.path, &c.around);
+        if route.iter().any(|c| !ctx.followable(c.obstacle)) && !routes.contains(&route) {
+            routes.push(route);
+        }
+    }
+    let mut raws = Vec::with_capacity(routes.len());
+    for route in routes {
+        let (route, len) = ctx.refine(&route);
+        if !len.is_finite() {
+            continue;
+        }
+        if let Some(path) = ctx.path(&route) {
+            let mut around: Vec<usize> = Vec::new();
+            for c in &route {
+                if around.last() != Some(&c.obstacle) {
+                    around.push(c.obstacle);
+                }
+            }
+            raws.push(Raw { path, around });
+        }
+    }
+    raws
+}
+
 /// The planner, holding buffers that are reused from one call to the next.
 #[derive(Default)]
 pub struct Planner {
@@ -507,12 +596,38 @@ impl Planner {
         Self::default()
     }
 
-    /// Plans a vehicle from `start` to `goal` with turn radius `rho` round `obstacles`.
+    /// Plans a vehicle from `start` to `goal` with turn radius `rho` round `obstacles`: the
+    /// shortest path found on each side of the first conflict, over the book's constructions,
+    /// the tangent graph, and touching and free turns ([`shortest`]).
     ///
     /// `Err` only when the direct path itself cannot be computed (non-finite input, ρ ≤ 0,
     /// overflow); every other failure (start or goal inside a safety circle, no safe path) is
     /// in [`VehicleAvoidance::chosen`], with the direct path and its hits still given.
     pub fn plan(
+        &mut self,
+        obstacles: &Obstacles,
+        start: Pose,
+        goal: Pose,
+        rho: f64,
+    ) -> Result<VehicleAvoidance, AvoidError> {
+        self.plan_in::<true>(obstacles, start, goal, rho)
+    }
+
+    /// [`Planner::plan`]'s first answer: the book's constructions and the tangent graph only,
+    /// without touching and free turns (the web app's replan on every pointer move; compiled
+    /// without [`shortest`], so that the app's wasm does not carry it).
+    pub fn plan_first(
+        &mut self,
+        obstacles: &Obstacles,
+        start: Pose,
+        goal: Pose,
+        rho: f64,
+    ) -> Result<VehicleAvoidance, AvoidError> {
+        self.plan_in::<false>(obstacles, start, goal, rho)
+    }
+
+    /// [`Planner::plan`] (`SHORTEST`) or [`Planner::plan_first`].
+    fn plan_in<const SHORTEST: bool>(
         &mut self,
         obstacles: &Obstacles,
         start: Pose,
@@ -570,24 +685,20 @@ impl Planner {
                 }
             }
         }
-        // Keep the shortest safe path on each side.
+        // Keep the shortest safe path on each side; then the shortest routes with touching and
+        // free turns, seeded by those.
         let mut best: [Option<Candidate>; 2] = [None, None];
-        for raw in raws {
-            if !obstacles.is_safe(&raw.path, tol) {
-                continue;
-            }
-            let side = side_of(winding(&raw.path, pivot), t_ref);
-            let k = usize::from(side == Side::Right);
-            let len = raw.path.length();
-            if best[k].as_ref().is_none_or(|b| len < b.path.length()) {
-                best[k] = Some(Candidate {
-                    side,
-                    rotation: side.rotation(),
-                    around: raw.around,
-                    min_clearance: 0.0,
-                    path: raw.path,
-                });
-            }
+        keep_best(&mut best, raws, obstacles, tol, pivot, t_ref);
+        if SHORTEST {
+            let ctx = shortest::Ctx {
+                obstacles,
+                start,
+                goal,
+                rho,
+                tol,
+            };
+            let more = shortest_raws(&ctx, &out.conflicts, pivot, t_ref, &best);
+            keep_best(&mut best, more, obstacles, tol, pivot, t_ref);
         }
         out.candidates = best.into_iter().flatten().collect();
         for c in &mut out.candidates {

@@ -189,7 +189,7 @@ impl AppState {
         } else {
             self.timeline = None;
             for v in &self.scenario.vehicles {
-                let plan = self.planner.plan(
+                let plan = self.planner.plan_first(
                     &self.obstacles,
                     v.start.to_pose(),
                     v.goal.to_pose(),

@@ -1,0 +1,855 @@
+//! The shortest flyable path round the safety circles, beyond the book's construction.
+//!
+//! Between the points where a shortest path of bounded curvature touches the obstacles it is a
+//! shortest free path, so one of the six Dubins words (Dubins 1957); where it touches a safety
+//! circle it is tangent to it, so the pose there is fixed by one angle on the circle and a
+//! sense of rotation round it: a **contact**. A circle no tighter than ρ may also be followed
+//! for a stretch (Boissonnat & Lazard 1996; Jha, Chen & Shima 2020). A path is therefore a list
+//! of contacts with the shortest *safe* Dubins word (of all six) from each pose to the next:
+//!
+//! - a **touching turn** is a contact flown on the turn toward the obstacle: where the safety
+//!   circle (radius r) is tighter than ρ, that turn circle contains it and touches it, its
+//!   centre at distance ρ − r from the obstacle's (the book's avoidance circle is the concentric
+//!   one, ρ − r too wide);
+//! - a **free turn** is an arc of a Dubins leg placed by the geometry alone (the middle arc of a
+//!   CCC word, or the other turn circle of a pose when the usual one is blocked).
+//!
+//! Two steps:
+//!
+//! 1. [`Ctx::search`]: a graph over poses — start, goal, and contacts sampled every 2π/[`SAMPLES`]
+//!    on the safety circles of the obstacles that matter (all, up to [`MAX_RELEVANT`]; else the
+//!    conflicts, those near the start and goal and those the other candidates go round) — whose
+//!    edges are the best safe Dubins leg between any two poses and, on a circle no tighter
+//!    than ρ, the arc to the next sample. Lazy A*: an edge is computed only when its lower
+//!    bound (the straight distance) reaches the front of the queue. States carry the winding
+//!    class about the pivot, as in [`super::graph`], so that one search gives the best path on
+//!    each side.
+//! 2. [`Ctx::refine`]: the contact angles of a route are moved continuously, one at a time, by
+//!    Brent's method in a bracket that shrinks as they settle (coordinate descent), to
+//!    [`ANGLE_TOL`] for touching turns and [`FOLLOW_TOL`] on circles that are followed (whose
+//!    tangents [`Ctx::path`] then makes exact), so that the answer is not quantised by the
+//!    samples; only improvements are kept.
+//!
+//! Exact: every leg (closed-form Dubins words), its safety (analytic, [`super::collide`]) and
+//! the length. Searched: which obstacles are touched, in which order, and at which angles (a
+//! local optimum from the best sampled route).
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+use std::f64::consts::{FRAC_PI_2, TAU};
+
+use glam::DVec2;
+
+use super::{collide, Obstacles};
+use crate::dubins::{Dubins, DubinsPath, Word};
+use crate::geom::{Circle, Pose, Turn, TurnCircle};
+use crate::path::{Arc, Path, Segment};
+
+/// Contacts sampled per safety circle and sense of rotation in the search.
+pub const SAMPLES: usize = 24;
+/// The most obstacles whose circles the search samples.
+pub const MAX_RELEVANT: usize = 8;
+/// The most Dubins legs one search computes.
+pub const LEG_LIMIT: usize = 40_000;
+/// Refinement stops when no point contact on a circle tighter than ρ moves by more than this
+/// (radians): there the length is smooth in the angle, and this is far below 1e-9 m.
+pub const ANGLE_TOL: f64 = 1e-9;
+/// The same for the entry and exit on a circle that can be followed: there the optimum is a
+/// tangent (a kink of the length), made exact afterwards by [`Ctx::path`]'s chain of circles.
+pub const FOLLOW_TOL: f64 = 1e-5;
+/// A sampled route is refined if it is at most this much (relative) longer than the best path
+/// on its side so far: refinement moves each contact by less than a sample spacing.
+pub const REFINE_MARGIN: f64 = 0.03;
+/// Turns of a route shorter than this (radians) are left out of its chain of circles.
+pub const SNAP: f64 = 1e-3;
+/// The most coordinate-descent sweeps of one refinement.
+const MAX_SWEEPS: usize = 60;
+
+const NONE: u32 = u32::MAX;
+
+/// Where a route touches a safety circle: flown in direction `turn` round obstacle `obstacle`
+/// from travel angle `from` to `to` (polar angle σ·u for σ = `turn.sign()`; `to` = `from` for a
+/// point contact; `to` > `from` follows the circle, only where it is no tighter than ρ).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Contact {
+    /// The obstacle.
+    pub obstacle: usize,
+    /// Right: clockwise round it (passing it on the left); Left: counter-clockwise.
+    pub turn: Turn,
+    /// Travel angle where the route reaches the circle.
+    pub from: f64,
+    /// Travel angle where it leaves (≥ `from`).
+    pub to: f64,
+}
+
+/// One planning query: the obstacles, the poses, ρ and the safety tolerance.
+///
+/// Contacts lie on the safety circles grown by half the tolerance, and every piece is checked
+/// against the true circles with no tolerance: refinement drives a path onto its constraints,
+/// and this keeps it outside every circle (rather than up to the tolerance inside).
+#[derive(Clone, Copy)]
+pub struct Ctx<'a> {
+    /// The obstacles.
+    pub obstacles: &'a Obstacles,
+    /// Start pose.
+    pub start: Pose,
+    /// Goal pose.
+    pub goal: Pose,
+    /// Turn radius ρ.
+    pub rho: f64,
+    /// Safety tolerance (metres).
+    pub tol: f64,
+}
+
+/// A route's best path on each side of the pivot (left: clockwise round it), as contacts.
+#[derive(Debug, Default)]
+pub struct Routes {
+    /// Passing the pivot on the left, with its length.
+    pub left: Option<(Vec<Contact>, f64)>,
+    /// On the right.
+    pub right: Option<(Vec<Contact>, f64)>,
+    /// The search stopped at [`LEG_LIMIT`].
+    pub limited: bool,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    pose: Pose,
+    /// The obstacle and sense of the contact (NONE: start or goal).
+    obstacle: u32,
+    turn: Turn,
+    /// Travel angle of the sample.
+    u: f64,
+    /// The next sample on the same circle and sense, if the circle can be followed.
+    next: u32,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Label {
+    node: u32,
+    parent: u32,
+    g: f64,
+    /// Winding about the pivot so far.
+    delta: f64,
+}
+
+/// A queue entry: label `label` (`node` = NONE), or the leg from label `label` to `node`, not
+/// yet computed (`f` then uses the straight distance).
+#[derive(Clone, Copy, Debug)]
+struct Item {
+    f: f64,
+    label: u32,
+    node: u32,
+}
+
+impl PartialEq for Item {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o) == Ordering::Equal
+    }
+}
+impl Eq for Item {}
+impl PartialOrd for Item {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Item {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.f.total_cmp(&self.f)
+            .then(self.label.cmp(&o.label))
+            .then(o.node.cmp(&self.node))
+    }
+}
+
+/// The winding about `c` of some segments.
+fn winding_of(segments: &[Segment], c: DVec2) -> f64 {
+    segments
+        .iter()
+        .map(|s| collide::segment_winding(s, c))
+        .sum()
+}
+
+impl Ctx<'_> {
+    /// The circle contacts with obstacle `k` lie on: its safety circle grown by half the
+    /// tolerance.
+    fn circle(&self, k: usize) -> Circle {
+        let c = self.obstacles.circles()[k];
+        Circle::new(c.center, c.radius + 0.5 * self.tol)
+    }
+
+    /// Whether the contact circle of obstacle `k` can be followed (it is no tighter than ρ).
+    pub fn followable(&self, k: usize) -> bool {
+        self.circle(k).radius >= self.rho
+    }
+
+    /// The pose of a contact at travel angle `u` on obstacle `k`'s safety circle flown `turn`.
+    pub fn contact_pose(&self, k: usize, turn: Turn, u: f64) -> Pose {
+        let c = self.circle(k);
+        let angle = turn.sign() * u;
+        Pose::new(c.point_at(angle), angle + turn.sign() * FRAC_PI_2)
+    }
+
+    /// The arc that follows obstacle `k`'s safety circle from travel angle `from` to `to`.
+    fn follow(&self, k: usize, turn: Turn, from: f64, to: f64) -> Arc {
+        let c = self.circle(k);
+        Arc {
+            center: c.center,
+            radius: c.radius,
+            turn,
+            start_angle: turn.sign() * from,
+            sweep: to - from,
+        }
+    }
+
+    /// The shortest safe Dubins path from `a` to `b` (every word tried, shortest first): its
+    /// length and segments.
+    pub fn leg(&self, a: Pose, b: Pose) -> Option<(f64, [Segment; 3])> {
+        self.leg_path(a, b).map(|p| (p.length(), p.segments()))
+    }
+
+    /// [`Ctx::leg`] as a Dubins path.
+    fn leg_path(&self, a: Pose, b: Pose) -> Option<DubinsPath> {
+        let dubins = Dubins::new(a, b, self.rho).ok()?;
+        // Usually the shortest word is safe: found without computing the others.
+        let shortest = dubins.shortest();
+        if self.safe(&shortest.segments()) {
+            return Some(shortest);
+        }
+        let mut words = dubins.all();
+        if let Some(i) = Word::ALL.iter().position(|&w| w == shortest.word()) {
+            words[i] = None;
+        }
+        loop {
+            let mut best: Option<(usize, f64)> = None;
+            for (i, w) in words.iter().enumerate() {
+                if let Some(w) = w {
+                    let len = w.length();
+                    if best.is_none_or(|(_, l)| len < l) {
+                        best = Some((i, len));
+                    }
+                }
+            }
+            let (i, _) = best?;
+            let path = words[i].take()?;
+            if self.safe(&path.segments()) {
+                return Some(path);
+            }
+        }
+    }
+
+    /// Whether the segments of positive length enter no safety circle (no tolerance).
+    fn safe(&self, segments: &[Segment]) -> bool {
+        segments
+            .iter()
+            .all(|s| !(s.length() > 0.0) || self.obstacles.segments_safe(&[*s], 0.0))
+    }
+
+    /// The poses a route passes through: start, each contact's entry and exit, goal.
+    fn poses<'r>(&'r self, route: &'r [Contact]) -> impl Iterator<Item = (Pose, Pose)> + 'r {
+        let entries = route
+            .iter()
+            .map(|c| self.contact_pose(c.obstacle, c.turn, c.from))
+            .chain(std::iter::once(self.goal));
+        let exits = std::iter::once(self.start).chain(
+            route
+                .iter()
+                .map(|c| self.contact_pose(c.obstacle, c.turn, c.to)),
+        );
+        exits.zip(entries)
+    }
+
+    /// The length of `route` (legs and followed arcs), +∞ where a leg has no safe word or a
+    /// followed arc is unsafe or not flyable.
+    pub fn length(&self, route: &[Contact]) -> f64 {
+        let mut total = 0.0;
+        for c in route {
+            if c.to > c.from {
+                let arc = self.follow(c.obstacle, c.turn, c.from, c.to);
+                if !self.followable(c.obstacle) || !self.safe(&[Segment::Arc(arc)]) {
+                    return f64::INFINITY;
+                }
+                total += arc.length();
+            }
+        }
+        for (a, b) in self.poses(route) {
+            match self.leg(a, b) {
+                Some((len, _)) => total += len,
+                None => return f64::INFINITY,
+            }
+        }
+        total
+    }
+
+    /// The path of `route`: its chain of circles ([`Ctx::chain`]) flown with exact tangents
+    /// where that is safe and no longer (to the tolerance), else its legs and followed arcs as
+    /// computed, zero-length pieces left out; `None` where [`Ctx::length`] is +∞.
+    pub fn path(&self, route: &[Contact]) -> Option<Path> {
+        let legs = self.legs(route)?;
+        let chained = self
+            .chain(route)
+            .and_then(|circles| super::single::chain(self.start, self.goal, &circles))
+            .filter(|p| {
+                p.length() <= legs.length() + self.tol && self.joined(p) && self.safe(p.segments())
+            });
+        Some(chained.unwrap_or(legs))
+    }
+
+    /// The circles `route` flies, in order, for [`super::single::chain`]: each leg's turn
+    /// circles, and for a contact on a circle that can be followed that circle itself (in place
+    /// of the legs' turns toward it there: such a turn, tighter than the circle, would be
+    /// inside it). Turns of less than [`SNAP`] radians are left out (so that a tangent the
+    /// refinement reached to within its tolerance becomes exact), and a turn circle that goes
+    /// on past a contact on the same circle is one.
+    fn chain(&self, route: &[Contact]) -> Option<Vec<TurnCircle>> {
+        let scale = self.tol.max(1e-300);
+        let same = |a: &TurnCircle, b: &TurnCircle| {
+            a.turn == b.turn
+                && (a.center - b.center).length() <= scale
+                && (a.radius - b.radius).abs() <= scale
+        };
+        let mut out: Vec<TurnCircle> = Vec::with_capacity(3 * route.len() + 3);
+        for (i, (a, b)) in self.poses(route).enumerate() {
+            let leg = self.leg_path(a, b)?;
+            let [t, p, q] = leg.params();
+            let (first, last) = leg.word().ends();
+            let before = i.checked_sub(1).map(|j| route[j]);
+            let after = route.get(i);
+            let mut circles: [(Option<TurnCircle>, bool); 3] = [(None, false); 3];
+            // First turn: the start circle is kept; after a contact, left out when tiny or
+            // when it turns toward a circle that is followed instead.
+            let c0 = TurnCircle::of_pose(&a, self.rho, first);
+            let drop0 = match before {
+                None => false,
+                Some(c) => t < SNAP || (self.followable(c.obstacle) && first == c.turn),
+            };
+            circles[0] = (Some(c0), drop0);
+            if leg.word().is_ccc() {
+                let mid = leg.segments()[1];
+                if let Segment::Arc(m) = mid {
+                    circles[1] = (Some(TurnCircle::new(m.center, m.radius, m.turn)), p < SNAP);
+                }
+            }
+            let c2 = TurnCircle::of_pose(&b, self.rho, last);
+            let drop2 = match after {
+                None => false,
+                Some(c) => q < SNAP || (self.followable(c.obstacle) && last == c.turn),
+            };
+            circles[2] = (Some(c2), drop2);
+            for (c, drop) in circles {
+                let Some(c) = c else { continue };
+                if drop || out.last().is_some_and(|l| same(l, &c)) {
+                    continue;
+                }
+                out.push(c);
+            }
+            if let Some(c) = after {
+                if self.followable(c.obstacle) {
+                    let o = self.circle(c.obstacle);
+                    out.push(TurnCircle::new(o.center, o.radius, c.turn));
+                }
+            }
+        }
+        Some(out)
+    }
+
+    /// Whether `path` is G1 to rounding: no gap over the tolerance, no heading jump over
+    /// 1e-9 rad (a tangent of nearly touching circles, micrometres long, has a heading that
+    /// rounding sets; there the legs are flown as the Dubins words give them).
+    fn joined(&self, path: &Path) -> bool {
+        let mut heading = self.start.heading;
+        let mut at = self.start.position;
+        for seg in path.segments() {
+            let h = seg.pose_at(0.0, heading).heading;
+            if (seg.start() - at).length() > self.tol
+                || crate::geom::angle::diff(h, heading).abs() > 1e-9
+            {
+                return false;
+            }
+            heading = seg.pose_at(seg.length(), heading).heading;
+            at = seg.end();
+        }
+        true
+    }
+
+    /// The path of `route` as its legs and followed arcs, zero-length pieces left out.
+    fn legs(&self, route: &[Contact]) -> Option<Path> {
+        let mut segments: Vec<Segment> = Vec::with_capacity(4 * route.len() + 3);
+        // An arc that goes on, past a contact, on the circle of the arc before is one arc.
+        let mut push = |seg: Segment| {
+            if let (Some(Segment::Arc(prev)), Segment::Arc(a)) = (segments.last_mut(), seg) {
+                if prev.turn == a.turn
+                    && (prev.center - a.center).length() <= self.tol
+                    && (prev.radius - a.radius).abs() <= self.tol
+                {
+                    prev.sweep += a.sweep;
+                    return;
+                }
+            }
+            segments.push(seg);
+        };
+        for (i, (a, b)) in self.poses(route).enumerate() {
+            let (_, leg) = self.leg(a, b)?;
+            for seg in leg {
+                if seg.length() > 0.0 {
+                    push(seg);
+                }
+            }
+            if let Some(c) = route.get(i) {
+                if c.to > c.from {
+                    if !self.followable(c.obstacle) {
+                        return None;
+                    }
+                    push(Segment::Arc(self.follow(c.obstacle, c.turn, c.from, c.to)));
+                }
+            }
+        }
+        let path = Path::new(self.start, segments);
+        self.safe(path.segments()).then_some(path)
+    }
+
+    /// The obstacles whose circles the search samples: all of them up to [`MAX_RELEVANT`], else
+    /// the `first` ones given (conflicts, obstacles other candidates go round) and then those
+    /// nearest the start and the goal, up to [`MAX_RELEVANT`].
+    pub fn relevant(&self, first: &[usize]) -> Vec<usize> {
+        let circles = self.obstacles.circles();
+        if circles.len() <= MAX_RELEVANT {
+            return (0..circles.len()).collect();
+        }
+        let mut out: Vec<usize> = Vec::with_capacity(MAX_RELEVANT);
+        for &k in first {
+            if out.len() < MAX_RELEVANT && !out.contains(&k) {
+                out.push(k);
+            }
+        }
+        // Obstacles whose safety circle comes within 2ρ of the start or the goal, nearest first.
+        let reach = 2.0 * self.rho;
+        let mut near: Vec<(f64, usize)> = Vec::new();
+        for p in [self.start.position, self.goal.position] {
+            self.obstacles.grid().any_in_box(
+                p - DVec2::splat(reach),
+                p + DVec2::splat(reach),
+                |i| {
+                    let c = &circles[i as usize];
+                    let d = (c.center - p).length() - c.radius;
+                    if d < reach {
+                        near.push((d, i as usize));
+                    }
+                    false
+                },
+            );
+        }
+        near.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (_, k) in near {
+            if out.len() < MAX_RELEVANT && !out.contains(&k) {
+                out.push(k);
+            }
+        }
+        out
+    }
+
+    /// The best sampled route on each side of `pivot` (left iff its winding Δ about the pivot
+    /// has Δ − `t_ref` < 0, as in [`super::side_of`]), over contacts on the `relevant`
+    /// obstacles' circles.
+    pub fn search(&self, relevant: &[usize], pivot: DVec2, t_ref: f64) -> Routes {
+        let mut nodes: Vec<Node> = Vec::with_capacity(2 + 2 * SAMPLES * relevant.len());
+        for pose in [self.start, self.goal] {
+            nodes.push(Node {
+                pose,
+                obstacle: NONE,
+                turn: Turn::Left,
+                u: 0.0,
+                next: NONE,
+            });
+        }
+        let step = TAU / SAMPLES as f64;
+        for &k in relevant {
+            for turn in [Turn::Right, Turn::Left] {
+                let first = nodes.len();
+                for j in 0..SAMPLES {
+                    let u = j as f64 * step;
+                    let pose = self.contact_pose(k, turn, u);
+                    nodes.push(Node {
+                        pose,
+                        obstacle: k as u32,
+                        turn,
+                        u,
+                        next: NONE,
+                    });
+                }
+                if self.followable(k) {
+                    for j in 0..SAMPLES {
+                        nodes[first + j].next = (first + (j + 1) % SAMPLES) as u32;
+                    }
+                }
+            }
+        }
+        let goal = self.goal.position;
+        let h = |p: DVec2| (goal - p).length();
+        let mut labels: Vec<Label> = vec![Label {
+            node: 0,
+            parent: NONE,
+            g: 0.0,
+            delta: 0.0,
+        }];
+        let mut heap = BinaryHeap::new();
+        heap.push(Item {
+            f: h(self.start.position),
+            label: 0,
+            node: NONE,
+        });
+        // Settled (node, winding class) pairs; classes −2..=1.
+        let mut settled = vec![false; 4 * nodes.len()];
+        let mut found: [Option<u32>; 2] = [None, None];
+        let mut legs = 0usize;
+        let mut routes = Routes::default();
+        while let Some(item) = heap.pop() {
+            if item.node != NONE {
+                // A leg not yet computed: compute it, and queue the label it gives.
+                legs += 1;
+                if legs > LEG_LIMIT {
+                    routes.limited = true;
+                    break;
+                }
+                let from = labels[item.label as usize];
+                let to = nodes[item.node as usize];
+                let Some((len, segs)) = self.leg(nodes[from.node as usize].pose, to.pose) else {
+                    continue;
+                };
+                labels.push(Label {
+                    node: item.node,
+                    parent: item.label,
+                    g: from.g + len,
+                    delta: from.delta + winding_of(&segs, pivot),
+                });
+                heap.push(Item {
+                    f: from.g + len + h(to.pose.position),
+                    label: (labels.len() - 1) as u32,
+                    node: NONE,
+                });
+                continue;
+            }
+            let l = labels[item.label as usize];
+            let here = nodes[l.node as usize];
+            if l.node == 1 {
+                let k = usize::from(!(l.delta - t_ref < 0.0));
+                if found[k].is_none() {
+                    found[k] = Some(item.label);
+                    if found[0].is_some() && found[1].is_some() {
+                        break;
+                    }
+                }
+                continue;
+            }
+            let class =
+                ((l.delta + collide::chord_winding(here.pose.position, goal, pivot) - t_ref) / TAU)
+                    .floor();
+            if !(-2.0..=1.0).contains(&class) {
+                continue;
+            }
+            let key = 4 * l.node as usize + (class + 2.0) as usize;
+            if settled[key] {
+                continue;
+            }
+            settled[key] = true;
+            // Follow the circle to the next sample.
+            if here.next != NONE {
+                let k = here.obstacle as usize;
+                let arc = self.follow(k, here.turn, here.u, here.u + step);
+                if self.safe(&[Segment::Arc(arc)]) {
+                    let n = nodes[here.next as usize];
+                    labels.push(Label {
+                        node: here.next,
+                        parent: item.label,
+                        g: l.g + arc.length(),
+                        delta: l.delta + winding_of(&[Segment::Arc(arc)], pivot),
+                    });
+                    heap.push(Item {
+                        f: l.g + arc.length() + h(n.pose.position),
+                        label: (labels.len() - 1) as u32,
+                        node: NONE,
+                    });
+                }
+            }
+            // Legs to every other pose (not to the start, not back onto the same circle).
+            for (v, n) in nodes.iter().enumerate().skip(1) {
+                if n.obstacle != NONE && n.obstacle == here.obstacle {
+                    continue;
+                }
+                let p = n.pose.position;
+                heap.push(Item {
+                    f: l.g + (p - here.pose.position).length() + h(p),
+                    label: item.label,
+                    node: v as u32,
+                });
+            }
+        }
+        let route_of = |end: u32| {
+            let mut idx = end;
+            let mut chain: Vec<(Node, bool)> = Vec::new();
+            loop {
+                let l = labels[idx as usize];
+                if l.parent == NONE {
+                    break;
+                }
+                let p = labels[l.parent as usize];
+                // A step along a circle: parent on the same circle and sense, this its next.
+                let n = nodes[l.node as usize];
+                let pn = nodes[p.node as usize];
+                chain.push((n, pn.next == l.node && pn.obstacle == n.obstacle));
+                idx = l.parent;
+            }
+            chain.reverse();
+            let mut route: Vec<Contact> = Vec::new();
+            for (n, followed) in chain {
+                if n.obstacle == NONE {
+                    continue;
+                }
+                match route.last_mut() {
+                    Some(c) if followed => c.to += step,
+                    _ => route.push(Contact {
+                        obstacle: n.obstacle as usize,
+                        turn: n.turn,
+                        from: n.u,
+                        to: n.u,
+                    }),
+                }
+            }
+            (route, labels[end as usize].g)
+        };
+        routes.left = found[0].map(&route_of);
+        routes.right = found[1].map(route_of);
+        routes
+    }
+
+    /// `route` with its contact angles moved to shorten it, and its length: coordinate descent,
+    /// each angle in turn minimised by Brent's method (golden section with parabolic steps)
+    /// over a bracket that shrinks as the angles settle, until no angle moves by more than
+    /// [`ANGLE_TOL`]. Only the two legs next to the angle moved are recomputed. Never longer
+    /// than `route`; +∞ if `route` is infeasible and no nearby route is feasible.
+    pub fn refine(&self, route: &[Contact]) -> (Vec<Contact>, f64) {
+        let mut route = route.to_vec();
+        let n = route.len();
+        // legs[i]: the leg into contact i (legs[n]: into the goal); follows[i]: contact i's arc.
+        let mut legs: Vec<f64> = self
+            .poses(&route)
+            .map(|(a, b)| self.leg(a, b).map_or(f64::INFINITY, |(l, _)| l))
+            .collect();
+        let mut follows: Vec<f64> = route.iter().map(|c| self.follow_length(c)).collect();
+        let total = |legs: &[f64], follows: &[f64]| -> f64 {
+            legs.iter().sum::<f64>() + follows.iter().sum::<f64>()
+        };
+        let mut best = total(&legs, &follows);
+        // Parameters: per contact, its angle (0; a point contact), or on a circle that can be
+        // followed its entry (1) and exit (2); each with its bracket half-width.
+        let mut params: Vec<(usize, u8, f64)> = Vec::with_capacity(2 * n);
+        for (i, c) in route.iter().enumerate() {
+            let h = TAU / SAMPLES as f64;
+            if self.followable(c.obstacle) {
+                // A tangent point lies within half a sample spacing of the nearest sample.
+                params.push((i, 1, 0.5 * h));
+                params.push((i, 2, 0.5 * h));
+            } else {
+                params.push((i, 0, h));
+            }
+        }
+        for _ in 0..MAX_SWEEPS {
+            let mut moved_most: f64 = 0.0;
+            for p in &mut params {
+                let (i, which, h) = *p;
+                let c = route[i];
+                let x0 = if which == 2 { c.to } else { c.from };
+                let (lo, hi) = match which {
+                    0 => (x0 - h, x0 + h),
+                    1 => (x0 - h, c.to.min(x0 + h)),
+                    _ => (c.from.max(x0 - h), x0 + h),
+                };
+                let tol = if which == 0 { ANGLE_TOL } else { FOLLOW_TOL };
+                if !(hi - lo > tol) {
+                    continue;
+                }
+                let before = route.get(i.wrapping_sub(1)).copied();
+                let after = route.get(i + 1).copied();
+                // The length with contact i moved: its legs and its arc recomputed.
+                let parts = |x: f64| -> (Contact, f64, f64, f64) {
+                    let m = moved(c, which, x);
+                    let from = before.map_or(self.start, |b| self.exit(&b));
+                    let to = after.map_or(self.goal, |a| self.entry(&a));
+                    let inf = f64::INFINITY;
+                    let l0 = self.leg(from, self.entry(&m)).map_or(inf, |(l, _)| l);
+                    let l1 = self.leg(self.exit(&m), to).map_or(inf, |(l, _)| l);
+                    (m, l0, l1, self.follow_length(&m))
+                };
+                let rest = best - legs[i] - legs[i + 1] - follows[i];
+                let f = |x: f64| {
+                    let (_, l0, l1, a) = parts(x);
+                    rest + l0 + l1 + a
+                };
+                let (x, fx) = brent(f, lo, hi, x0, best, 0.25 * tol);
+                if fx < best {
+                    let (m, l0, l1, a) = parts(x);
+                    route[i] = m;
+                    (legs[i], legs[i + 1], follows[i]) = (l0, l1, a);
+                    best = total(&legs, &follows);
+                    moved_most = moved_most.max((x - x0).abs() / tol);
+                    // A minimum at the bracket's edge may lie beyond it: keep the width there.
+                    p.2 = if (x - x0).abs() > 0.8 * h {
+                        h
+                    } else {
+                        (4.0 * (x - x0).abs()).max(tol)
+                    };
+                } else {
+                    p.2 = (0.1 * h).max(0.5 * tol);
+                }
+            }
+            // Every angle moved by less than its tolerance.
+            if moved_most <= 1.0 {
+                break;
+            }
+        }
+        (route, best)
+    }
+
+    /// The pose where the route reaches contact `c`.
+    fn entry(&self, c: &Contact) -> Pose {
+        self.contact_pose(c.obstacle, c.turn, c.from)
+    }
+
+    /// The pose where the route leaves contact `c`.
+    fn exit(&self, c: &Contact) -> Pose {
+        self.contact_pose(c.obstacle, c.turn, c.to)
+    }
+
+    /// The length of contact `c`'s followed arc (0 for a point contact), +∞ where it is unsafe
+    /// or the circle is tighter than ρ.
+    fn follow_length(&self, c: &Contact) -> f64 {
+        if !(c.to > c.from) {
+            return 0.0;
+        }
+        let arc = self.follow(c.obstacle, c.turn, c.from, c.to);
+        if self.followable(c.obstacle) && self.safe(&[Segment::Arc(arc)]) {
+            arc.length()
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// A route of contacts read off `path`: each arc flown on an obstacle's avoidance circle
+    /// (concentric with its safety circle, as the book's construction and the tangent graph fly
+    /// them) becomes a contact — the arc itself where the safety circle is that circle, else a
+    /// point contact at the arc's middle.
+    pub fn route_of(&self, path: &Path, around: &[usize]) -> Vec<Contact> {
+        let mut route = Vec::new();
+        for seg in path.segments() {
+            let Segment::Arc(a) = seg else { continue };
+            let Some(&k) = around.iter().find(|&&k| {
+                let c = self.circle(k);
+                (c.center - a.center).length() <= self.tol && a.radius >= c.radius - self.tol
+            }) else {
+                continue;
+            };
+            let sigma = a.turn.sign();
+            let from = sigma * a.start_angle;
+            let c = if self.followable(k) {
+                Contact {
+                    obstacle: k,
+                    turn: a.turn,
+                    from,
+                    to: from + a.sweep,
+                }
+            } else {
+                let mid = from + 0.5 * a.sweep;
+                Contact {
+                    obstacle: k,
+                    turn: a.turn,
+                    from: mid,
+                    to: mid,
+                }
+            };
+            route.push(c);
+        }
+        route
+    }
+}
+
+/// Contact `c` with parameter `which` set to `x`: 0 moves the whole contact (entry at `x`), 1
+/// its entry, 2 its exit (each kept on its side of the other).
+fn moved(mut c: Contact, which: u8, x: f64) -> Contact {
+    match which {
+        0 => {
+            c.to += x - c.from;
+            c.from = x;
+        }
+        1 => c.from = x.min(c.to),
+        _ => c.to = x.max(c.from),
+    }
+    c
+}
+
+/// The least value of `f` on [`lo`, `hi`] found by Brent's method (Brent 1973, *Algorithms for
+/// Minimization without Derivatives*, ch. 5: golden section with parabolic steps), started at
+/// `x0` ∈ [lo, hi] with `f(x0) = f0`, to an absolute tolerance `tol`: (x, f(x)). Infinite
+/// values (no safe leg) make it fall back to golden-section steps.
+fn brent(f: impl Fn(f64) -> f64, lo: f64, hi: f64, x0: f64, f0: f64, tol: f64) -> (f64, f64) {
+    const CGOLD: f64 = 0.381_966_011_250_105_1;
+    let (mut a, mut b) = (lo, hi);
+    let (mut x, mut w, mut v) = (x0, x0, x0);
+    let (mut fx, mut fw, mut fv) = (f0, f0, f0);
+    let (mut d, mut e): (f64, f64) = (0.0, 0.0);
+    for _ in 0..100 {
+        let m = 0.5 * (a + b);
+        if (x - m).abs() <= 2.0 * tol - 0.5 * (b - a) {
+            break;
+        }
+        let mut golden = true;
+        if e.abs() > tol {
+            // A parabola through x, w, v; NaN (from infinite values) fails every test below.
+            let r = (x - w) * (fx - fv);
+            let q0 = (x - v) * (fx - fw);
+            let mut p = (x - v) * q0 - (x - w) * r;
+            let mut q = 2.0 * (q0 - r);
+            if q > 0.0 {
+                p = -p;
+            }
+            q = q.abs();
+            if p.abs() < (0.5 * q * e).abs() && p > q * (a - x) && p < q * (b - x) {
+                e = d;
+                d = p / q;
+                let u = x + d;
+                if u - a < 2.0 * tol || b - u < 2.0 * tol {
+                    d = if x < m { tol } else { -tol };
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x < m { b - x } else { a - x };
+            d = CGOLD * e;
+        }
+        let u = if d.abs() >= tol {
+            x + d
+        } else {
+            x + tol.copysign(d)
+        };
+        let fu = f(u);
+        if fu <= fx {
+            if u < x {
+                b = x;
+            } else {
+                a = x;
+            }
+            (v, fv, w, fw, x, fx) = (w, fw, x, fx, u, fu);
+        } else {
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if fu <= fw || w == x {
+                (v, fv, w, fw) = (w, fw, u, fu);
+            } else if fu <= fv || v == x || v == w {
+                (v, fv) = (u, fu);
+            }
+        }
+    }
+    (x, fx)
+}
