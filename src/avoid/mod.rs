@@ -536,39 +536,63 @@ fn shortest_raws(
         first.extend_from_slice(&c.around);
     }
     let relevant = ctx.relevant(&first);
-    let found = ctx.search(&relevant, pivot, t_ref);
+    // Routes longer than the best so far by more than the margin are not refined: no need
+    // to search past them. Where one side has no path yet, search on to half as long again as
+    // the other's (a longer one would not be flown); where neither has, to the limit.
+    let bound = match best {
+        [Some(l), Some(r)] => {
+            l.path.length().max(r.path.length()) * (1.0 + shortest::REFINE_MARGIN)
+        }
+        [Some(c), None] | [None, Some(c)] => c.path.length() * 1.5,
+        [None, None] => f64::INFINITY,
+    };
+    let found = ctx.search(&relevant, pivot, t_ref, bound);
     // Refined: the sampled routes that may beat the best so far on their side, and the routes
     // of the best so far that touch a circle tighter than ρ (flown on the concentric circle,
     // not touching it). A route of tangents and arcs on followable circles alone is already
     // exact.
-    let mut routes: Vec<Vec<shortest::Contact>> = Vec::with_capacity(4);
+    let mut routes: Vec<(Vec<shortest::Contact>, f64)> = Vec::with_capacity(4);
     for (k, found) in [found.left, found.right].into_iter().enumerate() {
         let bound = best[k].as_ref().map_or(f64::INFINITY, |c| c.path.length());
         if let Some((route, len)) = found {
             if len <= bound * (1.0 + shortest::REFINE_MARGIN) {
-                routes.push(route);
+                routes.push((route, len));
             }
         }
     }
     for c in best.iter().flatten() {
         let route = ctx.route_of(&c.path, &c.around);
-        if route.iter().any(|c| !ctx.followable(c.obstacle)) && !routes.contains(&route) {
-            routes.push(route);
+        // Unless a sampled route touches the same circles in the same senses (it starts
+        // nearer the same optimum).
+        let same = |r: &Vec<shortest::Contact>| {
+            r.len() == route.len()
+                && r.iter()
+                    .zip(&route)
+                    .all(|(a, b)| a.obstacle == b.obstacle && a.turn == b.turn)
+        };
+        if route.iter().any(|c| !ctx.followable(c.obstacle)) && !routes.iter().any(|r| same(&r.0)) {
+            routes.push((route, f64::INFINITY));
         }
     }
     let mut raws = Vec::with_capacity(routes.len());
-    for route in routes {
+    for (route, len) in routes {
+        let mut around: Vec<usize> = Vec::new();
+        for c in &route {
+            if around.last() != Some(&c.obstacle) {
+                around.push(c.obstacle);
+            }
+        }
+        // Tangents between followed circles, where they are no longer than the sampled route,
+        // are what refining it would reach; else refine.
+        if let Some(path) = ctx.tangent_path(&route).filter(|p| p.length() <= len) {
+            raws.push(Raw { path, around });
+            continue;
+        }
         let (route, len) = ctx.refine(&route);
         if !len.is_finite() {
             continue;
         }
         if let Some(path) = ctx.path(&route) {
-            let mut around: Vec<usize> = Vec::new();
-            for c in &route {
-                if around.last() != Some(&c.obstacle) {
-                    around.push(c.obstacle);
-                }
-            }
             raws.push(Raw { path, around });
         }
     }

@@ -294,6 +294,39 @@ impl Ctx<'_> {
         Some(chained.unwrap_or(legs))
     }
 
+    /// For a route on circles no tighter than ρ alone: the shortest safe path of tangents
+    /// from either start turn circle through the followed circles to either goal turn circle
+    /// (the tangent graph's kind of path, exact), if one exists. Where it is no longer than the
+    /// sampled route, refinement could only move the contacts to its tangent points.
+    pub fn tangent_path(&self, route: &[Contact]) -> Option<Path> {
+        if !route.iter().all(|c| self.followable(c.obstacle)) {
+            return None;
+        }
+        let mut circles: Vec<TurnCircle> = Vec::with_capacity(route.len() + 2);
+        let mut best: Option<Path> = None;
+        for ts in [Turn::Left, Turn::Right] {
+            for tg in [Turn::Left, Turn::Right] {
+                circles.clear();
+                circles.push(TurnCircle::of_pose(&self.start, self.rho, ts));
+                for c in route {
+                    let o = self.circle(c.obstacle);
+                    circles.push(TurnCircle::new(o.center, o.radius, c.turn));
+                }
+                circles.push(TurnCircle::of_pose(&self.goal, self.rho, tg));
+                let Some(p) = super::single::chain(self.start, self.goal, &circles) else {
+                    continue;
+                };
+                if best.as_ref().is_none_or(|b| p.length() < b.length())
+                    && self.joined(&p)
+                    && self.safe(p.segments())
+                {
+                    best = Some(p);
+                }
+            }
+        }
+        best
+    }
+
     /// The circles `route` flies, in order, for [`super::single::chain`]: each leg's turn
     /// circles, and for a contact on a circle that can be followed that circle itself (in place
     /// of the legs' turns toward it there: such a turn, tighter than the circle, would be
@@ -450,7 +483,10 @@ impl Ctx<'_> {
     /// The best sampled route on each side of `pivot` (left iff its winding Δ about the pivot
     /// has Δ − `t_ref` < 0, as in [`super::side_of`]), over contacts on the `relevant`
     /// obstacles' circles.
-    pub fn search(&self, relevant: &[usize], pivot: DVec2, t_ref: f64) -> Routes {
+    ///
+    /// Paths longer than `bound` are not wanted: the search stops when the queue's least
+    /// lower bound passes it.
+    pub fn search(&self, relevant: &[usize], pivot: DVec2, t_ref: f64, bound: f64) -> Routes {
         let mut nodes: Vec<Node> = Vec::with_capacity(2 + 2 * SAMPLES * relevant.len());
         for pose in [self.start, self.goal] {
             nodes.push(Node {
@@ -503,6 +539,9 @@ impl Ctx<'_> {
         let mut legs = 0usize;
         let mut routes = Routes::default();
         while let Some(item) = heap.pop() {
+            if item.f > bound {
+                break;
+            }
             if item.node != NONE {
                 // A leg not yet computed: compute it, and queue the label it gives.
                 legs += 1;
@@ -701,8 +740,8 @@ impl Ctx<'_> {
                     p.2 = (0.1 * h).max(0.5 * tol);
                 }
             }
-            // Every angle moved by less than its tolerance.
-            if moved_most <= 1.0 {
+            // Every angle moved by less than its tolerance, or one angle alone, minimised.
+            if moved_most <= 1.0 || params.len() == 1 {
                 break;
             }
         }
