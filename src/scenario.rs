@@ -196,7 +196,7 @@ impl Scenario {
                     &at("turn_radius"),
                     format!(
                         "must be at least {MIN_TURN_RADIUS} m (the supported range), got {}",
-                        shown(v.turn_radius)
+                        v.turn_radius
                     ),
                 ));
             }
@@ -254,15 +254,6 @@ fn finite(value: f64, field: &str) -> Result<(), ScenarioError> {
     }
 }
 
-/// `value` as a message shows it: in exponent form where plain digits would be long.
-fn shown(value: f64) -> String {
-    if value != 0.0 && !(1e-4..1e15).contains(&value.abs()) {
-        format!("{value:e}")
-    } else {
-        format!("{value}")
-    }
-}
-
 /// A finite position coordinate within ±[`MAX_COORDINATE`].
 fn coordinate(value: f64, field: &str) -> Result<(), ScenarioError> {
     finite(value, field)?;
@@ -271,10 +262,7 @@ fn coordinate(value: f64, field: &str) -> Result<(), ScenarioError> {
     } else {
         Err(invalid(
             field,
-            format!(
-                "must be within ±{MAX_COORDINATE} m (the supported range), got {}",
-                shown(value)
-            ),
+            format!("must be within ±{MAX_COORDINATE} m (the supported range)"),
         ))
     }
 }
@@ -286,10 +274,7 @@ fn at_most(value: f64, max: f64, field: &str) -> Result<(), ScenarioError> {
     } else {
         Err(invalid(
             field,
-            format!(
-                "must be at most {max} (the supported range), got {}",
-                shown(value)
-            ),
+            format!("must be at most {max} (the supported range)"),
         ))
     }
 }

@@ -363,7 +363,7 @@ fn values_beyond_the_supported_range_are_refused_by_field() {
     let e = with_value("/vehicles/0/start/x", json!(1e200)).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "vehicles[0].start.x: must be within ±10000000 m (the supported range), got 1e200"
+        "vehicles[0].start.x: must be within ±10000000 m (the supported range)"
     );
     // The limits themselves are inside the range, and plan to finite numbers.
     for (pointer, value) in [
