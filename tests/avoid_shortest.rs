@@ -292,7 +292,7 @@ fn finite(p: &Path) -> bool {
 
 proptest! {
     #![proptest_config(ProptestConfig {
-        cases: 300,
+        cases: 1000,
         failure_persistence: None,
         ..ProptestConfig::default()
     })]
@@ -318,18 +318,70 @@ proptest! {
         };
         prop_assert!(finite(chosen));
         prop_assert!(chosen.length() >= (goal.position - start.position).length() - 1e-9);
-        // Through one intermediate pose: Dubins start → w → goal, where it is safe.
-        let along = goal.position - start.position;
-        let w = Pose::new(start.position + along * wt + along.perp().normalize() * woff * 200.0, wh);
-        let via = veer::dubins::shortest(start, w, rho)
-            .and_then(|a| Ok((a, veer::dubins::shortest(w, goal, rho)?)));
-        if let Ok((p, q)) = via {
-            let segs: Vec<Segment> = p.to_path().segments().iter().chain(q.to_path().segments()).copied().collect();
-            let clear = segs.iter().all(|s| obs.iter().all(|c| seg_clear(s, c, tol)));
-            if clear {
-                let l = p.length() + q.length();
-                prop_assert!(chosen.length() <= l + 1e-6, "{} longer than {} via {:?}", chosen.length(), l, w);
-            }
+        if let Some(l) = via_pose(rho, start, goal, &obs, (wt, woff, wh), tol) {
+            prop_assert!(chosen.length() <= l + 1e-6, "{} longer than {} via a pose", chosen.length(), l);
         }
     }
+}
+
+/// The length of Dubins start → w → goal (shortest words) where it keeps out of every circle;
+/// w is at fraction `t` along the start–goal line, `off` × 200 m to its left, heading `h`.
+fn via_pose(
+    rho: f64,
+    start: Pose,
+    goal: Pose,
+    obs: &[Circle],
+    (t, off, h): (f64, f64, f64),
+    tol: f64,
+) -> Option<f64> {
+    let along = goal.position - start.position;
+    let w = Pose::new(
+        start.position + along * t + along.perp().normalize() * off * 200.0,
+        h,
+    );
+    let p = veer::dubins::shortest(start, w, rho).ok()?;
+    let q = veer::dubins::shortest(w, goal, rho).ok()?;
+    let segs = p
+        .to_path()
+        .segments()
+        .iter()
+        .chain(q.to_path().segments())
+        .copied()
+        .collect::<Vec<_>>();
+    let clear = segs
+        .iter()
+        .all(|s| obs.iter().all(|c| seg_clear(s, c, tol)));
+    clear.then(|| p.length() + q.length())
+}
+
+/// The property above is not vacuous: in many scenes the path through the random pose is
+/// clear, and in most of those the direct path is not (so it competes with a detour).
+#[test]
+fn paths_through_a_random_pose_are_often_clear_detours() {
+    use proptest::strategy::ValueTree;
+    use proptest::test_runner::TestRunner;
+    let mut runner = TestRunner::deterministic();
+    let (mut clear, mut detours) = (0, 0);
+    let n = 300;
+    for _ in 0..n {
+        let (rho, start, goal, obs) = scene().new_tree(&mut runner).unwrap().current();
+        let w = (0.0..1.0f64, -1.0..1.0f64, 0.0..TAU)
+            .new_tree(&mut runner)
+            .unwrap()
+            .current();
+        let o = Obstacles::new(&obs).unwrap();
+        let tol = o.tolerance(&start, &goal, rho);
+        if via_pose(rho, start, goal, &obs, w, tol).is_some() {
+            clear += 1;
+            let a = Planner::new().plan(&o, start, goal, rho).unwrap();
+            detours += usize::from(!a.conflicts.is_empty());
+        }
+    }
+    eprintln!(
+        "{clear} of {n} via-pose paths clear, {detours} of them beside a blocked direct path"
+    );
+    assert!(
+        clear >= n / 10 && detours >= n / 20,
+        "{clear} clear, {detours} detours"
+    );
 }
