@@ -50,7 +50,7 @@ pub const SAMPLES: usize = 24;
 /// The most obstacles whose circles the search samples.
 pub const MAX_RELEVANT: usize = 8;
 /// The most Dubins legs one search computes.
-pub const LEG_LIMIT: usize = 40_000;
+pub const LEG_LIMIT: usize = 6_000;
 /// Refinement stops when no point contact on a circle tighter than ρ moves by more than this
 /// (radians): there the length is smooth in the angle, and this is far below 1e-9 m.
 pub const ANGLE_TOL: f64 = 1e-9;
