@@ -96,14 +96,26 @@ def scene(rng, index):
 
 
 def veer(files):
-    """veer's chosen length and planning time (µs) of each file, in-process."""
-    out = subprocess.run(
-        ["cargo", "bench", "--quiet", "--bench", "plan_files", "--"] + files,
+    """veer's chosen length and planning time (µs) of each file, in-process: the
+    `plan_files` benchmark, built once and run directly."""
+    build = subprocess.run(
+        ["cargo", "bench", "--no-run", "--bench", "plan_files", "--message-format=json"],
         cwd=ROOT,
         check=True,
         capture_output=True,
         text=True,
     ).stdout
+    exe = None
+    for line in build.splitlines():
+        try:
+            msg = json.loads(line)
+        except ValueError:
+            continue
+        if msg.get("target", {}).get("name") == "plan_files" and msg.get("executable"):
+            exe = msg["executable"]
+    if exe is None:
+        sys.exit("could not build the plan_files benchmark")
+    out = subprocess.run([exe] + files, check=True, capture_output=True, text=True).stdout
     rows = {}
     for line in out.splitlines():
         line = line.strip()
@@ -117,7 +129,9 @@ def ompl_plan(s, planner, seconds, resolution, first_only=False):
     """OMPL's path length (None if unsolved) and time to return, for one scenario dict."""
     from ompl import base as ob
     from ompl import geometric as og
+    from ompl import util as ou
 
+    ou.setLogLevel(ou.LogLevel.LOG_ERROR)
     v = s["vehicles"][0]
     rho = v["turn_radius"]
     circles = [(o["x"], o["y"], o["radius"] + o["margin"]) for o in s["obstacles"]]

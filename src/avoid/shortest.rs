@@ -140,6 +140,9 @@ struct Item {
     f: f64,
     label: u32,
     node: u32,
+    /// For a leg not yet computed: whether `f` already uses the shortest Dubins length (its
+    /// lower bound ignoring obstacles) rather than the straight distance.
+    dubins: bool,
 }
 
 impl PartialEq for Item {
@@ -532,6 +535,7 @@ impl Ctx<'_> {
             f: h(self.start.position),
             label: 0,
             node: NONE,
+            dubins: false,
         });
         // Settled (node, winding class) pairs; classes −2..=1.
         let mut settled = vec![false; 4 * nodes.len()];
@@ -541,6 +545,24 @@ impl Ctx<'_> {
         while let Some(item) = heap.pop() {
             if item.f > bound {
                 break;
+            }
+            if item.node != NONE && !item.dubins {
+                // A leg known by its straight distance: queue it again by its length ignoring
+                // obstacles (cheap, no safety test), a tighter lower bound.
+                let from = labels[item.label as usize];
+                let to = nodes[item.node as usize];
+                let Ok(d) = Dubins::new(nodes[from.node as usize].pose, to.pose, self.rho) else {
+                    continue;
+                };
+                let f = from.g + d.shortest().length() + h(to.pose.position);
+                if f <= bound {
+                    heap.push(Item {
+                        f,
+                        dubins: true,
+                        ..item
+                    });
+                }
+                continue;
             }
             if item.node != NONE {
                 // A leg not yet computed: compute it, and queue the label it gives.
@@ -564,6 +586,7 @@ impl Ctx<'_> {
                     f: from.g + len + h(to.pose.position),
                     label: (labels.len() - 1) as u32,
                     node: NONE,
+                    dubins: false,
                 });
                 continue;
             }
@@ -606,20 +629,28 @@ impl Ctx<'_> {
                         f: l.g + arc.length() + h(n.pose.position),
                         label: (labels.len() - 1) as u32,
                         node: NONE,
+                        dubins: false,
                     });
                 }
             }
-            // Legs to every other pose (not to the start, not back onto the same circle).
+            // Legs to every other pose (not to the start, not back onto the same circle, not
+            // to one settled in every winding class), unless already past the bound.
             for (v, n) in nodes.iter().enumerate().skip(1) {
-                if n.obstacle != NONE && n.obstacle == here.obstacle {
+                if (n.obstacle != NONE && n.obstacle == here.obstacle)
+                    || settled[4 * v..4 * v + 4].iter().all(|&s| s)
+                {
                     continue;
                 }
                 let p = n.pose.position;
-                heap.push(Item {
-                    f: l.g + (p - here.pose.position).length() + h(p),
-                    label: item.label,
-                    node: v as u32,
-                });
+                let f = l.g + (p - here.pose.position).length() + h(p);
+                if f <= bound {
+                    heap.push(Item {
+                        f,
+                        label: item.label,
+                        node: v as u32,
+                        dubins: false,
+                    });
+                }
             }
         }
         let route_of = |end: u32| {
