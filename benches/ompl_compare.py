@@ -98,13 +98,18 @@ def scene(rng, index):
 def veer(files):
     """veer's chosen length and planning time (µs) of each file, in-process: the
     `plan_files` benchmark, built once and run directly."""
-    build = subprocess.run(
+    # One job: two that link veer's cdylib and rlib at once may fail (see README).
+    env = dict(os.environ, CARGO_BUILD_JOBS="1")
+    built = subprocess.run(
         ["cargo", "bench", "--no-run", "--bench", "plan_files", "--message-format=json"],
         cwd=ROOT,
-        check=True,
+        env=env,
         capture_output=True,
         text=True,
-    ).stdout
+    )
+    if built.returncode != 0:
+        sys.exit(f"building the plan_files benchmark failed:\n{built.stderr[-4000:]}")
+    build = built.stdout
     exe = None
     for line in build.splitlines():
         try:
