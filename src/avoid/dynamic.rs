@@ -21,11 +21,9 @@
 //! static plan's. Ghost circles and first-arrival labels make the search a heuristic in time:
 //! every path it returns is proven safe, but a safe path may exist that it does not find.
 
-use glam::DVec2;
-
 use super::traffic::{TimedHit, Traffic};
 use super::{
-    collide, graph, side_of, single, winding, winding_between, AvoidError, Candidate, Chosen,
+    collide, graph, keep, single, winding, winding_between, AvoidError, Candidate, Chosen,
     Obstacles, Planner, Raw, Side, VehicleAvoidance,
 };
 use crate::error::{GeomError, TimedError};
@@ -398,21 +396,5 @@ impl Planner {
         };
         out.timed = Some(timed);
         Ok(out)
-    }
-}
-
-/// Keeps `raw` as the best candidate of its side if it is the shortest so far.
-fn keep(best: &mut [Option<Candidate>; 2], raw: Raw, pivot: DVec2, t_ref: f64) {
-    let side = side_of(winding(&raw.path, pivot), t_ref);
-    let k = usize::from(side == Side::Right);
-    let len = raw.path.length();
-    if best[k].as_ref().is_none_or(|b| len < b.path.length()) {
-        best[k] = Some(Candidate {
-            side,
-            rotation: side.rotation(),
-            around: raw.around,
-            min_clearance: 0.0,
-            path: raw.path,
-        });
     }
 }

@@ -503,21 +503,25 @@ fn keep_best(
     t_ref: f64,
 ) {
     for raw in raws {
-        if !obstacles.is_safe(&raw.path, tol) {
-            continue;
+        if obstacles.is_safe(&raw.path, tol) {
+            keep(best, raw, pivot, t_ref);
         }
-        let side = side_of(winding(&raw.path, pivot), t_ref);
-        let k = usize::from(side == Side::Right);
-        let len = raw.path.length();
-        if best[k].as_ref().is_none_or(|b| len < b.path.length()) {
-            best[k] = Some(Candidate {
-                side,
-                rotation: side.rotation(),
-                around: raw.around,
-                min_clearance: 0.0,
-                path: raw.path,
-            });
-        }
+    }
+}
+
+/// Keeps `raw` as the best candidate of its side if it is the shortest so far.
+pub(crate) fn keep(best: &mut [Option<Candidate>; 2], raw: Raw, pivot: DVec2, t_ref: f64) {
+    let side = side_of(winding(&raw.path, pivot), t_ref);
+    let k = usize::from(side == Side::Right);
+    let len = raw.path.length();
+    if best[k].as_ref().is_none_or(|b| len < b.path.length()) {
+        best[k] = Some(Candidate {
+            side,
+            rotation: side.rotation(),
+            around: raw.around,
+            min_clearance: 0.0,
+            path: raw.path,
+        });
     }
 }
 
