@@ -186,7 +186,7 @@ impl Ctx<'_> {
     }
 
     /// The pose of a contact at travel angle `u` on obstacle `k`'s safety circle flown `turn`.
-    pub fn contact_pose(&self, k: usize, turn: Turn, u: f64) -> Pose {
+    fn contact_pose(&self, k: usize, turn: Turn, u: f64) -> Pose {
         let c = self.circle(k);
         let angle = turn.sign() * u;
         Pose::new(c.point_at(angle), angle + turn.sign() * FRAC_PI_2)
@@ -206,7 +206,7 @@ impl Ctx<'_> {
 
     /// The shortest safe Dubins path from `a` to `b` (every word tried, shortest first): its
     /// length and segments.
-    pub fn leg(&self, a: Pose, b: Pose) -> Option<(f64, [Segment; 3])> {
+    fn leg(&self, a: Pose, b: Pose) -> Option<(f64, [Segment; 3])> {
         self.leg_path(a, b).map(|p| (p.length(), p.segments()))
     }
 
@@ -251,50 +251,27 @@ impl Ctx<'_> {
     fn poses<'r>(&'r self, route: &'r [Contact]) -> impl Iterator<Item = (Pose, Pose)> + 'r {
         let entries = route
             .iter()
-            .map(|c| self.contact_pose(c.obstacle, c.turn, c.from))
+            .map(|c| self.entry(c))
             .chain(std::iter::once(self.goal));
-        let exits = std::iter::once(self.start).chain(
-            route
-                .iter()
-                .map(|c| self.contact_pose(c.obstacle, c.turn, c.to)),
-        );
+        let exits = std::iter::once(self.start).chain(route.iter().map(|c| self.exit(c)));
         exits.zip(entries)
-    }
-
-    /// The length of `route` (legs and followed arcs), +∞ where a leg has no safe word or a
-    /// followed arc is unsafe or not flyable.
-    pub fn length(&self, route: &[Contact]) -> f64 {
-        let mut total = 0.0;
-        for c in route {
-            if c.to > c.from {
-                let arc = self.follow(c.obstacle, c.turn, c.from, c.to);
-                if !self.followable(c.obstacle) || !self.safe(&[Segment::Arc(arc)]) {
-                    return f64::INFINITY;
-                }
-                total += arc.length();
-            }
-        }
-        for (a, b) in self.poses(route) {
-            match self.leg(a, b) {
-                Some((len, _)) => total += len,
-                None => return f64::INFINITY,
-            }
-        }
-        total
     }
 
     /// The path of `route`: its chain of circles ([`Ctx::chain`]) flown with exact tangents
     /// where that is safe and no longer (to the tolerance), else its legs and followed arcs as
-    /// computed, zero-length pieces left out; `None` where [`Ctx::length`] is +∞.
+    /// computed, zero-length pieces left out; `None` where a leg has no safe word or a followed
+    /// arc is unsafe or not flyable.
     pub fn path(&self, route: &[Contact]) -> Option<Path> {
-        let legs = self.legs(route)?;
-        let chained = self
-            .chain(route)
-            .and_then(|circles| super::single::chain(self.start, self.goal, &circles))
+        let legs: Vec<DubinsPath> = self
+            .poses(route)
+            .map(|(a, b)| self.leg_path(a, b))
+            .collect::<Option<_>>()?;
+        let flown = self.legs(route, &legs)?;
+        let chained = super::single::chain(self.start, self.goal, &self.chain(route, &legs))
             .filter(|p| {
-                p.length() <= legs.length() + self.tol && self.joined(p) && self.safe(p.segments())
+                p.length() <= flown.length() + self.tol && self.joined(p) && self.safe(p.segments())
             });
-        Some(chained.unwrap_or(legs))
+        Some(chained.unwrap_or(flown))
     }
 
     /// For a route on circles no tighter than ρ alone: the shortest safe path of tangents
@@ -336,16 +313,10 @@ impl Ctx<'_> {
     /// inside it). Turns of less than [`SNAP`] radians are left out (so that a tangent the
     /// refinement reached to within its tolerance becomes exact), and a turn circle that goes
     /// on past a contact on the same circle is one.
-    fn chain(&self, route: &[Contact]) -> Option<Vec<TurnCircle>> {
-        let scale = self.tol.max(1e-300);
-        let same = |a: &TurnCircle, b: &TurnCircle| {
-            a.turn == b.turn
-                && (a.center - b.center).length() <= scale
-                && (a.radius - b.radius).abs() <= scale
-        };
+    /// `legs` are the route's legs, one per pair of [`Ctx::poses`].
+    fn chain(&self, route: &[Contact], legs: &[DubinsPath]) -> Vec<TurnCircle> {
         let mut out: Vec<TurnCircle> = Vec::with_capacity(3 * route.len() + 3);
-        for (i, (a, b)) in self.poses(route).enumerate() {
-            let leg = self.leg_path(a, b)?;
+        for (i, (leg, (a, b))) in legs.iter().zip(self.poses(route)).enumerate() {
             let [t, p, q] = leg.params();
             let (first, last) = leg.word().ends();
             let before = i.checked_sub(1).map(|j| route[j]);
@@ -373,7 +344,7 @@ impl Ctx<'_> {
             circles[2] = (Some(c2), drop2);
             for (c, drop) in circles {
                 let Some(c) = c else { continue };
-                if drop || out.last().is_some_and(|l| same(l, &c)) {
+                if drop || out.last().is_some_and(|l| self.same_circle(l, &c)) {
                     continue;
                 }
                 out.push(c);
@@ -385,7 +356,14 @@ impl Ctx<'_> {
                 }
             }
         }
-        Some(out)
+        out
+    }
+
+    /// Whether two turn circles are one, to the tolerance (same sense).
+    fn same_circle(&self, a: &TurnCircle, b: &TurnCircle) -> bool {
+        a.turn == b.turn
+            && (a.center - b.center).length() <= self.tol
+            && (a.radius - b.radius).abs() <= self.tol
     }
 
     /// Whether `path` is G1 to rounding: no gap over the tolerance, no heading jump over
@@ -407,25 +385,23 @@ impl Ctx<'_> {
         true
     }
 
-    /// The path of `route` as its legs and followed arcs, zero-length pieces left out.
-    fn legs(&self, route: &[Contact]) -> Option<Path> {
+    /// The path of `route` flown as its `legs` (one per pair of [`Ctx::poses`]) and followed
+    /// arcs, zero-length pieces left out; `None` where it is unsafe.
+    fn legs(&self, route: &[Contact], legs: &[DubinsPath]) -> Option<Path> {
         let mut segments: Vec<Segment> = Vec::with_capacity(4 * route.len() + 3);
+        let circle = |a: &Arc| TurnCircle::new(a.center, a.radius, a.turn);
         // An arc that goes on, past a contact, on the circle of the arc before is one arc.
         let mut push = |seg: Segment| {
             if let (Some(Segment::Arc(prev)), Segment::Arc(a)) = (segments.last_mut(), seg) {
-                if prev.turn == a.turn
-                    && (prev.center - a.center).length() <= self.tol
-                    && (prev.radius - a.radius).abs() <= self.tol
-                {
+                if self.same_circle(&circle(prev), &circle(&a)) {
                     prev.sweep += a.sweep;
                     return;
                 }
             }
             segments.push(seg);
         };
-        for (i, (a, b)) in self.poses(route).enumerate() {
-            let (_, leg) = self.leg(a, b)?;
-            for seg in leg {
+        for (i, leg) in legs.iter().enumerate() {
+            for seg in leg.segments() {
                 if seg.length() > 0.0 {
                     push(seg);
                 }
