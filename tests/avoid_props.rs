@@ -268,3 +268,35 @@ fn the_random_scenes_cover_every_outcome() {
     assert!(both > n / 3, "both sides in {both} of {n}");
     assert!(direct > 0 && inside > 0 && none > 0,);
 }
+
+/// Found by a million-case run: refinement drove two contacts onto one touching circle, and
+/// the Dubins word between them had a tangent 3·10⁻⁸ m long whose heading, read back from its
+/// ends, was off by 2·10⁻⁷ rad. Such a line is left out (the gap is within the tolerance).
+#[test]
+fn a_tangent_shorter_than_the_tolerance_is_left_out() {
+    let rho = 54.39680275084451;
+    let start = Pose::new(DVec2::ZERO, 3.989891375293542);
+    let goal = Pose::new(
+        DVec2::new(90.1624813396865, -181.58294650661344),
+        1.5170983671931062,
+    );
+    let obs = [
+        Circle::new(
+            DVec2::new(172.82719985139886, -78.42031636416337),
+            59.56079043222827,
+        ),
+        Circle::new(
+            DVec2::new(46.075686531474034, -71.88938468802239),
+            24.779502996795507,
+        ),
+        Circle::new(
+            DVec2::new(19.89958333132693, -81.07300817156474),
+            47.1447755044661,
+        ),
+    ];
+    let a = Planner::new()
+        .plan(&Obstacles::new(&obs).unwrap(), start, goal, rho)
+        .unwrap();
+    assert_eq!(a.candidates.len(), 2);
+    check(&a, start, goal, rho, &obs).unwrap();
+}

@@ -386,7 +386,8 @@ impl Ctx<'_> {
     }
 
     /// The path of `route` flown as its `legs` (one per pair of [`Ctx::poses`]) and followed
-    /// arcs, zero-length pieces left out; `None` where it is unsafe.
+    /// arcs, zero-length pieces and lines within the tolerance left out; `None` where it is
+    /// unsafe.
     fn legs(&self, route: &[Contact], legs: &[DubinsPath]) -> Option<Path> {
         let mut segments: Vec<Segment> = Vec::with_capacity(4 * route.len() + 3);
         let circle = |a: &Arc| TurnCircle::new(a.center, a.radius, a.turn);
@@ -402,7 +403,10 @@ impl Ctx<'_> {
         };
         for (i, leg) in legs.iter().enumerate() {
             for seg in leg.segments() {
-                if seg.length() > 0.0 {
+                // A line no longer than the tolerance goes: its heading, read back from its
+                // ends, is rounding (10⁻⁷ rad for 10⁻⁸ m), and the gap it leaves is allowed.
+                let micro = matches!(seg, Segment::Line(_)) && seg.length() <= self.tol;
+                if seg.length() > 0.0 && !micro {
                     push(seg);
                 }
             }
