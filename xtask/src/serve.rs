@@ -26,11 +26,15 @@ impl Server {
         self.http.server_addr().to_ip().map_or(0, |a| a.port())
     }
 
-    /// Answers requests until the process ends.
+    /// Answers requests until the process ends, each response written on a thread of its own:
+    /// a browser that stops reading one (a page closed while a wasm downloads) cannot hold up
+    /// the next request (the end-to-end tests open page after page).
     pub fn run(self) {
         for request in self.http.incoming_requests() {
             let response = respond(&self.root, request.method(), request.url());
-            let _ = request.respond(response);
+            std::thread::spawn(move || {
+                let _ = request.respond(response);
+            });
         }
     }
 }
