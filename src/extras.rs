@@ -1,6 +1,7 @@
 //! What the page fetches after it has started, as a wasm of its own (`--features extras`,
 //! without the app and GPU code), so that the app's first download stays within its budget:
-//! planning in time (moving obstacles, several UAVs) and the example scenes.
+//! planning as `veer plan` does (in time for moving obstacles and several UAVs; the shortest
+//! paths, beyond the first answer the app draws, for a static scene) and the example scenes.
 //!
 //! [`plan`] plans once and returns the result twice: as numbers for the app to draw
 //! ([`crate::timeline::wire`]) and as the CLI's plan JSON for the panel, so the page shows
@@ -17,11 +18,12 @@ use crate::timeline::{wire, Timeline};
 pub struct Planned {
     wire: Vec<f64>,
     json: String,
+    shorter: String,
 }
 
 #[wasm_bindgen]
 impl Planned {
-    /// The timeline for `App.setTimeline`.
+    /// The plan for `App.setPlanned`, as numbers ([`wire::encode`]).
     #[wasm_bindgen(getter)]
     pub fn wire(&self) -> Vec<f64> {
         self.wire.clone()
@@ -32,9 +34,20 @@ impl Planned {
     pub fn json(&self) -> String {
         self.json.clone()
     }
+
+    /// For a static scene, per vehicle, `null` or where its path is shorter than the first
+    /// answer the app drew, and why ([`crate::plan::shorter`]): `{side, word, length,
+    /// min_clearance, profile, first_length, touches: [id], free_turns, sentence}` (`profile` as
+    /// the panel's: [`crate::summary::Profile`]).
+    #[wasm_bindgen(getter)]
+    pub fn shorter(&self) -> String {
+        self.shorter.clone()
+    }
 }
 
-/// Plans `scenario` (the CLI's JSON) in time.
+/// Plans `scenario` (the CLI's JSON) as `veer plan` does: in time where it has movers or
+/// several UAVs; a static scene with the shortest paths, which the app draws in place of its
+/// first answer where they are shorter.
 #[wasm_bindgen]
 pub fn plan(scenario: &str) -> Result<Planned, JsError> {
     let scenario = Scenario::from_json(scenario).map_err(|e| JsError::new(&e.to_string()))?;
@@ -42,9 +55,27 @@ pub fn plan(scenario: &str) -> Result<Planned, JsError> {
         .map_err(|e| JsError::new(&e.describe(|i| scenario.obstacle_name(i))))?;
     let timeline = Timeline::of_fleet(&scenario, &fleet);
     let marks = timeline.marks(&scenario);
+    let shorter: Vec<serde_json::Value> = crate::plan::shorter(&scenario, &timeline.plans)
+        .into_iter()
+        .map(|s| match s {
+            None => serde_json::Value::Null,
+            Some(s) => serde_json::json!({
+                "side": s.side.name(),
+                "word": s.word,
+                "length": s.length,
+                "min_clearance": s.min_clearance,
+                "profile": s.profile,
+                "first_length": s.first_length,
+                "touches": s.touches.iter().map(|&k| scenario.obstacle_name(k)).collect::<Vec<_>>(),
+                "free_turns": s.free_turns,
+                "sentence": s.sentence,
+            }),
+        })
+        .collect();
     Ok(Planned {
         wire: wire::encode(&timeline, &marks),
         json: crate::plan::of_fleet(&scenario, &fleet).to_json(),
+        shorter: serde_json::Value::Array(shorter).to_string(),
     })
 }
 

@@ -277,6 +277,30 @@ pub fn drawn_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>,
         .collect())
 }
 
+/// Where each vehicle's plan `best` (of static `scenario`, as [`plan`] plans it: the shortest
+/// paths) is shorter than its first answer ([`static_plans`], which the page draws at once),
+/// and why ([`crate::summary::shorter`]); `None` for a vehicle where it is not, and for every
+/// vehicle of a scene in time ([`crate::timeline::is_timed`]), whose first answer the page does
+/// not draw. The page says this once its extras wasm has planned (`src/extras.rs`).
+pub fn shorter(
+    scenario: &Scenario,
+    best: &[Result<VehicleAvoidance, AvoidError>],
+) -> Vec<Option<crate::summary::Shorter>> {
+    let obstacles = static_obstacles(scenario).ok();
+    let (Some(obstacles), false) = (obstacles, crate::timeline::is_timed(scenario)) else {
+        return vec![None; best.len()];
+    };
+    let first = static_plans(scenario, &obstacles);
+    (0..best.len())
+        .map(|i| {
+            let (Some(f), Some(Ok(b))) = (first.get(i), best.get(i)) else {
+                return None;
+            };
+            crate::summary::shorter(scenario, i, f.as_ref(), b, &obstacles)
+        })
+        .collect()
+}
+
 /// Validates `scenario` and plans every vehicle in order ([`crate::fleet`]): a vehicle with a
 /// `speed` in time round static and moving obstacles and the vehicles before it; one without
 /// round the obstacles at their positions at time 0. A vehicle that cannot be planned (start

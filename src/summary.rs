@@ -191,3 +191,223 @@ pub fn marked_word(path: &Path, centres: &[DVec2]) -> String {
     }
     out
 }
+
+/// A path's curvature profile, for the page's plot: `(start heading in degrees, [[σ, length,
+/// radius], …])` with σ = +1 left, −1 right, 0 straight (radius 0); curvature σ/radius, the
+/// heading growing by σ·length/radius along each segment.
+pub type Profile = (f64, Vec<[f64; 3]>);
+
+/// The [`Profile`] of `path`.
+pub fn profile(path: &Path) -> Profile {
+    let segs = path
+        .segments()
+        .iter()
+        .map(|seg| match seg {
+            Segment::Arc(a) => [a.turn.sign(), a.length(), a.radius],
+            Segment::Line(l) => [0.0, l.length(), 0.0],
+        })
+        .collect();
+    (path.start().heading.to_degrees(), segs)
+}
+
+/// What an arc of a path is, in the construction's terms (see [`turn_kind`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TurnKind {
+    /// On one of the start's turn circles.
+    Start,
+    /// On one of the goal's turn circles.
+    Goal,
+    /// Along obstacle `k`'s safety circle, or round its centre on a circle no tighter than ρ
+    /// (the book's avoidance circle, concentric with the obstacle).
+    Round(usize),
+    /// A turn of radius ρ whose circle contains obstacle `k`'s safety circle (r < ρ) and
+    /// touches it: centre ρ − r from the obstacle's (a touching turn).
+    Touches(usize),
+    /// A turn of radius ρ whose circle meets obstacle `k`'s safety circle at one point
+    /// otherwise: from outside (centre ρ + r from the obstacle's), or from inside one no tighter
+    /// than ρ (r − ρ), where the path touches that circle at a point.
+    Meets(usize),
+    /// A turn placed by no obstacle and no pose (a free turn).
+    Free,
+}
+
+/// What the arc `a` of a path for vehicle `v` among `scenario`'s obstacles is, to a relative
+/// 10⁻⁷: start or goal turn circle, round an obstacle's centre, touching a safety circle, or
+/// free.
+pub fn turn_kind(scenario: &Scenario, v: &Vehicle, a: &crate::path::Arc) -> TurnKind {
+    use crate::geom::{Turn, TurnCircle};
+    let rho = v.turn_radius;
+    let eps = |x: DVec2, r: f64| 1e-7 * x.abs().max_element().max(r).max(rho).max(1.0);
+    let same =
+        |c: DVec2, r: f64| a.center.distance(c) <= eps(c, r) && (a.radius - r).abs() <= eps(c, r);
+    for (pose, kind) in [
+        (v.start.to_pose(), TurnKind::Start),
+        (v.goal.to_pose(), TurnKind::Goal),
+    ] {
+        for turn in [Turn::Left, Turn::Right] {
+            let c = TurnCircle::of_pose(&pose, rho, turn);
+            if c.turn == a.turn && same(c.center, rho) {
+                return kind;
+            }
+        }
+    }
+    let obstacles = || scenario.obstacles.iter().enumerate();
+    if let Some((k, _)) =
+        obstacles().find(|(_, o)| a.center.distance(o.center()) <= eps(o.center(), a.radius))
+    {
+        return TurnKind::Round(k);
+    }
+    if (a.radius - rho).abs() > eps(a.center, rho) {
+        return TurnKind::Free;
+    }
+    for (k, o) in obstacles() {
+        let (r, d) = (o.safety_radius(), a.center.distance(o.center()));
+        let tol = eps(o.center(), rho.max(r));
+        if r < rho && (d - (rho - r)).abs() <= tol {
+            return TurnKind::Touches(k);
+        }
+        if (d - (rho + r)).abs() <= tol || (r >= rho && (d - (r - rho)).abs() <= tol) {
+            return TurnKind::Meets(k);
+        }
+    }
+    TurnKind::Free
+}
+
+/// Where the shortest path found ([`crate::avoid::Planner::plan`]) is shorter than the first
+/// answer's ([`crate::avoid::Planner::plan_first`], the book's construction and the tangent
+/// graph), and why: what the panel adds once the page has the refined plan.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shorter {
+    /// The side of the first conflict it passes.
+    pub side: Side,
+    /// Its word, arcs round obstacles' centres in brackets (as [`marked_word`]).
+    pub word: String,
+    /// Metres.
+    pub length: f64,
+    /// Least distance to any safety circle.
+    pub min_clearance: f64,
+    /// Its curvature profile.
+    pub profile: Profile,
+    /// The first answer's length (`None`: the first answer found no path).
+    pub first_length: Option<f64>,
+    /// The obstacles whose safety circles its turns of radius ρ touch, in flight order.
+    pub touches: Vec<usize>,
+    /// How many of its turns no obstacle or pose places.
+    pub free_turns: usize,
+    /// All of it in one sentence.
+    pub sentence: String,
+}
+
+/// How vehicle `index`'s shortest path (`best`) improves on the first answer (`first`), or
+/// `None` where it does not (no shorter by more than 10⁻⁹ of its length, or no detour).
+pub fn shorter(
+    scenario: &Scenario,
+    index: usize,
+    first: Result<&VehicleAvoidance, &AvoidError>,
+    best: &VehicleAvoidance,
+    obstacles: &Obstacles,
+) -> Option<Shorter> {
+    let v = scenario.vehicles.get(index)?;
+    let side = match best.chosen {
+        Ok(Chosen::Left) => Side::Left,
+        Ok(Chosen::Right) => Side::Right,
+        _ => return None,
+    };
+    let path = best.chosen_path()?;
+    let length = path.length();
+    let first_path = first.ok().and_then(VehicleAvoidance::chosen_path);
+    let first_length = first_path.map(Path::length);
+    if first_length.is_some_and(|f| length >= f * (1.0 - 1e-9)) {
+        return None;
+    }
+    let name = |i: usize| scenario.obstacle_name(i);
+    let mut touches = Vec::new();
+    let mut round = Vec::new();
+    let mut free_turns = 0;
+    for seg in path.segments() {
+        if let Segment::Arc(a) = seg {
+            match turn_kind(scenario, v, a) {
+                TurnKind::Touches(k) if !touches.contains(&k) => touches.push(k),
+                TurnKind::Round(k) if !round.contains(&k) => round.push(k),
+                TurnKind::Free => free_turns += 1,
+                _ => {}
+            }
+        }
+    }
+    let centres: Vec<DVec2> = round
+        .iter()
+        .map(|&k| scenario.obstacles[k].center())
+        .collect();
+    let word = marked_word(path, &centres);
+    let mut why = Vec::new();
+    if !touches.is_empty() {
+        let names = list(touches.iter().map(|&k| name(k)));
+        why.push(if touches.len() == 1 {
+            format!("a turn of radius ρ = {:.1} m touches {names}'s safety circle instead of circling its centre", v.turn_radius)
+        } else {
+            format!("turns of radius ρ = {:.1} m touch the safety circles of {names} instead of circling their centres", v.turn_radius)
+        });
+    }
+    match free_turns {
+        0 => {}
+        1 => why.push("one turn is free, placed where no obstacle sets it".to_owned()),
+        n => why.push(format!(
+            "{n} turns are free, placed where no obstacle sets them"
+        )),
+    }
+    let first_side = first.ok().and_then(|p| match p.chosen {
+        Ok(Chosen::Left) => Some(Side::Left),
+        Ok(Chosen::Right) => Some(Side::Right),
+        _ => None,
+    });
+    if let (Some(f), Some(&c)) = (first_side, best.conflicts.first()) {
+        if f != side {
+            why.push(format!("it passes {} on the {}", name(c), side.name()));
+        }
+    }
+    if why.is_empty() {
+        why.push(format!(
+            "it goes round {} more tightly",
+            if round.is_empty() {
+                "the obstacles".to_owned()
+            } else {
+                list(round.iter().map(|&k| name(k)))
+            }
+        ));
+    }
+    let sentence = match first_length {
+        Some(f) => format!(
+            "Shorter still: {word}, {length:.1} m, {:.1} m ({:.1} %) shorter than the {} path above: {}.",
+            f - length,
+            100.0 * (f - length) / f,
+            first_side.map_or("chosen", Side::name),
+            why.join("; ")
+        ),
+        None => format!(
+            "A wider search found a path: {word}, {length:.1} m, passing on the {}: {}.",
+            side.name(),
+            why.join("; ")
+        ),
+    };
+    Some(Shorter {
+        side,
+        word,
+        length,
+        min_clearance: obstacles.min_clearance(path),
+        profile: profile(path),
+        first_length,
+        touches,
+        free_turns,
+        sentence,
+    })
+}
+
+/// "a", "a and b", "a, b and c".
+fn list(items: impl Iterator<Item = String>) -> String {
+    let items: Vec<String> = items.collect();
+    match items.split_last() {
+        None => String::new(),
+        Some((last, [])) => last.clone(),
+        Some((last, rest)) => format!("{} and {last}", rest.join(", ")),
+    }
+}

@@ -460,3 +460,91 @@ fn closest_approaches_are_marked_in_the_highlights() {
     assert!(marks[0].caused_detour);
     assert_eq!(ring.color.with_alpha(255), Theme::default().highlight);
 }
+
+/// Once the page has the plan as `veer plan` plans it (the extras wasm's, `App.setPlanned`),
+/// its chosen path, the shortest, is drawn as the chosen one in its side's colour, with its
+/// touching turn in the construction; the book's candidates stay drawn as they were.
+#[test]
+fn a_shorter_path_is_drawn_as_the_chosen_one_and_the_book_candidates_stay() {
+    let s = Scenario::from_json(include_str!("fixtures/shortest/free_turn.json")).unwrap();
+    let first = plans(&s);
+    let best = veer::timeline::Timeline::plan(&s)
+        .unwrap()
+        .plans
+        .remove(0)
+        .unwrap();
+    assert_eq!(best.chosen, Ok(Chosen::Left));
+    let path = best.chosen_path().unwrap().clone();
+    assert!(path.length() < first[0].as_ref().unwrap().chosen_path().unwrap().length());
+    let camera = Camera::fit(
+        DVec2::new(200.0, 200.0),
+        DVec2::new(600.0, 900.0),
+        [900, 600],
+        20.0,
+    );
+    let theme = Theme::default();
+    let options = Options {
+        show_construction: true,
+        ..Options::default()
+    };
+    let (mut plain, mut with) = (Scene::default(), Scene::default());
+    scene::build(&mut plain, &s, &first, &camera, &theme, &options);
+    let shown = [Some(best.clone())];
+    scene::build_with_best(&mut with, &s, &first, &shown, &camera, &theme, &options);
+
+    let chosen = with.strokes(Layer::Chosen);
+    let drawn: f64 = chosen.iter().map(length).sum();
+    assert!(
+        (drawn - path.length()).abs() < 1e-3,
+        "{drawn} vs {}",
+        path.length()
+    );
+    assert!(chosen
+        .iter()
+        .all(|c| c.color == theme.left_path && c.dash_px == 0.0));
+    assert_eq!(
+        with.strokes(Layer::Candidates),
+        plain.strokes(Layer::Candidates)
+    );
+    // The touching turn's circle (radius ρ, not centred on the obstacle) joins the construction.
+    let rho = s.vehicles[0].turn_radius as f32;
+    let turn = |sc: &Scene| {
+        sc.strokes(Layer::Construction)
+            .iter()
+            .filter(|c| matches!(c.shape, StrokeShape::Arc { radius, sweep, .. } if (radius - rho).abs() < 1e-3 && sweep.abs() > 6.0))
+            .count()
+    };
+    assert!(
+        turn(&with) > turn(&plain),
+        "{} vs {}",
+        turn(&with),
+        turn(&plain)
+    );
+    // The notes are the drawn chosen path's segments (those long enough to note).
+    let px = 1.0 / camera.pixels_per_metre;
+    let notes: Vec<String> = path
+        .segments()
+        .iter()
+        .filter_map(|seg| scene::segment_note(seg, px).map(|(_, text)| text))
+        .collect();
+    assert!(notes.len() >= 3);
+    assert_eq!(
+        with.notes
+            .iter()
+            .map(|n| n.text.clone())
+            .collect::<Vec<_>>(),
+        notes
+    );
+    // Without one, the plan's own chosen path is drawn.
+    let plain_len: f64 = plain.strokes(Layer::Chosen).iter().map(length).sum();
+    assert!((plain_len - first[0].as_ref().unwrap().chosen_path().unwrap().length()).abs() < 1e-3);
+    // Where the best plan's path is the first answer's, nothing is drawn twice.
+    let same = [first[0].clone()];
+    let mut again = Scene::default();
+    scene::build_with_best(&mut again, &s, &first, &same, &camera, &theme, &options);
+    assert_eq!(
+        again.strokes(Layer::Construction),
+        plain.strokes(Layer::Construction)
+    );
+    assert_eq!(again.strokes(Layer::Chosen), plain.strokes(Layer::Chosen));
+}

@@ -21,3 +21,32 @@ export function download(blob, name) {
   a.click();
   setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
 }
+
+/** The scene link of `json`, the scenario as `App.scenarioJson()` writes it: `v1.` and the
+ * compact JSON in base64url without padding, byte for byte what `share::encode` writes
+ * (docs/formats.md, "Scene links"): serde_json's pretty JSON differs from its compact JSON only
+ * by whitespace outside strings, which is left out here. */
+export function linkOf(json) {
+  const parts = [];
+  let from = 0;
+  let inString = false;
+  for (let i = 0; i < json.length; i += 1) {
+    const c = json.charCodeAt(i);
+    if (inString) {
+      if (c === 0x5c) i += 1; // a backslash escapes the next character
+      else if (c === 0x22) inString = false;
+    } else if (c === 0x22) {
+      inString = true;
+    } else if (c === 0x20 || c === 0x0a || c === 0x0d || c === 0x09) {
+      parts.push(json.slice(from, i));
+      from = i + 1;
+    }
+  }
+  parts.push(json.slice(from));
+  const bytes = new TextEncoder().encode(parts.join(''));
+  let binary = '';
+  for (let i = 0; i < bytes.length; i += 0x8000) {
+    binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  }
+  return `v1.${btoa(binary).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '')}`;
+}

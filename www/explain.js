@@ -1,8 +1,9 @@
 // Explain: the construction of the first UAV's path, one step at a time: the direct Dubins path,
 // where it meets the first obstacle, the left candidate built segment by segment, the right
-// one, and the choice. Each step sets what the canvas shows (layers, how many segments of each
-// candidate, the obstacle ringed) and says in words what it is, with the formula involved.
-// Leaving Explain puts the layers back as they were.
+// one, the choice, and (once the extras wasm has planned it) the shorter path still that is
+// flown. Each step sets what the canvas shows (layers, how many segments of each candidate, the
+// obstacle ringed) and says in words what it is, with the formula involved. Leaving Explain
+// puts the layers back as they were.
 
 import { $, fmt } from './dom.js';
 
@@ -47,8 +48,25 @@ function segmentCaption(segs, tokens, k, rho, obstacle) {
   return { caption: `An arc turning ${turn} on a circle of radius ${fmt(radius)} m for ${fmt(length)} m.`, formula: 'arc length = r·α' };
 }
 
-/** The steps for the panel state `p`. */
-export function explainSteps(p) {
+/** The step after the choice, where the shortest path `s` (planned.js's `shorter` entry) is
+ * shorter than the book's construction: what it does instead. */
+function shorterStep(s, rho) {
+  const touching = s.touches.length
+    ? ` Where a safety circle is tighter than the UAV can turn (r < ρ), the book flies a circle of radius ρ round the obstacle's centre; the path may instead turn on any circle of radius ρ that touches the safety circle, its centre ρ − r from the obstacle's (ρ = ${fmt(rho)} m). Of that family, one per contact angle, the shortest path's turn touches ${s.touches.join(', ')}.`
+    : '';
+  const free = s.free_turns ? ` It also turns ${s.free_turns === 1 ? 'once' : `${s.free_turns} times`} where no obstacle and no pose sets the turn (a free turn).` : '';
+  return {
+    title: 'Shorter still',
+    caption: `${s.sentence}${touching}${free} Drawn wide is this path, the one flown; the book's left and right paths stay drawn thin.`,
+    formula: s.touches.length ? '|c_turn − c_obstacle| = ρ − r' : 'L = Σ ρ·αᵢ + Σ dⱼ, shortest over the contacts',
+    layers: { direct: true, left: true, right: true, construction: true, chosen: true },
+    reveal: [-1, -1],
+    emphasis: -1,
+  };
+}
+
+/** The steps for the panel state `p`; `shorter`: planned.js's entries for its vehicles, if any. */
+export function explainSteps(p, shorter = null) {
   const v = p.vehicles.find(Boolean);
   const base = { direct: true, left: false, right: false, construction: true, chosen: false };
   if (!v) return [{ title: 'Nothing to explain', caption: 'There is no UAV to plan.', formula: '', layers: base, reveal: [0, 0], emphasis: -1 }];
@@ -65,8 +83,10 @@ export function explainSteps(p) {
       emphasis: -1,
     });
   }
+  const s = shorter?.[p.vehicles.indexOf(v)];
   if (!v.conflict || !v.profiles) {
     steps.push({ title: v.chosen ? 'No detour needed' : 'No path', caption: v.reason, formula: '', layers: { ...base, chosen: true }, reveal: [-1, -1], emphasis: -1 });
+    if (s) steps.push(shorterStep(s, rho));
     return steps;
   }
   const obstacle = v.conflict.id;
@@ -103,22 +123,24 @@ export function explainSteps(p) {
   }
   steps.push({
     title: 'The choice',
-    caption: v.reason,
+    caption: s ? `${v.reason} A shorter path still is flown, drawn wide: the next step.` : v.reason,
     formula: 'the shorter safe candidate is flown',
     layers: { direct: true, left: true, right: true, construction: true, chosen: true },
     reveal: [-1, -1],
     emphasis: -1,
   });
+  if (s) steps.push(shorterStep(s, rho));
   return steps;
 }
 
-export function attachExplain(app, { onClose } = {}) {
+/** `shorter(p)`: the shortest paths planned for panel state `p` (planned.js), or null. */
+export function attachExplain(app, { onClose, shorter = () => null } = {}) {
   const box = $('explain');
   const open = $('explain-open');
   let steps = [];
   let index = 0;
   let saved = null; // the layers before Explain
-  let revision = null; // the scenario revision the steps are of
+  let revision = null; // the scenario revision the steps are of, and whether with `shorter`
 
   function show() {
     const s = steps[index];
@@ -136,8 +158,8 @@ export function attachExplain(app, { onClose } = {}) {
   function start() {
     const p = JSON.parse(app.panel());
     saved = p.layers;
-    revision = p.revision;
-    steps = explainSteps(p);
+    revision = `${p.revision}:${Boolean(shorter(p))}`;
+    steps = explainSteps(p, shorter(p));
     index = 0;
     box.hidden = false;
     open.setAttribute('aria-pressed', 'true');
@@ -171,9 +193,10 @@ export function attachExplain(app, { onClose } = {}) {
     /** After a change while explaining (panel state `p`): if the scene changed, the steps of
      * the new scene, at the same step where there is one. */
     update(p) {
-      if (box.hidden || p.revision === revision) return;
-      revision = p.revision;
-      steps = explainSteps(p);
+      const now = `${p.revision}:${Boolean(shorter(p))}`;
+      if (box.hidden || now === revision) return;
+      revision = now;
+      steps = explainSteps(p, shorter(p));
       index = Math.min(index, steps.length - 1);
       show();
     },

@@ -1,64 +1,29 @@
-// The timeline of a scene in time (moving obstacles or several UAVs): planning it with the
-// extras wasm whenever the scene changes, the play / pause / scrub / speed controls, and the
-// panel's "In time" section (the separation now, the closest approaches of `veer plan`).
+// The timeline of a scene in time (moving obstacles or several UAVs), planned by the extras
+// wasm whenever the scene changes (planned.js): the play / pause / scrub / speed controls, and
+// the panel's "In time" section (the separation now, the closest approaches of `veer plan`).
 //
 // The app draws; this file only keeps the time. Playing respects prefers-reduced-motion: the
 // time then moves in steps of a second, once a second, instead of smoothly.
 
-import { $, fmt, message } from './dom.js';
-import { extras, extrasNow } from './extras.js';
+import { $, fmt } from './dom.js';
 
-export function attachTimeline(app) {
+/** `planned`: what the extras wasm planned (planned.js), whose plan JSON the panel lists. */
+export function attachTimeline(app, planned) {
   const bar = $('timeline');
   const section = $('in-time');
   const play = $('play');
   const slider = $('time');
   const clock = $('clock');
   const speed = $('play-speed');
-  const status = $('timeline-status');
   const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)');
 
   let plan = null; // the plan JSON (as `veer plan` prints it) of the revision shown
-  let planMs = null; // how long planning in time took (ms), scene to plan JSON
   let shown = null; // { revision, plan, scenario } the panel's list is of
   let playing = false;
   let last = null; // the previous animation frame's time stamp (ms)
   let stepDue = 0; // reduced motion: when the next step is due (ms)
   let duration = 0;
   let time = 0;
-
-  /** Plans the scene in time if it needs it; returns whether a new plan was taken. */
-  function planNow(m) {
-    if (!app.needsTimeline()) return false;
-    const revision = app.revision();
-    try {
-      const t0 = performance.now();
-      const planned = m.plan(app.scenarioJson());
-      planMs = performance.now() - t0;
-      if (app.setTimeline(planned.wire, revision)) {
-        plan = JSON.parse(planned.json);
-        status.textContent = '';
-        return true;
-      }
-    } catch (e) {
-      status.textContent = `The scene could not be planned in time: ${message(e)}`;
-    }
-    return false;
-  }
-
-  /** After each change: plan in time (at once when the extras are here, else once they are). */
-  function request() {
-    if (!app.needsTimeline()) return;
-    const m = extrasNow();
-    if (m) {
-      planNow(m);
-      return;
-    }
-    status.textContent = 'Planning in time…';
-    extras().then(planNow, (e) => {
-      status.textContent = `Planning in time is not available: ${message(e)}`;
-    });
-  }
 
   function setTime(t) {
     time = Math.min(Math.max(t, 0), duration);
@@ -195,7 +160,7 @@ export function attachTimeline(app) {
       plan = null;
       return;
     }
-    request();
+    plan = planned.of(tl.planned_revision)?.plan ?? plan;
     duration = tl.duration ?? 0;
     time = tl.time;
     slider.max = String(duration || 1);
@@ -222,7 +187,5 @@ export function attachTimeline(app) {
     },
     /** For tests: the plan JSON shown. */
     plan: () => plan,
-    /** How long the last planning in time took (ms), or null. */
-    planMs: () => planMs,
   };
 }

@@ -1,12 +1,13 @@
 // The page around the canvas: the panel (results and controls), keys, undo/redo, presets,
 // links, files and local storage. Everything that edits goes through the wasm `App`, which
 // validates it: a refused value or file shows a message here and changes nothing. The
-// timeline of scenes in time is in timeline.js; the extras wasm (presets, planning in time)
-// is fetched by extras.js once the app runs.
+// timeline of scenes in time is in timeline.js; the extras wasm (presets, planning as
+// `veer plan` does) is fetched by extras.js once the app runs, and planned.js plans with it.
 
-import { $, download, fmt, message } from './dom.js';
+import { $, download, fmt, linkOf, message } from './dom.js';
 import { attachExplain } from './explain.js';
 import { extras } from './extras.js';
+import { attachPlanned } from './planned.js';
 import { attachTimeline } from './timeline.js';
 
 const STORAGE_KEY = 'veer.scenario.v1';
@@ -61,8 +62,12 @@ export function attach(app) {
   window.veerLoadBusySky = async (seed, count) => app.loadScenario((await extras()).busySky(seed, count));
   window.veerExtras = extras;
 
-  const timeline = attachTimeline(app);
-  const explain = attachExplain(app, { onClose: () => canvas.focus({ preventScroll: true }) });
+  const planned = attachPlanned(app, { onStatus: (text) => setStatus($('timeline-status'), text) });
+  const timeline = attachTimeline(app, planned);
+  const explain = attachExplain(app, {
+    onClose: () => canvas.focus({ preventScroll: true }),
+    shorter: (p) => planned.of(p.revision)?.shorter ?? null,
+  });
 
   // --- the panel, refreshed after every frame that follows a change ---
   function setStatus(el, text) {
@@ -89,24 +94,35 @@ export function attach(app) {
 
   function refresh(committed) {
     const p = JSON.parse(app.panel());
+    planned.update(p, committed);
+    // A static scene's shortest paths, where shorter than the first answer (drawn instead).
+    const taken = p.timeline ? null : planned.of(p.revision);
     const many = p.vehicles.length > 1;
     const reasons = [];
     const errors = [];
     const rows = [];
     let fault = null;
-    for (const v of p.vehicles) {
+    for (const [i, v] of p.vehicles.entries()) {
       if (!v) continue;
+      const shorter = taken?.shorter?.[i];
       reasons.push(many ? `${v.id}: ${v.reason}` : v.reason);
-      if (!v.chosen) errors.push(v.reason);
-      if (v.fault && !fault) fault = v.fault;
-      for (const path of v.paths) {
+      if (shorter) reasons.push(shorter.sentence);
+      else if (!v.chosen) errors.push(v.reason);
+      if (v.fault && !fault && !shorter) fault = v.fault;
+      const paths = shorter
+        ? [
+            ...v.paths.map((x) => ({ ...x, chosen: false })),
+            { name: 'shortest', side: shorter.side, word: shorter.word, length: shorter.length, min_clearance: shorter.min_clearance, chosen: true },
+          ]
+        : v.paths;
+      for (const path of paths) {
         const tr = document.createElement('tr');
         if (path.chosen) tr.className = 'chosen';
         tr.dataset.path = path.name;
         const name = document.createElement('td');
         const sw = document.createElement('span');
         sw.className = 'swatch';
-        sw.style.background = swatch[path.name];
+        sw.style.background = swatch[path.side ?? path.name];
         name.append(sw, `${many ? `${v.id} ` : ''}${path.name}${path.chosen ? ' (chosen)' : ''}`);
         const word = document.createElement('td');
         word.textContent = path.word;
@@ -124,8 +140,9 @@ export function attach(app) {
     placeFault(fault);
     // Over a frame's time the page stays responsive (drags plan once per frame, on the latest
     // state) but lags: say so.
-    const ms = p.timeline ? timeline.planMs() : p.plan_ms;
-    setStatus($('plan-time'), ms === null ? 'planning…' : `planned${p.timeline ? ' in time' : ''} in ${fmt(ms, 2)} ms${ms > 16 ? ' (slower than a frame: dragging plans once per frame)' : ''}`);
+    const ms = p.timeline ? planned.of(p.timeline.planned_revision)?.ms ?? null : p.plan_ms;
+    const refined = taken ? `; the shortest paths in ${fmt(taken.ms, 2)} ms` : '';
+    setStatus($('plan-time'), ms === null ? 'planning…' : `planned${p.timeline ? ' in time' : ''} in ${fmt(ms, 2)} ms${ms > 16 ? ' (slower than a frame: dragging plans once per frame)' : ''}${refined}`);
     setStatus($('backend'), p.backend);
     $('undo').disabled = !p.can_undo;
     $('redo').disabled = !p.can_redo;
@@ -186,7 +203,10 @@ export function attach(app) {
       plotted = null;
       return;
     }
-    const all = Object.entries(v.profiles).map(([name, prof]) => [name, pieces(prof)]);
+    // The shortest path, once the app draws it as the chosen one, in its side's colour.
+    const shorter = planned.of(p.revision)?.shorter?.[0];
+    const profiles = shorter ? { ...v.profiles, shortest: shorter.profile } : v.profiles;
+    const all = Object.entries(profiles).map(([name, prof]) => [name, pieces(prof)]);
     const length = Math.max(1e-9, ...all.map(([, ps]) => ps.at(-1)?.s1 ?? 0));
     const kMax = Math.max(1e-9, ...all.flatMap(([, ps]) => ps.map((q) => Math.abs(q.k))));
     const hs = all.flatMap(([, ps]) => ps.flatMap((q) => [q.h0, q.h1]));
@@ -206,12 +226,13 @@ export function attach(app) {
     g.moveTo(pad, yk(0));
     g.lineTo(w - 6, yk(0));
     g.stroke();
-    const chosen = v.chosen;
+    const chosen = shorter ? 'shortest' : v.chosen;
+    const side = shorter?.side;
     // Faint paths first, the chosen one on top.
     all.sort(([a], [b]) => (a === chosen) - (b === chosen));
     for (const [name, ps] of all) {
       g.globalAlpha = name === chosen ? 1 : 0.35;
-      g.strokeStyle = swatch[name];
+      g.strokeStyle = swatch[name === 'shortest' ? side : name] ?? swatch.left;
       g.lineWidth = name === chosen ? 2 : 1;
       g.beginPath();
       ps.forEach((q, i) => {
@@ -249,7 +270,7 @@ export function attach(app) {
 
   /** The scene into the URL (shareable) and local storage (survives a reload). */
   function save() {
-    const link = app.link();
+    const link = linkOf(app.scenarioJson());
     try {
       history.replaceState(null, '', `#${link}`);
     } catch (e) {
@@ -431,7 +452,7 @@ export function attach(app) {
     }
   });
   window.addEventListener('hashchange', () => {
-    if (location.hash.length > 1 && location.hash.slice(1) !== app.link()) {
+    if (location.hash.length > 1 && location.hash.slice(1) !== linkOf(app.scenarioJson())) {
       attempt(() => app.loadLink(location.hash));
     }
   });
@@ -509,8 +530,11 @@ export function attach(app) {
 
   app.onChange(refresh);
   refresh(true);
-  // For tests and the console: the plan in time shown (as `veer plan` prints it), Explain.
+  // For tests and the console: the plan in time shown (as `veer plan` prints it), what the
+  // extras wasm planned (planned.js), Explain.
   window.veerTimeline = timeline;
+  window.veerPlanned = planned;
+  window.veerLinkOf = linkOf;
   window.veerExplain = explain;
   if (opening) setStatus(fileStatus, opening);
 }

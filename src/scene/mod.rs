@@ -377,12 +377,42 @@ fn unsafe_spans(avoidance: &VehicleAvoidance, out: &mut Vec<(f64, f64)>) {
     out.truncate(merged);
 }
 
+/// Vehicle `i`'s path drawn as the chosen one, and which it is: the chosen path of `best[i]`
+/// where given, else of its plan (see [`build_with_best`]).
+pub fn shown_chosen<'a>(
+    best: &'a [Option<VehicleAvoidance>],
+    i: usize,
+    plan: &'a Option<VehicleAvoidance>,
+) -> Option<(Chosen, &'a Path)> {
+    let of = |p: &'a VehicleAvoidance| Some((*p.chosen.as_ref().ok()?, p.chosen_path()?));
+    best.get(i)
+        .and_then(Option::as_ref)
+        .and_then(of)
+        .or_else(|| plan.as_ref().and_then(of))
+}
+
 /// Builds the scene of `scenario` with one plan per vehicle (`None` where planning failed
 /// outright), seen through `camera`.
 pub fn build(
     scene: &mut Scene,
     scenario: &Scenario,
     plans: &[Option<VehicleAvoidance>],
+    camera: &Camera,
+    theme: &Theme,
+    options: &Options,
+) {
+    build_with_best(scene, scenario, plans, &[], camera, theme, options);
+}
+
+/// [`build`], with vehicle `i`'s chosen path taken from `best[i]` where that is given (its plan
+/// as `veer plan` plans it, with the shortest paths, which the page gets after the first
+/// answer; see [`crate::plan::shorter`]): drawn as the chosen path, its turns in the
+/// construction, while `plans` keep their candidates (the book's construction).
+pub fn build_with_best(
+    scene: &mut Scene,
+    scenario: &Scenario,
+    plans: &[Option<VehicleAvoidance>],
+    best: &[Option<VehicleAvoidance>],
     camera: &Camera,
     theme: &Theme,
     options: &Options,
@@ -462,8 +492,8 @@ pub fn build(
             half_width_px: 1.25 * px,
             ..thin
         };
-        for (v, plan) in scenario.vehicles.iter().zip(plans) {
-            let chosen = plan.as_ref().and_then(|p| p.chosen_path());
+        for (i, (v, plan)) in scenario.vehicles.iter().zip(plans).enumerate() {
+            let chosen = shown_chosen(best, i, plan).map(|(_, p)| p);
             for (_, c, flown) in &turn_circles(v, chosen) {
                 let style = if *flown { used } else { thin };
                 frame.strokes.push(full_circle(c.center, c.radius, style));
@@ -475,15 +505,22 @@ pub fn build(
         };
         let dot = 3.0 * px / camera.pixels_per_metre as f32;
         let metres_per_px = f64::from(px) / camera.pixels_per_metre;
-        for plan in plans.iter().flatten() {
-            for c in &plan.candidates {
-                for a in avoidance_arcs(&c.path) {
+        for (i, plan) in plans.iter().enumerate() {
+            // Each candidate's avoidance circles, and (while the chosen path is shown) the
+            // shortest path's turns past its first arc: touching and free turns.
+            let candidates = plan.iter().flat_map(|p| &p.candidates).map(|c| &c.path);
+            let first = plan.as_ref().and_then(VehicleAvoidance::chosen_path);
+            let shorter = shown_chosen(best, i, plan)
+                .map(|(_, p)| p)
+                .filter(|p| options.show_chosen && first.is_none_or(|f| p.length() < f.length()));
+            for path in candidates.chain(shorter) {
+                for a in avoidance_arcs(path) {
                     frame.strokes.push(full_circle(a.center, a.radius, dashed));
                     let (tip, [p, q]) = rotation_arrow(a, metres_per_px);
                     frame.strokes.push(line(tip, p, used));
                     frame.strokes.push(line(tip, q, used));
                 }
-                for seg in c.path.segments() {
+                for seg in path.segments() {
                     frame.discs.push(DiscInstance {
                         center: f32s(seg.start()),
                         radius: dot,
@@ -496,10 +533,10 @@ pub fn build(
             // Notes on what is drawn: the chosen path, or (while the Explain steps hold the
             // choice back) the candidates' segments shown so far.
             if options.show_chosen {
-                if let Some(path) = plan.chosen_path() {
+                if let Some((_, path)) = shown_chosen(best, i, plan) {
                     note_segments(&mut scene.notes, path, usize::MAX, camera, f64::from(px));
                 }
-            } else {
+            } else if let Some(plan) = plan {
                 for c in plan.candidates.iter().filter(|c| shows(options, c.side)) {
                     let n = options.reveal[usize::from(c.side == Side::Right)];
                     note_segments(&mut scene.notes, &c.path, n, camera, f64::from(px));
@@ -578,35 +615,25 @@ pub fn build(
     // when no detour is needed).
     frame.new_layer();
     scene.layers.push(Layer::Chosen);
-    for plan in plans.iter().flatten().filter(|_| options.show_chosen) {
-        let (path, style) = match plan.chosen {
-            Ok(Chosen::Direct) => (
-                Some(&plan.direct),
-                Style {
-                    color: theme.chosen_direct,
-                    half_width_px: width * theme.chosen_scale,
-                    dash_px: [0.0; 2],
-                },
-            ),
-            Ok(Chosen::Left) => (
-                plan.chosen_path(),
-                Style {
-                    dash_px: [0.0; 2],
-                    ..side_style(Side::Left, theme.chosen_scale)
-                },
-            ),
-            Ok(Chosen::Right) => (
-                plan.chosen_path(),
-                Style {
-                    dash_px: [0.0; 2],
-                    ..side_style(Side::Right, theme.chosen_scale)
-                },
-            ),
-            Err(_) => (None, side_style(Side::Left, 1.0)),
+    for (i, plan) in plans.iter().enumerate().filter(|_| options.show_chosen) {
+        let chosen = shown_chosen(best, i, plan);
+        let Some((chosen, path)) = chosen else {
+            continue;
         };
-        if let Some(path) = path {
-            push_path(&mut frame.strokes, path, 0.0, f64::INFINITY, style);
-        }
+        let style = match chosen {
+            Chosen::Direct => Style {
+                color: theme.chosen_direct,
+                half_width_px: width * theme.chosen_scale,
+                dash_px: [0.0; 2],
+            },
+            Chosen::Left => side_style(Side::Left, theme.chosen_scale),
+            Chosen::Right => side_style(Side::Right, theme.chosen_scale),
+        };
+        let style = Style {
+            dash_px: [0.0; 2],
+            ..style
+        };
+        push_path(&mut frame.strokes, path, 0.0, f64::INFINITY, style);
     }
 
     // Poses, each with its heading handle: a thin stem ending in a knob to drag round.

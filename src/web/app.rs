@@ -2,12 +2,13 @@
 
 use glam::DVec2;
 
-use crate::avoid::{Obstacles, Planner, VehicleAvoidance};
+use crate::avoid::{Chosen, Obstacles, Planner, VehicleAvoidance};
 use crate::camera::Camera;
 use crate::draw::View;
 use crate::edit::{Drag, History, Target};
 use crate::error::AvoidError;
 use crate::geom::Circle;
+use crate::path::Path;
 use crate::render::Renderer;
 use crate::scenario::Scenario;
 use crate::scene::{self, Scene};
@@ -70,6 +71,9 @@ pub struct AppState {
     pub timeline: Option<TimelineView>,
     /// The timeline's time (s) the page asked for; shown clamped to the duration.
     pub time: f64,
+    /// A static scene's plan as `veer plan` plans it (its one vehicle's, with the shortest
+    /// path) and the revision it is of, from the extras wasm ([`AppState::set_planned`]).
+    pub best: Option<(u64, Option<VehicleAvoidance>)>,
     /// The size and view to go back to after an export's scaled frame ([`AppState::render_scaled`]).
     scaled: Option<(CanvasSize, Camera)>,
 }
@@ -100,6 +104,12 @@ impl Timings {
         }
         list.push(ms);
     }
+}
+
+/// [`AppState::best`] as the scene takes it (one plan per vehicle, or none).
+fn best_slice(best: &Option<(u64, Option<VehicleAvoidance>)>) -> &[Option<VehicleAvoidance>] {
+    best.as_ref()
+        .map_or(&[][..], |(_, b)| std::slice::from_ref(b))
 }
 
 /// `performance.now()` in ms (0 where the page has no performance clock).
@@ -150,6 +160,7 @@ impl AppState {
             marker_s: None,
             timeline: None,
             time: 0.0,
+            best: None,
             scaled: None,
         };
         if let Some(o) = state.scenario.obstacles.first() {
@@ -173,9 +184,10 @@ impl AppState {
             .map_err(|e| e.to_string())?;
         self.plans.clear();
         self.plan_errors.clear();
+        self.best = None;
         if crate::timeline::is_timed(&self.scenario) {
             // Planned in time by the page's timeline wasm, which hands the result to
-            // `set_timeline`; until then the last plans in time stay on show.
+            // `set_planned`; until then the last plans in time stay on show.
             let n = self.scenario.vehicles.len();
             let stale = self.timeline.take();
             match &stale {
@@ -206,33 +218,32 @@ impl AppState {
         Ok(())
     }
 
-    /// Whether the scene needs planning in time and the timeline shown is not of this revision
-    /// (the page then plans it with its timeline wasm and calls [`AppState::set_timeline`]).
-    pub fn needs_timeline(&self) -> bool {
-        crate::timeline::is_timed(&self.scenario)
-            && self
-                .timeline
-                .as_ref()
-                .is_none_or(|t| t.revision != self.revision)
-    }
-
-    /// Takes the plan in time of scenario revision `revision` (numbers from the timeline wasm,
-    /// see [`crate::timeline::wire`]). Returns false, changing nothing, for a stale revision.
-    pub fn set_timeline(&mut self, wire: &[f64], revision: u64) -> Result<bool, String> {
-        if revision != self.revision || !crate::timeline::is_timed(&self.scenario) {
+    /// Takes what the extras wasm planned for scenario revision `revision` (as `veer plan` plans
+    /// it, numbers from [`crate::timeline::wire::encode`]): a scene in time is shown as planned;
+    /// a static scene keeps its first answer's candidates (the book's construction) and shows
+    /// this plan's chosen path, the shortest. Returns false, changing nothing, for a stale
+    /// revision.
+    pub fn set_planned(&mut self, wire: &[f64], revision: u64) -> Result<bool, String> {
+        if revision != self.revision {
             return Ok(false);
         }
         let decoded = crate::timeline::wire::decode(wire).map_err(|e| e.to_string())?;
         if decoded.plans.len() != self.scenario.vehicles.len() {
-            return Err("the plan in time is for another scene".into());
+            return Err("the plan is for another scene".into());
         }
-        self.show_plans(&decoded.plans);
-        self.timeline = Some(TimelineView {
-            plans: decoded.plans,
-            marks: decoded.marks,
-            duration: decoded.duration,
-            revision,
-        });
+        if crate::timeline::is_timed(&self.scenario) {
+            self.show_plans(&decoded.plans);
+            self.timeline = Some(TimelineView {
+                plans: decoded.plans,
+                marks: decoded.marks,
+                duration: decoded.duration,
+                revision,
+            });
+        } else {
+            // A static scene has one vehicle.
+            let best = decoded.plans.into_iter().next().and_then(Result::ok);
+            self.best = Some((revision, best));
+        }
         self.after_plan();
         self.notify.get_or_insert(false);
         Ok(true)
@@ -427,7 +438,13 @@ impl AppState {
 
     /// The first vehicle's chosen path (what the profile plot shows).
     pub fn profiled_path(&self) -> Option<&crate::path::Path> {
-        self.plans.first()?.as_ref()?.chosen_path()
+        self.flown(0).map(|(_, p)| p)
+    }
+
+    /// Vehicle `i`'s path drawn as the chosen one, and which it is: that of its plan as `veer
+    /// plan` plans it once the page has it ([`AppState::set_planned`]), else of the first answer.
+    fn flown(&self, i: usize) -> Option<(Chosen, &Path)> {
+        scene::shown_chosen(best_slice(&self.best), i, self.plans.get(i)?)
     }
 
     /// Marks arc length `s` of the profiled path (clamped), or nothing.
@@ -523,10 +540,11 @@ impl AppState {
 
     fn render_frame(&mut self) -> Result<(), String> {
         self.options.pixel_ratio = self.size.pixel_ratio as f32;
-        scene::build(
+        scene::build_with_best(
             &mut self.scene,
             &self.scenario,
             &self.plans,
+            best_slice(&self.best),
             &self.camera,
             &self.theme,
             &self.options,
@@ -543,16 +561,17 @@ impl AppState {
         let texture = match self.gpu.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t)
             | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
-            wgpu::CurrentSurfaceTexture::Timeout | wgpu::CurrentSurfaceTexture::Occluded => {
-                return Ok(())
-            }
+            // A validation error also reaches the page through wgpu's error callback; like a
+            // timeout or an occluded canvas, this frame is skipped and the next one tries again.
+            wgpu::CurrentSurfaceTexture::Timeout
+            | wgpu::CurrentSurfaceTexture::Occluded
+            | wgpu::CurrentSurfaceTexture::Validation => return Ok(()),
             wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
                 self.gpu
                     .surface
                     .configure(&self.gpu.device, &self.gpu.config);
                 return Ok(());
             }
-            other => return Err(format!("the canvas has no drawable surface ({other:?})")),
         };
         let target = texture.texture.create_view(&Default::default());
         let view: View = self.camera.view();
@@ -650,25 +669,32 @@ impl AppState {
                 color: t.start,
             });
         }
-        for plan in self.plans.iter().flatten() {
-            // Half-way round the chosen path's arc about the obstacle (its middle segment).
-            if let (Ok(chosen), Some(path)) = (&plan.chosen, plan.chosen_path()) {
+        for i in 0..self.scenario.vehicles.len() {
+            // Half-way along the chosen path's longest segment (clear of the circles it touches
+            // at its ends, where a pointer would grab a safety circle's edge).
+            if let Some((chosen, path)) = self.flown(i) {
                 let color = match chosen {
-                    crate::avoid::Chosen::Direct => t.chosen_direct,
-                    crate::avoid::Chosen::Left => t.left_path,
-                    crate::avoid::Chosen::Right => t.right_path,
+                    Chosen::Direct => t.chosen_direct,
+                    Chosen::Left => t.left_path,
+                    Chosen::Right => t.right_path,
                 };
-                let segs = path.segments();
-                // A zero-length path (start = goal) has no middle segment: no probe.
-                let Some(middle) = segs.get(segs.len() / 2) else {
-                    continue;
-                };
-                let before: f64 = segs[..segs.len() / 2].iter().map(|s| s.length()).sum();
-                probes.push(Probe {
-                    name: "chosen",
-                    world: path.pose_at(before + middle.length() / 2.0).position,
-                    color,
-                });
+                let (mut s, mut at) = (0.0, None);
+                let mut longest = 0.0;
+                for seg in path.segments() {
+                    let l = seg.length();
+                    if l > longest {
+                        (longest, at) = (l, Some(s + l / 2.0));
+                    }
+                    s += l;
+                }
+                // A zero-length path (start = goal) has no segment: no probe.
+                if let Some(at) = at {
+                    probes.push(Probe {
+                        name: "chosen",
+                        world: path.pose_at(at).position,
+                        color,
+                    });
+                }
             }
         }
         probes
@@ -678,31 +704,24 @@ impl AppState {
     pub fn describe(&self) -> String {
         let mut parts = Vec::new();
         for (i, (v, plan)) in self.scenario.vehicles.iter().zip(&self.plans).enumerate() {
-            let text = match plan {
-                None => match self.plan_errors.get(i).and_then(Option::as_ref) {
-                    Some(e) => format!(
-                        "{}: {}",
-                        v.id,
-                        e.describe(|k| self.scenario.obstacle_name(k))
-                    ),
-                    None => format!("{}: no plan", v.id),
-                },
-                Some(p) => match &p.chosen {
-                    Ok(c) => {
-                        let length = p.chosen_path().map_or(0.0, |q| q.length());
-                        let how = match c {
-                            crate::avoid::Chosen::Direct => "the direct path",
-                            crate::avoid::Chosen::Left => "round the obstacle on its left",
-                            crate::avoid::Chosen::Right => "round the obstacle on its right",
-                        };
-                        format!("{} flies {how}, {length:.0} m", v.id)
-                    }
-                    Err(e) => format!(
-                        "{}: {}",
-                        v.id,
-                        e.describe(|k| self.scenario.obstacle_name(k))
-                    ),
-                },
+            let error = plan
+                .as_ref()
+                .map_or(self.plan_errors[i].as_ref(), |p| p.chosen.as_ref().err());
+            let text = match (self.flown(i), error) {
+                (Some((c, path)), _) => {
+                    let how = match c {
+                        Chosen::Direct => "the direct path",
+                        Chosen::Left => "round the obstacle on its left",
+                        Chosen::Right => "round the obstacle on its right",
+                    };
+                    format!("{} flies {how}, {:.0} m", v.id, path.length())
+                }
+                (None, Some(e)) => format!(
+                    "{}: {}",
+                    v.id,
+                    e.describe(|k| self.scenario.obstacle_name(k))
+                ),
+                (None, None) => format!("{}: no plan", v.id),
             };
             parts.push(text);
         }

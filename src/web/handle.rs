@@ -80,25 +80,19 @@ impl App {
         self.state.borrow_mut().observed_size = size;
     }
 
-    /// Whether the scene needs planning in time for its current revision: the page then calls
-    /// the timeline wasm's `plan(scenarioJson())` and hands the result to `setTimeline`.
-    #[wasm_bindgen(js_name = needsTimeline)]
-    pub fn needs_timeline(&self) -> bool {
-        self.state.borrow().needs_timeline()
-    }
-
     /// The scenario's revision (it grows with every change).
     pub fn revision(&self) -> f64 {
         self.state.borrow().revision as f64
     }
 
-    /// Takes the plan in time (`Planned.wire` of the timeline wasm) of scenario revision
-    /// `revision`; false, changing nothing, when the scene has changed since.
-    #[wasm_bindgen(js_name = setTimeline)]
-    pub fn set_timeline(&self, wire: &[f64], revision: f64) -> Result<bool, JsError> {
+    /// Takes what the extras wasm planned for scenario revision `revision`: `Planned.wire` (a
+    /// scene in time) or `Shortest.wire` (a static scene's shortest path, drawn as the chosen
+    /// one); false, changing nothing, when the scene has changed since.
+    #[wasm_bindgen(js_name = setPlanned)]
+    pub fn set_planned(&self, wire: &[f64], revision: f64) -> Result<bool, JsError> {
         self.state
             .borrow_mut()
-            .set_timeline(wire, revision as u64)
+            .set_planned(wire, revision as u64)
             .map_err(err)
     }
 
@@ -151,11 +145,6 @@ impl App {
     #[wasm_bindgen(js_name = scenarioJson)]
     pub fn scenario_json(&self) -> String {
         self.state.borrow().scenario.to_json()
-    }
-
-    /// The scene as a URL fragment (`v1.` + base64url of the JSON), without the `#`.
-    pub fn link(&self) -> String {
-        share::encode(&self.state.borrow().scenario)
     }
 
     /// Replaces the scene with a scenario file's text (an undo step); on error nothing changes.

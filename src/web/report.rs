@@ -8,7 +8,6 @@ use serde::Serialize;
 use super::app::AppState;
 use crate::avoid::VehicleAvoidance;
 use crate::edit::{self, Target};
-use crate::path::{Path, Segment};
 use crate::scenario::Scenario;
 use crate::scene::Layer;
 use crate::summary;
@@ -124,7 +123,7 @@ struct Profiles {
     right: Option<Profile>,
 }
 
-type Profile = (f64, Vec<[f64; 3]>);
+type Profile = summary::Profile;
 
 /// A scene in time: the time shown, the duration, the scenario revision the plan in time shown
 /// is of (the page shows that plan's JSON), and where each UAV is at the time shown (world
@@ -217,17 +216,7 @@ fn vehicle(s: &AppState, i: usize) -> Option<VehicleReport> {
 }
 
 fn profiles(plan: &VehicleAvoidance) -> Profiles {
-    let one = |path: &Path| -> Profile {
-        let segs = path
-            .segments()
-            .iter()
-            .map(|seg| match seg {
-                Segment::Arc(a) => [a.turn.sign(), a.length(), a.radius],
-                Segment::Line(l) => [0.0, l.length(), 0.0],
-            })
-            .collect();
-        (path.start().heading.to_degrees(), segs)
-    };
+    let one = summary::profile;
     let side = |side| plan.candidate(side).map(|c| one(&c.path));
     Profiles {
         direct: one(&plan.direct),

@@ -2,6 +2,7 @@
 // and redo, links, files, touch and keyboard, each checked on the app's state and its pixels.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { start, panel, scene, pageXY, open, firstFrame, nextFrame, contentBox, canvasPixels, countColor, pixel, hex } from './support.mjs';
 
 /** The formats' example with its obstacle moved clear of the direct path (at y = 130). */
@@ -129,7 +130,7 @@ test('a shared link reloads to the identical scene, and a reload keeps the scene
   const edited = await page.evaluate(() => window.veer.scenarioJson());
   const link = await page.evaluate(() => location.hash);
   assert.match(link, /^#v1\.[A-Za-z0-9_-]+$/);
-  assert.equal(link.slice(1), await page.evaluate(() => window.veer.link()));
+  assert.equal(link.slice(1), await page.evaluate(() => window.veerLinkOf(window.veer.scenarioJson())));
 
   // A fresh browser profile (no saved scene) opening the link.
   const other = await open({ path: link });
@@ -141,6 +142,13 @@ test('a shared link reloads to the identical scene, and a reload keeps the scene
   const again = await open({ context, path: '' });
   await firstFrame(again.page);
   assert.equal(await again.page.evaluate(() => window.veer.scenarioJson()), edited);
+  // The page's link is byte for byte what `share::encode` writes: the example scenario's link
+  // in docs/formats.md.
+  const formats = readFileSync(new URL('../../docs/formats.md', import.meta.url), 'utf8');
+  const example = formats.match(/```text\n#(v1\.[A-Za-z0-9_-]+)\n```/)[1];
+  const defaultScene = readFileSync(new URL('../fixtures/scenario.json', import.meta.url), 'utf8');
+  await again.page.evaluate((json) => window.veer.loadScenario(json), defaultScene);
+  assert.equal(await again.page.evaluate(() => window.veerLinkOf(window.veer.scenarioJson())), example);
   await context.close();
 });
 

@@ -22,7 +22,10 @@ async function step(page, button) {
 
 test('Explain steps through the construction, each step drawing what it says, and back returns exactly', async () => {
   const { page, context, errors } = await open({});
-  const start = await firstFrame(page);
+  await firstFrame(page);
+  // The extras wasm's plan: the default scene has a shorter path than the book's, drawn wide.
+  await page.waitForFunction(() => window.veerPlanned.of(window.veer.revision()));
+  const start = await nextFrame(page);
   const before = layers(start);
   assert.ok(before.candidates > 0 && before.chosen > 0, 'the default scene detours');
   let state = await step(page, '#explain-open');
@@ -72,11 +75,21 @@ test('Explain steps through the construction, each step drawing what it says, an
     state = await step(page, '#explain-next');
     w = await where();
   }
-  assert.equal(w.index, w.count - 1);
-  assert.ok(await page.locator('#explain-next').isDisabled());
+  assert.equal(w.index, w.count - 2);
   l = layers(state);
   assert.ok(l.chosen > 0 && l.candidates === before.candidates, JSON.stringify(l));
-  assert.match(await page.locator('#explain-caption').textContent(), /shorter than on the/);
+  assert.match(await page.locator('#explain-caption').textContent(), /shorter than on the.*A shorter path still is flown/);
+  // Last, what the path flown does instead of the book's construction, as the panel says it.
+  state = await step(page, '#explain-next');
+  w = await where();
+  assert.equal(w.index, w.count - 1);
+  assert.ok(await page.locator('#explain-next').isDisabled());
+  assert.equal(w.step.title, 'Shorter still');
+  const caption = await page.locator('#explain-caption').textContent();
+  const shorter = await page.evaluate(() => window.veerPlanned.of(window.veer.revision()).shorter[0]);
+  assert.ok(caption.startsWith(shorter.sentence), caption);
+  assert.match(caption, /touches o1/);
+  assert.deepEqual(layers(state), l, 'the choice drawn as it was');
 
   // Back with the arrow keys to the first step: the same state and the same pixels.
   await page.locator('#view').focus();

@@ -46,9 +46,11 @@ export async function start(options) {
 export const panel = (page) => page.evaluate(() => JSON.parse(window.veer.panel()));
 export const scene = (page) => page.evaluate(() => JSON.parse(window.veer.scenarioJson()));
 
+/** Waits for the app's first frame and for what the extras wasm plans after it (the shortest
+ * path, or the plan in time), drawn; returns the debug state. */
 export async function firstFrame(page) {
-  await page.waitForFunction(() => window.veer && window.veer.frames() >= 1, null, { timeout: 90_000 });
-  return JSON.parse(await page.evaluate(() => window.veer.debugState()));
+  await page.waitForFunction(() => window.veer && window.veer.frames() >= 1 && window.veerPlanned?.idle(), null, { timeout: 90_000 });
+  return nextFrame(page);
 }
 
 /** Waits until the app has had a frame since now (it draws only after a change) and returns

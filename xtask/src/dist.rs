@@ -23,7 +23,8 @@ const ASSETS: &[(&str, &[&str])] = &[
         "extras.js",
         &["pkg/extras/veer.js", "pkg/extras/veer_bg.wasm"],
     ),
-    ("timeline.js", &["dom.js", "extras.js"]),
+    ("planned.js", &["dom.js", "extras.js"]),
+    ("timeline.js", &["dom.js"]),
     ("explain.js", &["dom.js"]),
     (
         "ui.js",
@@ -32,6 +33,7 @@ const ASSETS: &[(&str, &[&str])] = &[
             "pkg/figure/veer_bg.wasm",
             "dom.js",
             "extras.js",
+            "planned.js",
             "timeline.js",
             "explain.js",
         ],
