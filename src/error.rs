@@ -105,13 +105,24 @@ pub enum AvoidError {
         /// Radius + margin.
         safety_radius: f64,
     },
-    /// Every path from start to goal enters a safety circle (e.g. the start or the goal is
-    /// enclosed by a ring of overlapping obstacles); `obstacle` is the first one the direct
-    /// path hits.
-    #[error("no safe path: the direct path hits obstacle #{obstacle} and no path around it avoids every safety circle (start or goal enclosed?)")]
+    /// No path the planner searched avoids every safety circle, and no ring of overlapping
+    /// circles separates the start from the goal (else [`AvoidError::Enclosed`]); `obstacle` is
+    /// the first one the direct path hits.
+    #[error("no safe path found: the direct path hits obstacle #{obstacle} and no path searched around it avoids every safety circle")]
     NoSafePath {
         /// Index of the first obstacle the direct path hits.
         obstacle: usize,
+    },
+    /// Proven: a ring of safety circles, each overlapping the next and the last the first,
+    /// separates the start from the goal, so every path between them enters one (see
+    /// [`crate::avoid::enclosure`]). `ring` names the obstacles in order round it; `end` is
+    /// `"start"` or `"goal"`, the one it encloses.
+    #[error("no path exists: the {end} is enclosed by a ring of {} safety circles, each overlapping the next", .ring.len())]
+    Enclosed {
+        /// `"start"` or `"goal"`.
+        end: &'static str,
+        /// Indices of the obstacles, in order round the ring.
+        ring: Vec<usize>,
     },
     /// The search gave up after `limit` steps without a safe path.
     #[error(
@@ -183,6 +194,20 @@ impl AvoidError {
             | AvoidError::NoSafePath { obstacle: i }
             | AvoidError::SearchLimit { obstacle: i, .. } => {
                 text.replacen(&format!("#{i}"), &name(*i), 1)
+            }
+            // The ring, named in order: "(o3, o4 and o5)".
+            AvoidError::Enclosed { ring, .. } => {
+                let mut out = text;
+                for (k, &i) in ring.iter().enumerate() {
+                    out.push_str(match k {
+                        0 => " (",
+                        _ if k + 1 == ring.len() => " and ",
+                        _ => ", ",
+                    });
+                    out.push_str(&name(i));
+                }
+                out.push(')');
+                out
             }
             AvoidError::Geom(_) | AvoidError::TooManyObstacles { .. } | AvoidError::Timed(_) => {
                 text

@@ -167,6 +167,7 @@ fn input_indexed_error(
                 return AvoidError::NoSafePath { obstacle: j };
             }
         }
+        AvoidError::Enclosed { ring, .. } => ring.iter_mut().for_each(|i| *i = fixed(*i)),
         AvoidError::Geom(_) | AvoidError::TooManyObstacles { .. } => {}
     }
     e

@@ -150,7 +150,10 @@ fn failed_with_paths(
     let obstacle_at = |i: usize| scenario.obstacles.get(i).map(|o| o.center());
     let at = match e {
         AvoidError::StartInside { .. } | AvoidError::Geom(_) => Some(v.start.to_pose().position),
-        AvoidError::GoalInside { .. } => Some(v.goal.to_pose().position),
+        AvoidError::GoalInside { .. } | AvoidError::Enclosed { end: "goal", .. } => {
+            Some(v.goal.to_pose().position)
+        }
+        AvoidError::Enclosed { .. } => Some(v.start.to_pose().position),
         AvoidError::NoSafePath { obstacle } | AvoidError::SearchLimit { obstacle, .. } => {
             obstacle_at(*obstacle)
         }

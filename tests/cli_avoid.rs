@@ -153,11 +153,14 @@ fn a_ring_enclosing_the_goal_is_an_error_for_that_vehicle_only() {
     let p = plan("ring");
     let v = &p["vehicles"][0];
     let e = v["error"].as_str().unwrap();
-    let first = v["conflicts"][0].as_str().unwrap();
+    // Proven, with the ring named: every one of its twelve obstacles, each overlapping the next.
     assert!(
-        e.contains("no safe path") && e.contains(&format!("obstacle {first}")),
+        e.starts_with("no path exists: the goal is enclosed by a ring of 12 safety circles, each overlapping the next ("),
         "{e}"
     );
+    for k in 0..12 {
+        assert!(e.contains(&format!("r{k}")), "{e}");
+    }
     assert_eq!(v["chosen"], Value::Null);
     assert_eq!(v["candidates"], Value::Array(vec![]));
     let other = &p["vehicles"][1];

@@ -236,7 +236,7 @@ fn overlap_has_overlapping_circles_and_the_path_goes_round_the_pair() {
 }
 
 #[test]
-fn ring_has_no_safe_path_and_says_so() {
+fn ring_has_no_path_and_proves_it() {
     let s = scene("ring");
     assert_eq!(s.obstacles.len(), 12);
     let p = plan_of(&s);
@@ -244,7 +244,10 @@ fn ring_has_no_safe_path_and_says_so() {
     assert!(p.candidates.is_empty());
     assert_eq!(p.chosen, None);
     let err = p.error.expect("an error");
-    assert!(err.starts_with("no safe path"), "{err}");
+    assert!(
+        err.starts_with("no path exists: the goal is enclosed by a ring of 12 safety circles"),
+        "{err}"
+    );
     assert!(p.direct.is_some(), "the direct path is still shown");
 }
 

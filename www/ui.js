@@ -105,10 +105,14 @@ export function attach(app) {
     for (const [i, v] of p.vehicles.entries()) {
       if (!v) continue;
       const shorter = taken?.shorter?.[i];
-      reasons.push(many ? `${v.id}: ${v.reason}` : v.reason);
+      // Where the first answer has no path, `veer plan`'s reason once planned: a ring of
+      // obstacles that proves there is none, or what the wider search did not find.
+      const failure = !v.chosen && !shorter ? taken?.plan?.vehicles?.[i]?.error : null;
+      const reason = failure ? `${v.id}: ${failure}` : v.reason;
+      reasons.push(many ? `${v.id}: ${reason}` : reason);
       if (shorter) reasons.push(shorter.sentence);
-      else if (!v.chosen) errors.push(v.reason);
-      if (v.fault && !fault && !shorter) fault = v.fault;
+      else if (!v.chosen) errors.push(reason);
+      if (v.fault && !fault && !shorter) fault = failure ? { ...v.fault, message: reason } : v.fault;
       const paths = shorter
         ? [
             ...v.paths.map((x) => ({ ...x, chosen: false })),

@@ -26,6 +26,7 @@
 
 pub mod collide;
 pub mod dynamic;
+pub mod enclosure;
 pub mod graph;
 pub mod index;
 pub mod shortest;
@@ -525,6 +526,18 @@ pub(crate) fn keep(best: &mut [Option<Candidate>; 2], raw: Raw, pivot: DVec2, t_
     }
 }
 
+/// Why no candidate was found round obstacle `first`: the search's work limit, or none.
+fn not_found(limited: bool, first: usize) -> AvoidError {
+    if limited {
+        AvoidError::SearchLimit {
+            obstacle: first,
+            limit: graph::WORK_LIMIT,
+        }
+    } else {
+        AvoidError::NoSafePath { obstacle: first }
+    }
+}
+
 /// The shortest routes with touching and free turns ([`shortest`]): the best sampled route on
 /// each side of the pivot, and the routes of the `best` candidates so far, each refined
 /// continuously.
@@ -738,11 +751,18 @@ impl Planner {
             .min_by(|a, b| a.path.length().total_cmp(&b.path.length()))
         {
             Some(c) => Ok(c.side.into()),
-            None if limited => Err(AvoidError::SearchLimit {
-                obstacle: first,
-                limit: graph::WORK_LIMIT,
-            }),
-            None => Err(AvoidError::NoSafePath { obstacle: first }),
+            // Where a ring of overlapping circles separates the start from the goal, say so:
+            // that is proven, not only not found (the first answer leaves it out, for size).
+            None if SHORTEST => {
+                match enclosure::separating_ring(obstacles, start.position, goal.position, tol) {
+                    Some((ring, at_start)) => Err(AvoidError::Enclosed {
+                        end: if at_start { "start" } else { "goal" },
+                        ring,
+                    }),
+                    None => Err(not_found(limited, first)),
+                }
+            }
+            None => Err(not_found(limited, first)),
         };
         Ok(out)
     }

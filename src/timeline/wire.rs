@@ -9,7 +9,8 @@
 //! chosen` with `chosen` 0 direct, 1 left, 2 right or 3 followed by an error; a path is `x, y,
 //! heading, segments, segment…` with a segment `0, x0, y0, x1, y1` (line) or `1, cx, cy,
 //! radius, σ, start_angle, sweep` (arc); a mark is `ux, uy, ox, oy, radius, caused_detour`.
-//! An error is four numbers: a code, an index and two values (see `push_error`).
+//! An error is four numbers: a code, an index and two values (see `push_error`); a ring that
+//! encloses an end (code 10) is followed by its count and its obstacles.
 
 use glam::DVec2;
 use thiserror::Error;
@@ -143,6 +144,12 @@ fn push_error(out: &mut Vec<f64>, e: &AvoidError) {
             (8, *index, code as f64, *value)
         }
         AvoidError::Geom(_) => (9, 0, f64::NAN, 0.0),
+        AvoidError::Enclosed { end, ring } => {
+            let at_goal = f64::from(u8::from(*end == "goal"));
+            out.extend([10.0, 0.0, at_goal, 0.0, ring.len() as f64]);
+            out.extend(ring.iter().map(|&i| i as f64));
+            return;
+        }
     };
     out.extend([f64::from(code), index as f64, a, b]);
 }
@@ -328,6 +335,10 @@ impl Reader<'_> {
                 index: i,
                 field: BAD_FIELDS.get(Self::index(a)?)?,
                 value: b,
+            },
+            10.0 => AvoidError::Enclosed {
+                end: if a != 0.0 { "goal" } else { "start" },
+                ring: self.indices()?,
             },
             9.0 => AvoidError::Geom(GeomError::NonFinite {
                 name: "plan",

@@ -75,3 +75,19 @@ test('a static scene shows the shortest path once planned, with veer plan\'s num
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('where there is no path, the panel says why once planned: the ring of obstacles that proves it', async () => {
+  const { page, context, errors } = await start();
+  const ring = JSON.parse(readFileSync(new URL('../fixtures/avoid/ring.json', import.meta.url), 'utf8'));
+  ring.vehicles = ring.vehicles.slice(0, 1); // one UAV: a static scene
+  await page.evaluate((json) => window.veer.loadScenario(json), JSON.stringify(ring));
+  await planned(page);
+  const cli = (await cliPlan(page)).vehicles[0];
+  assert.match(cli.error, /^no path exists: the goal is enclosed by a ring of 12 safety circles, each overlapping the next \(/);
+  const reason = await page.locator('#reason').textContent();
+  assert.equal(reason, `${ring.vehicles[0].id}: ${cli.error}`);
+  assert.equal(await page.locator('#errors').textContent(), reason);
+  assert.equal(await page.locator('#fault').textContent(), reason);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
