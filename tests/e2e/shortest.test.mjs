@@ -4,22 +4,11 @@
 // `veer plan`'s numbers, and the book's candidates stay on show.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { start, nextFrame, canvasPixels, countColor, pixel, hex, panel } from './support.mjs';
+import { readFileSync } from 'node:fs';
+import { start, nextFrame, canvasPixels, countColor, pixel, hex, panel, cliPlan } from './support.mjs';
 
 const TOUCHING = readFileSync(new URL('../fixtures/shortest/touching_goal.json', import.meta.url), 'utf8');
 
-/** `veer plan` of the page's scenario. */
-async function cliPlan(page) {
-  const cli = process.env.VEER_CLI;
-  assert.ok(cli, 'VEER_CLI must name the built `veer` binary (cargo xtask test sets it)');
-  const file = join(mkdtempSync(join(tmpdir(), 'veer-short-')), 'scene.json');
-  writeFileSync(file, await page.evaluate(() => window.veer.scenarioJson()));
-  return JSON.parse(execFileSync(cli, ['plan', file], { encoding: 'utf8' }));
-}
 
 /** Waits for the extras wasm's plan of the scene shown, then for the frame that draws it. */
 async function planned(page) {

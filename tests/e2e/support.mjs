@@ -2,7 +2,10 @@
 // waiting for frames, reading the canvas's pixels and the app's exposed state.
 import { before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 
@@ -55,6 +58,15 @@ export async function start(options) {
   const opened = await open(options);
   await firstFrame(opened.page);
   return opened;
+}
+
+/** `veer plan` (the CLI the native tests built, `VEER_CLI`) of the page's scene, parsed. */
+export async function cliPlan(page) {
+  const cli = process.env.VEER_CLI;
+  assert.ok(cli, 'VEER_CLI must name the built `veer` binary (cargo xtask test sets it)');
+  const file = join(mkdtempSync(join(tmpdir(), 'veer-plan-')), 'scene.json');
+  writeFileSync(file, await page.evaluate(() => window.veer.scenarioJson()));
+  return JSON.parse(execFileSync(cli, ['plan', file], { encoding: 'utf8' }));
 }
 
 /** The app's panel state and its scenario, parsed. */

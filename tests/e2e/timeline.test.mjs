@@ -3,13 +3,7 @@
 // `veer plan`, and dragging a velocity arrow replans.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, writeFileSync } from 'node:fs';
-import { join } from 'node:path';
-import { tmpdir } from 'node:os';
-import { start, panel, scene, pageXY, nextFrame, canvasPixels, pixel, hex } from './support.mjs';
-
-
+import { start, panel, scene, pageXY, nextFrame, canvasPixels, pixel, hex, cliPlan } from './support.mjs';
 
 /** Waits until the scene shown is planned in time for its current revision. */
 async function planned(page) {
@@ -28,14 +22,6 @@ async function preset(page, id) {
   return planned(page);
 }
 
-/** `veer plan` of the page's scene. */
-async function cliPlan(page) {
-  const cli = process.env.VEER_CLI;
-  assert.ok(cli, 'VEER_CLI must name the built `veer` binary (cargo xtask test sets it)');
-  const file = join(mkdtempSync(join(tmpdir(), 'veer-time-')), 'scene.json');
-  writeFileSync(file, await page.evaluate(() => window.veer.scenarioJson()));
-  return JSON.parse(execFileSync(cli, ['plan', file], { encoding: 'utf8' }));
-}
 
 
 test('the crossing intruder plays out, and at its closest approach the page shows the plan\'s distance', async () => {
