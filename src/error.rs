@@ -195,7 +195,9 @@ impl AvoidError {
             | AvoidError::SearchLimit { obstacle: i, .. } => {
                 text.replacen(&format!("#{i}"), &name(*i), 1)
             }
-            // The ring, named in order: "(o3, o4 and o5)".
+            // The ring, named in order: "(o3, o4 and o5)". Written out rather than with
+            // `summary::list` (the same wording): this is in the app's wasm, where sharing it
+            // cost 0.2 KB of its download budget.
             AvoidError::Enclosed { ring, .. } => {
                 let mut out = text;
                 for (k, &i) in ring.iter().enumerate() {

@@ -311,11 +311,7 @@ pub fn shorter(
     obstacles: &Obstacles,
 ) -> Option<Shorter> {
     let v = scenario.vehicles.get(index)?;
-    let side = match best.chosen {
-        Ok(Chosen::Left) => Side::Left,
-        Ok(Chosen::Right) => Side::Right,
-        _ => return None,
-    };
+    let side = best.chosen.as_ref().ok()?.side()?;
     let path = best.chosen_path()?;
     let length = path.length();
     let first_path = first.ok().and_then(VehicleAvoidance::chosen_path);
@@ -358,11 +354,7 @@ pub fn shorter(
             "{n} turns are free, placed where no obstacle sets them"
         )),
     }
-    let first_side = first.ok().and_then(|p| match p.chosen {
-        Ok(Chosen::Left) => Some(Side::Left),
-        Ok(Chosen::Right) => Some(Side::Right),
-        _ => None,
-    });
+    let first_side = first.ok().and_then(|p| p.chosen.as_ref().ok()?.side());
     if let (Some(f), Some(&c)) = (first_side, best.conflicts.first()) {
         if f != side {
             why.push(format!("it passes {} on the {}", name(c), side.name()));

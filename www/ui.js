@@ -171,7 +171,7 @@ export function attach(app) {
     for (const layer of ['direct', 'left', 'right', 'construction']) {
       $(`show-${layer}`).checked = p.layers[layer];
     }
-    drawProfiles(p);
+    drawProfiles(p, taken?.shorter?.[0]);
     timeline.update(p);
     explain.update(p);
     if (committed) save();
@@ -194,7 +194,8 @@ export function attach(app) {
     });
   }
 
-  function drawProfiles(p) {
+  /** The first vehicle's profiles, and `shorter`'s (planned.js) drawn as the chosen one. */
+  function drawProfiles(p, shorter) {
     const v = p.vehicles[0];
     const ratio = window.devicePixelRatio || 1;
     const [w, h] = [plot.clientWidth, plot.clientHeight];
@@ -208,7 +209,6 @@ export function attach(app) {
       return;
     }
     // The shortest path, once the app draws it as the chosen one, in its side's colour.
-    const shorter = planned.of(p.revision)?.shorter?.[0];
     const profiles = shorter ? { ...v.profiles, shortest: shorter.profile } : v.profiles;
     const all = Object.entries(profiles).map(([name, prof]) => [name, pieces(prof)]);
     const length = Math.max(1e-9, ...all.map(([, ps]) => ps.at(-1)?.s1 ?? 0));
@@ -231,12 +231,11 @@ export function attach(app) {
     g.lineTo(w - 6, yk(0));
     g.stroke();
     const chosen = shorter ? 'shortest' : v.chosen;
-    const side = shorter?.side;
     // Faint paths first, the chosen one on top.
     all.sort(([a], [b]) => (a === chosen) - (b === chosen));
     for (const [name, ps] of all) {
       g.globalAlpha = name === chosen ? 1 : 0.35;
-      g.strokeStyle = swatch[name === 'shortest' ? side : name] ?? swatch.left;
+      g.strokeStyle = swatch[name === 'shortest' ? shorter.side : name];
       g.lineWidth = name === chosen ? 2 : 1;
       g.beginPath();
       ps.forEach((q, i) => {

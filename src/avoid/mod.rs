@@ -123,6 +123,17 @@ impl Chosen {
     }
 }
 
+impl Chosen {
+    /// The side of the first conflict a detour passes; `None` for the direct path.
+    pub const fn side(self) -> Option<Side> {
+        match self {
+            Chosen::Direct => None,
+            Chosen::Left => Some(Side::Left),
+            Chosen::Right => Some(Side::Right),
+        }
+    }
+}
+
 impl From<Side> for Chosen {
     fn from(side: Side) -> Self {
         match side {

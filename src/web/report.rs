@@ -116,14 +116,12 @@ struct Fault {
 /// σ·length/radius along each segment.
 #[derive(Serialize)]
 struct Profiles {
-    direct: Profile,
+    direct: summary::Profile,
     #[serde(skip_serializing_if = "Option::is_none")]
-    left: Option<Profile>,
+    left: Option<summary::Profile>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    right: Option<Profile>,
+    right: Option<summary::Profile>,
 }
-
-type Profile = summary::Profile;
 
 /// A scene in time: the time shown, the duration, the scenario revision the plan in time shown
 /// is of (the page shows that plan's JSON), and where each UAV is at the time shown (world
