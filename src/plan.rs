@@ -277,6 +277,26 @@ pub fn drawn_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>,
         .collect())
 }
 
+/// Every vehicle of static `scenario` as [`plan`] plans it (the shortest paths,
+/// [`Planner::plan`]; `None` where planning failed), which the figures draw as the chosen paths
+/// over [`drawn_plans`]' construction, as the page does once it has planned; empty for a scene
+/// in time ([`crate::timeline::is_timed`]), whose figures draw [`drawn_plans`] alone.
+pub fn best_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>, ScenarioError> {
+    if crate::timeline::is_timed(scenario) {
+        return Ok(Vec::new());
+    }
+    let obstacles = static_obstacles(scenario)?;
+    let mut planner = Planner::new();
+    Ok(scenario
+        .vehicles
+        .iter()
+        .map(|v| {
+            let (start, goal) = (v.start.to_pose(), v.goal.to_pose());
+            planner.plan(&obstacles, start, goal, v.turn_radius).ok()
+        })
+        .collect())
+}
+
 /// Where each vehicle's plan `best` (of static `scenario`, as [`plan`] plans it: the shortest
 /// paths) is shorter than its first answer ([`static_plans`], which the page draws at once),
 /// and why ([`crate::summary::shorter`]); `None` for a vehicle where it is not, and for every

@@ -32,7 +32,8 @@ pub enum RasterError {
     Encode(#[from] png::EncodingError),
 }
 
-/// The PNG of `scenario` (planned as the page draws it) with `options`' layers, view and size,
+/// The PNG of `scenario` (planned as the page draws it: the first answer, and over it the
+/// shortest paths as the chosen ones, as [`svg::figure_for`]) with `options`' layers, view and size,
 /// at `scale` (1, 2 or 4) pixels per figure pixel.
 pub fn png_for(
     scenario: &Scenario,
@@ -44,6 +45,7 @@ pub fn png_for(
     }
     scenario.validate()?;
     let plans = crate::plan::drawn_plans(scenario)?;
+    let best = crate::plan::best_plans(scenario)?;
     let [width, height] = options.size_px.map(|v| v.max(1) * scale);
     let gpu = pollster::block_on(headless::open())?;
     let max = gpu.device.limits().max_texture_dimension_2d;
@@ -51,7 +53,7 @@ pub fn png_for(
         return Err(RasterError::TooLarge { width, height, max });
     }
     // The figure's camera, with `scale` times the pixels.
-    let mut camera = svg::camera(scenario, &plans, options);
+    let mut camera = svg::camera(scenario, &plans, &best, options);
     camera.resize([width, height]);
     camera.pixels_per_metre *= f64::from(scale);
     let mut scene = Scene::default();
@@ -63,7 +65,15 @@ pub fn png_for(
         pixel_ratio: scale as f32,
         ..Options::default()
     };
-    scene::build(&mut scene, scenario, &plans, &camera, &options.theme, &view);
+    scene::build_with_best(
+        &mut scene,
+        scenario,
+        &plans,
+        &best,
+        &camera,
+        &options.theme,
+        &view,
+    );
     let target = OffscreenTarget::new(&gpu.device, width, height);
     let mut renderer = Renderer::new(&gpu.device, OffscreenTarget::FORMAT);
     let commands = renderer.render(

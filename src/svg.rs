@@ -112,14 +112,14 @@ impl Default for SvgOptions {
 }
 
 /// Validates and plans `scenario` (as [`crate::plan::plan`] does, with the same errors) and
-/// draws the figure: what `veer svg` writes.
+/// draws the figure: what `veer svg` writes. As the page, it draws the planner's first answer
+/// ([`crate::plan::drawn_plans`]: the book's construction) and over it, as the chosen path, the
+/// shortest path `veer plan` reports ([`crate::plan::best_plans`]).
 pub fn figure_for(scenario: &Scenario, options: &SvgOptions) -> Result<String, ScenarioError> {
     scenario.validate()?;
-    Ok(figure(
-        scenario,
-        &crate::plan::drawn_plans(scenario)?,
-        options,
-    ))
+    let plans = crate::plan::drawn_plans(scenario)?;
+    let best = crate::plan::best_plans(scenario)?;
+    Ok(figure_with_best(scenario, &plans, &best, options))
 }
 
 /// The figure of `scenario` with one plan per vehicle (`None` where planning failed outright,
@@ -129,10 +129,24 @@ pub fn figure(
     plans: &[Option<VehicleAvoidance>],
     options: &SvgOptions,
 ) -> String {
-    let camera = camera(scenario, plans, options);
+    figure_with_best(scenario, plans, &[], options)
+}
+
+/// [`figure`], with vehicle `i`'s chosen path taken from `best[i]` where that is given, as
+/// [`crate::scene::build_with_best`] draws it: the chosen path, its turn circles and segment
+/// notes, the turns it makes past the book's (touching and free turns) in the construction,
+/// and its shortening said in `<desc>`.
+pub fn figure_with_best(
+    scenario: &Scenario,
+    plans: &[Option<VehicleAvoidance>],
+    best: &[Option<VehicleAvoidance>],
+    options: &SvgOptions,
+) -> String {
+    let camera = camera(scenario, plans, best, options);
     let fig = Figure {
         scenario,
         plans,
+        best,
         options,
         theme: &options.theme,
         camera,
@@ -146,6 +160,7 @@ pub fn figure(
 pub fn camera(
     scenario: &Scenario,
     plans: &[Option<VehicleAvoidance>],
+    best: &[Option<VehicleAvoidance>],
     options: &SvgOptions,
 ) -> Camera {
     let size = options.size_px.map(|v| v.max(1));
@@ -154,7 +169,7 @@ pub fn camera(
             Camera::fit(v.lo.min(v.hi), v.lo.max(v.hi), size, 0.0)
         }
         _ => {
-            let (lo, hi) = scene_bounds(scenario, plans);
+            let (lo, hi) = scene_bounds(scenario, plans, best);
             Camera::fit(lo, hi, size, FIT_MARGIN_PX)
         }
     }
@@ -162,9 +177,13 @@ pub fn camera(
 
 /// The box the figure fits by default: as the app's "fit", poses with a turn radius round them
 /// and safety circles; and, so that no path leaves the figure, every point of the direct paths
-/// and the candidates (arcs included, see [`arc_extremes`]). ±100 m when there is nothing
-/// (finite) to show.
-pub fn scene_bounds(scenario: &Scenario, plans: &[Option<VehicleAvoidance>]) -> (DVec2, DVec2) {
+/// and the candidates (arcs included, see [`arc_extremes`]), and the chosen paths of `best`.
+/// ±100 m when there is nothing (finite) to show.
+pub fn scene_bounds(
+    scenario: &Scenario,
+    plans: &[Option<VehicleAvoidance>],
+    best: &[Option<VehicleAvoidance>],
+) -> (DVec2, DVec2) {
     let mut lo = DVec2::splat(f64::INFINITY);
     let mut hi = DVec2::splat(f64::NEG_INFINITY);
     let mut add = |p: DVec2, r: f64| {
@@ -180,14 +199,20 @@ pub fn scene_bounds(scenario: &Scenario, plans: &[Option<VehicleAvoidance>]) -> 
     for o in &scenario.obstacles {
         add(o.center(), o.safety_radius());
     }
-    for plan in plans.iter().flatten() {
-        let paths = std::iter::once(&plan.direct).chain(plan.candidates.iter().map(|c| &c.path));
-        for seg in paths.flat_map(Path::segments) {
-            add(seg.start(), 0.0);
-            add(seg.end(), 0.0);
-            if let Segment::Arc(a) = seg {
-                arc_extremes(a).into_iter().for_each(|p| add(p, 0.0));
-            }
+    let best = best
+        .iter()
+        .flatten()
+        .filter_map(VehicleAvoidance::chosen_path);
+    let paths = plans
+        .iter()
+        .flatten()
+        .flat_map(|p| std::iter::once(&p.direct).chain(p.candidates.iter().map(|c| &c.path)))
+        .chain(best);
+    for seg in paths.flat_map(Path::segments) {
+        add(seg.start(), 0.0);
+        add(seg.end(), 0.0);
+        if let Segment::Arc(a) = seg {
+            arc_extremes(a).into_iter().for_each(|p| add(p, 0.0));
         }
     }
     if lo.is_finite() && hi.is_finite() {
@@ -415,6 +440,8 @@ struct Stroke {
 struct Figure<'a> {
     scenario: &'a Scenario,
     plans: &'a [Option<VehicleAvoidance>],
+    /// Shortest plans whose chosen paths are drawn instead (see [`figure_with_best`]).
+    best: &'a [Option<VehicleAvoidance>],
     options: &'a SvgOptions,
     theme: &'a Theme,
     camera: Camera,
@@ -608,8 +635,8 @@ impl Figure<'_> {
             dash_px: Some(CONSTRUCTION_DASH_PX),
         });
         let mut out = Vec::new();
-        for (v, plan) in self.scenario.vehicles.iter().zip(self.plans) {
-            let chosen = plan.as_ref().and_then(|p| p.chosen_path());
+        for (i, v) in self.scenario.vehicles.iter().enumerate() {
+            let chosen = self.shown(i).map(|(_, p)| p);
             for (which, c, used) in scene::turn_circles(v, chosen) {
                 let attrs = format!(
                     " class=\"turn-circle\" data-vehicle=\"{}\" data-pose=\"{which}\" \
@@ -623,21 +650,35 @@ impl Figure<'_> {
             }
         }
         let dot = paint("fill", self.theme.construction);
-        for (v, plan) in self.vehicle_plans() {
-            for seg in plan.chosen_path().into_iter().flat_map(Path::segments) {
+        for (i, v) in self.scenario.vehicles.iter().enumerate() {
+            let chosen = self.shown(i).map(|(_, p)| p);
+            for seg in chosen.into_iter().flat_map(Path::segments) {
                 let attrs = format!(" class=\"join\" data-vehicle=\"{}\"", escape(&v.id));
                 out.extend(self.circle(seg.start(), 3.0 * self.metres_per_px, &attrs, &dot));
             }
-            out.extend(self.avoidance(v, plan));
-            out.extend(self.notes(plan));
+            let plan = self.plans.get(i).unwrap_or(&None);
+            let shorter = scene::shorter_chosen(self.best, i, plan);
+            out.extend(self.avoidance(v, plan.as_ref(), shorter));
+            out.extend(chosen.map(|p| self.notes(p)).unwrap_or_default());
         }
         out
     }
 
+    /// Vehicle `i`'s path drawn as the chosen one, and which it is ([`scene::shown_chosen`]).
+    fn shown(&self, i: usize) -> Option<(Chosen, &Path)> {
+        scene::shown_chosen(self.best, i, self.plans.get(i)?)
+    }
+
     /// As on the canvas: each candidate's avoidance circles (the arcs between its first and
     /// last segment, as whole circles), an arrowhead on each such arc for the sense of rotation,
-    /// and its tangent points.
-    fn avoidance(&self, v: &Vehicle, plan: &VehicleAvoidance) -> Vec<String> {
+    /// and its tangent points; the same for the `shorter` chosen path (`data-side="chosen"`: its
+    /// touching and free turns).
+    fn avoidance(
+        &self,
+        v: &Vehicle,
+        plan: Option<&VehicleAvoidance>,
+        shorter: Option<&Path>,
+    ) -> Vec<String> {
         let thin = Stroke {
             color: self.theme.construction,
             width_px: 1.0,
@@ -651,15 +692,16 @@ impl Figure<'_> {
         let dashed = self.stroke(thin);
         let dot = paint("fill", self.theme.construction);
         let mut out = Vec::new();
-        for c in &plan.candidates {
+        let candidates = plan.into_iter().flat_map(|p| &p.candidates);
+        let paths = candidates.map(|c| (c.side.name(), &c.path));
+        for (side, path) in paths.chain(shorter.map(|p| ("chosen", p))) {
             let attrs = |class: &str| {
                 format!(
-                    " class=\"{class}\" data-vehicle=\"{}\" data-side=\"{}\"",
+                    " class=\"{class}\" data-vehicle=\"{}\" data-side=\"{side}\"",
                     escape(&v.id),
-                    c.side.name()
                 )
             };
-            for seg in c.path.segments() {
+            for seg in path.segments() {
                 out.extend(self.circle(
                     seg.start(),
                     3.0 * self.metres_per_px,
@@ -667,7 +709,7 @@ impl Figure<'_> {
                     &dot,
                 ));
             }
-            for a in scene::avoidance_arcs(&c.path) {
+            for a in scene::avoidance_arcs(path) {
                 out.extend(self.circle(a.center, a.radius, &attrs("avoidance"), &dashed));
                 let (tip, [p, q]) = scene::rotation_arrow(a, self.metres_per_px);
                 if let (Some(p), Some(q), Some(t)) = (point(p), point(q), point(tip)) {
@@ -684,10 +726,7 @@ impl Figure<'_> {
     /// The chosen path's segments, each its letter and length beside its middle, where it is
     /// long enough in the figure (as the canvas notes them): upright text, so each is placed
     /// with its own transform out of the world's flipped one.
-    fn notes(&self, plan: &VehicleAvoidance) -> Vec<String> {
-        let Some(path) = plan.chosen_path() else {
-            return Vec::new();
-        };
+    fn notes(&self, path: &Path) -> Vec<String> {
         let ink = paint("fill", self.theme.chosen_direct);
         let size = number(11.0 * self.metres_per_px).unwrap_or_else(|| "1".into());
         let mut out = Vec::new();
@@ -708,12 +747,14 @@ impl Figure<'_> {
         out
     }
 
-    fn vehicle_plans(&self) -> impl Iterator<Item = (&Vehicle, &VehicleAvoidance)> {
+    /// Each vehicle with a plan, with its index.
+    fn vehicle_plans(&self) -> impl Iterator<Item = (usize, &Vehicle, &VehicleAvoidance)> {
         self.scenario
             .vehicles
             .iter()
             .zip(self.plans)
-            .filter_map(|(v, p)| Some((v, p.as_ref()?)))
+            .enumerate()
+            .filter_map(|(i, (v, p))| Some((i, v, p.as_ref()?)))
     }
 
     fn path_width(&self) -> f64 {
@@ -733,7 +774,7 @@ impl Figure<'_> {
             ..solid
         };
         let mut out = Vec::new();
-        for (v, plan) in self.vehicle_plans() {
+        for (_, v, plan) in self.vehicle_plans() {
             for (part, is_unsafe) in direct_stretches(plan) {
                 let (span, stroke) = if is_unsafe {
                     ("unsafe", dashed)
@@ -769,7 +810,7 @@ impl Figure<'_> {
 
     fn candidates(&self) -> Vec<String> {
         let mut out = Vec::new();
-        for (v, plan) in self.vehicle_plans() {
+        for (_, v, plan) in self.vehicle_plans() {
             for c in &plan.candidates {
                 let shown = match c.side {
                     Side::Left => self.options.show_left,
@@ -794,8 +835,8 @@ impl Figure<'_> {
     fn chosen(&self) -> Vec<String> {
         let scale = f64::from(self.theme.chosen_scale);
         let mut out = Vec::new();
-        for (v, plan) in self.vehicle_plans() {
-            let (Ok(chosen), Some(path)) = (plan.chosen.as_ref(), plan.chosen_path()) else {
+        for (i, v) in self.scenario.vehicles.iter().enumerate() {
+            let Some((chosen, path)) = self.shown(i) else {
                 continue;
             };
             let stroke = match chosen {
@@ -887,7 +928,8 @@ impl Figure<'_> {
         let obstacles = crate::plan::static_obstacles(self.scenario).unwrap_or_default();
         let mut lines = Vec::new();
         for (i, v) in self.scenario.vehicles.iter().enumerate() {
-            let Some(Some(plan)) = self.plans.get(i) else {
+            let best = self.best.get(i).and_then(Option::as_ref);
+            let Some(plan) = self.plans.get(i).and_then(Option::as_ref).or(best) else {
                 lines.push(format!(
                     "{}: no plan (its start, goal or turn radius cannot be planned with).",
                     v.id
@@ -896,12 +938,19 @@ impl Figure<'_> {
             };
             let s = summary::vehicle(self.scenario, i, Ok(plan), &obstacles);
             let flown = s.paths.iter().find(|p| p.chosen);
-            lines.push(match flown {
-                Some(p) => format!(
+            let shorter =
+                best.and_then(|b| summary::shorter(self.scenario, i, Ok(plan), b, &obstacles));
+            lines.push(match (flown, shorter) {
+                (Some(p), Some(shorter)) => format!(
+                    "{}: the book's construction gives the {} path ({}, {:.1} m). {} {} {} \
+                     flies that path.",
+                    s.id, p.name, p.word, p.length, s.reason, shorter.sentence, s.id
+                ),
+                (Some(p), None) => format!(
                     "{} flies the {} path ({}, {:.1} m). {}",
                     s.id, p.name, p.word, p.length, s.reason
                 ),
-                None => s.reason,
+                (None, _) => s.reason,
             });
         }
         if lines.is_empty() {

@@ -44,11 +44,12 @@ fn draws_the_svg_view_at_the_scale_asked_in_the_theme_colours() {
     // Where `veer svg` puts the obstacle's centre (its camera), twice as far in pixels.
     let s = Scenario::from_json(&std::fs::read_to_string(SCENARIO).unwrap()).unwrap();
     let plans = veer::plan::drawn_plans(&s).unwrap();
+    let best = veer::plan::best_plans(&s).unwrap();
     let options = SvgOptions {
         size_px: [300, 200],
         ..SvgOptions::default()
     };
-    let camera = veer::svg::camera(&s, &plans, &options);
+    let camera = veer::svg::camera(&s, &plans, &best, &options);
     let at = |p: DVec2| {
         let q = camera.world_to_screen(p) * 2.0;
         let i = (q.y.round() as usize * w as usize + q.x.round() as usize) * 4;

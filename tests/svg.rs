@@ -47,8 +47,14 @@ fn plans(s: &Scenario) -> Vec<Option<VehicleAvoidance>> {
     veer::plan::drawn_plans(s).expect("valid obstacles")
 }
 
+/// Each vehicle's shortest plan, as `veer plan` reports it, whose chosen path the page draws.
+fn best(s: &Scenario) -> Vec<Option<VehicleAvoidance>> {
+    veer::plan::best_plans(s).expect("valid obstacles")
+}
+
+/// The figure `veer svg` writes: the first answer, and the shortest path as the chosen one.
 fn figure(s: &Scenario, options: &SvgOptions) -> String {
-    svg::figure(s, &plans(s), options)
+    svg::figure_with_best(s, &plans(s), &best(s), options)
 }
 
 // --- reading the SVG back --------------------------------------------------------------------
@@ -483,10 +489,11 @@ fn assert_all_finite(text: &str) {
 fn every_path_is_drawn_with_the_plans_exact_arcs_and_lines() {
     for (name, scenario) in cases() {
         let plans = plans(&scenario);
-        let text = svg::figure(&scenario, &plans, &SvgOptions::default());
+        let best = best(&scenario);
+        let text = svg::figure_with_best(&scenario, &plans, &best, &SvgOptions::default());
         let doc = parse(&text);
         world_transform(&doc);
-        for (v, plan) in scenario.vehicles.iter().zip(&plans) {
+        for (i, (v, plan)) in scenario.vehicles.iter().zip(&plans).enumerate() {
             let plan = plan.as_ref().expect("the book's cases plan");
             let id = v.id.as_str();
             let at = |what: &str| format!("{name}/{id}/{what}");
@@ -508,9 +515,12 @@ fn every_path_is_drawn_with_the_plans_exact_arcs_and_lines() {
                 assert_eq!(ds.len(), 1, "{}: one element", at(side));
                 assert_matches(&at(side), &drawn_segments(ds), &c.path);
             }
+            // The chosen path is the shortest, as `veer plan` reports it.
             let chosen = path_ds(&doc, id, "chosen");
             assert_eq!(chosen.len(), 1, "{}", at("chosen"));
-            let flown = plan.chosen_path().expect("a safe path");
+            let flown = best[i].as_ref().and_then(VehicleAvoidance::chosen_path);
+            let flown = flown.expect("a safe path");
+            assert!(flown.length() <= plan.chosen_path().unwrap().length() + 1e-9);
             assert_matches(&at("chosen"), &drawn_segments(chosen), flown);
         }
         assert_all_finite(&text);
@@ -777,6 +787,7 @@ fn the_construction_shows_avoidance_circles_rotation_tangent_points_and_notes() 
     );
     let doc = parse(&text);
     let plan = plans(&s)[0].clone().unwrap();
+    let shortest = best(&s)[0].clone().unwrap();
     let class = |tag: &str, c: &str| elements(&doc, tag, "class", c);
     // Two of the four turn circles are flown by the chosen path.
     let flown = class("circle", "turn-circle")
@@ -784,9 +795,14 @@ fn the_construction_shows_avoidance_circles_rotation_tangent_points_and_notes() 
         .filter(|n| n.attribute("data-flown") == Some("true"))
         .count();
     assert_eq!(flown, 2);
-    // Each candidate's arcs between its ends are avoidance circles, exactly the arcs' circles.
-    for c in &plan.candidates {
-        let segs = c.path.segments();
+    // Each candidate's arcs between its ends are avoidance circles, exactly the arcs' circles;
+    // so are the shortest path's (`data-side="chosen"`), which is shorter here: its turn past o1
+    // touches the safety circle.
+    let shorter = shortest.chosen_path().unwrap();
+    assert!(shorter.length() < plan.chosen_path().unwrap().length() - 1.0);
+    let paths = plan.candidates.iter().map(|c| (c.side.name(), &c.path));
+    for (side, path) in paths.chain([("chosen", shorter)]) {
+        let segs = path.segments();
         let arcs: Vec<_> = segs[1..segs.len() - 1]
             .iter()
             .filter_map(|seg| match seg {
@@ -794,7 +810,6 @@ fn the_construction_shows_avoidance_circles_rotation_tangent_points_and_notes() 
                 Segment::Line(_) => None,
             })
             .collect();
-        let side = c.side.name();
         let circles: Vec<Node> = class("circle", "avoidance")
             .into_iter()
             .filter(|n| n.attribute("data-side") == Some(side))
@@ -816,8 +831,9 @@ fn the_construction_shows_avoidance_circles_rotation_tangent_points_and_notes() 
             .count();
         assert_eq!(points, segs.len());
     }
-    // Notes: letter and length of the chosen path's segments, as the canvas notes them.
-    let chosen = plan.chosen_path().unwrap();
+    // Notes: letter and length of the chosen (shortest) path's segments, as the canvas notes
+    // them.
+    let chosen = shorter;
     let notes = class("text", "note");
     assert!(!notes.is_empty() && notes.len() <= chosen.segments().len());
     for n in notes {
@@ -931,8 +947,23 @@ fn the_result_is_stated_in_words() {
         title.contains("1 vehicle") && title.contains("1 obstacle"),
         "{title}"
     );
-    assert!(desc.contains("uav1 flies the right path"), "{desc}");
-    assert!(desc.contains("o1"), "{desc}");
+    // The book's construction, then (as the page's panel says it) why the path flown, the
+    // shortest, is shorter.
+    assert_eq!(
+        desc,
+        "uav1: the book's construction gives the right path (R S [L] S L, 440.3 m). The direct \
+         path enters o1's safety circle; passing it on the right is 14.6 m shorter than on the \
+         left. Shorter still: R S L S L, 436.6 m, 3.7 m (0.8 %) shorter than the right path \
+         above: a turn of radius ρ = 50.0 m touches o1's safety circle instead of circling its \
+         centre. uav1 flies that path."
+    );
+    // Where the first answer is already the shortest, it is the one flown.
+    let two = presets::preset("straight", 1).unwrap();
+    let text = figure(&two, &SvgOptions::default());
+    let doc = parse(&text);
+    let desc = by_id(&doc, "desc").text().unwrap();
+    assert!(desc.starts_with("uav1 flies the "), "{desc}");
+    assert!(!desc.contains("Shorter still"), "{desc}");
     assert_eq!(
         doc.root_element().attribute("aria-labelledby"),
         Some("title desc")
@@ -959,7 +990,7 @@ fn the_default_view_fits_the_scene_inside_a_margin() {
         let text = svg::figure(&scenario, &plans, &options);
         let doc = parse(&text);
         let [w, h] = options.size_px.map(f64::from);
-        let (lo, hi) = svg::scene_bounds(&scenario, &plans);
+        let (lo, hi) = svg::scene_bounds(&scenario, &plans, &[]);
         let m = svg::FIT_MARGIN_PX;
         for corner in [lo, hi, DVec2::new(lo.x, hi.y), DVec2::new(hi.x, lo.y)] {
             let p = to_screen(&doc, corner);

@@ -391,6 +391,20 @@ pub fn shown_chosen<'a>(
         .or_else(|| plan.as_ref().and_then(of))
 }
 
+/// Vehicle `i`'s path from `best[i]` where it is shorter than its plan's chosen path (or its
+/// plan has none): the shortest path's turns past the book's, which the construction draws.
+pub fn shorter_chosen<'a>(
+    best: &'a [Option<VehicleAvoidance>],
+    i: usize,
+    plan: &'a Option<VehicleAvoidance>,
+) -> Option<&'a Path> {
+    let first = plan.as_ref().and_then(VehicleAvoidance::chosen_path);
+    let path = best.get(i)?.as_ref()?.chosen_path()?;
+    first
+        .is_none_or(|f| path.length() < f.length())
+        .then_some(path)
+}
+
 /// Builds the scene of `scenario` with one plan per vehicle (`None` where planning failed
 /// outright), seen through `camera`.
 pub fn build(
@@ -509,10 +523,7 @@ pub fn build_with_best(
             // Each candidate's avoidance circles, and (while the chosen path is shown) the
             // shortest path's turns past its first arc: touching and free turns.
             let candidates = plan.iter().flat_map(|p| &p.candidates).map(|c| &c.path);
-            let first = plan.as_ref().and_then(VehicleAvoidance::chosen_path);
-            let shorter = shown_chosen(best, i, plan)
-                .map(|(_, p)| p)
-                .filter(|p| options.show_chosen && first.is_none_or(|f| p.length() < f.length()));
+            let shorter = shorter_chosen(best, i, plan).filter(|_| options.show_chosen);
             for path in candidates.chain(shorter) {
                 for a in avoidance_arcs(path) {
                     frame.strokes.push(full_circle(a.center, a.radius, dashed));
