@@ -272,6 +272,13 @@ impl Dubins {
         Word::ALL.map(|w| self.word(w))
     }
 
+    /// A lower bound of the shortest path's length, without computing it: the least of
+    /// [`Dubins::bounds`]' lower bounds (no `atan2`). A search's cheap estimate of a leg.
+    pub fn lower_bound(&self) -> f64 {
+        let lb = self.bounds().lb;
+        lb.into_iter().fold(f64::INFINITY, f64::min) * self.radius
+    }
+
     /// The shortest path; ties go to the earlier word in [`Word::ALL`].
     ///
     /// The same answer as the minimum over [`Dubins::all`], with as little trigonometry as
@@ -1064,6 +1071,9 @@ mod tests {
                     assert!(b.ub[i] - b.lb[i] < 13.0 * APPROX_ERR, "{d:?} {i}");
                 }
             }
+            // So the least of them bounds the shortest path (a search's estimate must not
+            // exceed it; where some words have only a loose bound, it may be well below).
+            assert!(d.lower_bound() <= d.shortest().length(), "{d:?}");
         }
     }
 }

@@ -207,16 +207,22 @@ impl Ctx<'_> {
     /// The shortest safe Dubins path from `a` to `b` (every word tried, shortest first): its
     /// length and segments.
     fn leg(&self, a: Pose, b: Pose) -> Option<(f64, [Segment; 3])> {
-        self.leg_path(a, b).map(|p| (p.length(), p.segments()))
+        self.leg_with_segments(a, b).map(|(p, s)| (p.length(), s))
     }
 
     /// [`Ctx::leg`] as a Dubins path.
     fn leg_path(&self, a: Pose, b: Pose) -> Option<DubinsPath> {
+        self.leg_with_segments(a, b).map(|(p, _)| p)
+    }
+
+    /// [`Ctx::leg_path`] with its segments (made once, to test its safety).
+    fn leg_with_segments(&self, a: Pose, b: Pose) -> Option<(DubinsPath, [Segment; 3])> {
         let dubins = Dubins::new(a, b, self.rho).ok()?;
         // Usually the shortest word is safe: found without computing the others.
         let shortest = dubins.shortest();
-        if self.safe(&shortest.segments()) {
-            return Some(shortest);
+        let segments = shortest.segments();
+        if self.safe(&segments) {
+            return Some((shortest, segments));
         }
         let mut words = dubins.all();
         if let Some(i) = Word::ALL.iter().position(|&w| w == shortest.word()) {
@@ -234,8 +240,9 @@ impl Ctx<'_> {
             }
             let (i, _) = best?;
             let path = words[i].take()?;
-            if self.safe(&path.segments()) {
-                return Some(path);
+            let segments = path.segments();
+            if self.safe(&segments) {
+                return Some((path, segments));
             }
         }
     }
@@ -534,7 +541,7 @@ impl Ctx<'_> {
                 let Ok(d) = Dubins::new(nodes[from.node as usize].pose, to.pose, self.rho) else {
                     continue;
                 };
-                let f = from.g + d.shortest().length() + h(to.pose.position);
+                let f = from.g + d.lower_bound() + h(to.pose.position);
                 if f <= bound {
                     heap.push(Item {
                         f,
