@@ -128,6 +128,84 @@ fn static_obstacles_plan_exactly_as_before_in_time() {
     assert_eq!(t.first, Some(Conflict::Obstacle(0)));
 }
 
+/// The worst case of issue 13 (`tests/fixtures/shortest/touching_goal.json`): one static
+/// obstacle by the goal, tighter than ρ.
+fn touching_goal() -> (Obstacles, Pose, Pose, f64) {
+    let o = Obstacles::new(&[Circle::new(DVec2::new(614.002, 637.569), 22.623 + 5.728)]).unwrap();
+    let start = Pose::new(DVec2::new(61.504, 75.185), 149.557f64.to_radians());
+    let goal = Pose::new(DVec2::new(628.565, 674.884), 28.863f64.to_radians());
+    (o, start, goal, 63.746)
+}
+
+#[test]
+fn in_time_a_static_obstacle_is_passed_on_the_same_touching_turn() {
+    // A mover far from the flight makes the plan one in time; the static obstacle is then
+    // passed as the static planner passes it: a turn of radius ρ touching its safety circle
+    // (886.0 m is what OMPL's BIT* reached in 10 s; the book's construction flies 1302.1 m).
+    let (o, start, goal, rho) = touching_goal();
+    let mut traffic = Traffic::new();
+    traffic.add_obstacle(
+        Who::Obstacle(1),
+        DVec2::new(-5000.0, -5000.0),
+        DVec2::new(-10.0, 0.0),
+        30.0,
+    );
+    let mut p = Planner::new();
+    let alone = p.plan(&o, start, goal, rho).unwrap();
+    let timed = p.plan_timed(&o, &traffic, start, goal, rho, SPEED).unwrap();
+    let (a, b) = (alone.chosen_path().unwrap(), timed.chosen_path().unwrap());
+    assert!(b.length() <= 886.0, "{}", b.length());
+    assert!(
+        (a.length() - b.length()).abs() <= 1e-6,
+        "{} vs {}",
+        a.length(),
+        b.length()
+    );
+    assert!(o.is_safe(b, 0.0) && traffic.path_clear(b, SPEED, 0.0));
+}
+
+#[test]
+fn in_time_a_mover_that_draws_away_is_passed_on_a_touching_turn() {
+    // UAV east at 20 m/s, ρ = 50 m; a mover of safety radius 30 m from (500, 40) south at
+    // 2 m/s meets the direct path (at x = 500 at t = 25 s, the mover at y = −10). Passed on the
+    // north, the side it draws away from, on a turn of radius ρ that touches where the mover
+    // is while the UAV passes (its ghost, widened to hold it from a little earlier, when it
+    // was higher): shorter than the book's avoidance circle round the ghost (the concentric
+    // circle of radius ρ), and clear at every instant.
+    let (s, g) = east(1000.0);
+    let (centre, velocity, r) = (DVec2::new(500.0, 40.0), DVec2::new(0.0, -2.0), 30.0);
+    let mut traffic = Traffic::new();
+    traffic.add_obstacle(Who::Obstacle(0), centre, velocity, r);
+    let a = Planner::new()
+        .plan_timed(&Obstacles::default(), &traffic, s, g, RHO, SPEED)
+        .unwrap();
+    let t = a.timed.as_ref().unwrap();
+    assert_eq!(t.first, Some(Conflict::Mover(0)));
+    let ghost = t.ghosts[0].circle;
+    let path = a.chosen_path().expect("a path");
+    // The turn past the mover: radius ρ, clockwise, its centre below the ghost's (not the
+    // concentric circle), its top below the concentric circle's.
+    let turn = path.segments().iter().find_map(|seg| match seg {
+        veer::path::Segment::Arc(arc) if (arc.center.x - 500.0).abs() < 1e-6 => Some(*arc),
+        _ => None,
+    });
+    let turn = turn.unwrap_or_else(|| panic!("{path:?}"));
+    assert_eq!(turn.turn, veer::geom::Turn::Right);
+    assert!((turn.radius - RHO).abs() < 1e-9);
+    assert!(turn.center.y < ghost.center.y - 1.0, "{turn:?} {ghost:?}");
+    assert_eq!(
+        a.candidate(veer::avoid::Side::Left).unwrap().around,
+        vec![0]
+    );
+    let frozen = Obstacles::new(&[ghost]).unwrap();
+    let book = Planner::new().plan_first(&frozen, s, g, RHO).unwrap();
+    let book = book.chosen_path().unwrap().length();
+    assert!(path.length() < book - 1.0, "{} vs {book}", path.length());
+    let m = dense_min(path, SPEED, |t| Some(centre + velocity * t), f64::INFINITY);
+    let dt = path.length() / SPEED / 20_000.0;
+    assert!(m >= r - (SPEED + 2.0) * dt * 0.5 - 1e-6, "{m}");
+}
+
 #[test]
 fn bad_speed_and_a_start_inside_a_mover_are_typed_errors() {
     let (s, g) = east(1000.0);

@@ -23,8 +23,8 @@
 
 use super::traffic::{TimedHit, Traffic};
 use super::{
-    collide, graph, keep, single, winding, winding_between, AvoidError, Candidate, Chosen,
-    Obstacles, Planner, Raw, Side, VehicleAvoidance,
+    collide, graph, keep, shortest, single, winding, winding_between, AvoidError, Candidate,
+    Chosen, Obstacles, Planner, Raw, Side, VehicleAvoidance,
 };
 use crate::error::{GeomError, TimedError};
 use crate::geom::{Circle, Pose, Turn};
@@ -344,6 +344,22 @@ impl Planner {
                 break;
             }
         }
+        // Touching and free turns ([`super::shortest`]) round the static circles and the ghosts
+        // as frozen circles, kept where the whole timed flight meets no mover.
+        let mut conflicts = out.conflicts.clone();
+        if let Conflict::Mover(_) = first {
+            // The pivot's ghost, ghosts[0].
+            conflicts.insert(0, n);
+        }
+        self.shortest_in_time(
+            obstacles,
+            &mut timed.ghosts,
+            &conflicts,
+            traffic,
+            (start, goal, rho, speed, tol),
+            (pivot, t_ref),
+            &mut best,
+        );
         // A delayed arrival: loiter at the start, then the direct path.
         if best.iter().all(Option::is_none) {
             'loops: for loops in 1..=MAX_LOITERS {
@@ -397,4 +413,111 @@ impl Planner {
         out.timed = Some(timed);
         Ok(out)
     }
+
+    /// The shortest routes with touching and free turns round `obstacles` and the ghosts
+    /// (movers frozen where they were met; [`super::shortest_raws`]), each kept in `best`
+    /// where it is statically safe and its timed flight meets no mover: the static planner's
+    /// wider search, checked in time like every other candidate. A route that a mover blocks
+    /// is searched again round a wider frozen circle: for a mover with a ghost, the least circle
+    /// holding that ghost and the mover where it blocked the route (a path touching it is clear
+    /// of the mover between the two times, and the ghost is still what it goes round); for one
+    /// without, a new ghost. At most [`ROUNDS`] searches. `conflicts` are the circles to sample
+    /// first (ghost `k` as `obstacles.len() + k`).
+    #[allow(clippy::too_many_arguments)]
+    fn shortest_in_time(
+        &mut self,
+        obstacles: &Obstacles,
+        ghosts: &mut Vec<Ghost>,
+        conflicts: &[usize],
+        traffic: &Traffic,
+        (start, goal, rho, speed, tol): (Pose, Pose, f64, f64, f64),
+        (pivot, t_ref): (glam::DVec2, f64),
+        best: &mut [Option<Candidate>; 2],
+    ) {
+        let n = obstacles.len();
+        // Widened ghosts: the circle, and the ghost it widens.
+        let mut wider: Vec<(Circle, usize)> = Vec::new();
+        for _ in 0..ROUNDS {
+            let mut circles: Vec<Circle> = obstacles.circles().to_vec();
+            circles.extend(ghosts.iter().map(|g| g.circle));
+            circles.extend(wider.iter().map(|w| w.0));
+            if self.ghosted.set(&circles).is_err() {
+                return;
+            }
+            let ghosted = std::mem::take(&mut self.ghosted);
+            let ctx = shortest::Ctx {
+                obstacles: &ghosted,
+                start,
+                goal,
+                rho,
+                tol,
+            };
+            let mut first = conflicts.to_vec();
+            first.extend((0..wider.len()).map(|k| n + ghosts.len() + k));
+            let raws = super::shortest_raws(&ctx, &first, pivot, t_ref, best);
+            self.ghosted = ghosted;
+            let mut blocked: Vec<TimedHit> = Vec::new();
+            for mut raw in raws {
+                if !obstacles.is_safe(&raw.path, tol) {
+                    continue;
+                }
+                if let Some(h) = traffic.path_first_hit(&raw.path, speed, tol) {
+                    blocked.push(h);
+                    continue;
+                }
+                // A widened circle is named by the ghost it widens.
+                for k in &mut raw.around {
+                    if let Some(w) = k.checked_sub(n + ghosts.len()) {
+                        *k = n + wider[w].1;
+                    }
+                }
+                raw.around.dedup();
+                keep(best, raw, pivot, t_ref);
+            }
+            let before = (ghosts.len(), wider.len());
+            for h in blocked {
+                let mover = &traffic.movers()[h.mover];
+                let Some(at) = mover.position_at(h.time) else {
+                    continue;
+                };
+                let met = Circle::new(at, mover.radius);
+                let nearest = (0..ghosts.len())
+                    .filter(|&k| ghosts[k].mover == h.mover)
+                    .min_by(|&a, &b| {
+                        let d = |k: usize| (ghosts[k].time - h.time).abs();
+                        d(a).total_cmp(&d(b))
+                    });
+                match nearest {
+                    Some(k) if wider.len() < MAX_GHOSTS => {
+                        let grown = wider.iter().rev().find(|w| w.1 == k).map(|w| w.0);
+                        let circle = enclosing(grown.unwrap_or(ghosts[k].circle), met);
+                        wider.push((circle, k));
+                    }
+                    None if ghosts.len() < MAX_GHOSTS => ghosts.push(Ghost {
+                        mover: h.mover,
+                        circle: met,
+                        time: h.time,
+                    }),
+                    _ => {}
+                }
+            }
+            if (ghosts.len(), wider.len()) == before {
+                break;
+            }
+        }
+    }
+}
+
+/// The least circle holding circles `a` and `b`.
+fn enclosing(a: Circle, b: Circle) -> Circle {
+    let d = (b.center - a.center).length();
+    if d + b.radius <= a.radius {
+        return a;
+    }
+    if d + a.radius <= b.radius {
+        return b;
+    }
+    let radius = 0.5 * (d + a.radius + b.radius);
+    let center = a.center + (b.center - a.center) * ((radius - a.radius) / d);
+    Circle::new(center, radius)
 }
