@@ -13,7 +13,11 @@
 //!    kept only if it is statically safe and its whole timed flight meets no mover.
 //! 3. Where a side has none, the movers that blocked paths are added as ghosts where they were
 //!    met and the search is repeated (at most [`ROUNDS`] rounds, [`MAX_GHOSTS`] ghosts).
-//! 4. Where neither side has a path, a delayed arrival is tried: one to [`MAX_LOITERS`] full
+//! 4. Then, as the static planner does, touching and free turns ([`super::shortest`]) round the
+//!    static circles and the ghosts as frozen circles; a route a mover blocks is searched again
+//!    round that mover's ghost widened to hold it where it blocked (the least circle holding
+//!    both), so that a turn may touch where the mover is while the UAV passes.
+//! 5. Where neither side has a path, a delayed arrival is tried: one to [`MAX_LOITERS`] full
 //!    loiter circles on a start turn circle, then the direct path (each loop delays arrival
 //!    by 2πρ / V).
 //!
