@@ -292,20 +292,8 @@ impl Obstacles {
                 .max(1e-300)
     }
 
-    /// Calls `f` with every obstacle that may meet `seg` (from the index; some twice). Up to
-    /// [`SCAN_MAX`] obstacles, every one whose circle meets the segment's bounding box: a scan
-    /// that is cheaper than walking the grid.
+    /// Calls `f` with every obstacle that may meet `seg` (from the index; some twice).
     fn near_segment(&self, seg: &Segment, mut f: impl FnMut(usize) -> bool) -> bool {
-        if self.circles.len() <= SCAN_MAX {
-            let (lo, hi) = match seg {
-                Segment::Line(l) => (l.start.min(l.end), l.start.max(l.end)),
-                Segment::Arc(a) => (a.center - a.radius, a.center + a.radius),
-            };
-            return self.circles.iter().enumerate().any(|(i, c)| {
-                let near = c.center.cmpge(lo - c.radius) & c.center.cmple(hi + c.radius);
-                near.all() && f(i)
-            });
-        }
         match seg {
             Segment::Line(l) => self.grid.any_on_segment(l.start, l.end, |i| f(i as usize)),
             Segment::Arc(a) => {
@@ -394,12 +382,6 @@ impl Obstacles {
             return best;
         }
         for seg in path.segments() {
-            if self.circles.len() <= SCAN_MAX {
-                for c in &self.circles {
-                    best = best.min(collide::distance_to_segment(seg, c.center) - c.radius);
-                }
-                continue;
-            }
             let (lo, hi) = match seg {
                 Segment::Line(l) => (l.start.min(l.end), l.start.max(l.end)),
                 Segment::Arc(a) => (a.center - a.radius, a.center + a.radius),
@@ -412,7 +394,8 @@ impl Obstacles {
                     near = near.min(collide::distance_to_segment(seg, c.center) - c.radius);
                     false
                 });
-                if near <= m || !m.is_finite() {
+                // A grid without cells lists every circle in every query: all measured.
+                if near <= m || !m.is_finite() || self.grid.cell_size() == 0.0 {
                     best = best.min(near);
                     break;
                 }
@@ -651,9 +634,6 @@ fn shortest_raws(
     }
     raws
 }
-
-/// The most obstacles [`Obstacles`] scans one by one rather than through its grid.
-const SCAN_MAX: usize = 8;
 
 /// The planner, holding buffers that are reused from one call to the next.
 #[derive(Default)]
