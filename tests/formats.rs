@@ -49,8 +49,8 @@ fn the_documented_scenario_is_the_example_and_parses() {
     let blocks = doc_json_blocks();
     assert_eq!(
         blocks.len(),
-        2,
-        "docs/formats.md has a scenario and a plan example"
+        3,
+        "docs/formats.md has a scenario, a plan and a timed vehicle's example"
     );
     let documented = Scenario::from_json(blocks[0]).unwrap();
     assert_eq!(documented, Scenario::from_json(EXAMPLE).unwrap());
@@ -75,6 +75,23 @@ fn the_documented_plan_is_what_the_planner_writes() {
         json_close(&a, &b),
         "docs/formats.md is out of date:\n{}",
         planned.to_json()
+    );
+}
+
+#[test]
+fn the_documented_timed_entry_is_what_the_planner_writes() {
+    // Two UAVs swapping places: `west`'s entry, without `direct` and the candidates' segments.
+    let documented: Value = serde_json::from_str(doc_json_blocks()[2]).unwrap();
+    let swap = include_str!("fixtures/dynamic/swap.json");
+    let planned = plan(&Scenario::from_json(swap).unwrap()).unwrap();
+    let mut west = serde_json::to_value(&planned).unwrap()["vehicles"][1].clone();
+    west.as_object_mut().unwrap().remove("direct");
+    for c in west["candidates"].as_array_mut().unwrap() {
+        c.as_object_mut().unwrap().remove("segments");
+    }
+    assert!(
+        json_close(&documented, &west),
+        "docs/formats.md is out of date:\n{west:#}"
     );
 }
 
