@@ -29,28 +29,13 @@ after(async () => browser?.close());
 export async function open({ init, scale = 1, path = '', hasTouch = false, context: given, url: base = url } = {}) {
   const context = given ?? (await browser.newContext({ viewport: { width: 900, height: 600 }, deviceScaleFactor: scale, hasTouch }));
   if (init) await context.addInitScript(init);
-  // Now and then one of the page's module scripts hangs on a kept-alive connection to the test
-  // server (tiny_http) and the load never completes; a second page in the same context loads.
-  for (let attempt = 1; ; attempt += 1) {
-    const page = await context.newPage();
-    const errors = [];
-    page.on('pageerror', (e) => errors.push(e.message));
-    const wasm = [];
-    page.on('request', (r) => r.url().endsWith('.wasm') && wasm.push(new URL(r.url()).pathname));
-    const pending = new Map();
-    page.on('request', (r) => pending.set(r, Date.now()));
-    page.on('requestfinished', (r) => pending.delete(r));
-    page.on('requestfailed', (r) => pending.delete(r));
-    try {
-      await page.goto(base + path, { timeout: attempt < 3 ? 15_000 : 30_000 });
-      return { page, context, errors, wasm };
-    } catch (e) {
-      if (attempt >= 3) throw e;
-      const stuck = [...pending.keys()].map((r) => new URL(r.url()).pathname);
-      console.log(`(the page did not load, waiting for ${stuck.join(', ')}: opening it again)`);
-      await page.close();
-    }
-  }
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  const wasm = [];
+  page.on('request', (r) => r.url().endsWith('.wasm') && wasm.push(new URL(r.url()).pathname));
+  await page.goto(base + path, { timeout: 30_000 });
+  return { page, context, errors, wasm };
 }
 
 /** Opens the app and waits for its first frame. */

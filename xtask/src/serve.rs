@@ -1,59 +1,122 @@
-//! A small static file server for `www/` (tiny_http): the dev server and the E2E tests' server.
+//! A small static file server for `www/`: the dev server and the E2E tests' server.
+//!
+//! Written on `std::net` rather than on tiny_http (0.12), whose thread pool can leave a new
+//! connection queued behind connections that a browser keeps alive, so that a page load hangs
+//! (`tests::a_burst_of_kept_alive_connections_is_answered`). Here each connection has a thread
+//! of its own and is answered once, with `Connection: close`: a static dev server needs nothing
+//! more.
 
+use std::io::{Read, Write};
+use std::net::{TcpListener, TcpStream};
 use std::path::{Component, Path, PathBuf};
+use std::time::Duration;
 
 use crate::util::Result;
 
+/// The longest request head read (bytes); a longer one is refused.
+const MAX_HEAD: usize = 16 * 1024;
+
 /// A bound server; call [`Server::run`] to answer requests.
 pub struct Server {
-    http: tiny_http::Server,
+    listener: TcpListener,
     root: PathBuf,
 }
 
 impl Server {
     /// Binds `addr` (e.g. "127.0.0.1:8080"; port 0 picks a free one) to serve `root`.
     pub fn bind(addr: &str, root: &Path) -> Result<Self> {
-        let http =
-            tiny_http::Server::http(addr).map_err(|e| format!("cannot listen on {addr}: {e}"))?;
+        let listener =
+            TcpListener::bind(addr).map_err(|e| format!("cannot listen on {addr}: {e}"))?;
         Ok(Self {
-            http,
+            listener,
             root: root.to_path_buf(),
         })
     }
 
     /// The port actually bound.
     pub fn port(&self) -> u16 {
-        self.http.server_addr().to_ip().map_or(0, |a| a.port())
+        self.listener.local_addr().map_or(0, |a| a.port())
     }
 
-    /// Answers requests until the process ends, each response written on a thread of its own:
-    /// a browser that stops reading one (a page closed while a wasm downloads) cannot hold up
-    /// the next request (the end-to-end tests open page after page).
+    /// Answers requests until the process ends, each connection on a thread of its own: a
+    /// browser that stops reading one (a page closed while a wasm downloads) or keeps one open
+    /// cannot hold up the next.
     pub fn run(self) {
-        for request in self.http.incoming_requests() {
-            let response = respond(&self.root, request.method(), request.url());
+        for stream in self.listener.incoming().flatten() {
+            let root = self.root.clone();
             std::thread::spawn(move || {
-                let _ = request.respond(response);
+                let _ = answer(stream, &root);
             });
         }
     }
 }
 
-type Response = tiny_http::Response<std::io::Cursor<Vec<u8>>>;
+/// A response: status, content type and body.
+struct Reply {
+    status: u16,
+    content_type: &'static str,
+    body: Vec<u8>,
+}
 
-fn respond(root: &Path, method: &tiny_http::Method, url: &str) -> Response {
-    use tiny_http::Method;
-    if !matches!(method, Method::Get | Method::Head) {
+/// Reads one request from `stream` and answers it, then closes the connection.
+fn answer(mut stream: TcpStream, root: &Path) -> std::io::Result<()> {
+    stream.set_read_timeout(Some(Duration::from_secs(30)))?;
+    let mut head = Vec::new();
+    let mut buf = [0u8; 2048];
+    while !head.windows(4).any(|w| w == b"\r\n\r\n") {
+        let n = stream.read(&mut buf)?;
+        if n == 0 {
+            return Ok(());
+        }
+        head.extend_from_slice(&buf[..n]);
+        if head.len() > MAX_HEAD {
+            return send(&mut stream, &text(431, "request head too large"), false);
+        }
+    }
+    let line = head.split(|&b| b == b'\r').next().unwrap_or_default();
+    let line = String::from_utf8_lossy(line);
+    let mut parts = line.split(' ');
+    let (method, url) = (parts.next().unwrap_or(""), parts.next().unwrap_or(""));
+    let reply = respond(root, method, url);
+    send(&mut stream, &reply, method != "HEAD")
+}
+
+/// Writes `reply` (with its body unless `body` is false) and `Connection: close`.
+fn send(stream: &mut TcpStream, reply: &Reply, body: bool) -> std::io::Result<()> {
+    let reason = match reply.status {
+        200 => "OK",
+        404 => "Not Found",
+        405 => "Method Not Allowed",
+        _ => "Request Header Fields Too Large",
+    };
+    let head = format!(
+        "HTTP/1.1 {} {reason}\r\nContent-Type: {}\r\nContent-Length: {}\r\n\
+         Cache-Control: no-store\r\nConnection: close\r\n\r\n",
+        reply.status,
+        reply.content_type,
+        reply.body.len()
+    );
+    stream.write_all(head.as_bytes())?;
+    if body {
+        stream.write_all(&reply.body)?;
+    }
+    stream.flush()
+}
+
+fn respond(root: &Path, method: &str, url: &str) -> Reply {
+    if !matches!(method, "GET" | "HEAD") {
         return text(405, "only GET and HEAD are served");
     }
     let Some(file) = resolve(root, url) else {
         return text(404, "not found");
     };
     match std::fs::read(&file) {
-        Ok(bytes) => tiny_http::Response::from_data(bytes)
-            .with_header(header("Content-Type", content_type(&file)))
-            // A dev server: always serve the latest build.
-            .with_header(header("Cache-Control", "no-store")),
+        // A dev server: always the latest build (`Cache-Control: no-store`).
+        Ok(body) => Reply {
+            status: 200,
+            content_type: content_type(&file),
+            body,
+        },
         Err(_) => text(404, "not found"),
     }
 }
@@ -109,15 +172,12 @@ pub fn content_type(file: &Path) -> &'static str {
     }
 }
 
-fn header(name: &str, value: &str) -> tiny_http::Header {
-    tiny_http::Header::from_bytes(name.as_bytes(), value.as_bytes())
-        .expect("static header is valid")
-}
-
-fn text(status: u16, body: &str) -> Response {
-    tiny_http::Response::from_data(body.as_bytes().to_vec())
-        .with_status_code(status)
-        .with_header(header("Content-Type", "text/plain; charset=utf-8"))
+fn text(status: u16, body: &str) -> Reply {
+    Reply {
+        status,
+        content_type: "text/plain; charset=utf-8",
+        body: body.as_bytes().to_vec(),
+    }
 }
 
 #[cfg(test)]
@@ -153,6 +213,69 @@ mod tests {
         assert_eq!(resolve(&root, "/../etc/passwd"), None);
         assert_eq!(resolve(&root, "/pkg/%2e%2e/%2e%2e/etc/passwd"), None);
         assert_eq!(resolve(&root, "/%zz"), None);
+    }
+
+    /// A page opens several connections at once and keeps them alive; every request on each
+    /// is answered at once, however many others are held open.
+    #[test]
+    fn a_burst_of_kept_alive_connections_is_answered() {
+        use std::io::{Read, Write};
+        use std::net::TcpStream;
+        use std::time::Duration;
+        let server = Server::bind("127.0.0.1:0", &site()).unwrap();
+        let port = server.port();
+        std::thread::spawn(move || server.run());
+        for round in 0..20 {
+            let streams: Vec<TcpStream> = (0..8)
+                .map(|_| TcpStream::connect(("127.0.0.1", port)).unwrap())
+                .collect();
+            for mut s in &streams {
+                s.write_all(b"GET / HTTP/1.1\r\nHost: x\r\nConnection: keep-alive\r\n\r\n")
+                    .unwrap();
+            }
+            for (i, mut s) in streams.iter().enumerate() {
+                s.set_read_timeout(Some(Duration::from_secs(5))).unwrap();
+                let mut buf = [0u8; 12];
+                let read = s.read_exact(&mut buf);
+                assert!(
+                    read.is_ok() && buf.starts_with(b"HTTP/1.1 200"),
+                    "round {round}, connection {i}: {read:?} {:?}",
+                    String::from_utf8_lossy(&buf)
+                );
+            }
+        }
+    }
+
+    /// The status line, the headers and the body of one request's answer.
+    fn fetch(port: u16, request: &str) -> String {
+        use std::io::{Read, Write};
+        let mut s = TcpStream::connect(("127.0.0.1", port)).unwrap();
+        s.write_all(request.as_bytes()).unwrap();
+        let mut out = String::new();
+        s.read_to_string(&mut out).unwrap();
+        out
+    }
+
+    #[test]
+    fn answers_get_and_head_and_refuses_the_rest() {
+        let server = Server::bind("127.0.0.1:0", &site()).unwrap();
+        let port = server.port();
+        std::thread::spawn(move || server.run());
+        let get = fetch(port, "GET /pkg/veer_bg.wasm HTTP/1.1\r\nHost: x\r\n\r\n");
+        assert!(get.starts_with("HTTP/1.1 200 OK\r\n"), "{get}");
+        assert!(get.contains("Content-Type: application/wasm\r\n"));
+        assert!(get.contains("Content-Length: 4\r\n") && get.contains("Connection: close"));
+        assert!(get.ends_with("\r\n\r\n\0asm"));
+        let head = fetch(port, "HEAD / HTTP/1.1\r\nHost: x\r\n\r\n");
+        assert!(head.starts_with("HTTP/1.1 200 OK\r\n") && head.ends_with("\r\n\r\n"));
+        assert!(head.contains("Content-Length: 15\r\n"), "{head}");
+        let missing = fetch(port, "GET /nope.js HTTP/1.1\r\n\r\n");
+        assert!(
+            missing.starts_with("HTTP/1.1 404 Not Found\r\n"),
+            "{missing}"
+        );
+        let post = fetch(port, "POST / HTTP/1.1\r\nContent-Length: 0\r\n\r\n");
+        assert!(post.starts_with("HTTP/1.1 405 "), "{post}");
     }
 
     #[test]
