@@ -467,7 +467,8 @@ export function attach(app) {
   let tabLeaves = false;
   canvas.addEventListener('focus', () => { tabLeaves = false; });
   window.addEventListener('keydown', (e) => {
-    if (typing(e.target) || e.altKey) return;
+    // A modal dialog (the keys) keeps its keys: Escape closes it, nothing reaches the scene.
+    if (typing(e.target) || e.altKey || document.querySelector('dialog[open]')) return;
     const mod = e.ctrlKey || e.metaKey;
     const key = e.key;
     let handled = true;

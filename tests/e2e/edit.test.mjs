@@ -241,9 +241,19 @@ test('keyboard only: Tab selects, arrows move, +/- resize, [ ] rotate, Delete an
   for (let i = 0; i < 3; i += 1) await page.keyboard.press('Tab');
   await page.keyboard.press('Tab');
   assert.notEqual(await page.evaluate(() => document.activeElement.id), 'view');
-  // '?' lists the keys.
+  // '?' lists the keys; while they are shown the keys do not reach the scene behind, and
+  // Escape closes them.
+  await page.focus('#view');
+  await page.keyboard.press('Tab');
+  const selected = (await panel(page)).selected;
+  const before = await page.evaluate(() => window.veer.scenarioJson());
   await page.keyboard.press('?');
   assert.equal(await page.locator('#keys').isVisible(), true);
+  for (const key of ['ArrowDown', '+', '[', 'Delete', 'Control+z']) await page.keyboard.press(key);
+  assert.equal(await page.evaluate(() => window.veer.scenarioJson()), before);
+  await page.keyboard.press('Escape');
+  assert.equal(await page.locator('#keys').isVisible(), false);
+  assert.deepEqual((await panel(page)).selected, selected, 'the selection stays');
   await context.close();
 });
 
