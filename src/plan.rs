@@ -267,9 +267,20 @@ pub fn static_plans(
         .collect()
 }
 
-/// Every vehicle of `scenario` planned at time 0 as the page and the figures draw it
-/// ([`static_obstacles`], [`static_plans`]): `None` where planning failed outright.
+/// Every vehicle of `scenario` as the page and the figures draw it, `None` where planning
+/// failed outright: of a static scene, the first answer ([`static_obstacles`],
+/// [`static_plans`]; [`best_plans`] gives the chosen paths drawn over it); of a scene in time
+/// ([`crate::timeline::is_timed`]), its plan in time, in input obstacle indices, as the page
+/// shows it once planned.
 pub fn drawn_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>, ScenarioError> {
+    if crate::timeline::is_timed(scenario) {
+        let timeline =
+            crate::timeline::Timeline::plan(scenario).map_err(|e| ScenarioError::Invalid {
+                field: "obstacles".into(),
+                reason: e.describe(|i| scenario.obstacle_name(i)),
+            })?;
+        return Ok(timeline.plans.into_iter().map(Result::ok).collect());
+    }
     let obstacles = static_obstacles(scenario)?;
     Ok(static_plans(scenario, &obstacles)
         .into_iter()
@@ -280,7 +291,7 @@ pub fn drawn_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>,
 /// Every vehicle of static `scenario` as [`plan`] plans it (the shortest paths,
 /// [`Planner::plan`]; `None` where planning failed), which the figures draw as the chosen paths
 /// over [`drawn_plans`]' construction, as the page does once it has planned; empty for a scene
-/// in time ([`crate::timeline::is_timed`]), whose figures draw [`drawn_plans`] alone.
+/// in time ([`crate::timeline::is_timed`]), whose [`drawn_plans`] are already its plans.
 pub fn best_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>, ScenarioError> {
     if crate::timeline::is_timed(scenario) {
         return Ok(Vec::new());

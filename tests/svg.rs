@@ -527,6 +527,54 @@ fn every_path_is_drawn_with_the_plans_exact_arcs_and_lines() {
     }
 }
 
+/// Every preset, static or in time: the figure `veer svg` writes draws, as each vehicle's
+/// chosen path, exactly the path `veer plan` reports it flies (the page's final picture).
+#[test]
+fn every_presets_figure_draws_the_path_veer_plan_reports() {
+    for p in presets::PRESETS {
+        let scenario = presets::preset(p.id, 1).unwrap();
+        let text = svg::figure_for(&scenario, &SvgOptions::default()).unwrap();
+        let doc = parse(&text);
+        let planned = veer::plan::plan(&scenario).unwrap();
+        let json: serde_json::Value = serde_json::from_str(&planned.to_json()).unwrap();
+        let drawn = veer::plan::drawn_plans(&scenario).unwrap();
+        let best = veer::plan::best_plans(&scenario).unwrap();
+        for (i, v) in scenario.vehicles.iter().enumerate() {
+            let entry = &json["vehicles"][i];
+            let shown = veer::scene::shown_chosen(&best, i, &drawn[i]);
+            let ds = path_ds(&doc, &v.id, "chosen");
+            let Some((_, path)) = shown else {
+                assert!(
+                    ds.is_empty(),
+                    "{}/{}: a chosen path without a plan",
+                    p.id,
+                    v.id
+                );
+                assert!(!entry["error"].is_null(), "{}/{}: {entry}", p.id, v.id);
+                continue;
+            };
+            assert_matches(&format!("{}/{}", p.id, v.id), &drawn_segments(ds), path);
+            let length = match entry["chosen"].as_str().unwrap() {
+                "direct" => entry["direct"]["length"].as_f64(),
+                side => entry["candidates"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .find(|c| c["side"] == side)
+                    .and_then(|c| c["length"].as_f64()),
+            };
+            let length = length.unwrap();
+            assert!(
+                (path.length() - length).abs() <= 1e-6 * length.max(1.0),
+                "{}/{}: drawn {} m, veer plan {length} m",
+                p.id,
+                v.id,
+                path.length()
+            );
+        }
+    }
+}
+
 #[test]
 fn arcs_are_one_command_each_with_the_right_flags() {
     // The example's right candidate, RSLSL: three arcs of under 90°, each one `A` whose sweep
