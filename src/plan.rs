@@ -11,8 +11,8 @@ pub use crate::avoid::{Chosen, Rotation, Side};
 use crate::error::AvoidError;
 use crate::error::ScenarioError;
 use crate::fleet::{self, Closest, FleetEntry};
-use crate::geom::Circle;
 use crate::geom::Turn;
+use crate::geom::{Circle, Pose};
 use crate::path::{Path, Segment};
 use crate::scenario::Scenario;
 
@@ -238,10 +238,33 @@ pub fn static_obstacles(scenario: &Scenario) -> Result<Obstacles, ScenarioError>
         .iter()
         .map(|o| o.safety_circle())
         .collect();
-    Obstacles::new(&circles).map_err(|e| ScenarioError::Invalid {
+    Obstacles::new(&circles).map_err(|e| obstacles_error(scenario, &e))
+}
+
+/// The planner's refusal of `scenario`'s obstacles as a whole, with each named by its id.
+fn obstacles_error(scenario: &Scenario, e: &AvoidError) -> ScenarioError {
+    ScenarioError::Invalid {
         field: "obstacles".into(),
         reason: e.describe(|i| scenario.obstacle_name(i)),
-    })
+    }
+}
+
+/// Every vehicle of `scenario` planned on its own round `obstacles` by `plan` (one of
+/// [`Planner`]'s static planners), in order.
+fn each_vehicle(
+    scenario: &Scenario,
+    obstacles: &Obstacles,
+    plan: fn(&mut Planner, &Obstacles, Pose, Pose, f64) -> Result<VehicleAvoidance, AvoidError>,
+) -> Vec<Result<VehicleAvoidance, AvoidError>> {
+    let mut planner = Planner::new();
+    scenario
+        .vehicles
+        .iter()
+        .map(|v| {
+            let (start, goal) = (v.start.to_pose(), v.goal.to_pose());
+            plan(&mut planner, obstacles, start, goal, v.turn_radius)
+        })
+        .collect()
 }
 
 /// Every vehicle of `scenario` planned on its own round `obstacles` at their positions at time
@@ -252,19 +275,7 @@ pub fn static_plans(
     scenario: &Scenario,
     obstacles: &Obstacles,
 ) -> Vec<Result<VehicleAvoidance, AvoidError>> {
-    let mut planner = Planner::new();
-    scenario
-        .vehicles
-        .iter()
-        .map(|v| {
-            planner.plan_first(
-                obstacles,
-                v.start.to_pose(),
-                v.goal.to_pose(),
-                v.turn_radius,
-            )
-        })
-        .collect()
+    each_vehicle(scenario, obstacles, Planner::plan_first)
 }
 
 /// Every vehicle of `scenario` as the page and the figures draw it, `None` where planning
@@ -275,10 +286,7 @@ pub fn static_plans(
 pub fn drawn_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>, ScenarioError> {
     if crate::timeline::is_timed(scenario) {
         let timeline =
-            crate::timeline::Timeline::plan(scenario).map_err(|e| ScenarioError::Invalid {
-                field: "obstacles".into(),
-                reason: e.describe(|i| scenario.obstacle_name(i)),
-            })?;
+            crate::timeline::Timeline::plan(scenario).map_err(|e| obstacles_error(scenario, &e))?;
         return Ok(timeline.plans.into_iter().map(Result::ok).collect());
     }
     let obstacles = static_obstacles(scenario)?;
@@ -297,15 +305,8 @@ pub fn best_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>, 
         return Ok(Vec::new());
     }
     let obstacles = static_obstacles(scenario)?;
-    let mut planner = Planner::new();
-    Ok(scenario
-        .vehicles
-        .iter()
-        .map(|v| {
-            let (start, goal) = (v.start.to_pose(), v.goal.to_pose());
-            planner.plan(&obstacles, start, goal, v.turn_radius).ok()
-        })
-        .collect())
+    let plans = each_vehicle(scenario, &obstacles, Planner::plan);
+    Ok(plans.into_iter().map(Result::ok).collect())
 }
 
 /// Where each vehicle's plan `best` (of static `scenario`, as [`plan`] plans it: the shortest
@@ -349,10 +350,7 @@ pub fn plan(scenario: &Scenario) -> Result<Plan, ScenarioError> {
         });
     }
     // Validation has checked everything the planner checks.
-    let fleet = fleet::plan_scenario(scenario).map_err(|e| ScenarioError::Invalid {
-        field: "obstacles".into(),
-        reason: e.describe(|i| scenario.obstacle_name(i)),
-    })?;
+    let fleet = fleet::plan_scenario(scenario).map_err(|e| obstacles_error(scenario, &e))?;
     Ok(of_fleet(scenario, &fleet))
 }
 
