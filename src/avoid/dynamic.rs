@@ -38,6 +38,11 @@ use crate::path::{Arc, Path, Segment};
 pub const ROUNDS: usize = 4;
 /// The most ghost circles of one plan.
 pub const MAX_GHOSTS: usize = 12;
+/// Searches with touching and free turns ([`Planner::plan_timed`] step 4): the frozen circles,
+/// then once more round the ghosts widened where movers blocked the routes found. A third and
+/// fourth widening shorten busy scenes by about 10⁻⁴ more at 1.3–2.7× the time (measured on
+/// the presets and `busy_traffic`).
+pub const SHORTEST_ROUNDS: usize = 2;
 /// The most loiter circles tried before the direct path when no detour is found.
 pub const MAX_LOITERS: usize = 3;
 
@@ -425,7 +430,7 @@ impl Planner {
     /// is searched again round a wider frozen circle: for a mover with a ghost, the least circle
     /// holding that ghost and the mover where it blocked the route (a path touching it is clear
     /// of the mover between the two times, and the ghost is still what it goes round); for one
-    /// without, a new ghost. At most [`ROUNDS`] searches. `conflicts` are the circles to sample
+    /// without, a new ghost. At most [`SHORTEST_ROUNDS`] searches. `conflicts` are the circles to sample
     /// first (ghost `k` as `obstacles.len() + k`).
     #[allow(clippy::too_many_arguments)]
     fn shortest_in_time(
@@ -441,7 +446,7 @@ impl Planner {
         let n = obstacles.len();
         // Widened ghosts: the circle, and the ghost it widens.
         let mut wider: Vec<(Circle, usize)> = Vec::new();
-        for _ in 0..ROUNDS {
+        for round in 0..SHORTEST_ROUNDS {
             let mut circles: Vec<Circle> = obstacles.circles().to_vec();
             circles.extend(ghosts.iter().map(|g| g.circle));
             circles.extend(wider.iter().map(|w| w.0));
@@ -477,6 +482,9 @@ impl Planner {
                 }
                 raw.around.dedup();
                 keep(best, raw, pivot, t_ref);
+            }
+            if round + 1 == SHORTEST_ROUNDS {
+                break;
             }
             let before = (ghosts.len(), wider.len());
             for h in blocked {
