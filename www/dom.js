@@ -3,6 +3,17 @@
 /** The element with id `id`. */
 export const $ = (id) => document.getElementById(id);
 
+const shownRows = new WeakMap();
+
+/** Puts `rows` (elements) in `parent` in place of its children, unless they are the same
+ * markup: a panel refreshed every frame then leaves the page's layout alone. */
+export function setRows(parent, rows) {
+  const markup = rows.map((r) => r.outerHTML).join('');
+  if (shownRows.get(parent) === markup) return;
+  shownRows.set(parent, markup);
+  parent.replaceChildren(...rows);
+}
+
 /** An error's message (or the thrown value as text). */
 export function message(e) {
   return e instanceof Error ? e.message : String(e);

@@ -1,6 +1,7 @@
-// The extras wasm: planning in time (moving obstacles, several UAVs) and the example scenes.
-// The app's first frame does not need it, so it is fetched once the app runs; its size does
-// not count against the app's download budget (see ARCHITECTURE.md, "The download budget").
+// The extras wasm on the page's main thread: planning as `veer plan` plans and the example
+// scenes, only where the planning worker (planner.js, plan-worker.js) cannot start. The app's
+// first frame does not need it; its size does not count against the app's download budget
+// (see ARCHITECTURE.md, "The download budget").
 
 const FILES = { js: './pkg/extras/veer.js', wasm: './pkg/extras/veer_bg.wasm' };
 

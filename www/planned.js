@@ -1,22 +1,25 @@
-// What the extras wasm plans after a change, as `veer plan` plans it, handed to the app with
-// the scenario revision it is for (`App.setPlanned`; a stale one is dropped):
+// What the extras wasm plans after a change, as `veer plan` plans it (planner.js: in a worker),
+// handed to the app with the scenario revision it is for (`App.setPlanned`; a result for an
+// older revision is dropped):
 // - a scene in time (moving obstacles, several UAVs): the app draws that plan and the timeline
-//   plays it; planned at every change;
+//   plays it; planned at every change, the last plan staying drawn ("replanning…" in the
+//   panel) until the new one lands;
 // - a static scene with a detour: the app has drawn its first answer (the book's construction
 //   and the tangent graph) at once; this plan's chosen path, where shorter, is drawn in its
 //   place and the panel says why (`shorter`). Planned at once after a completed edit, and
 //   during a drag once the pointer rests (`REST_MS`), so that dragging stays at frame rate.
 
 import { message } from './dom.js';
-import { extras, extrasNow } from './extras.js';
 
 /** How long a drag must rest before a static scene's shortest path is planned (ms). */
 const REST_MS = 150;
 
-export function attachPlanned(app, { onStatus } = {}) {
+/** `planner`: where the extras run (planner.js); `onStatus(text)`: a message for the panel
+ * ('' clears it); `onBusy()`: planning started or ended (the panel's "replanning…"). */
+export function attachPlanned(app, planner, { onStatus, onBusy } = {}) {
   let latest = null; // { revision, plan, shorter, ms } of the last plan the app took
   let timer = 0;
-  let busy = false; // a plan is due: waiting for the pointer to rest or for the extras
+  let resting = false; // waiting for the pointer to rest
 
   /** Whether the panel state `p` shows a plan the extras wasm has not planned yet. */
   function needs(p) {
@@ -25,53 +28,65 @@ export function attachPlanned(app, { onStatus } = {}) {
     return p.vehicles.some((v) => v && v.chosen !== 'direct');
   }
 
-  function planNow(m) {
-    busy = false;
-    const revision = app.revision();
-    if (latest?.revision === revision) return;
-    try {
-      const t0 = performance.now();
-      const planned = m.plan(app.scenarioJson());
-      const ms = performance.now() - t0;
-      const taken = { revision, plan: JSON.parse(planned.json), shorter: JSON.parse(planned.shorter), ms };
-      // Kept before the app is told: it redraws and refreshes the panel, which reads it.
-      const before = latest;
-      latest = taken;
-      if (!app.setPlanned(planned.wire, revision)) latest = before;
-      onStatus?.('');
-    } catch (e) {
-      onStatus?.(`The scene could not be planned: ${message(e)}`);
-    }
+  function take(planned, revision) {
+    const taken = { revision, plan: JSON.parse(planned.json), shorter: JSON.parse(planned.shorter), ms: planned.ms };
+    // Kept before the app is told: it redraws and refreshes the panel, which reads it.
+    const before = latest;
+    latest = taken;
+    if (!app.setPlanned(planned.wire, revision)) latest = before;
   }
 
+  let asked = null; // the revision of the plan last asked for
+
   function plan() {
-    const m = extrasNow();
-    if (m) {
-      planNow(m);
-      return;
-    }
-    busy = true;
-    onStatus?.('Planning…');
-    extras().then(planNow, (e) => {
-      busy = false;
-      onStatus?.(`Planning is not available: ${message(e)}`);
-    });
+    resting = false;
+    const revision = app.revision();
+    // Taken, or on its way (a frame of the timeline playing refreshes the panel, same scene).
+    if (latest?.revision === revision || (asked === revision && planner.busy())) return;
+    asked = revision;
+    planner.plan(app.scenarioJson()).then(
+      (planned) => {
+        // null: a newer request took its place; a result for another revision: dropped.
+        if (planned && revision === app.revision()) {
+          take(planned, revision);
+          const why = planner.onMainThread();
+          onStatus?.(why ? `Planning on the page's main thread: ${why}.` : '');
+        }
+        onBusy?.();
+      },
+      (e) => {
+        onStatus?.(e.trap
+          ? `The planner stopped on this scene (${message(e)}); the scene is kept and the planner restarted.`
+          : `The scene could not be planned: ${message(e)}`);
+        onBusy?.();
+      },
+    );
   }
 
   return {
     /** After every change (panel state `p`; `committed`: an edit completed, not a drag). */
     update(p, committed) {
       clearTimeout(timer);
-      busy = false;
-      if (!needs(p)) return;
+      resting = false;
+      if (!needs(p)) {
+        planner.cancel();
+        return;
+      }
       if (p.timeline || committed) plan();
       else {
-        busy = true;
-        timer = setTimeout(plan, REST_MS);
+        resting = true;
+        timer = setTimeout(() => {
+          plan();
+          onBusy?.();
+        }, REST_MS);
       }
     },
     /** Whether no plan is due (for tests: the picture is final). */
-    idle: () => !busy,
+    idle: () => !resting && !planner.busy(),
+    /** Whether a newer plan than the one shown is on its way. */
+    replanning: () => resting || planner.busy(),
+    /** Why planning runs on the main thread, or null while the worker plans. */
+    onMainThread: () => planner.onMainThread(),
     /** The last plan taken, if it is of revision `revision`. */
     of(revision) {
       return latest?.revision === revision ? latest : null;

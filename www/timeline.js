@@ -5,7 +5,7 @@
 // The app draws; this file only keeps the time. Playing respects prefers-reduced-motion: the
 // time then moves in steps of a second, once a second, instead of smoothly.
 
-import { $, fmt } from './dom.js';
+import { $, fmt, setRows } from './dom.js';
 
 /** `planned`: what the extras wasm planned (planned.js), whose plan JSON the panel lists. */
 export function attachTimeline(app, planned) {
@@ -174,7 +174,7 @@ export function attachTimeline(app, planned) {
       shown = { revision: panel.revision, plan, scenario };
       $('approaches').replaceChildren(...approachItems(moving));
     }
-    $('separation').tBodies[0].replaceChildren(...separationRows(panel, shown.scenario));
+    setRows($('separation').tBodies[0], separationRows(panel, shown.scenario));
   }
 
   return {

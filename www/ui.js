@@ -2,11 +2,12 @@
 // links, files and local storage. Everything that edits goes through the wasm `App`, which
 // validates it: a refused value or file shows a message here and changes nothing. The
 // timeline of scenes in time is in timeline.js; the extras wasm (presets, planning as
-// `veer plan` does) is fetched by extras.js once the app runs, and planned.js plans with it.
+// `veer plan` does) runs in the planning worker (planner.js) once the app runs, and planned.js
+// plans with it.
 
-import { $, download, fmt, linkOf, message } from './dom.js';
+import { $, download, fmt, linkOf, message, setRows } from './dom.js';
 import { attachExplain } from './explain.js';
-import { extras } from './extras.js';
+import { createPlanner } from './planner.js';
 import { attachPlanned } from './planned.js';
 import { attachTimeline } from './timeline.js';
 
@@ -44,11 +45,15 @@ export function attach(app) {
     }
   }
 
-  // --- presets (from the extras wasm, fetched now that the app runs) ---
+  // The extras wasm (planning as `veer plan` does, the example scenes), fetched now that the
+  // app runs, in the planning worker.
+  const extras = createPlanner();
+
+  // --- presets ---
   const presetSelect = $('preset');
-  extras().then(
-    (m) => {
-      for (const p of JSON.parse(m.presets())) {
+  extras.call('presets').then(
+    (list) => {
+      for (const p of JSON.parse(list)) {
         const option = document.createElement('option');
         option.value = p.id;
         option.textContent = p.title;
@@ -58,11 +63,13 @@ export function attach(app) {
     },
     (e) => setStatus(fileStatus, `The example scenes could not be fetched: ${message(e)}`),
   );
-  // For benchmarks and the console: a busy sky of `count` obstacles, and the extras module.
-  window.veerLoadBusySky = async (seed, count) => app.loadScenario((await extras()).busySky(seed, count));
-  window.veerExtras = extras;
+  // For benchmarks and the console: a busy sky of `count` obstacles.
+  window.veerLoadBusySky = async (seed, count) => app.loadScenario(await extras.call('busySky', seed, count));
 
-  const planned = attachPlanned(app, { onStatus: (text) => setStatus($('timeline-status'), text) });
+  const planned = attachPlanned(app, extras, {
+    onStatus: (text) => setStatus($('timeline-status'), text),
+    onBusy: () => showPlanTime(JSON.parse(app.panel())),
+  });
   const timeline = attachTimeline(app, planned);
   const explain = attachExplain(app, {
     onClose: () => canvas.focus({ preventScroll: true }),
@@ -90,6 +97,21 @@ export function attach(app) {
     const x = canvas.offsetLeft + canvas.clientLeft + fault.css[0];
     const y = canvas.offsetTop + canvas.clientTop + fault.css[1];
     el.style.transform = `translate(${Math.round(x + 12)}px, ${Math.round(y + 12)}px)`;
+  }
+
+  /** The panel's planning time for panel state `p`, and "replanning…" while a newer plan is on
+   * its way (the plan shown stays drawn until it lands). */
+  function showPlanTime(p) {
+    const taken = p.timeline ? null : planned.of(p.revision);
+    // The app's own plan (a static scene's first answer) runs on the main thread: over a
+    // frame's time the page stays responsive (drags plan once per frame) but lags: say so.
+    // Plans in time and the shortest paths run in the planning worker.
+    const ms = p.timeline ? planned.of(p.timeline.planned_revision)?.ms ?? null : p.plan_ms;
+    const slow = !p.timeline && ms > 16 ? ' (slower than a frame: dragging plans once per frame)' : '';
+    const refined = taken ? `; the shortest paths in ${fmt(taken.ms, 2)} ms` : '';
+    const due = planned.replanning() && ms !== null;
+    const again = !due ? '' : p.timeline ? ' · replanning…' : '; the shortest paths: planning…';
+    setStatus($('plan-time'), ms === null ? 'planning…' : `planned${p.timeline ? ' in time' : ''} in ${fmt(ms, 2)} ms${slow}${refined}${again}`);
   }
 
   function refresh(committed) {
@@ -139,14 +161,10 @@ export function attach(app) {
       }
     }
     setStatus($('reason'), reasons.join(' '));
-    $('paths').tBodies[0].replaceChildren(...rows);
+    setRows($('paths').tBodies[0], rows);
     setStatus($('errors'), errors.join(' '));
     placeFault(fault);
-    // Over a frame's time the page stays responsive (drags plan once per frame, on the latest
-    // state) but lags: say so.
-    const ms = p.timeline ? planned.of(p.timeline.planned_revision)?.ms ?? null : p.plan_ms;
-    const refined = taken ? `; the shortest paths in ${fmt(taken.ms, 2)} ms` : '';
-    setStatus($('plan-time'), ms === null ? 'planning…' : `planned${p.timeline ? ' in time' : ''} in ${fmt(ms, 2)} ms${ms > 16 ? ' (slower than a frame: dragging plans once per frame)' : ''}${refined}`);
+    showPlanTime(p);
     setStatus($('backend'), p.backend);
     $('undo').disabled = !p.can_undo;
     $('redo').disabled = !p.can_redo;
@@ -180,6 +198,16 @@ export function attach(app) {
   // --- the profile plot: curvature and heading against arc length ---
   const plot = $('profile');
   let plotted = null; // { length, chosen } of what is drawn, for the pointer
+  let plottedKey = null; // what it was drawn from
+  // Its CSS size, as last laid out: reading clientWidth here would force a layout of the page
+  // (the panel's rows were just replaced) on every refresh.
+  let plotSize = [plot.clientWidth, plot.clientHeight];
+  new ResizeObserver(() => {
+    const size = [plot.clientWidth, plot.clientHeight];
+    if (size[0] === plotSize[0] && size[1] === plotSize[1]) return;
+    plotSize = size;
+    refresh(false);
+  }).observe(plot);
 
   /** Piecewise curvature and heading of a profile `[h0, [[σ, length, radius], …]]`. */
   function pieces([h0, segs]) {
@@ -198,10 +226,14 @@ export function attach(app) {
   function drawProfiles(p, shorter) {
     const v = p.vehicles[0];
     const ratio = window.devicePixelRatio || 1;
-    const [w, h] = [plot.clientWidth, plot.clientHeight];
+    const [w, h] = plotSize;
+    // Redrawn only when what it shows changed: a playing timeline refreshes the panel every frame.
+    const key = JSON.stringify([v?.profiles, v?.chosen, shorter?.profile, shorter?.side, p.marker_s, w, h, ratio]);
+    if (key === plottedKey) return;
+    plottedKey = key;
     if (plot.width !== Math.round(w * ratio)) plot.width = Math.round(w * ratio);
     if (plot.height !== Math.round(h * ratio)) plot.height = Math.round(h * ratio);
-    const g = plot.getContext('2d');
+    const g = plot.getContext('2d', { willReadFrequently: true });
     g.setTransform(ratio, 0, 0, ratio, 0, 0);
     g.clearRect(0, 0, w, h);
     if (!v?.profiles) {
@@ -324,8 +356,8 @@ export function attach(app) {
   $('load-preset').addEventListener('click', async () => {
     const seed = Math.max(0, Math.floor(Number($('seed').value) || 0));
     try {
-      const m = await extras();
-      attempt(() => app.loadScenario(m.preset(presetSelect.value, seed)));
+      const json = await extras.call('preset', presetSelect.value, seed);
+      attempt(() => app.loadScenario(json));
     } catch (e) {
       setStatus(inputError, `The example scene could not be fetched: ${message(e)}`);
     }

@@ -4,9 +4,10 @@
 // 2. Frame time and draw calls (issue 5) at 10, 1,000 and 10,000 obstacles (the scene of
 //    benches/scene.rs: the same paths at every size): CPU time per frame
 //    (scene build, buffer fill, encoding, submit) while the view zooms. Draw calls must not grow.
-// 3. Planning in time (issue 7) in the extras wasm, as the page runs it on every change
-//    (scenario JSON in, the app's numbers and the plan JSON out): 10 moving obstacles and 4
-//    UAVs, and 100 and 10, the scenes of benches/dynamic.rs (presets::busy_traffic, seeds 1–8).
+// 3. Planning in time (issues 7, 16) in the planning worker (www/planner.js), as the page runs it
+//    on every change (scenario JSON in, the app's numbers and the plan JSON out): every preset in
+//    time, 10 moving obstacles and 4 UAVs, and 100 and 10, the scenes of benches/dynamic.rs
+//    (presets::busy_traffic, seeds 1–8). The time in the worker, and the round trip.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { open, firstFrame, nextFrame, contentBox } from './support.mjs';
@@ -93,32 +94,54 @@ test('frame time and draw calls at 10, 1,000 and 10,000 obstacles', async () => 
   await context.close();
 });
 
-test('planning in time: 10 moving obstacles and 4 UAVs, 100 and 10', async () => {
+test('planning in time, in the planning worker: every preset in time, 10 moving obstacles and 4 UAVs, 100 and 10', async () => {
   const { page, context, errors } = await open();
   await firstFrame(page);
   const rows = await page.evaluate(async () => {
-    const m = await window.veerExtras();
+    // A planner of its own (a worker, as the page's), so that the page's plans do not interleave.
+    const { createPlanner } = await import('./planner.js');
+    const planner = createPlanner();
+    const timed = (json) => {
+      const s = JSON.parse(json);
+      return s.vehicles.length > 1 || s.obstacles.some((o) => o.velocity && (o.velocity.x || o.velocity.y));
+    };
+    const all = await Promise.all(JSON.parse(await planner.call('presets')).map((p) => planner.call('preset', p.id, 1)));
+    const presets = all.filter(timed);
+    const traffic = (movers, uavs) => Promise.all(Array.from({ length: 8 }, (_, k) => planner.call('busyTraffic', k + 1, movers, uavs)));
     const out = [];
-    for (const [movers, uavs, rounds] of [[10, 4, 8], [100, 10, 1]]) {
-      const scenes = Array.from({ length: 8 }, (_, k) => m.busyTraffic(k + 1, movers, uavs));
-      m.plan(scenes[0]);
-      const times = [];
+    for (const [name, scenes, rounds] of [
+      [`${presets.length} presets in time`, presets, 8],
+      ['10 moving obstacles, 4 UAVs', await traffic(10, 4), 8],
+      ['100 moving obstacles, 10 UAVs', await traffic(100, 10), 2],
+    ]) {
+      await planner.plan(scenes[0]);
+      const worker = [];
+      const trip = [];
       let planned = 0;
+      let uavs = 0;
       for (let r = 0; r < rounds; r += 1) {
         for (const json of scenes) {
           const t0 = performance.now();
-          const p = m.plan(json);
-          times.push(performance.now() - t0);
-          if (r === 0) planned += JSON.parse(p.json).vehicles.filter((v) => v.chosen).length;
+          const p = await planner.plan(json);
+          trip.push(performance.now() - t0);
+          worker.push(p.ms);
+          if (r === 0) {
+            const vehicles = JSON.parse(p.json).vehicles;
+            planned += vehicles.filter((v) => v.chosen).length;
+            uavs += vehicles.length;
+          }
         }
       }
-      out.push({ movers, uavs, times, planned });
+      out.push({ name, worker, trip, planned, uavs, onMain: planner.onMainThread() });
     }
     return out;
   });
+  const targets = { presets: 8, '10 moving obstacles, 4 UAVs': 4, '100 moving obstacles, 10 UAVs': 16 };
   for (const r of rows) {
-    console.log(`planning in time, ${String(r.movers).padStart(3)} moving obstacles, ${String(r.uavs).padStart(2)} UAVs: p50 ${ms(percentile(r.times, 50))} p95 ${ms(percentile(r.times, 95))} over ${r.times.length} replans (target for 10/4: one 60 Hz frame, 16.7 ms); ${r.planned}/${8 * r.uavs} UAVs planned`);
+    const target = targets[r.name.includes('presets') ? 'presets' : r.name];
+    console.log(`planning in time, ${r.name}: in the worker p50 ${ms(percentile(r.worker, 50))} p95 ${ms(percentile(r.worker, 95))} (target p95 ≤ ${target} ms); round trip p50 ${ms(percentile(r.trip, 50))} p95 ${ms(percentile(r.trip, 95))}; over ${r.worker.length} plans; ${r.planned}/${r.uavs} UAVs planned`);
   }
+  assert.ok(rows.every((r) => r.onMain === null), 'planned in the worker');
   assert.ok(rows.every((r) => r.planned > 0), JSON.stringify(rows.map((r) => r.planned)));
   assert.deepEqual(errors, []);
   await context.close();

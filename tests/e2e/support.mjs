@@ -25,10 +25,12 @@ before(async () => {
 });
 after(async () => browser?.close());
 
-/** Opens the app (at `url` + `path`, or another base `url`); `init` runs in the page before any of its scripts. */
-export async function open({ init, scale = 1, path = '', hasTouch = false, context: given, url: base = url } = {}) {
+/** Opens the app (at `url` + `path`, or another base `url`); `init` runs in the page before any
+ * of its scripts; `routes`: `[pattern, handler]` pairs for `context.route` (set before it loads). */
+export async function open({ init, scale = 1, path = '', hasTouch = false, context: given, url: base = url, routes = [] } = {}) {
   const context = given ?? (await browser.newContext({ viewport: { width: 900, height: 600 }, deviceScaleFactor: scale, hasTouch }));
   if (init) await context.addInitScript(init);
+  for (const [pattern, handler] of routes) await context.route(pattern, handler);
   const page = await context.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));

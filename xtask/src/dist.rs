@@ -23,7 +23,12 @@ const ASSETS: &[(&str, &[&str])] = &[
         "extras.js",
         &["pkg/extras/veer.js", "pkg/extras/veer_bg.wasm"],
     ),
-    ("planned.js", &["dom.js", "extras.js"]),
+    (
+        "plan-worker.js",
+        &["pkg/extras/veer.js", "pkg/extras/veer_bg.wasm"],
+    ),
+    ("planner.js", &["dom.js", "extras.js", "plan-worker.js"]),
+    ("planned.js", &["dom.js"]),
     ("timeline.js", &["dom.js"]),
     ("explain.js", &["dom.js"]),
     (
@@ -32,7 +37,7 @@ const ASSETS: &[(&str, &[&str])] = &[
             "pkg/figure/veer.js",
             "pkg/figure/veer_bg.wasm",
             "dom.js",
-            "extras.js",
+            "planner.js",
             "planned.js",
             "timeline.js",
             "explain.js",

@@ -1,0 +1,56 @@
+// The planning worker: the extras wasm (planning as `veer plan` plans, and the example scenes)
+// off the page's main thread, so that the pointer, the timeline and the frames never wait for
+// it (planner.js sends the calls).
+//
+// In:  { id, call, args }   `call` one of CALLS' names; a scenario as App.scenarioJson() writes
+//                           it (validated there).
+// Out: { ready: true }      once the wasm has started;
+//      { fatal }            if it cannot start (the page then runs the extras itself);
+//      { id, value }        the answer: for `plan`, { wire, json, shorter, ms } (the app's numbers
+//                           as a transferred Float64Array, the plan JSON, the shorter paths and
+//                           the planning time in this worker, ms); else the extras' string;
+//      { id, error, trap }  no answer: the extras' message; `trap` for a trap in the wasm (the
+//                           page then starts a fresh worker).
+
+const FILES = { js: './pkg/extras/veer.js', wasm: './pkg/extras/veer_bg.wasm' };
+
+/** Each call: its answer and what it transfers. */
+const CALLS = {
+  plan(m, scenario) {
+    const t0 = performance.now();
+    const planned = m.plan(scenario);
+    const ms = performance.now() - t0;
+    const value = { wire: planned.wire, json: planned.json, shorter: planned.shorter, ms };
+    planned.free();
+    return [value, [value.wire.buffer]];
+  },
+  presets: (m) => [m.presets(), []],
+  preset: (m, id, seed) => [m.preset(id, seed), []],
+  busySky: (m, seed, count) => [m.busySky(seed, count), []],
+  busyTraffic: (m, seed, movers, uavs) => [m.busyTraffic(seed, movers, uavs), []],
+};
+
+const started = import(FILES.js).then(async (m) => {
+  await m.default({ module_or_path: new URL(FILES.wasm, import.meta.url) });
+  return m;
+});
+
+started.then(
+  () => self.postMessage({ ready: true }),
+  (e) => self.postMessage({ fatal: e instanceof Error ? e.message : String(e) }),
+);
+
+self.onmessage = async ({ data: { id, call, args } }) => {
+  let m;
+  try {
+    m = await started;
+  } catch {
+    return; // already said ({ fatal })
+  }
+  try {
+    const [value, transfer] = CALLS[call](m, ...args);
+    self.postMessage({ id, value }, transfer);
+  } catch (e) {
+    self.postMessage({ id, error: e instanceof Error ? e.message : String(e), trap: e instanceof WebAssembly.RuntimeError });
+  }
+};

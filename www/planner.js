@@ -1,0 +1,164 @@
+// Where the extras wasm runs (planning as `veer plan` plans, the example scenes): in a module
+// worker (plan-worker.js), so that the page's main thread — the pointer, the timeline, the
+// frames — never waits for it, and the page fetches it once. On the main thread only where the
+// worker cannot start (blocked, or no module workers); `onMainThread()` says why.
+//
+// Plans: latest wins. One plan runs at a time, and a newer request replaces one that waits
+// (whose promise then resolves to null). Other calls are answered in the order sent. A trap in
+// the worker's wasm fails the call it was answering (the error has `trap` set); a fresh worker
+// then takes the calls still unanswered and those that follow.
+
+import { message } from './dom.js';
+import { extras } from './extras.js';
+
+const WORKER = './plan-worker.js';
+
+/** The extras' calls, as the worker answers them, on the main thread (the fallback). */
+const ON_MAIN = {
+  plan(m, scenario) {
+    const t0 = performance.now();
+    const planned = m.plan(scenario);
+    const ms = performance.now() - t0;
+    const value = { wire: planned.wire, json: planned.json, shorter: planned.shorter, ms };
+    planned.free();
+    return value;
+  },
+  presets: (m) => m.presets(),
+  preset: (m, id, seed) => m.preset(id, seed),
+  busySky: (m, seed, count) => m.busySky(seed, count),
+  busyTraffic: (m, seed, movers, uavs) => m.busyTraffic(seed, movers, uavs),
+};
+
+export function createPlanner() {
+  let worker = null;
+  let ready = false;
+  let onMain = null; // why the extras run on the main thread, once they do
+  let nextId = 1;
+  const sent = new Map(); // id → { call, args, resolve, reject }, sent and not yet answered
+  let planSent = null; // the id of the plan sent, if its answer is due
+  let planWaiting = null; // { args, resolve, reject }: the newest plan, not sent yet
+
+  function startWorker() {
+    ready = false;
+    try {
+      worker = new Worker(new URL(WORKER, import.meta.url), { type: 'module' });
+    } catch (e) {
+      toMain(`the planning worker could not start (${message(e)})`);
+      return;
+    }
+    worker.onmessage = ({ data }) => received(data);
+    // Before it is ready, an error is a worker that cannot load; after, one that crashed.
+    worker.onerror = (event) => {
+      event.preventDefault();
+      const why = event.message || 'it failed to load';
+      if (!ready) toMain(`the planning worker could not start (${why})`);
+      else restart(null);
+    };
+  }
+
+  function send(call, args, resolve, reject) {
+    const id = nextId++;
+    sent.set(id, { call, args, resolve, reject });
+    if (call === 'plan') planSent = id;
+    if (onMain !== null) {
+      // On the main thread, asynchronously as from the worker.
+      extras()
+        .then((m) => ON_MAIN[call](m, ...args))
+        .then((value) => received({ id, value }), (e) => received({ id, error: message(e), trap: e instanceof WebAssembly.RuntimeError }));
+    } else {
+      worker.postMessage({ id, call, args });
+    }
+  }
+
+  /** The calls sent and not answered, in order, forgotten (to be sent again). */
+  function unanswered() {
+    const calls = [...sent.values()];
+    sent.clear();
+    planSent = null;
+    return calls;
+  }
+
+  /** The extras move to the main thread for good; what was sent is sent there. */
+  function toMain(why) {
+    worker?.terminate();
+    worker = null;
+    onMain = why;
+    for (const c of unanswered()) send(c.call, c.args, c.resolve, c.reject);
+    pump();
+  }
+
+  /** The worker failed: `failed` (the call it was answering, if known) fails, and a fresh worker
+   * takes the others. */
+  function restart(failed) {
+    worker?.terminate();
+    const calls = unanswered();
+    startWorker();
+    for (const c of calls) if (c !== failed) send(c.call, c.args, c.resolve, c.reject);
+    pump();
+  }
+
+  function received(data) {
+    if (data.ready) {
+      ready = true;
+      return;
+    }
+    if (data.fatal !== undefined) {
+      toMain(`the planning worker could not start (${data.fatal})`);
+      return;
+    }
+    const c = sent.get(data.id);
+    if (!c) return;
+    if (data.error !== undefined) {
+      const error = new Error(data.error);
+      error.trap = Boolean(data.trap);
+      if (error.trap && onMain === null) restart(c);
+      else forget(data.id);
+      c.reject(error);
+    } else {
+      forget(data.id);
+      c.resolve(data.value);
+    }
+    pump();
+  }
+
+  function forget(id) {
+    sent.delete(id);
+    if (planSent === id) planSent = null;
+  }
+
+  /** Sends the waiting plan, if no plan is due. */
+  function pump() {
+    if (planSent !== null || !planWaiting) return;
+    const w = planWaiting;
+    planWaiting = null;
+    send('plan', w.args, w.resolve, w.reject);
+  }
+
+  startWorker();
+
+  return {
+    /** Plans `scenario` (JSON) as `veer plan` does: a promise of `{ wire, json, shorter, ms }`
+     * (`ms`: the planning time itself), or of null if a newer plan took its place first. */
+    plan(scenario) {
+      return new Promise((resolve, reject) => {
+        planWaiting?.resolve(null);
+        planWaiting = { args: [scenario], resolve, reject };
+        pump();
+      });
+    },
+    /** Another of the extras' calls (`presets`, `preset`, `busySky`, `busyTraffic`): a promise
+     * of its answer. */
+    call(name, ...args) {
+      return new Promise((resolve, reject) => send(name, args, resolve, reject));
+    },
+    /** Drops the plan that waits, if any (the scene no longer needs it). */
+    cancel() {
+      planWaiting?.resolve(null);
+      planWaiting = null;
+    },
+    /** Whether a plan runs or waits. */
+    busy: () => planSent !== null || planWaiting !== null,
+    /** Why the extras run on the main thread, or null while the worker runs them. */
+    onMainThread: () => onMain,
+  };
+}
