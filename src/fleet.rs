@@ -18,7 +18,7 @@
 
 use glam::DVec2;
 
-use crate::avoid::traffic::{closest_to, Traffic, Who};
+use crate::avoid::traffic::{closest_pieces, Traffic, Who};
 use crate::avoid::{collide, AvoidError, Obstacles, Planner, VehicleAvoidance};
 use crate::geom::{Circle, Pose};
 use crate::path::Path;
@@ -301,12 +301,9 @@ pub fn plan_fleet(
         })
         .collect();
     for k in 0..out.len() {
-        let (Some(path), Some(speed)) = (out[k].path().cloned(), vehicles[k].speed) else {
+        let (Some(path), Some(flown)) = (out[k].path().cloned(), flights[k].as_deref()) else {
             continue;
         };
-        if !out[k].timed {
-            continue;
-        }
         let mut list = Vec::new();
         for (j, o) in obstacles.iter().enumerate() {
             if o.velocity == DVec2::ZERO {
@@ -320,7 +317,7 @@ pub fn plan_fleet(
                 }
             }
             let piece = Piece::linear_from_zero(o.circle.center, o.velocity);
-            if let Some(a) = closest_to(&[piece], &path, speed, APPROACH_TOL) {
+            if let Some(a) = closest_pieces(flown, &[piece], APPROACH_TOL) {
                 list.push(Closest {
                     who: Who::Obstacle(j),
                     approach: a,
@@ -333,7 +330,7 @@ pub fn plan_fleet(
             let Some(pieces) = f.as_ref().filter(|_| i != k) else {
                 continue;
             };
-            if let Some(a) = closest_to(pieces, &path, speed, APPROACH_TOL) {
+            if let Some(a) = closest_pieces(flown, pieces, APPROACH_TOL) {
                 let c = Closest {
                     who: Who::Vehicle(i),
                     approach: a,

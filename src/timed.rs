@@ -448,7 +448,27 @@ pub fn quick_lower(a: &Piece, b: &Piece) -> Option<f64> {
         // Only a finite piece against an unbounded linear one: bound a, track b exactly.
         return None;
     }
-    let (ca, ra) = a.bounds(t0, t1);
-    let (cb, rb) = b.bounds(t0, t1);
-    Some(((ca - cb).length() - ra - rb).max(0.0))
+    Some(disc_gap(a.bounds(t0, t1), b.bounds(t0, t1)))
+}
+
+/// The gap between two discs (centre, radius), 0 where they overlap.
+#[inline]
+fn disc_gap((ca, ra): (DVec2, f64), (cb, rb): (DVec2, f64)) -> f64 {
+    ((ca - cb).length() - ra - rb).max(0.0)
+}
+
+/// The disc holding `a` over its whole interval ([`Piece::bounds`]), for [`quick_lower_own`];
+/// `None` where the interval is unbounded or empty.
+pub(crate) fn own_disc(a: &Piece) -> Option<(DVec2, f64)> {
+    (a.t0 <= a.t1 && a.t0.is_finite() && a.t1.is_finite()).then(|| a.bounds(a.t0, a.t1))
+}
+
+/// [`quick_lower`] given `own` = [`own_disc`]`(a)`: where `b` lasts over all of `a`'s interval
+/// (a moving obstacle), the same value without bounding `a` again for every `b`.
+#[inline]
+pub(crate) fn quick_lower_own(a: &Piece, own: Option<(DVec2, f64)>, b: &Piece) -> Option<f64> {
+    match own {
+        Some(disc) if b.t0 <= a.t0 && a.t1 <= b.t1 => Some(disc_gap(disc, b.bounds(a.t0, a.t1))),
+        _ => quick_lower(a, b),
+    }
 }

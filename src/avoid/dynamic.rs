@@ -392,13 +392,8 @@ impl Planner {
         }
         out.candidates = best.into_iter().flatten().collect();
         for c in &mut out.candidates {
-            let mut clearance = obstacles.min_clearance(&c.path);
-            for (m, mover) in traffic.movers().iter().enumerate() {
-                if let Some(a) = traffic.closest(m, &c.path, speed, tol) {
-                    clearance = clearance.min(a.distance - mover.radius);
-                }
-            }
-            c.min_clearance = clearance;
+            let clearance = obstacles.min_clearance(&c.path);
+            c.min_clearance = traffic.least_clearance(&c.path, speed, tol, clearance);
         }
         out.chosen = match out
             .candidates

@@ -93,8 +93,15 @@ impl Traffic {
     }
 
     /// The first time the UAV on `piece` comes strictly inside mover `m`'s radius shrunk by
-    /// `tol` (see [`timed::first_inside`]).
-    fn piece_first_inside(&self, m: usize, piece: &Piece, tol: f64) -> Option<f64> {
+    /// `tol` (see [`timed::first_inside`]); `own` is [`timed::own_disc`]`(piece)`, made once
+    /// for all movers.
+    fn piece_first_inside(
+        &self,
+        m: usize,
+        piece: &Piece,
+        own: Option<(DVec2, f64)>,
+        tol: f64,
+    ) -> Option<f64> {
         let mover = &self.movers[m];
         let r = mover.radius - tol;
         if !(r > 0.0) {
@@ -102,7 +109,7 @@ impl Traffic {
         }
         let mut first: Option<f64> = None;
         for other in &mover.pieces {
-            if let Some(q) = timed::quick_lower(piece, other) {
+            if let Some(q) = timed::quick_lower_own(piece, own, other) {
                 if q >= r {
                     continue;
                 }
@@ -126,9 +133,10 @@ impl Traffic {
         tol: f64,
     ) -> Option<TimedHit> {
         let piece = Piece::of_segment(seg, t0, speed);
+        let own = timed::own_disc(&piece);
         let mut best: Option<TimedHit> = None;
         for m in 0..self.movers.len() {
-            if let Some(time) = self.piece_first_inside(m, &piece, tol) {
+            if let Some(time) = self.piece_first_inside(m, &piece, own, tol) {
                 if best.is_none_or(|b| time < b.time) {
                     best = Some(TimedHit { mover: m, time });
                 }
@@ -147,8 +155,9 @@ impl Traffic {
         tol: f64,
     ) -> Result<(), TimedHit> {
         let piece = Piece::of_segment(seg, t0, speed);
+        let own = timed::own_disc(&piece);
         for m in 0..self.movers.len() {
-            if let Some(time) = self.piece_first_inside(m, &piece, tol) {
+            if let Some(time) = self.piece_first_inside(m, &piece, own, tol) {
                 return Err(TimedHit { mover: m, time });
             }
         }
@@ -159,9 +168,14 @@ impl Traffic {
     /// first time it does; ordered by time.
     pub fn path_hits(&self, path: &Path, speed: f64, tol: f64) -> Vec<TimedHit> {
         let ps = timed::pieces(path, speed, 0.0);
+        let owns: Vec<_> = ps.iter().map(timed::own_disc).collect();
         let mut out = Vec::new();
         for m in 0..self.movers.len() {
-            if let Some(time) = ps.iter().find_map(|p| self.piece_first_inside(m, p, tol)) {
+            let mut first = ps
+                .iter()
+                .zip(&owns)
+                .map(|(p, &own)| self.piece_first_inside(m, p, own, tol));
+            if let Some(time) = first.find_map(|t| t) {
                 out.push(TimedHit { mover: m, time });
             }
         }
@@ -196,20 +210,62 @@ impl Traffic {
     pub fn closest(&self, m: usize, path: &Path, speed: f64, tol: f64) -> Option<Approach> {
         closest_to(&self.movers[m].pieces, path, speed, tol)
     }
+
+    /// The least of `clearance` and every mover's clearance from `path` flown at `speed` from
+    /// time 0 (distance at the closest approach to `tol`, [`Traffic::closest`], minus its
+    /// radius). The same value as taking them all: a mover whose distance from the path is
+    /// bounded (by discs, [`timed::quick_lower`]) above the least clearance so far is not
+    /// measured.
+    pub fn least_clearance(&self, path: &Path, speed: f64, tol: f64, clearance: f64) -> f64 {
+        let ps = timed::pieces(path, speed, 0.0);
+        let owns: Vec<_> = ps.iter().map(timed::own_disc).collect();
+        // Each mover's lower bound of its clearance, least first.
+        let mut order: Vec<(f64, usize)> = self
+            .movers
+            .iter()
+            .enumerate()
+            .map(|(m, mover)| {
+                let mut lower = f64::INFINITY;
+                for (p, &own) in ps.iter().zip(&owns) {
+                    for q in &mover.pieces {
+                        lower = lower.min(timed::quick_lower_own(p, own, q).unwrap_or(0.0));
+                    }
+                }
+                (lower - mover.radius, m)
+            })
+            .collect();
+        order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        let mut clearance = clearance;
+        for (lower, m) in order {
+            // A margin far above the rounding of the bound: skipped only where it is clear.
+            if lower > clearance + 1e-9 * (1.0 + lower.abs()) {
+                break;
+            }
+            if let Some(a) = closest_pieces(&ps, &self.movers[m].pieces, tol) {
+                clearance = clearance.min(a.distance - self.movers[m].radius);
+            }
+        }
+        clearance
+    }
 }
 
 /// The closest approach of `path` flown at `speed` from time 0 to a point moving by `pieces`,
 /// to `tol`: the least over every pair of pieces overlapping in time.
 pub fn closest_to(pieces: &[Piece], path: &Path, speed: f64, tol: f64) -> Option<Approach> {
+    closest_pieces(&timed::pieces(path, speed, 0.0), pieces, tol)
+}
+
+/// [`closest_to`] of the path's pieces `flown` ([`timed::pieces`] from time 0).
+pub(crate) fn closest_pieces(flown: &[Piece], pieces: &[Piece], tol: f64) -> Option<Approach> {
     let mut best: Option<Approach> = None;
-    for p in timed::pieces(path, speed, 0.0) {
+    for p in flown {
         for q in pieces {
-            if let (Some(b), Some(lo)) = (best, timed::quick_lower(&p, q)) {
+            if let (Some(b), Some(lo)) = (best, timed::quick_lower(p, q)) {
                 if lo > b.distance {
                     continue;
                 }
             }
-            if let Some(a) = timed::closest(&p, q, tol) {
+            if let Some(a) = timed::closest(p, q, tol) {
                 if best.is_none_or(|b| a.distance < b.distance) {
                     best = Some(a);
                 }
