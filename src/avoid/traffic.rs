@@ -238,10 +238,16 @@ impl Traffic {
         let mut clearance = clearance;
         for (lower, m) in order {
             // A margin far above the rounding of the bound: skipped only where it is clear.
-            if lower > clearance + 1e-9 * (1.0 + lower.abs()) {
+            let clear = |lower: f64| lower > clearance + 1e-9 * (1.0 + lower.abs());
+            if clear(lower) {
                 break;
             }
-            if let Some(a) = closest_pieces(&ps, &self.movers[m].pieces, tol) {
+            // A proven bound to a metre first: most movers near the path are still farther.
+            let pieces = &self.movers[m].pieces;
+            if clear(lower_bound(&ps, pieces, COARSE_TOL) - self.movers[m].radius) {
+                continue;
+            }
+            if let Some(a) = closest_pieces(&ps, pieces, tol) {
                 clearance = clearance.min(a.distance - self.movers[m].radius);
             }
         }
@@ -253,6 +259,23 @@ impl Traffic {
 /// to `tol`: the least over every pair of pieces overlapping in time.
 pub fn closest_to(pieces: &[Piece], path: &Path, speed: f64, tol: f64) -> Option<Approach> {
     closest_pieces(&timed::pieces(path, speed, 0.0), pieces, tol)
+}
+
+/// The tolerance (m) of [`Traffic::least_clearance`]'s first, coarse bound of a mover.
+const COARSE_TOL: f64 = 1.0;
+
+/// A proven lower bound, to `tol`, of the distance between the pieces `flown` and a point moving
+/// by `pieces` while both exist (+∞ if never): the least [`Approach::lower`] over the pairs.
+fn lower_bound(flown: &[Piece], pieces: &[Piece], tol: f64) -> f64 {
+    let mut lower = f64::INFINITY;
+    for p in flown {
+        for q in pieces {
+            if let Some(a) = timed::closest(p, q, tol) {
+                lower = lower.min(a.lower);
+            }
+        }
+    }
+    lower
 }
 
 /// [`closest_to`] of the path's pieces `flown` ([`timed::pieces`] from time 0).
