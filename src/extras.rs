@@ -13,6 +13,11 @@ use crate::presets;
 use crate::scenario::Scenario;
 use crate::timeline::{wire, Timeline};
 
+thread_local! {
+    /// The last plan's inputs and vehicles' plans ([`crate::fleet::FleetMemo`]).
+    static MEMO: std::cell::RefCell<crate::fleet::FleetMemo> = Default::default();
+}
+
 /// A scene planned in time.
 #[wasm_bindgen]
 pub struct Planned {
@@ -51,7 +56,9 @@ impl Planned {
 #[wasm_bindgen]
 pub fn plan(scenario: &str) -> Result<Planned, JsError> {
     let scenario = Scenario::from_json(scenario).map_err(|e| JsError::new(&e.to_string()))?;
-    let fleet = crate::fleet::plan_scenario(&scenario)
+    // Kept between plans: an edit of one UAV replans it and those after it only.
+    let fleet = MEMO
+        .with_borrow_mut(|memo| crate::fleet::plan_scenario_with(memo, &scenario))
         .map_err(|e| JsError::new(&e.describe(|i| scenario.obstacle_name(i))))?;
     let timeline = Timeline::of_fleet(&scenario, &fleet);
     let marks = timeline.marks(&scenario);

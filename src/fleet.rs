@@ -187,8 +187,78 @@ pub struct Fleet {
 /// Plans every vehicle of `scenario` in order ([`plan_fleet`] with its obstacles, vehicles and
 /// separation). The scenario should be valid; errors name obstacles by input index.
 pub fn plan_scenario(scenario: &crate::scenario::Scenario) -> Result<Fleet, AvoidError> {
+    plan_scenario_with(&mut FleetMemo::default(), scenario)
+}
+
+/// [`plan_scenario`] reusing what `memo` kept of the last plan ([`plan_fleet_with`]).
+pub fn plan_scenario_with(
+    memo: &mut FleetMemo,
+    scenario: &crate::scenario::Scenario,
+) -> Result<Fleet, AvoidError> {
     let (obstacles, vehicles) = inputs(scenario);
-    plan_fleet(&obstacles, &vehicles, scenario.separation())
+    plan_fleet_with(memo, &obstacles, &vehicles, scenario.separation())
+}
+
+/// What [`plan_fleet_with`] keeps from one plan to the next: the inputs and each vehicle's
+/// plan. In priority order a vehicle's plan depends only on the obstacles, the separation, and
+/// itself and the vehicles before it; where those are the same, bit for bit, it is reused.
+#[derive(Clone, Debug, Default)]
+pub struct FleetMemo {
+    obstacles: Vec<FleetObstacle>,
+    separation: f64,
+    vehicles: Vec<FleetVehicle>,
+    entries: Vec<FleetEntry>,
+    reused: usize,
+}
+
+impl FleetMemo {
+    /// How many vehicles the last plan reused (a prefix of the priority order).
+    pub fn reused(&self) -> usize {
+        self.reused
+    }
+
+    /// How many leading vehicles of the new inputs have plans here that hold for them.
+    fn reusable(
+        &self,
+        obstacles: &[FleetObstacle],
+        vehicles: &[FleetVehicle],
+        separation: f64,
+    ) -> usize {
+        let same_obstacles = self.obstacles.len() == obstacles.len()
+            && self.obstacles.iter().zip(obstacles).all(|(a, b)| {
+                bits(&[a.circle.center.x, a.circle.center.y, a.circle.radius])
+                    == bits(&[b.circle.center.x, b.circle.center.y, b.circle.radius])
+                    && bits(&[a.velocity.x, a.velocity.y]) == bits(&[b.velocity.x, b.velocity.y])
+            });
+        if !same_obstacles || self.separation.to_bits() != separation.to_bits() {
+            return 0;
+        }
+        let key = |v: &FleetVehicle| {
+            let (s, g) = (v.start, v.goal);
+            bits(&[
+                s.position.x,
+                s.position.y,
+                s.heading,
+                g.position.x,
+                g.position.y,
+                g.heading,
+                v.rho,
+                v.speed.unwrap_or(f64::NAN),
+            ])
+        };
+        self.vehicles
+            .iter()
+            .zip(vehicles)
+            .zip(&self.entries)
+            .take_while(|((a, b), _)| key(a) == key(b) && a.speed.is_some() == b.speed.is_some())
+            .count()
+    }
+}
+
+/// The bit patterns of `xs` (so that −0 and 0, or two NaNs, are told apart as the planner's
+/// arithmetic may tell them apart).
+fn bits<const N: usize>(xs: &[f64; N]) -> [u64; N] {
+    xs.map(f64::to_bits)
 }
 
 /// `scenario`'s obstacles and vehicles as [`plan_fleet`] takes them.
@@ -222,6 +292,42 @@ pub fn plan_fleet(
     vehicles: &[FleetVehicle],
     separation: f64,
 ) -> Result<Fleet, AvoidError> {
+    plan_fleet_with(&mut FleetMemo::default(), obstacles, vehicles, separation)
+}
+
+/// [`plan_fleet`], reusing the plans of the leading vehicles whose inputs `memo` holds from
+/// the last call (an edit of vehicle k leaves vehicles before k as they were), and keeping
+/// this plan's there. The result equals [`plan_fleet`]'s.
+pub fn plan_fleet_with(
+    memo: &mut FleetMemo,
+    obstacles: &[FleetObstacle],
+    vehicles: &[FleetVehicle],
+    separation: f64,
+) -> Result<Fleet, AvoidError> {
+    let reuse = memo.reusable(obstacles, vehicles, separation);
+    let fleet = plan_after(&memo.entries[..reuse], obstacles, vehicles, separation);
+    match &fleet {
+        Ok(f) => {
+            *memo = FleetMemo {
+                obstacles: obstacles.to_vec(),
+                separation,
+                vehicles: vehicles.to_vec(),
+                entries: f.vehicles.clone(),
+                reused: reuse,
+            };
+        }
+        Err(_) => *memo = FleetMemo::default(),
+    }
+    fleet
+}
+
+/// [`plan_fleet`] with the plans of the first `known.len()` vehicles given.
+fn plan_after(
+    known: &[FleetEntry],
+    obstacles: &[FleetObstacle],
+    vehicles: &[FleetVehicle],
+    separation: f64,
+) -> Result<Fleet, AvoidError> {
     let all: Vec<Circle> = obstacles.iter().map(|o| o.circle).collect();
     let all_set = Obstacles::new(&all)?;
     // Validation of `all` covers the static subset: its errors cannot occur.
@@ -249,7 +355,8 @@ pub fn plan_fleet(
     }
     let mut planner = Planner::new();
     let mut out: Vec<FleetEntry> = Vec::with_capacity(vehicles.len());
-    for v in vehicles {
+    out.extend_from_slice(known);
+    for v in &vehicles[known.len()..] {
         let Some(speed) = v.speed else {
             out.push(FleetEntry {
                 avoidance: planner.plan(&all_set, v.start, v.goal, v.rho),
