@@ -57,6 +57,22 @@ impl Variant {
         }
     }
 
+    /// Cargo settings of its own on top of `.cargo/wasm-release.toml` (opt-level "z").
+    ///
+    /// The extras plan in the planning worker, after the app's first frame: veer's own code at
+    /// opt-level 3 (dependencies and std stay "z") plans 1.6–2.3× as fast in V8 (presets in
+    /// time, `busy_traffic(10, 4)` and `(100, 10)`, measured side by side in Node) for 25 KB
+    /// more gzipped (139.6 against 114.6 KB).
+    pub fn cargo_config(self) -> &'static [&'static str] {
+        match self {
+            Variant::Extras => &[
+                "profile.release.opt-level=3",
+                "profile.release.package.\"*\".opt-level=\"z\"",
+            ],
+            _ => &[],
+        }
+    }
+
     /// Download budget of the `.wasm`, gzipped: issue 5's targets, 150 KB (WebGPU) and 800 KB
     /// (WebGL2, of which wgpu-core, naga's WGSL → GLSL path and the GLES backend are ~700 KB).
     pub fn budget_gz(self) -> u64 {
@@ -65,7 +81,8 @@ impl Variant {
             Variant::WebGpuOnly => 150_000,
             // Loaded on demand or after the start; ceilings against growth.
             Variant::Figure => 120_000,
-            Variant::Extras => 120_000,
+            // Built for speed (see `cargo_config`), fetched by the planning worker.
+            Variant::Extras => 150_000,
         }
     }
 }
@@ -132,6 +149,9 @@ pub fn build(
         .current_dir(util::root())
         .args(["--lib", "--package", "veer"]);
     cargo.args(["--no-default-features", "--features", variant.feature()]);
+    for setting in variant.cargo_config() {
+        cargo.args(["--config", setting]);
+    }
     util::run(&mut cargo)?;
     let wasm = toolchain.release_dir().join("veer.wasm");
 
