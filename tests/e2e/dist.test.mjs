@@ -93,6 +93,11 @@ for (const [name, init] of [
     assert.deepEqual(errors, []);
     // Everything came from under /veer/.
     assert.equal(new URL(page.url()).pathname, '/veer/');
+    // The extras run in the planning worker (hashed name, under the CSP's worker-src), and
+    // their answers arrived: the example scenes are listed and the first scene's plan landed.
+    assert.equal(await page.evaluate(() => window.veerPlanned.onMainThread()), null);
+    assert.ok(await page.evaluate(() => window.veerPlanned.of(window.veer.revision())), 'planned in the worker');
+    assert.ok((await page.locator('#preset option').count()) > 1);
     await context.close();
   });
 }

@@ -1,6 +1,7 @@
 // Planning off the main thread (issue 16): the extras wasm plans in a module worker
-// (www/planner.js, www/plan-worker.js). Dragging while the timeline plays never blocks the page;
-// results land in order and never on a newer scene; the final picture is the final scene's.
+// (www/planner.js, www/plan-worker.js). Dragging while the timeline plays, results land in order
+// and never on a newer scene, and the final picture is the final scene's; a plan slower than a
+// frame never blocks the page.
 // Where the worker cannot start the page plans on its main thread and says so; a trap in the
 // worker is shown with the scene kept, and the worker starts afresh.
 import { test } from 'node:test';
@@ -57,15 +58,14 @@ async function still(page, t) {
   return canvasPixels(page);
 }
 
-test('dragging an obstacle while the timeline plays: plans land in order, never on a newer scene, with no long task', async () => {
-  const { page, context, errors } = await start({ init: watchLongTasks });
+test('dragging an obstacle while the timeline plays: plans land in order, never on a newer scene', async () => {
+  const { page, context, errors } = await start();
   assert.equal(await page.evaluate(() => window.veerPlanned.onMainThread()), null, 'the worker plans');
   let state = await preset(page, 'gap');
   await page.evaluate(recordPlans);
   await page.click('#play');
   assert.equal(await page.getAttribute('#play', 'aria-pressed'), 'true');
   await page.evaluate(() => {
-    window.__long.length = 0;
     // Every text the planning time shows.
     const el = document.getElementById('plan-time');
     window.__texts = [];
@@ -95,8 +95,6 @@ test('dragging an obstacle while the timeline plays: plans land in order, never 
   assert.ok(taken.length >= 2, `plans taken: ${JSON.stringify(plans)}`);
   for (const p of plans) assert.equal(p.taken, p.revision === p.now, `a plan is taken exactly when it is for the scene shown: ${JSON.stringify(p)}`);
   for (let i = 1; i < taken.length; i += 1) assert.ok(taken[i].revision > taken[i - 1].revision, `in order: ${JSON.stringify(taken)}`);
-  const long = await page.evaluate(() => window.__long);
-  assert.ok(long.every((ms) => ms <= 50), `long tasks on the main thread: ${long.join(', ')} ms`);
 
   // The final picture is the final scene's: a fresh page opening its link draws the same.
   await page.click('#play');
@@ -115,6 +113,53 @@ test('dragging an obstacle while the timeline plays: plans land in order, never 
   assert.deepEqual(errors, []);
   assert.deepEqual(other.errors, []);
   await other.context.close();
+  await context.close();
+});
+
+// A frame alone takes up to ~70 ms here (headless Chromium drawing WebGPU in software), so a
+// fixed 50 ms bound on long tasks measures the renderer. Instead the scene is one whose plan
+// takes longer than any frame: planned on the main thread, some task would last as long.
+test('a plan slower than a frame never blocks the page: no long task lasts as long as a plan', async () => {
+  const { page, context, errors } = await start({ init: watchLongTasks });
+  await page.evaluate(async () => {
+    // A busy sky of 400 obstacles, three of them moving, crossed both ways by two UAVs.
+    const { createPlanner } = await import('./planner.js');
+    const s = JSON.parse(await createPlanner().call('busySky', 1, 400));
+    const v = s.vehicles[0];
+    v.speed = 20;
+    s.vehicles.push({ ...v, id: 'uav2', start: v.goal, goal: v.start });
+    for (const o of s.obstacles.slice(0, 3)) o.velocity = { x: 5, y: 3 };
+    window.veer.loadScenario(JSON.stringify(s));
+  });
+  await plannedInTime(page);
+  const state = await nextFrame(page);
+  await page.click('#play');
+  await page.evaluate(() => {
+    window.__long.length = 0;
+    window.__ms = [];
+    const app = window.veer;
+    const setPlanned = app.setPlanned.bind(app);
+    app.setPlanned = (wire, revision) => {
+      window.__ms.push(window.veerPlanned.of(revision)?.ms);
+      return setPlanned(wire, revision);
+    };
+  });
+  const [x, y] = await pageXY(page, state.obstacles[0].css);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let i = 1; i <= 30; i += 1) {
+    await page.mouse.move(x + i, y);
+    await nextFrame(page);
+    if (i % 10 === 0) await plannedInTime(page);
+  }
+  await page.mouse.up();
+  await plannedInTime(page);
+  const [long, planMs] = await page.evaluate(() => [window.__long, window.__ms]);
+  const fastest = Math.min(...planMs.filter((ms) => ms !== undefined));
+  console.log(`dragging over a plan in time of ${fastest.toFixed(0)} ms or more: ${long.length} long tasks, the longest ${Math.max(0, ...long)} ms`);
+  assert.ok(planMs.length >= 3 && fastest > 100, `plans of ${planMs.join(', ')} ms: slower than a frame`);
+  assert.ok(long.every((ms) => ms < fastest), `long tasks of ${long.join(', ')} ms, plans of ${fastest} ms or more`);
+  assert.deepEqual(errors, []);
   await context.close();
 });
 
