@@ -2,7 +2,7 @@
 // off the page's main thread, so that the pointer, the timeline and the frames never wait for
 // it (planner.js sends the calls).
 //
-// In:  { id, call, args }   `call` one of CALLS' names; a scenario as App.scenarioJson() writes
+// In:  { id, call, args }   `call` one of calls.js's names; a scenario as App.scenarioJson() writes
 //                           it (validated there).
 // Out: { ready: true }      once the wasm has started;
 //      { fatal }            if it cannot start (the page then runs the extras itself);
@@ -12,23 +12,9 @@
 //      { id, error, trap }  no answer: the extras' message; `trap` for a trap in the wasm (the
 //                           page then starts a fresh worker).
 
-const FILES = { js: './pkg/extras/veer.js', wasm: './pkg/extras/veer_bg.wasm' };
+import { CALLS } from './calls.js';
 
-/** Each call: its answer and what it transfers. */
-const CALLS = {
-  plan(m, scenario) {
-    const t0 = performance.now();
-    const planned = m.plan(scenario);
-    const ms = performance.now() - t0;
-    const value = { wire: planned.wire, json: planned.json, shorter: planned.shorter, ms };
-    planned.free();
-    return [value, [value.wire.buffer]];
-  },
-  presets: (m) => [m.presets(), []],
-  preset: (m, id, seed) => [m.preset(id, seed), []],
-  busySky: (m, seed, count) => [m.busySky(seed, count), []],
-  busyTraffic: (m, seed, movers, uavs) => [m.busyTraffic(seed, movers, uavs), []],
-};
+const FILES = { js: './pkg/extras/veer.js', wasm: './pkg/extras/veer_bg.wasm' };
 
 const started = import(FILES.js).then(async (m) => {
   await m.default({ module_or_path: new URL(FILES.wasm, import.meta.url) });

@@ -8,26 +8,11 @@
 // the worker's wasm fails the call it was answering (the error has `trap` set); a fresh worker
 // then takes the calls still unanswered and those that follow.
 
+import { CALLS } from './calls.js';
 import { message } from './dom.js';
 import { extras } from './extras.js';
 
 const WORKER = './plan-worker.js';
-
-/** The extras' calls, as the worker answers them, on the main thread (the fallback). */
-const ON_MAIN = {
-  plan(m, scenario) {
-    const t0 = performance.now();
-    const planned = m.plan(scenario);
-    const ms = performance.now() - t0;
-    const value = { wire: planned.wire, json: planned.json, shorter: planned.shorter, ms };
-    planned.free();
-    return value;
-  },
-  presets: (m) => m.presets(),
-  preset: (m, id, seed) => m.preset(id, seed),
-  busySky: (m, seed, count) => m.busySky(seed, count),
-  busyTraffic: (m, seed, movers, uavs) => m.busyTraffic(seed, movers, uavs),
-};
 
 export function createPlanner() {
   let worker = null;
@@ -63,7 +48,7 @@ export function createPlanner() {
     if (onMain !== null) {
       // On the main thread, asynchronously as from the worker.
       extras()
-        .then((m) => ON_MAIN[call](m, ...args))
+        .then((m) => CALLS[call](m, ...args)[0])
         .then((value) => received({ id, value }), (e) => received({ id, error: message(e), trap: e instanceof WebAssembly.RuntimeError }));
     } else {
       worker.postMessage({ id, call, args });

@@ -67,6 +67,25 @@ export async function firstFrame(page) {
   return nextFrame(page);
 }
 
+/** Waits until the scene shown is planned in time for its current revision, shown in the
+ * panel, with no newer plan due; returns the debug state. */
+export async function plannedInTime(page) {
+  await page.waitForFunction(() => {
+    const p = JSON.parse(window.veer.panel());
+    return p.timeline && p.timeline.planned_revision === p.revision && window.veerTimeline.plan() && window.veerPlanned.idle();
+  }, null, { timeout: 60_000 });
+  return nextFrame(page);
+}
+
+/** Loads example scene `id` from the panel, planned in time (`plannedInTime`). */
+export async function loadPreset(page, id) {
+  await page.selectOption('#preset', id);
+  await page.click('#load-preset');
+  // The panel's button scrolled the page: bring the canvas back into view.
+  await page.evaluate(() => window.scrollTo(0, 0));
+  return plannedInTime(page);
+}
+
 /** Waits until the app has had a frame since now (it draws only after a change) and returns
  * its debug state. */
 export async function nextFrame(page) {

@@ -3,24 +3,8 @@
 // `veer plan`, and dragging a velocity arrow replans.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, panel, scene, pageXY, nextFrame, canvasPixels, pixel, hex, cliPlan } from './support.mjs';
+import { start, panel, scene, pageXY, nextFrame, canvasPixels, pixel, hex, cliPlan, plannedInTime as planned, loadPreset as preset } from './support.mjs';
 
-/** Waits until the scene shown is planned in time for its current revision. */
-async function planned(page) {
-  await page.waitForFunction(() => {
-    const p = JSON.parse(window.veer.panel());
-    return p.timeline && p.timeline.planned_revision === p.revision && window.veerTimeline.plan();
-  }, null, { timeout: 30_000 });
-  return nextFrame(page);
-}
-
-async function preset(page, id) {
-  await page.selectOption('#preset', id);
-  await page.click('#load-preset');
-  // The panel's button scrolled the page: bring the canvas back into view.
-  await page.evaluate(() => window.scrollTo(0, 0));
-  return planned(page);
-}
 
 
 

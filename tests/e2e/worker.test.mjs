@@ -6,23 +6,8 @@
 // worker is shown with the scene kept, and the worker starts afresh.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, scene, nextFrame, pageXY, canvasPixels } from './support.mjs';
+import { start, scene, nextFrame, pageXY, canvasPixels, plannedInTime, loadPreset as preset } from './support.mjs';
 
-/** Waits until the scene shown is planned in time for its current revision. */
-async function plannedInTime(page) {
-  await page.waitForFunction(() => {
-    const p = JSON.parse(window.veer.panel());
-    return p.timeline && p.timeline.planned_revision === p.revision && window.veerPlanned.idle();
-  }, null, { timeout: 60_000 });
-  return nextFrame(page);
-}
-
-async function preset(page, id) {
-  await page.selectOption('#preset', id);
-  await page.click('#load-preset');
-  await page.evaluate(() => window.scrollTo(0, 0));
-  return plannedInTime(page);
-}
 
 // (Init script, run in the page before its scripts: long tasks on the main thread.)
 const watchLongTasks = () => {

@@ -23,11 +23,15 @@ const ASSETS: &[(&str, &[&str])] = &[
         "extras.js",
         &["pkg/extras/veer.js", "pkg/extras/veer_bg.wasm"],
     ),
+    ("calls.js", &[]),
     (
         "plan-worker.js",
-        &["pkg/extras/veer.js", "pkg/extras/veer_bg.wasm"],
+        &["calls.js", "pkg/extras/veer.js", "pkg/extras/veer_bg.wasm"],
     ),
-    ("planner.js", &["dom.js", "extras.js", "plan-worker.js"]),
+    (
+        "planner.js",
+        &["calls.js", "dom.js", "extras.js", "plan-worker.js"],
+    ),
     ("planned.js", &["dom.js"]),
     ("timeline.js", &["dom.js"]),
     ("explain.js", &["dom.js"]),
