@@ -114,7 +114,9 @@ test('planning in time, in the planning worker: every preset in time, 10 moving 
       ['10 moving obstacles, 4 UAVs', await traffic(10, 4), 8],
       ['100 moving obstacles, 10 UAVs', await traffic(100, 10), 2],
     ]) {
-      await planner.plan(scenes[0]);
+      // Warmed up on the last scene: the worker reuses the plans of a scene planned just before
+      // (fleet::FleetMemo), and no scene follows itself here.
+      await planner.plan(scenes.at(-1));
       const worker = [];
       const trip = [];
       let planned = 0;
