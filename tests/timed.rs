@@ -175,3 +175,38 @@ fn first_inside_finds_the_earliest_entry_on_an_arc() {
         "{a:?}"
     );
 }
+
+/// The closest approach of a flight to a path is the pair of pieces that comes closest, the
+/// first in the path's × the flight's order where several tie (`closest_to` skips a pair only
+/// where a quick bound proves it farther than the best so far).
+#[test]
+fn closest_to_is_the_first_closest_pair_of_pieces() {
+    use veer::avoid::traffic::closest_to;
+    use veer::dubins::Dubins;
+    use veer::timed::pieces;
+    let mut s = 11;
+    let mut pose = |s: &mut u64| Pose::from_xy(400.0 * rng(s), 400.0 * rng(s), TAU * rng(s));
+    for _ in 0..300 {
+        let path = Dubins::new(pose(&mut s), pose(&mut s), 20.0 + 40.0 * rng(&mut s))
+            .unwrap()
+            .shortest()
+            .to_path();
+        let other = Dubins::new(pose(&mut s), pose(&mut s), 20.0 + 40.0 * rng(&mut s))
+            .unwrap()
+            .shortest()
+            .to_path();
+        let (speed, other_speed) = (10.0 + 20.0 * rng(&mut s), 10.0 + 20.0 * rng(&mut s));
+        let flight = pieces(&other, other_speed, 30.0 * rng(&mut s));
+        let mut first: Option<veer::timed::Approach> = None;
+        for p in &pieces(&path, speed, 0.0) {
+            for q in &flight {
+                if let Some(a) = closest(p, q, 1e-6) {
+                    if first.is_none_or(|b| a.distance < b.distance) {
+                        first = Some(a);
+                    }
+                }
+            }
+        }
+        assert_eq!(closest_to(&flight, &path, speed, 1e-6), first);
+    }
+}
