@@ -11,10 +11,12 @@
 //! Run: `CARGO_BUILD_JOBS=1 cargo bench --bench dynamic`. After criterion's report it prints
 //! the time per replan (all vehicles of one scene) and the ratio to the static plan.
 //!
-//! Figures (dev container, 2 shared cores, release profile, busy_traffic seeds 1–8): 10 moving
-//! / 4 UAVs 0.083 ms per replan in time vs 0.059 ms static (1.4×); 100 moving / 10 UAVs 6.7 ms
-//! vs 2.3 ms (2.9×); every UAV planned, no residual conflicts. In the browser (extras wasm,
-//! opt-level "z", scenario JSON in and out): p50 0.7–0.9 ms and 18–26 ms.
+//! Figures (dev container, 2 shared cores, release profile, busy_traffic seeds 1–8; 2026-12-17,
+//! with the shortest paths — touching and free turns — in both plans): 10 moving / 4 UAVs
+//! 1.9 ms per replan in time vs 0.89 ms static (2.2×); 100 moving / 10 UAVs 33 ms vs 14 ms
+//! (2.4×); every UAV planned, no residual conflicts. In the browser's planning worker (extras
+//! wasm, veer at opt-level 3, scenario JSON in and out; `tests/e2e/bench.test.mjs`): p50 1.1 ms
+//! and 30 ms, p95 14–16 ms and 54 ms.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
