@@ -255,6 +255,63 @@ fn closest_linear(a: &Piece, b: &Piece, t0: f64, t1: f64, wa: DVec2, wb: DVec2) 
     approach_at(a, b, t0 + tau)
 }
 
+/// Closed form for two arcs turning at the same rate ω over [t0, t1]: their offset is
+/// r(t) = C + Rot(ω(t − t0))·K, with C the centres' offset and K the radii's offset at t0, so
+/// |r|² = |C|² + |K|² + 2 C·Rot(θ)K is least where Rot(θ)K points against C; the earliest such
+/// time in the interval, or the nearer end. (The branch and bound would refine a distance that
+/// is constant, as for two UAVs looping in step, to its split limit.)
+fn closest_co_rotating(a: &Piece, b: &Piece, t0: f64, t1: f64) -> Option<Approach> {
+    let (
+        Motion::Circular {
+            center: ca,
+            omega: wa,
+            ..
+        },
+        Motion::Circular {
+            center: cb,
+            omega: wb,
+            ..
+        },
+    ) = (a.motion, b.motion)
+    else {
+        return None;
+    };
+    if wa != wb || wa == 0.0 {
+        return None;
+    }
+    let c = ca - cb;
+    let k = (a.at(t0) - ca) - (b.at(t0) - cb);
+    // Rot(θ*)K against C: θ* = arg(−C) − arg(K), the first such turn in the direction of ω.
+    if c.length_squared() == 0.0 || k.length_squared() == 0.0 {
+        // A constant distance (one loop flown in step, or one centre and one phase).
+        return Some(approach_at(a, b, t0));
+    }
+    let mut candidates = [t0, t1, f64::NAN];
+    {
+        let turn = (-c).to_angle() - k.to_angle();
+        let theta = if wa > 0.0 {
+            turn.rem_euclid(std::f64::consts::TAU)
+        } else {
+            -(-turn).rem_euclid(std::f64::consts::TAU)
+        };
+        let t = t0 + theta / wa;
+        if t > t0 && t < t1 {
+            candidates[2] = t;
+        }
+    }
+    candidates
+        .into_iter()
+        .filter(|t| !t.is_nan())
+        .map(|t| approach_at(a, b, t))
+        .reduce(|x, y| {
+            if y.distance < x.distance || (y.distance == x.distance && y.time < x.time) {
+                y
+            } else {
+                x
+            }
+        })
+}
+
 #[derive(Clone, Copy)]
 struct Interval {
     a: f64,
@@ -323,6 +380,9 @@ pub fn closest(a: &Piece, b: &Piece, tol: f64) -> Option<Approach> {
     }
     if !t1.is_finite() {
         return None;
+    }
+    if let Some(out) = closest_co_rotating(a, b, t0, t1) {
+        return Some(out);
     }
     let bb = Bb {
         a,

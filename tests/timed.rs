@@ -185,7 +185,7 @@ fn closest_to_is_the_first_closest_pair_of_pieces() {
     use veer::dubins::Dubins;
     use veer::timed::pieces;
     let mut s = 11;
-    let mut pose = |s: &mut u64| Pose::from_xy(400.0 * rng(s), 400.0 * rng(s), TAU * rng(s));
+    let pose = |s: &mut u64| Pose::from_xy(400.0 * rng(s), 400.0 * rng(s), TAU * rng(s));
     for _ in 0..300 {
         let path = Dubins::new(pose(&mut s), pose(&mut s), 20.0 + 40.0 * rng(&mut s))
             .unwrap()
@@ -208,5 +208,69 @@ fn closest_to_is_the_first_closest_pair_of_pieces() {
             }
         }
         assert_eq!(closest_to(&flight, &path, speed, 1e-6), first);
+    }
+}
+
+/// Two arcs turning at the same rate (two UAVs with the same speed and turn radius, or radii in
+/// the ratio of their speeds): the closed form's approach is the least distance of a dense
+/// brute force, the earliest where it is constant (two UAVs looping in step).
+#[test]
+fn co_rotating_arcs_agree_with_a_dense_brute_force() {
+    use veer::timed::Motion;
+    let mut seed = 29;
+    for case in 0..200 {
+        let omega = (0.05 + 0.5 * rng(&mut seed)) * if case % 2 == 0 { 1.0 } else { -1.0 };
+        let piece = |seed: &mut u64, t0: f64| Piece {
+            motion: Motion::Circular {
+                center: DVec2::new(200.0 * rng(seed), 200.0 * rng(seed)),
+                radius: 20.0 + 80.0 * rng(seed),
+                angle0: TAU * rng(seed),
+                omega,
+            },
+            t0,
+            t1: t0 + 5.0 + 60.0 * rng(seed),
+        };
+        let a1 = piece(&mut seed, 0.0);
+        let t0 = 10.0 * rng(&mut seed);
+        let mut a2 = piece(&mut seed, t0);
+        if case % 5 == 0 {
+            // The same loop, half a turn apart: a constant distance.
+            a2.motion = match (a1.motion, a2.motion) {
+                (
+                    Motion::Circular {
+                        center,
+                        radius,
+                        angle0,
+                        ..
+                    },
+                    _,
+                ) => Motion::Circular {
+                    center,
+                    radius,
+                    angle0: angle0 + std::f64::consts::PI + omega * a2.t0,
+                    omega,
+                },
+                (m, _) => m,
+            };
+        }
+        let Some(a) = closest(&a1, &a2, 1e-6) else {
+            continue;
+        };
+        let (b, _) = brute(&a1, &a2);
+        assert!(a.distance <= b + 1e-9, "case {case}: {a:?} vs brute {b}");
+        // Below the samples only by what falls between them.
+        assert!(a.distance >= b - 1e-4, "case {case}: {a:?} vs brute {b}");
+        assert_eq!(a.lower, a.distance, "case {case}: exact");
+        assert!(
+            a.time >= a1.t0.max(a2.t0) && a.time <= a1.t1.min(a2.t1),
+            "case {case}"
+        );
+        if case % 5 == 0 {
+            assert_eq!(
+                a.time,
+                a1.t0.max(a2.t0),
+                "case {case}: constant, the earliest"
+            );
+        }
     }
 }
