@@ -36,8 +36,14 @@ export function createPlanner() {
     worker.onerror = (event) => {
       event.preventDefault();
       const why = event.message || 'it failed to load';
-      if (!ready) toMain(`the planning worker could not start (${why})`);
-      else restart(null);
+      if (!ready) {
+        toMain(`the planning worker could not start (${why})`);
+        return;
+      }
+      // It crashed: the plan it was answering fails (sent again, it might crash it again).
+      const c = sent.get(planSent);
+      restart(c);
+      c?.reject(Object.assign(new Error(`the planning worker stopped (${why})`), { trap: true }));
     };
   }
 
@@ -72,8 +78,8 @@ export function createPlanner() {
     pump();
   }
 
-  /** The worker failed: `failed` (the call it was answering, if known) fails, and a fresh worker
-   * takes the others. */
+  /** The worker failed: a fresh worker takes the calls not answered but `failed` (the caller
+   * fails that one). */
   function restart(failed) {
     worker?.terminate();
     const calls = unanswered();

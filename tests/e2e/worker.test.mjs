@@ -173,30 +173,42 @@ self.onmessage = ({ data }) => {
   }
 };`;
 
-test('a trap in the worker is shown with the scene kept, and a fresh worker plans the next change', async () => {
-  let loads = 0;
-  const route = (r) => {
-    loads += 1;
-    if (loads === 1) r.fulfill({ contentType: 'text/javascript', body: TRAPPING_WORKER });
-    else r.continue();
-  };
-  const { page, context, errors } = await start({ routes: [['**/plan-worker*.js', route]] });
-  // The first scene (a detour) was sent to the trapping worker.
-  await page.waitForFunction(() => /The planner stopped on this scene/.test(document.getElementById('timeline-status').textContent));
-  assert.match(await page.locator('#timeline-status').textContent(), /unreachable.*the scene is kept and the planner restarted/);
-  // The scene is kept: the one a page whose worker did not trap starts with, still drawn.
-  const fresh = await start();
-  assert.deepEqual(await scene(page), await scene(fresh.page));
-  assert.notEqual((await nextFrame(page)).chosen[0], null, 'the first answer is drawn');
-  await fresh.context.close();
-  assert.equal(await page.evaluate(() => window.veerPlanned.onMainThread()), null, 'still planning in a worker');
-  // The example scenes the trapping worker left unanswered came from the fresh one.
-  await page.locator('#preset option[value="crossing"]').waitFor({ state: 'attached' });
-  // A fresh worker (the real one) plans the next scene.
-  await preset(page, 'crossing');
-  assert.equal(loads, 2, 'the worker was started afresh');
-  assert.equal(await page.locator('#timeline-status').textContent(), '');
-  assert.notEqual((await nextFrame(page)).chosen[0], 'direct');
-  assert.deepEqual(errors, []);
-  await context.close();
-});
+// A worker that crashes (an uncaught error, outside any call's answer) on every plan.
+const CRASHING_WORKER = `
+self.postMessage({ ready: true });
+self.onmessage = ({ data }) => {
+  if (data.call === 'plan') throw new Error('the test worker crashed');
+};`;
+
+for (const [what, body, said] of [
+  ['a trap in the worker', TRAPPING_WORKER, /unreachable.*the scene is kept and the planner restarted/],
+  ['a worker that crashes', CRASHING_WORKER, /the planning worker stopped .*the test worker crashed.*the scene is kept and the planner restarted/],
+]) {
+  test(`${what} is shown with the scene kept, and a fresh worker plans the next change`, async () => {
+    let loads = 0;
+    const route = (r) => {
+      loads += 1;
+      if (loads === 1) r.fulfill({ contentType: 'text/javascript', body });
+      else r.continue();
+    };
+    const { page, context, errors } = await start({ routes: [['**/plan-worker*.js', route]] });
+    // The first scene (a detour) was sent to the trapping worker.
+    await page.waitForFunction(() => /The planner stopped on this scene/.test(document.getElementById('timeline-status').textContent));
+    assert.match(await page.locator('#timeline-status').textContent(), said);
+    // The scene is kept: the one a page whose worker did not trap starts with, still drawn.
+    const fresh = await start();
+    assert.deepEqual(await scene(page), await scene(fresh.page));
+    assert.notEqual((await nextFrame(page)).chosen[0], null, 'the first answer is drawn');
+    await fresh.context.close();
+    assert.equal(await page.evaluate(() => window.veerPlanned.onMainThread()), null, 'still planning in a worker');
+    // The example scenes the trapping worker left unanswered came from the fresh one.
+    await page.locator('#preset option[value="crossing"]').waitFor({ state: 'attached' });
+    // A fresh worker (the real one) plans the next scene.
+    await preset(page, 'crossing');
+    assert.equal(loads, 2, 'the worker was started afresh');
+    assert.equal(await page.locator('#timeline-status').textContent(), '');
+    assert.notEqual((await nextFrame(page)).chosen[0], 'direct');
+    assert.deepEqual(errors, []);
+    await context.close();
+  });
+}
