@@ -281,27 +281,22 @@ fn closest_co_rotating(a: &Piece, b: &Piece, t0: f64, t1: f64) -> Option<Approac
     }
     let c = ca - cb;
     let k = (a.at(t0) - ca) - (b.at(t0) - cb);
-    // Rot(θ*)K against C: θ* = arg(−C) − arg(K), the first such turn in the direction of ω.
     if c.length_squared() == 0.0 || k.length_squared() == 0.0 {
         // A constant distance (one loop flown in step, or one centre and one phase).
         return Some(approach_at(a, b, t0));
     }
-    let mut candidates = [t0, t1, f64::NAN];
-    {
-        let turn = (-c).to_angle() - k.to_angle();
-        let theta = if wa > 0.0 {
-            turn.rem_euclid(std::f64::consts::TAU)
-        } else {
-            -(-turn).rem_euclid(std::f64::consts::TAU)
-        };
-        let t = t0 + theta / wa;
-        if t > t0 && t < t1 {
-            candidates[2] = t;
-        }
-    }
-    candidates
+    // Rot(θ*)K against C: θ* = arg(−C) − arg(K), the first such turn in the direction of ω.
+    let turn = (-c).to_angle() - k.to_angle();
+    let theta = if wa > 0.0 {
+        turn.rem_euclid(std::f64::consts::TAU)
+    } else {
+        -(-turn).rem_euclid(std::f64::consts::TAU)
+    };
+    let t = t0 + theta / wa;
+    let inside = (t > t0 && t < t1).then_some(t);
+    [Some(t0), Some(t1), inside]
         .into_iter()
-        .filter(|t| !t.is_nan())
+        .flatten()
         .map(|t| approach_at(a, b, t))
         .reduce(|x, y| {
             if y.distance < x.distance || (y.distance == x.distance && y.time < x.time) {

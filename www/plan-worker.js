@@ -13,13 +13,9 @@
 //                           page then starts a fresh worker).
 
 import { CALLS } from './calls.js';
+import { extras } from './extras.js';
 
-const FILES = { js: './pkg/extras/veer.js', wasm: './pkg/extras/veer_bg.wasm' };
-
-const started = import(FILES.js).then(async (m) => {
-  await m.default({ module_or_path: new URL(FILES.wasm, import.meta.url) });
-  return m;
-});
+const started = extras();
 
 started.then(
   () => self.postMessage({ ready: true }),

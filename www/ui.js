@@ -233,6 +233,8 @@ export function attach(app) {
     plottedKey = key;
     if (plot.width !== Math.round(w * ratio)) plot.width = Math.round(w * ratio);
     if (plot.height !== Math.round(h * ratio)) plot.height = Math.round(h * ratio);
+    // Drawn on the CPU (a small plot): in headless Chromium drawing in software, the GPU canvas's
+    // round trips made a 40-step drag over the gap preset 21 long tasks instead of 1.
     const g = plot.getContext('2d', { willReadFrequently: true });
     g.setTransform(ratio, 0, 0, ratio, 0, 0);
     g.clearRect(0, 0, w, h);

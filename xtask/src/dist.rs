@@ -24,10 +24,7 @@ const ASSETS: &[(&str, &[&str])] = &[
         &["pkg/extras/veer.js", "pkg/extras/veer_bg.wasm"],
     ),
     ("calls.js", &[]),
-    (
-        "plan-worker.js",
-        &["calls.js", "pkg/extras/veer.js", "pkg/extras/veer_bg.wasm"],
-    ),
+    ("plan-worker.js", &["calls.js", "extras.js"]),
     (
         "planner.js",
         &["calls.js", "dom.js", "extras.js", "plan-worker.js"],
