@@ -441,6 +441,8 @@ impl Planner {
         let n = obstacles.len();
         // Widened ghosts: the circle, and the ghost it widens.
         let mut wider: Vec<(Circle, usize)> = Vec::new();
+        // The circles only grow from round to round: each reuses the legs of those before.
+        self.leg_memo.borrow_mut().clear();
         for round in 0..SHORTEST_ROUNDS {
             let mut circles: Vec<Circle> = obstacles.circles().to_vec();
             circles.extend(ghosts.iter().map(|g| g.circle));
@@ -455,6 +457,7 @@ impl Planner {
                 goal,
                 rho,
                 tol,
+                memo: Some(&self.leg_memo),
             };
             let mut first = conflicts.to_vec();
             first.extend((0..wider.len()).map(|k| n + ghosts.len() + k));

@@ -642,6 +642,8 @@ pub struct Planner {
     hits: Vec<Hit>,
     /// Static obstacles plus ghosts, for a timed plan.
     ghosted: Obstacles,
+    /// The legs of a timed plan's searches with touching and free turns.
+    leg_memo: std::cell::RefCell<shortest::LegMemo>,
 }
 
 /// A candidate before it is kept: path and the obstacles it goes round.
@@ -756,6 +758,7 @@ impl Planner {
                 goal,
                 rho,
                 tol,
+                memo: None,
             };
             let more = shortest_raws(&ctx, &out.conflicts, pivot, t_ref, &best);
             keep_best(&mut best, more, obstacles, tol, pivot, t_ref);

@@ -34,12 +34,14 @@
 //! the length. Searched: which obstacles are touched, in which order, and at which angles (a
 //! local optimum from the best sampled route).
 
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
+use std::cell::RefCell;
+use std::collections::{BinaryHeap, HashMap};
 use std::f64::consts::{FRAC_PI_2, TAU};
+use std::hash::{BuildHasherDefault, Hash, Hasher};
 
 use glam::DVec2;
 
+use super::graph::KeyHasher;
 use super::{collide, Obstacles};
 use crate::dubins::{Dubins, DubinsPath, Word};
 use crate::geom::{Circle, Pose, Turn, TurnCircle};
@@ -99,6 +101,41 @@ pub struct Ctx<'a> {
     pub rho: f64,
     /// Safety tolerance (metres).
     pub tol: f64,
+    /// Legs computed by an earlier search of the same plan round a subset of these circles.
+    pub memo: Option<&'a RefCell<LegMemo>>,
+}
+
+/// The legs ([`Ctx::leg`]) of the searches of one plan whose circles only grow from search to
+/// search (planning in time: the ghosts widened where movers blocked a route). A leg with no
+/// safe word then has none later; one whose word is still safe keeps it, as the words shorter
+/// than it were unsafe before and so are now. Keyed by the two poses' bits.
+#[derive(Debug, Default)]
+pub struct LegMemo {
+    legs: HashMap<LegKey, Option<Leg>, BuildHasherDefault<KeyHasher>>,
+}
+
+/// A leg: its Dubins path and that path's segments.
+type Leg = (DubinsPath, [Segment; 3]);
+
+/// A leg's two poses, bit for bit, hashed as one word (SipHash over 48 bytes was a tenth of
+/// the memo's gain).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct LegKey([u64; 6]);
+
+impl Hash for LegKey {
+    fn hash<H: Hasher>(&self, state: &mut H) {
+        let z = self.0.iter().fold(0u64, |z, &x| {
+            (z ^ x).wrapping_mul(0x9E37_79B9_7F4A_7C15).rotate_left(29)
+        });
+        state.write_u64(z);
+    }
+}
+
+impl LegMemo {
+    /// Forgets every leg (before the first search of a plan).
+    pub fn clear(&mut self) {
+        self.legs.clear();
+    }
 }
 
 /// A route's best path on each side of the pivot (left: clockwise round it), as contacts.
@@ -134,33 +171,38 @@ struct Label {
 }
 
 /// A queue entry: label `label` (`node` = NONE), or the leg from label `label` to `node`, not
-/// yet computed (`f` then uses the straight distance).
-#[derive(Clone, Copy, Debug)]
-struct Item {
-    f: f64,
-    label: u32,
-    node: u32,
-    /// For a leg not yet computed: whether `f` already uses the shortest Dubins length (its
-    /// lower bound ignoring obstacles) rather than the straight distance.
-    dubins: bool,
-}
+/// yet computed (`f` then its straight distance, or with `dubins` its shortest Dubins length
+/// ignoring obstacles), as one ordered key (the queue is the search's hot data): the least `f`
+/// first, then the latest label, then the least node. `f` ≥ 0 is never NaN, so its bits order
+/// as the numbers do; a (label, node) pair is queued once, so the flag never decides.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+struct Item(u128);
 
-impl PartialEq for Item {
-    fn eq(&self, o: &Self) -> bool {
-        self.cmp(o) == Ordering::Equal
+impl Item {
+    fn new(f: f64, label: u32, node: u32, dubins: bool) -> Self {
+        debug_assert!(f >= 0.0 && f.is_sign_positive());
+        // NONE (a label) orders after every node, as u32::MAX did.
+        let node = node & !(1 << 31);
+        let low = (!node & !(1 << 31)) << 1 | u32::from(dubins);
+        Item(u128::from(!f.to_bits()) << 64 | u128::from(label) << 32 | u128::from(low))
     }
-}
-impl Eq for Item {}
-impl PartialOrd for Item {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
+    fn f(self) -> f64 {
+        f64::from_bits(!((self.0 >> 64) as u64))
     }
-}
-impl Ord for Item {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.f.total_cmp(&self.f)
-            .then(self.label.cmp(&o.label))
-            .then(o.node.cmp(&self.node))
+    fn label(self) -> u32 {
+        (self.0 >> 32) as u32
+    }
+    /// The leg's node, or NONE for a label.
+    fn node(self) -> u32 {
+        let node = !((self.0 as u32) >> 1) & !(1 << 31);
+        if node == NONE >> 1 {
+            NONE
+        } else {
+            node
+        }
+    }
+    fn dubins(self) -> bool {
+        self.0 & 1 == 1
     }
 }
 
@@ -215,8 +257,35 @@ impl Ctx<'_> {
         self.leg_with_segments(a, b).map(|(p, _)| p)
     }
 
-    /// [`Ctx::leg_path`] with its segments (made once, to test its safety).
-    fn leg_with_segments(&self, a: Pose, b: Pose) -> Option<(DubinsPath, [Segment; 3])> {
+    /// [`Ctx::leg_path`] with its segments (made once, to test its safety), from the memo
+    /// where an earlier search has it.
+    fn leg_with_segments(&self, a: Pose, b: Pose) -> Option<Leg> {
+        let Some(memo) = self.memo else {
+            return self.new_leg(a, b);
+        };
+        let key = LegKey(
+            [
+                a.position.x,
+                a.position.y,
+                a.heading,
+                b.position.x,
+                b.position.y,
+                b.heading,
+            ]
+            .map(f64::to_bits),
+        );
+        match memo.borrow().legs.get(&key) {
+            Some(None) => return None,
+            Some(Some(leg)) if self.safe(&leg.1) => return Some(*leg),
+            _ => {}
+        }
+        let leg = self.new_leg(a, b);
+        memo.borrow_mut().legs.insert(key, leg);
+        leg
+    }
+
+    /// [`Ctx::leg_with_segments`] computed.
+    fn new_leg(&self, a: Pose, b: Pose) -> Option<Leg> {
         let dubins = Dubins::new(a, b, self.rho).ok()?;
         // Usually the shortest word is safe: found without computing the others.
         let shortest = dubins.shortest();
@@ -511,6 +580,11 @@ impl Ctx<'_> {
         }
         let goal = self.goal.position;
         let h = |p: DVec2| (goal - p).length();
+        // Per node, side by side for the expansion loop: position, distance to the goal, and
+        // its settled winding classes as bits (classes −2..=1 as bits 0..=3).
+        let positions: Vec<DVec2> = nodes.iter().map(|n| n.pose.position).collect();
+        let to_goal: Vec<f64> = positions.iter().map(|&p| h(p)).collect();
+        let mut settled = vec![0u8; nodes.len()];
         let mut labels: Vec<Label> = vec![Label {
             node: 0,
             parent: NONE,
@@ -518,71 +592,57 @@ impl Ctx<'_> {
             delta: 0.0,
         }];
         let mut heap = BinaryHeap::new();
-        heap.push(Item {
-            f: h(self.start.position),
-            label: 0,
-            node: NONE,
-            dubins: false,
-        });
-        // Settled (node, winding class) pairs; classes −2..=1.
-        let mut settled = vec![false; 4 * nodes.len()];
+        heap.push(Item::new(h(self.start.position), 0, NONE, false));
         let mut found: [Option<u32>; 2] = [None, None];
         let mut legs = 0usize;
         let mut routes = Routes::default();
         while let Some(item) = heap.pop() {
-            if item.f > bound {
+            let (f, label, node) = (item.f(), item.label(), item.node());
+            if f > bound {
                 break;
             }
-            if item.node != NONE && !item.dubins {
+            if node != NONE && !item.dubins() {
                 // A leg known by its straight distance: queue it again by its length ignoring
                 // obstacles (cheap, no safety test), a tighter lower bound.
-                let from = labels[item.label as usize];
-                let to = nodes[item.node as usize];
+                let from = labels[label as usize];
+                let to = nodes[node as usize];
                 let Ok(d) = Dubins::new(nodes[from.node as usize].pose, to.pose, self.rho) else {
                     continue;
                 };
-                let f = from.g + d.lower_bound() + h(to.pose.position);
+                let f = from.g + d.lower_bound() + to_goal[node as usize];
                 if f <= bound {
-                    heap.push(Item {
-                        f,
-                        dubins: true,
-                        ..item
-                    });
+                    heap.push(Item::new(f, label, node, true));
                 }
                 continue;
             }
-            if item.node != NONE {
+            if node != NONE {
                 // A leg not yet computed: compute it, and queue the label it gives.
                 legs += 1;
                 if legs > LEG_LIMIT {
                     routes.limited = true;
                     break;
                 }
-                let from = labels[item.label as usize];
-                let to = nodes[item.node as usize];
+                let from = labels[label as usize];
+                let to = nodes[node as usize];
                 let Some((len, segs)) = self.leg(nodes[from.node as usize].pose, to.pose) else {
                     continue;
                 };
                 labels.push(Label {
-                    node: item.node,
-                    parent: item.label,
+                    node,
+                    parent: label,
                     g: from.g + len,
                     delta: from.delta + winding_of(&segs, pivot),
                 });
-                heap.push(Item {
-                    f: from.g + len + h(to.pose.position),
-                    label: (labels.len() - 1) as u32,
-                    node: NONE,
-                    dubins: false,
-                });
+                let f = from.g + len + to_goal[node as usize];
+                heap.push(Item::new(f, (labels.len() - 1) as u32, NONE, false));
                 continue;
             }
-            let l = labels[item.label as usize];
+            let l = labels[label as usize];
             let here = nodes[l.node as usize];
             if l.node == 1 {
                 let k = usize::from(!(l.delta - t_ref < 0.0));
                 if found[k].is_none() {
-                    found[k] = Some(item.label);
+                    found[k] = Some(label);
                     if found[0].is_some() && found[1].is_some() {
                         break;
                     }
@@ -595,48 +655,46 @@ impl Ctx<'_> {
             if !(-2.0..=1.0).contains(&class) {
                 continue;
             }
-            let key = 4 * l.node as usize + (class + 2.0) as usize;
-            if settled[key] {
+            let bit = 1u8 << (class + 2.0) as u32;
+            if settled[l.node as usize] & bit != 0 {
                 continue;
             }
-            settled[key] = true;
+            settled[l.node as usize] |= bit;
             // Follow the circle to the next sample.
             if here.next != NONE {
                 let k = here.obstacle as usize;
                 let arc = self.follow(k, here.turn, here.u, here.u + step);
                 if self.safe(&[Segment::Arc(arc)]) {
-                    let n = nodes[here.next as usize];
                     labels.push(Label {
                         node: here.next,
-                        parent: item.label,
+                        parent: label,
                         g: l.g + arc.length(),
                         delta: l.delta + winding_of(&[Segment::Arc(arc)], pivot),
                     });
-                    heap.push(Item {
-                        f: l.g + arc.length() + h(n.pose.position),
-                        label: (labels.len() - 1) as u32,
-                        node: NONE,
-                        dubins: false,
-                    });
+                    let f = l.g + arc.length() + to_goal[here.next as usize];
+                    heap.push(Item::new(f, (labels.len() - 1) as u32, NONE, false));
                 }
             }
             // Legs to every other pose (not to the start, not back onto the same circle, not
-            // to one settled in every winding class), unless already past the bound.
-            for (v, n) in nodes.iter().enumerate().skip(1) {
-                if (n.obstacle != NONE && n.obstacle == here.obstacle)
-                    || settled[4 * v..4 * v + 4].iter().all(|&s| s)
+            // to one settled in every winding class), unless already past the bound. Most are:
+            // a squared test rejects those first, without a square root, with a slack far above
+            // the rounding of `f`, so that what it keeps is decided on `f` as computed.
+            let from = here.pose.position;
+            let slack = bound - l.g + 1e-9 * bound.abs();
+            for v in 1..nodes.len() {
+                if (here.obstacle != NONE && nodes[v].obstacle == here.obstacle)
+                    || settled[v] == 0b1111
                 {
                     continue;
                 }
-                let p = n.pose.position;
-                let f = l.g + (p - here.pose.position).length() + h(p);
+                let p = positions[v];
+                let room = slack - to_goal[v];
+                if room < 0.0 || (p - from).length_squared() > room * room {
+                    continue;
+                }
+                let f = l.g + (p - from).length() + to_goal[v];
                 if f <= bound {
-                    heap.push(Item {
-                        f,
-                        label: item.label,
-                        node: v as u32,
-                        dubins: false,
-                    });
+                    heap.push(Item::new(f, label, v as u32, false));
                 }
             }
         }

@@ -11,9 +11,23 @@ use std::f64::consts::{PI, TAU};
 pub const LOOP_EPS: f64 = 1e-10;
 
 /// `x` reduced to [0, 2π).
+///
+/// For |x| < 4π without `fmod` (a call natively, a software loop in wasm) and with
+/// `rem_euclid`'s results, bit for bit: its remainder x mod 2π is x ± 2π there, exact
+/// (Sterbenz), and a negative one gets 2π added.
 #[inline]
 pub fn wrap_2pi(x: f64) -> f64 {
-    let r = x.rem_euclid(TAU);
+    let r = if (0.0..TAU).contains(&x) {
+        x
+    } else if (-TAU < x) & (x < 0.0) {
+        x + TAU
+    } else if (TAU..2.0 * TAU).contains(&x) {
+        x - TAU
+    } else if (-2.0 * TAU < x) & (x < -TAU) {
+        (x + TAU) + TAU
+    } else {
+        x.rem_euclid(TAU)
+    };
     // rem_euclid may round up to exactly 2π for tiny negative x.
     if r >= TAU {
         0.0
@@ -76,6 +90,53 @@ mod tests {
         assert!((turn_2pi(-1e-9) - (TAU - 1e-9)).abs() < 1e-15);
         assert!((turn_2pi(100.0) - 100f64.rem_euclid(TAU)).abs() < 1e-12);
         assert_eq!(turn_2pi(-0.0).to_bits(), 0.0f64.to_bits());
+    }
+
+    /// `wrap_2pi` as it was before its fast paths: `rem_euclid`, 2π folded to 0.
+    fn wrap_2pi_by_rem_euclid(x: f64) -> f64 {
+        let r = x.rem_euclid(TAU);
+        if r >= TAU {
+            0.0
+        } else {
+            r
+        }
+    }
+
+    #[test]
+    fn wrap_2pi_equals_rem_euclid_bit_for_bit() {
+        // Spread over ±10π by the golden ratio's fractional parts (Weyl's sequence).
+        let mut xs: Vec<f64> = (0..200_000)
+            .map(|i| (i as f64 * 0.618_033_988_749_894_9).fract() * 20.0 * PI - 10.0 * PI)
+            .collect();
+        // The edges of each fast path, and a few ulps either side.
+        for k in -3..=3 {
+            let e = k as f64 * TAU;
+            let mut v = e;
+            let mut w = e;
+            for _ in 0..4 {
+                xs.extend([v, w]);
+                v = v.next_up();
+                w = w.next_down();
+            }
+        }
+        xs.extend([
+            0.0,
+            -0.0,
+            -1e-20,
+            1e-300,
+            -1e-300,
+            f64::NAN,
+            f64::INFINITY,
+            1e6,
+            -1e6,
+        ]);
+        for x in xs {
+            let (a, b) = (wrap_2pi(x), wrap_2pi_by_rem_euclid(x));
+            assert!(
+                a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()),
+                "{x:e}: {a:e} vs {b:e}"
+            );
+        }
     }
 
     #[test]
