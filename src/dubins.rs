@@ -115,6 +115,17 @@ pub struct DubinsPath {
 }
 
 impl DubinsPath {
+    /// The path of `word` with parameters `params` from `start` (as [`DubinsPath::word`] and
+    /// [`DubinsPath::params`] give them back): a path kept in that form, made again.
+    pub(crate) fn from_parts(start: Pose, radius: f64, word: Word, params: [f64; 3]) -> Self {
+        DubinsPath {
+            start,
+            radius,
+            word,
+            params,
+        }
+    }
+
     /// The word.
     pub fn word(&self) -> Word {
         self.word

@@ -111,8 +111,19 @@ pub struct Ctx<'a> {
 /// than it were unsafe before and so are now. Keyed by the two poses' bits.
 #[derive(Debug, Default)]
 pub struct LegMemo {
-    legs: HashMap<LegKey, Option<Leg>, BuildHasherDefault<KeyHasher>>,
+    /// Each leg's word and parameters (small: a plan's memo stays in the allocator's pools).
+    legs: HashMap<LegKey, Option<Kept>, BuildHasherDefault<KeyHasher>>,
 }
+
+impl LegMemo {
+    /// Forgets every leg (before the first search of a plan).
+    pub fn clear(&mut self) {
+        self.legs.clear();
+    }
+}
+
+/// A leg as the memo keeps it: its word and parameters.
+type Kept = (Word, [f64; 3]);
 
 /// A leg: its Dubins path and that path's segments.
 type Leg = (DubinsPath, [Segment; 3]);
@@ -128,13 +139,6 @@ impl Hash for LegKey {
             (z ^ x).wrapping_mul(0x9E37_79B9_7F4A_7C15).rotate_left(29)
         });
         state.write_u64(z);
-    }
-}
-
-impl LegMemo {
-    /// Forgets every leg (before the first search of a plan).
-    pub fn clear(&mut self) {
-        self.legs.clear();
     }
 }
 
@@ -274,13 +278,21 @@ impl Ctx<'_> {
             ]
             .map(f64::to_bits),
         );
-        match memo.borrow().legs.get(&key) {
+        let known = memo.borrow().legs.get(&key).copied();
+        match known {
             Some(None) => return None,
-            Some(Some(leg)) if self.safe(&leg.1) => return Some(*leg),
-            _ => {}
+            Some(Some((word, params))) => {
+                let path = DubinsPath::from_parts(a, self.rho, word, params);
+                let segments = path.segments();
+                if self.safe(&segments) {
+                    return Some((path, segments));
+                }
+            }
+            None => {}
         }
         let leg = self.new_leg(a, b);
-        memo.borrow_mut().legs.insert(key, leg);
+        let kept = leg.map(|(p, _)| (p.word(), p.params()));
+        memo.borrow_mut().legs.insert(key, kept);
         leg
     }
 
