@@ -10,6 +10,10 @@ use std::f64::consts::{PI, TAU};
 /// point by at most 1e-10·ρ.
 pub const LOOP_EPS: f64 = 1e-10;
 
+/// Whether [`wrap_2pi`] reduces small angles without `fmod`: everywhere but in the app's own
+/// wasm, whose bytes go to the first frame (the 32 bytes this takes; see ARCHITECTURE.md).
+const WRAP_FAST: bool = cfg!(any(not(target_arch = "wasm32"), feature = "extras"));
+
 /// `x` reduced to [0, 2π).
 ///
 /// For |x| < 4π without `fmod` (a call natively, a software loop in wasm) and with
@@ -17,7 +21,9 @@ pub const LOOP_EPS: f64 = 1e-10;
 /// (Sterbenz), and a negative one gets 2π added.
 #[inline]
 pub fn wrap_2pi(x: f64) -> f64 {
-    let r = if (0.0..TAU).contains(&x) {
+    let r = if !WRAP_FAST {
+        x.rem_euclid(TAU)
+    } else if (0.0..TAU).contains(&x) {
         x
     } else if (-TAU < x) & (x < 0.0) {
         x + TAU
