@@ -253,17 +253,23 @@ impl Ctx<'_> {
     /// The shortest safe Dubins path from `a` to `b` (every word tried, shortest first): its
     /// length and segments.
     fn leg(&self, a: Pose, b: Pose) -> Option<(f64, [Segment; 3])> {
-        self.leg_with_segments(a, b).map(|(p, s)| (p.length(), s))
+        self.new_leg(a, b).map(|(p, s)| (p.length(), s))
     }
 
     /// [`Ctx::leg`] as a Dubins path.
     fn leg_path(&self, a: Pose, b: Pose) -> Option<DubinsPath> {
-        self.leg_with_segments(a, b).map(|(p, _)| p)
+        self.new_leg(a, b).map(|(p, _)| p)
     }
 
-    /// [`Ctx::leg_path`] with its segments (made once, to test its safety), from the memo
-    /// where an earlier search has it.
-    fn leg_with_segments(&self, a: Pose, b: Pose) -> Option<Leg> {
+    /// [`Ctx::leg`] between two sampled poses of the search, from the memo where an earlier
+    /// search has it (only the search's: refinement's poses are new each time, and keeping
+    /// them cost more than the memo saved).
+    fn searched_leg(&self, a: Pose, b: Pose) -> Option<(f64, [Segment; 3])> {
+        self.memo_leg(a, b).map(|(p, s)| (p.length(), s))
+    }
+
+    /// [`Ctx::searched_leg`] as a Dubins path and its segments.
+    fn memo_leg(&self, a: Pose, b: Pose) -> Option<Leg> {
         let Some(memo) = self.memo else {
             return self.new_leg(a, b);
         };
@@ -296,7 +302,7 @@ impl Ctx<'_> {
         leg
     }
 
-    /// [`Ctx::leg_with_segments`] computed.
+    /// [`Ctx::leg_path`] with its segments (made once, to test its safety), computed.
     fn new_leg(&self, a: Pose, b: Pose) -> Option<Leg> {
         let dubins = Dubins::new(a, b, self.rho).ok()?;
         // Usually the shortest word is safe: found without computing the others.
@@ -636,7 +642,8 @@ impl Ctx<'_> {
                 }
                 let from = labels[label as usize];
                 let to = nodes[node as usize];
-                let Some((len, segs)) = self.leg(nodes[from.node as usize].pose, to.pose) else {
+                let Some((len, segs)) = self.searched_leg(nodes[from.node as usize].pose, to.pose)
+                else {
                     continue;
                 };
                 labels.push(Label {
