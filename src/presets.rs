@@ -241,6 +241,7 @@ pub fn busy_sky(seed: u64, count: usize) -> Scenario {
         vehicles: vec![vehicle(start, goal)],
         obstacles,
         min_separation: None,
+        arrival: None,
     }
 }
 
@@ -306,6 +307,7 @@ pub fn busy_traffic(seed: u64, movers: usize, uavs: usize) -> Scenario {
         vehicles,
         obstacles,
         min_separation: Some(separation),
+        arrival: None,
     }
 }
 
@@ -342,6 +344,7 @@ fn vehicle(start: PoseSpec, goal: PoseSpec) -> Vehicle {
         goal: pose(goal),
         turn_radius: TURN_RADIUS,
         speed: Some(SPEED),
+        speed_range: None,
     }
 }
 
@@ -376,6 +379,7 @@ fn scene(start: PoseSpec, goal: PoseSpec, obstacles: &[(f64, f64, f64, f64)]) ->
             })
             .collect(),
         min_separation: None,
+        arrival: None,
     }
 }
 

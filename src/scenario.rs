@@ -21,6 +21,9 @@ pub const MAX_TURN_RADIUS: f64 = 1e6;
 pub const MAX_RADIUS: f64 = 1e7;
 /// The largest speed, or velocity component, (m/s).
 pub const MAX_SPEED: f64 = 1e4;
+/// The latest arrival time (s) a scenario may ask for: about 11.6 days, so that a UAV at
+/// [`MAX_SPEED`] flies at most 10¹⁰ m and every length stays far from overflow.
+pub const MAX_ARRIVAL_TIME: f64 = 1e6;
 
 /// A planning problem: vehicles to route and obstacles to avoid.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -34,6 +37,32 @@ pub struct Scenario {
     /// optional, [`Scenario::separation`] gives the default.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub min_separation: Option<f64>,
+    /// Simultaneous arrival of the timed vehicles (Tsourdos, White & Shanmugavel 2011, ch. 5);
+    /// optional, absent: each vehicle on its own clock.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub arrival: Option<Arrival>,
+}
+
+/// A request that the vehicles arrive at the same time.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Arrival {
+    /// Whether they must arrive together (`false`: planned as without `arrival`).
+    pub together: bool,
+    /// The arrival time T (s), > 0, ≤ [`MAX_ARRIVAL_TIME`]; optional, absent: the earliest
+    /// at which every vehicle can arrive.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub time: Option<f64>,
+}
+
+/// The speeds (m/s) a vehicle may fly at: min ≤ its cruise `speed` ≤ max.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpeedRange {
+    /// The least speed, > 0.
+    pub min: f64,
+    /// The greatest speed, ≤ [`MAX_SPEED`].
+    pub max: f64,
 }
 
 /// A UAV: where it starts, where it must arrive, how tightly it can turn.
@@ -51,6 +80,19 @@ pub struct Vehicle {
     /// Airspeed (m/s), > 0; optional.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speed: Option<f64>,
+    /// The speeds it may fly at to arrive with the others (`arrival`); optional, needs
+    /// `speed`; absent: just `speed`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub speed_range: Option<SpeedRange>,
+}
+
+impl Vehicle {
+    /// The least and greatest speed (m/s): `speed_range`, else `speed` alone; `None` without a
+    /// speed.
+    pub fn speeds(&self) -> Option<(f64, f64)> {
+        let speed = self.speed?;
+        Some(self.speed_range.map_or((speed, speed), |r| (r.min, r.max)))
+    }
 }
 
 /// A pose as written in a scenario: metres, heading in degrees counter-clockwise from +x.
@@ -159,6 +201,11 @@ impl Scenario {
         })
     }
 
+    /// Whether the vehicles must arrive together (`arrival.together`).
+    pub fn together(&self) -> bool {
+        self.arrival.is_some_and(|a| a.together)
+    }
+
     /// The id of obstacle `i`, or `#i` when there is none (for messages naming obstacles).
     pub fn obstacle_name(&self, i: usize) -> String {
         self.obstacles
@@ -168,8 +215,9 @@ impl Scenario {
 
     /// Checks that every number is finite and in its supported range (see docs/formats.md:
     /// |x|, |y| ≤ [`MAX_COORDINATE`], [`MIN_TURN_RADIUS`] ≤ ρ ≤ [`MAX_TURN_RADIUS`], radii,
-    /// margins and separation ≤ [`MAX_RADIUS`], speeds ≤ [`MAX_SPEED`]) and that ids are
-    /// unique and non-empty.
+    /// margins and separation ≤ [`MAX_RADIUS`], speeds ≤ [`MAX_SPEED`], speed ranges holding
+    /// the speed, arrival times ≤ [`MAX_ARRIVAL_TIME`]) and that ids are unique and non-empty;
+    /// arriving together needs every vehicle's speed.
     pub fn validate(&self) -> Result<(), ScenarioError> {
         if let Some(sep) = self.min_separation {
             finite(sep, "min_separation")?;
@@ -204,6 +252,39 @@ impl Scenario {
             if let Some(speed) = v.speed {
                 positive(speed, &at("speed"))?;
                 at_most(speed, MAX_SPEED, &at("speed"))?;
+            }
+            if let Some(range) = v.speed_range {
+                let Some(speed) = v.speed else {
+                    return Err(invalid(&at("speed_range"), "needs a speed".into()));
+                };
+                positive(range.min, &at("speed_range.min"))?;
+                positive(range.max, &at("speed_range.max"))?;
+                at_most(range.max, MAX_SPEED, &at("speed_range.max"))?;
+                if range.min > speed {
+                    return Err(invalid(
+                        &at("speed_range.min"),
+                        format!("must be at most speed ({speed}), got {}", range.min),
+                    ));
+                }
+                if range.max < speed {
+                    return Err(invalid(
+                        &at("speed_range.max"),
+                        format!("must be at least speed ({speed}), got {}", range.max),
+                    ));
+                }
+            }
+            if self.together() && v.speed.is_none() {
+                return Err(invalid(
+                    &at("speed"),
+                    "arrive together needs a speed".into(),
+                ));
+            }
+        }
+        if let Some(time) = self.arrival.and_then(|a| a.time) {
+            positive(time, "arrival.time")?;
+            at_most(time, MAX_ARRIVAL_TIME, "arrival.time")?;
+            if !self.together() {
+                return Err(invalid("arrival.time", "needs \"together\": true".into()));
             }
         }
         let mut ids = HashSet::new();

@@ -43,6 +43,7 @@ fn awkward() -> Scenario {
                 goal: pose(9999999.999999998, -1e7, 359.99999999999994),
                 turn_radius: 0.0010000000000000002,
                 speed: None,
+                speed_range: None,
             },
             Vehicle {
                 id: "uav2".into(),
@@ -50,6 +51,7 @@ fn awkward() -> Scenario {
                 goal: pose(1234567.8912345679, 2.2250738585072014e-308, 1e23),
                 turn_radius: 50.0,
                 speed: Some(20.000000000000004),
+                speed_range: None,
             },
         ],
         obstacles: vec![
@@ -71,6 +73,7 @@ fn awkward() -> Scenario {
             },
         ],
         min_separation: None,
+        arrival: None,
     }
 }
 
@@ -125,6 +128,7 @@ fn optional_fields_absent_stay_absent_and_present_stay_present() {
         vehicles: vec![],
         obstacles: vec![],
         min_separation: None,
+        arrival: None,
     };
     assert_eq!(decode(&encode(&empty)).unwrap(), empty);
 }
@@ -499,6 +503,7 @@ fn scenario() -> impl Strategy<Value = Scenario> {
                     goal,
                     turn_radius,
                     speed,
+                    speed_range: None,
                 })
                 .collect(),
             obstacles: os
@@ -514,6 +519,7 @@ fn scenario() -> impl Strategy<Value = Scenario> {
                 })
                 .collect(),
             min_separation: None,
+            arrival: None,
         })
 }
 
