@@ -321,6 +321,60 @@ pub fn plan_fleet_with(
     fleet
 }
 
+/// The airspace of `obstacles` as the planner takes it: every safety circle (for untimed
+/// vehicles), the static ones alone with their input indices, and the moving ones as traffic.
+pub(crate) struct Airspace {
+    /// Every obstacle's safety circle at time 0.
+    pub all: Obstacles,
+    /// The static obstacles: static obstacle k is input obstacle `static_index[k]`.
+    pub fixed: Obstacles,
+    /// The input index of each static obstacle.
+    pub static_index: Vec<usize>,
+    /// The moving obstacles.
+    pub movers: Traffic,
+    /// Who each mover of `movers` is.
+    pub movers_who: Vec<Who>,
+}
+
+impl Airspace {
+    /// Splits `obstacles` into static circles and moving traffic; `Err` for obstacles the
+    /// planner cannot take, naming the obstacle by its input index.
+    pub(crate) fn new(obstacles: &[FleetObstacle]) -> Result<Self, AvoidError> {
+        let all: Vec<Circle> = obstacles.iter().map(|o| o.circle).collect();
+        let all_set = Obstacles::new(&all)?;
+        // Validation of `all` covers the static subset: its errors cannot occur.
+        let static_index: Vec<usize> = (0..obstacles.len())
+            .filter(|&j| obstacles[j].velocity == DVec2::ZERO)
+            .collect();
+        let fixed_set = if static_index.len() == obstacles.len() {
+            all_set.clone()
+        } else {
+            let fixed: Vec<Circle> = static_index.iter().map(|&j| all[j]).collect();
+            Obstacles::new(&fixed)?
+        };
+        let mut base = Traffic::new();
+        let mut base_who = Vec::new();
+        for (j, o) in obstacles.iter().enumerate() {
+            if o.velocity != DVec2::ZERO {
+                base.add_obstacle(
+                    Who::Obstacle(j),
+                    o.circle.center,
+                    o.velocity,
+                    o.circle.radius,
+                );
+                base_who.push(Who::Obstacle(j));
+            }
+        }
+        Ok(Airspace {
+            all: all_set,
+            fixed: fixed_set,
+            static_index,
+            movers: base,
+            movers_who: base_who,
+        })
+    }
+}
+
 /// [`plan_fleet`] with the plans of the first `known.len()` vehicles given.
 fn plan_after(
     known: &[FleetEntry],
@@ -328,31 +382,13 @@ fn plan_after(
     vehicles: &[FleetVehicle],
     separation: f64,
 ) -> Result<Fleet, AvoidError> {
-    let all: Vec<Circle> = obstacles.iter().map(|o| o.circle).collect();
-    let all_set = Obstacles::new(&all)?;
-    // Validation of `all` covers the static subset: its errors cannot occur.
-    let static_index: Vec<usize> = (0..obstacles.len())
-        .filter(|&j| obstacles[j].velocity == DVec2::ZERO)
-        .collect();
-    let fixed_set = if static_index.len() == obstacles.len() {
-        all_set.clone()
-    } else {
-        let fixed: Vec<Circle> = static_index.iter().map(|&j| all[j]).collect();
-        Obstacles::new(&fixed)?
-    };
-    let mut base = Traffic::new();
-    let mut base_who = Vec::new();
-    for (j, o) in obstacles.iter().enumerate() {
-        if o.velocity != DVec2::ZERO {
-            base.add_obstacle(
-                Who::Obstacle(j),
-                o.circle.center,
-                o.velocity,
-                o.circle.radius,
-            );
-            base_who.push(Who::Obstacle(j));
-        }
-    }
+    let Airspace {
+        all: all_set,
+        fixed: fixed_set,
+        static_index,
+        movers: base,
+        movers_who: base_who,
+    } = Airspace::new(obstacles)?;
     let mut planner = Planner::new();
     let mut out: Vec<FleetEntry> = Vec::with_capacity(vehicles.len());
     out.extend_from_slice(known);
@@ -399,16 +435,43 @@ fn plan_after(
         });
     }
     // Closest approaches and residual conflicts, now that every path is known.
-    let flights: Vec<Option<Vec<Piece>>> = out
+    let flights: Vec<Option<(&Path, f64)>> = out
         .iter()
         .zip(vehicles)
         .map(|(e, v)| match (e.timed, e.path(), v.speed) {
-            (true, Some(p), Some(s)) => Some(timed::pieces(p, s, 0.0)),
+            (true, Some(p), Some(s)) => Some((p, s)),
             _ => None,
         })
         .collect();
-    for k in 0..out.len() {
-        let (Some(path), Some(flown)) = (out[k].path().cloned(), flights[k].as_deref()) else {
+    let rhos: Vec<f64> = vehicles.iter().map(|v| v.rho).collect();
+    let found = approaches(obstacles, &flights, &rhos, separation);
+    for (e, (list, residual)) in out.iter_mut().zip(found) {
+        e.approaches = list;
+        e.residual = residual;
+    }
+    Ok(Fleet {
+        vehicles: out,
+        static_index,
+    })
+}
+
+/// For every flight (a path flown at a speed from t = 0; `None`: not timed), its closest
+/// approaches ordered by time — to every moving obstacle, every other flight, and every static
+/// obstacle whose safety circle it comes within its turn radius `rhos[k]` of — and the other
+/// flights it comes closer to than `separation` (proven, beyond [`crate::avoid::TOLERANCE`]).
+pub(crate) fn approaches(
+    obstacles: &[FleetObstacle],
+    flights: &[Option<(&Path, f64)>],
+    rhos: &[f64],
+    separation: f64,
+) -> Vec<(Vec<Closest>, Vec<Closest>)> {
+    let pieces: Vec<Option<Vec<Piece>>> = flights
+        .iter()
+        .map(|f| f.map(|(p, s)| timed::pieces(p, s, 0.0)))
+        .collect();
+    let mut out = vec![(Vec::new(), Vec::new()); flights.len()];
+    for k in 0..flights.len() {
+        let (Some((path, _)), Some(flown)) = (flights[k], pieces[k].as_deref()) else {
             continue;
         };
         let mut list = Vec::new();
@@ -419,7 +482,7 @@ fn plan_after(
                     .iter()
                     .map(|s| collide::distance_to_segment(s, o.circle.center))
                     .fold(f64::INFINITY, f64::min);
-                if near - o.circle.radius >= vehicles[k].rho {
+                if near - o.circle.radius >= rhos[k] {
                     continue;
                 }
             }
@@ -433,11 +496,11 @@ fn plan_after(
             }
         }
         let mut residual = Vec::new();
-        for (i, f) in flights.iter().enumerate() {
-            let Some(pieces) = f.as_ref().filter(|_| i != k) else {
+        for (i, f) in pieces.iter().enumerate() {
+            let Some(other) = f.as_ref().filter(|_| i != k) else {
                 continue;
             };
-            if let Some(a) = closest_pieces(flown, pieces, APPROACH_TOL) {
+            if let Some(a) = closest_pieces(flown, other, APPROACH_TOL) {
                 let c = Closest {
                     who: Who::Vehicle(i),
                     approach: a,
@@ -452,11 +515,7 @@ fn plan_after(
             }
         }
         list.sort_by(|a, b| a.approach.time.total_cmp(&b.approach.time));
-        out[k].approaches = list;
-        out[k].residual = residual;
+        out[k] = (list, residual);
     }
-    Ok(Fleet {
-        vehicles: out,
-        static_index,
-    })
+    out
 }
