@@ -8,6 +8,7 @@ pub use glam;
 
 // --- planning core (no web or GPU types) -------------------------------------------------
 // (planning modules are declared here)
+pub mod arrival;
 pub mod avoid;
 pub mod dubins;
 pub mod edit;

@@ -5,6 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::arrival::{ArrivalError, TeamVehicle};
 use crate::avoid::traffic::Who;
 use crate::avoid::{Candidate, Obstacles, Planner, VehicleAvoidance, MAX_OBSTACLES};
 pub use crate::avoid::{Chosen, Rotation, Side};
@@ -28,6 +29,49 @@ pub struct Plan {
     /// The minimum separation between UAVs used (m): the scenario's, or its default.
     #[serde(default)]
     pub min_separation: f64,
+    /// The common arrival time, where the scenario asks the vehicles to arrive together;
+    /// absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub arrival: Option<ArrivalJson>,
+}
+
+/// When the vehicles arrive together, as written.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ArrivalJson {
+    /// The arrival time T of every vehicle (s).
+    pub time: f64,
+    /// The time the scenario asked for, or `null` (then T is the earliest possible).
+    pub requested: Option<f64>,
+    /// The id of the vehicle whose earliest arrival is the latest (it sets T when none was
+    /// asked for); `null` without vehicles.
+    pub latest: Option<String>,
+}
+
+/// How a vehicle's path was stretched to arrive at T, as written.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StretchJson {
+    /// `"speed"` (the path as planned, flown slower), `"radius"` (a Dubins leg at a larger
+    /// turn radius), `"loiter"` (whole loiter turns at the start) or `"waypoint"` (a detour
+    /// round a waypoint beside one of its lines).
+    pub method: String,
+    /// The length of its shortest safe path, before the stretch (m).
+    pub unstretched_length: f64,
+    /// The speed flown (m/s): `path.length` / T.
+    pub speed: f64,
+    /// The turn radius of the grown leg, the loiter turns or the detour (m); `null` for
+    /// `"speed"`.
+    pub radius: Option<f64>,
+    /// The whole loiter turns; `null` unless `"loiter"`.
+    pub turns: Option<usize>,
+    /// The direction of the loiter turns, or the side of the line the waypoint is on, `"L"` or
+    /// `"R"`; `null` for `"speed"` and `"radius"`.
+    pub turn: Option<Turn>,
+    /// Where the detour passes (`[x, y]`); `null` unless `"waypoint"`.
+    pub waypoint: Option<[f64; 2]>,
+    /// The path flown.
+    pub path: PathJson,
 }
 
 /// What kind of object a closest approach or conflict is with.
@@ -110,6 +154,10 @@ pub struct VehiclePlan {
     /// Other vehicles the chosen path comes closer to than `min_separation`.
     #[serde(default)]
     pub residual_conflicts: Vec<ApproachJson>,
+    /// Where the vehicles arrive together: how the chosen path was stretched, and the path
+    /// flown (`arrival_time` and `closest_approaches` are its); absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stretch: Option<StretchJson>,
 }
 
 /// A path as written in a plan.
@@ -349,6 +397,9 @@ pub fn plan(scenario: &Scenario) -> Result<Plan, ScenarioError> {
             ),
         });
     }
+    if scenario.together() {
+        return plan_together(scenario);
+    }
     // Validation has checked everything the planner checks.
     let fleet = fleet::plan_scenario(scenario).map_err(|e| obstacles_error(scenario, &e))?;
     Ok(of_fleet(scenario, &fleet))
@@ -372,7 +423,66 @@ pub fn of_fleet(scenario: &Scenario, fleet: &fleet::Fleet) -> Plan {
     Plan {
         vehicles,
         min_separation: separation,
+        arrival: None,
     }
+}
+
+/// [`plan`] of a scenario whose vehicles arrive together ([`crate::arrival`]): the plan of
+/// their unstretched paths, each with its stretch, `arrival_time` = T and the closest
+/// approaches of the stretched flights. Refused as a whole where the team cannot arrive
+/// together: `arrival.time` where it is earlier than a vehicle can arrive, else `arrival`.
+fn plan_together(scenario: &Scenario) -> Result<Plan, ScenarioError> {
+    let (obstacles, vehicles) = fleet::inputs(scenario);
+    let team: Vec<TeamVehicle> = vehicles
+        .iter()
+        .zip(&scenario.vehicles)
+        .map(|(&vehicle, v)| {
+            // Validation has made sure that every vehicle has a speed.
+            let (min_speed, max_speed) = v.speeds().unwrap_or((f64::NAN, f64::NAN));
+            TeamVehicle {
+                vehicle,
+                min_speed,
+                max_speed,
+            }
+        })
+        .collect();
+    let requested = scenario.arrival.and_then(|a| a.time);
+    let together =
+        crate::arrival::plan_together(&obstacles, &team, scenario.separation(), requested)
+            .map_err(|e| {
+                let field = match e {
+                    ArrivalError::Avoid(_) => "obstacles",
+                    ArrivalError::TooEarly { .. } => "arrival.time",
+                    _ => "arrival",
+                };
+                ScenarioError::Invalid {
+                    field: field.into(),
+                    reason: e.describe(
+                        |i| scenario.vehicles[i].id.clone(),
+                        |j| scenario.obstacle_name(j),
+                    ),
+                }
+            })?;
+    let mut plan = of_fleet(scenario, &together.fleet);
+    for (p, s) in plan.vehicles.iter_mut().zip(&together.stretches) {
+        p.arrival_time = Some(s.path.length() / s.speed);
+        p.stretch = Some(StretchJson {
+            method: s.method.name().into(),
+            unstretched_length: s.unstretched_length,
+            speed: s.speed,
+            radius: s.radius,
+            turns: s.turns,
+            turn: s.turn,
+            waypoint: s.waypoint.map(|w| w.to_array()),
+            path: PathJson::from(&s.path),
+        });
+    }
+    plan.arrival = Some(ArrivalJson {
+        time: together.time,
+        requested: together.requested,
+        latest: together.latest.map(|i| scenario.vehicles[i].id.clone()),
+    });
+    Ok(plan)
 }
 
 fn approach_json(c: &Closest, who_name: &dyn Fn(Who) -> (String, Kind)) -> ApproachJson {
@@ -425,6 +535,7 @@ fn vehicle_plan(
                 closest_approaches: Vec::new(),
                 separation: None,
                 residual_conflicts: Vec::new(),
+                stretch: None,
             }
         }
     };
@@ -521,6 +632,7 @@ fn vehicle_plan(
             .iter()
             .map(|c| approach_json(c, who_name))
             .collect(),
+        stretch: None,
     }
 }
 
