@@ -430,7 +430,8 @@ pub fn of_fleet(scenario: &Scenario, fleet: &fleet::Fleet) -> Plan {
 /// [`plan`] of a scenario whose vehicles arrive together ([`crate::arrival`]): the plan of
 /// their unstretched paths, each with its stretch, `arrival_time` = T and the closest
 /// approaches of the stretched flights. Refused as a whole where the team cannot arrive
-/// together: `arrival.time` where it is earlier than a vehicle can arrive, else `arrival`.
+/// together: `arrival_time` where it is earlier than a vehicle can arrive, else
+/// `arrive_together`.
 fn plan_together(scenario: &Scenario) -> Result<Plan, ScenarioError> {
     let (obstacles, vehicles) = fleet::inputs(scenario);
     let team: Vec<TeamVehicle> = vehicles
@@ -446,14 +447,14 @@ fn plan_together(scenario: &Scenario) -> Result<Plan, ScenarioError> {
             }
         })
         .collect();
-    let requested = scenario.arrival.and_then(|a| a.time);
+    let requested = scenario.arrival_time;
     let together =
         crate::arrival::plan_together(&obstacles, &team, scenario.separation(), requested)
             .map_err(|e| {
                 let field = match e {
                     ArrivalError::Avoid(_) => "obstacles",
-                    ArrivalError::TooEarly { .. } => "arrival.time",
-                    _ => "arrival",
+                    ArrivalError::TooEarly { .. } => "arrival_time",
+                    _ => "arrive_together",
                 };
                 ScenarioError::Invalid {
                     field: field.into(),

@@ -241,7 +241,8 @@ pub fn busy_sky(seed: u64, count: usize) -> Scenario {
         vehicles: vec![vehicle(start, goal)],
         obstacles,
         min_separation: None,
-        arrival: None,
+        arrive_together: false,
+        arrival_time: None,
     }
 }
 
@@ -307,7 +308,8 @@ pub fn busy_traffic(seed: u64, movers: usize, uavs: usize) -> Scenario {
         vehicles,
         obstacles,
         min_separation: Some(separation),
-        arrival: None,
+        arrive_together: false,
+        arrival_time: None,
     }
 }
 
@@ -344,7 +346,8 @@ fn vehicle(start: PoseSpec, goal: PoseSpec) -> Vehicle {
         goal: pose(goal),
         turn_radius: TURN_RADIUS,
         speed: Some(SPEED),
-        speed_range: None,
+        min_speed: None,
+        max_speed: None,
     }
 }
 
@@ -379,7 +382,8 @@ fn scene(start: PoseSpec, goal: PoseSpec, obstacles: &[(f64, f64, f64, f64)]) ->
             })
             .collect(),
         min_separation: None,
-        arrival: None,
+        arrive_together: false,
+        arrival_time: None,
     }
 }
 

@@ -37,32 +37,14 @@ pub struct Scenario {
     /// optional, [`Scenario::separation`] gives the default.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub min_separation: Option<f64>,
-    /// Simultaneous arrival of the timed vehicles (Tsourdos, White & Shanmugavel 2011, ch. 5);
-    /// optional, absent: each vehicle on its own clock.
+    /// Whether the timed vehicles must arrive at the same time (Tsourdos, White &
+    /// Shanmugavel 2011, ch. 5); optional, default `false`: each on its own clock.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub arrive_together: bool,
+    /// The time (s) at which they must arrive, > 0, ≤ [`MAX_ARRIVAL_TIME`]; optional (needs
+    /// `arrive_together`), absent: the earliest at which every vehicle can.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub arrival: Option<Arrival>,
-}
-
-/// A request that the vehicles arrive at the same time.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Arrival {
-    /// Whether they must arrive together (`false`: planned as without `arrival`).
-    pub together: bool,
-    /// The arrival time T (s), > 0, ≤ [`MAX_ARRIVAL_TIME`]; optional, absent: the earliest
-    /// at which every vehicle can arrive.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub time: Option<f64>,
-}
-
-/// The speeds (m/s) a vehicle may fly at: min ≤ its cruise `speed` ≤ max.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SpeedRange {
-    /// The least speed, > 0.
-    pub min: f64,
-    /// The greatest speed, ≤ [`MAX_SPEED`].
-    pub max: f64,
+    pub arrival_time: Option<f64>,
 }
 
 /// A UAV: where it starts, where it must arrive, how tightly it can turn.
@@ -80,18 +62,26 @@ pub struct Vehicle {
     /// Airspeed (m/s), > 0; optional.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speed: Option<f64>,
-    /// The speeds it may fly at to arrive with the others (`arrival`); optional, needs
-    /// `speed`; absent: just `speed`.
+    /// The least speed (m/s) it may fly at to arrive with the others, > 0, ≤ `speed`;
+    /// optional (needs `speed`), absent: `speed`. Flat fields rather than a range object:
+    /// each nested object costs the app's parser about 1 KB of wasm.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub speed_range: Option<SpeedRange>,
+    pub min_speed: Option<f64>,
+    /// The greatest speed (m/s), ≥ `speed`, ≤ [`MAX_SPEED`]; optional (needs `speed`), absent:
+    /// `speed`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_speed: Option<f64>,
 }
 
 impl Vehicle {
-    /// The least and greatest speed (m/s): `speed_range`, else `speed` alone; `None` without a
-    /// speed.
+    /// The least and greatest speed (m/s): `min_speed` and `max_speed`, each `speed` where
+    /// absent; `None` without a speed.
     pub fn speeds(&self) -> Option<(f64, f64)> {
         let speed = self.speed?;
-        Some(self.speed_range.map_or((speed, speed), |r| (r.min, r.max)))
+        Some((
+            self.min_speed.unwrap_or(speed),
+            self.max_speed.unwrap_or(speed),
+        ))
     }
 }
 
@@ -201,9 +191,9 @@ impl Scenario {
         })
     }
 
-    /// Whether the vehicles must arrive together (`arrival.together`).
+    /// Whether the vehicles must arrive together (`arrive_together`).
     pub fn together(&self) -> bool {
-        self.arrival.is_some_and(|a| a.together)
+        self.arrive_together
     }
 
     /// The id of obstacle `i`, or `#i` when there is none (for messages naming obstacles).
@@ -253,38 +243,38 @@ impl Scenario {
                 positive(speed, &at("speed"))?;
                 at_most(speed, MAX_SPEED, &at("speed"))?;
             }
-            if let Some(range) = v.speed_range {
+            for (name, value) in [("min_speed", v.min_speed), ("max_speed", v.max_speed)] {
+                let Some(value) = value else { continue };
                 let Some(speed) = v.speed else {
-                    return Err(invalid(&at("speed_range"), "needs a speed".into()));
+                    return Err(invalid(&at(name), "needs a speed".into()));
                 };
-                positive(range.min, &at("speed_range.min"))?;
-                positive(range.max, &at("speed_range.max"))?;
-                at_most(range.max, MAX_SPEED, &at("speed_range.max"))?;
-                if range.min > speed {
-                    return Err(invalid(
-                        &at("speed_range.min"),
-                        format!("must be at most speed ({speed}), got {}", range.min),
-                    ));
-                }
-                if range.max < speed {
-                    return Err(invalid(
-                        &at("speed_range.max"),
-                        format!("must be at least speed ({speed}), got {}", range.max),
-                    ));
+                positive(value, &at(name))?;
+                at_most(value, MAX_SPEED, &at(name))?;
+                let (ok, bound) = if name == "min_speed" {
+                    (value <= speed, "at most")
+                } else {
+                    (value >= speed, "at least")
+                };
+                if !ok {
+                    let reason = format!("must be {bound} speed ({speed}), got {value}");
+                    return Err(invalid(&at(name), reason));
                 }
             }
-            if self.together() && v.speed.is_none() {
+            if self.arrive_together && v.speed.is_none() {
                 return Err(invalid(
                     &at("speed"),
                     "arrive together needs a speed".into(),
                 ));
             }
         }
-        if let Some(time) = self.arrival.and_then(|a| a.time) {
-            positive(time, "arrival.time")?;
-            at_most(time, MAX_ARRIVAL_TIME, "arrival.time")?;
-            if !self.together() {
-                return Err(invalid("arrival.time", "needs \"together\": true".into()));
+        if let Some(time) = self.arrival_time {
+            positive(time, "arrival_time")?;
+            at_most(time, MAX_ARRIVAL_TIME, "arrival_time")?;
+            if !self.arrive_together {
+                return Err(invalid(
+                    "arrival_time",
+                    "needs \"arrive_together\": true".into(),
+                ));
             }
         }
         let mut ids = HashSet::new();

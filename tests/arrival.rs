@@ -45,12 +45,7 @@ fn team(s: &Scenario) -> (Vec<FleetObstacle>, Vec<TeamVehicle>) {
 
 fn together(s: &Scenario) -> Result<Together, ArrivalError> {
     let (obstacles, team) = team(s);
-    plan_together(
-        &obstacles,
-        &team,
-        s.separation(),
-        s.arrival.and_then(|a| a.time),
-    )
+    plan_together(&obstacles, &team, s.separation(), s.arrival_time)
 }
 
 /// Start position and heading of a segment, and its end, from its own numbers.
@@ -359,10 +354,7 @@ fn four_uavs_among_ten_moving_obstacles_arrive_together() {
     let mut planned = 0;
     for seed in 1..=4 {
         let mut s = veer::presets::busy_traffic(seed, 10, 4);
-        s.arrival = Some(veer::scenario::Arrival {
-            together: true,
-            time: None,
-        });
+        s.arrive_together = true;
         match together(&s) {
             Ok(out) => {
                 check_team(&s, &out);

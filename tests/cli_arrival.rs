@@ -37,7 +37,7 @@ fn f(v: &Value) -> f64 {
     v.as_f64().unwrap_or_else(|| panic!("a number: {v}"))
 }
 
-/// Every vehicle arrives at `arrival.time`, flying `stretch.path` at `stretch.speed`, and the
+/// Every vehicle arrives at the plan's `arrival.time`, flying `stretch.path` at `stretch.speed`, and the
 /// methods are `methods`.
 fn arrives_together(p: &Value, methods: &[&str]) -> f64 {
     let t = f(&p["arrival"]["time"]);
@@ -127,7 +127,7 @@ fn a_time_earlier_than_possible_is_refused_naming_the_vehicle() {
     let (ok, out, err) = run(&["plan", &path_of("too_early")]);
     assert!(!ok && out.is_empty());
     assert!(
-        err.contains("arrival.time: vehicle uav2 cannot arrive by 30 s")
+        err.contains("arrival_time: vehicle uav2 cannot arrive by 30 s")
             && err.contains("at its top speed 30 m/s arrives at 40 s at the earliest"),
         "{err}"
     );
@@ -139,7 +139,7 @@ fn a_time_so_late_that_no_stretch_is_safe_is_refused_with_the_reasons() {
     assert!(!ok && out.is_empty());
     assert!(
         err.contains(
-            "arrival: vehicle uav1 cannot arrive at 300 s: no stretch of its path is safe"
+            "arrive_together: vehicle uav1 cannot arrive at 300 s: no stretch of its path is safe"
         ),
         "{err}"
     );
@@ -169,39 +169,44 @@ fn arriving_together_needs_every_speed_and_a_range_holding_it() {
     let text = std::fs::read_to_string(path_of("speed")).unwrap();
     let cases = [
         (
-            r#""speed": 20, "speed_range""#,
-            r#""speed_range""#,
-            "vehicles[0].speed_range: needs a speed",
+            r#""speed": 20, "min_speed""#,
+            r#""min_speed""#,
+            "vehicles[0].min_speed: needs a speed",
         ),
         (
-            r#""min": 15"#,
-            r#""min": 21"#,
-            "vehicles[0].speed_range.min: must be at most speed (20), got 21",
+            r#""min_speed": 15"#,
+            r#""min_speed": 21"#,
+            "vehicles[0].min_speed: must be at most speed (20), got 21",
         ),
         (
-            r#""max": 25"#,
-            r#""max": 19"#,
-            "vehicles[0].speed_range.max: must be at least speed (20), got 19",
+            r#""max_speed": 25"#,
+            r#""max_speed": 19"#,
+            "vehicles[0].max_speed: must be at least speed (20), got 19",
         ),
         (
-            r#""together": true"#,
-            r#""together": false, "time": 5"#,
-            r#"arrival.time: needs "together": true"#,
+            r#""max_speed": 25"#,
+            r#""max_speed": 2e4"#,
+            "vehicles[0].max_speed: must be at most 10000",
         ),
         (
-            r#""together": true"#,
-            r#""together": true, "time": 0"#,
-            "arrival.time: must be greater than 0, got 0",
+            r#""arrive_together": true"#,
+            r#""arrival_time": 5"#,
+            r#"arrival_time: needs "arrive_together": true"#,
         ),
         (
-            r#""together": true"#,
-            r#""together": true, "time": 2e6"#,
-            "arrival.time: must be at most 1000000",
+            r#""arrive_together": true"#,
+            r#""arrive_together": true, "arrival_time": 0"#,
+            "arrival_time: must be greater than 0, got 0",
         ),
         (
-            r#""together": true"#,
-            r#""together": true, "when": 5"#,
-            "arrival.when: unknown field `when`",
+            r#""arrive_together": true"#,
+            r#""arrive_together": true, "arrival_time": 2e6"#,
+            "arrival_time: must be at most 1000000",
+        ),
+        (
+            r#""arrive_together": true"#,
+            r#""arrive_together": 1"#,
+            "arrive_together: invalid type: integer `1`, expected a boolean",
         ),
     ];
     for (from, to, want) in cases {
@@ -211,11 +216,7 @@ fn arriving_together_needs_every_speed_and_a_range_holding_it() {
         assert!(!ok && err.contains(want), "{want}: {err}");
     }
     // Without its speed, a vehicle cannot arrive with the others.
-    let untimed = text.replacen(
-        r#""speed": 20, "speed_range": {"min": 15, "max": 25}"#,
-        "",
-        1,
-    );
+    let untimed = text.replacen(r#""speed": 20, "min_speed": 15, "max_speed": 25"#, "", 1);
     let untimed = untimed.replacen(r#""turn_radius": 50,"#, r#""turn_radius": 50"#, 1);
     let (ok, _, err) = run_stdin(&untimed);
     assert!(
@@ -227,10 +228,14 @@ fn arriving_together_needs_every_speed_and_a_range_holding_it() {
 #[test]
 fn together_false_plans_as_without_arrival() {
     let text = std::fs::read_to_string(path_of("radius")).unwrap();
-    let apart = text.replacen(r#""together": true"#, r#""together": false"#, 1);
+    let apart = text.replacen(
+        r#""arrive_together": true"#,
+        r#""arrive_together": false"#,
+        1,
+    );
     let without = text.replacen(
         r#",
-  "arrival": {"together": true}"#,
+  "arrive_together": true"#,
         "",
         1,
     );

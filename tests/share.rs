@@ -43,7 +43,8 @@ fn awkward() -> Scenario {
                 goal: pose(9999999.999999998, -1e7, 359.99999999999994),
                 turn_radius: 0.0010000000000000002,
                 speed: None,
-                speed_range: None,
+                min_speed: None,
+                max_speed: None,
             },
             Vehicle {
                 id: "uav2".into(),
@@ -51,7 +52,8 @@ fn awkward() -> Scenario {
                 goal: pose(1234567.8912345679, 2.2250738585072014e-308, 1e23),
                 turn_radius: 50.0,
                 speed: Some(20.000000000000004),
-                speed_range: None,
+                min_speed: None,
+                max_speed: None,
             },
         ],
         obstacles: vec![
@@ -73,7 +75,8 @@ fn awkward() -> Scenario {
             },
         ],
         min_separation: None,
-        arrival: None,
+        arrive_together: false,
+        arrival_time: None,
     }
 }
 
@@ -128,7 +131,8 @@ fn optional_fields_absent_stay_absent_and_present_stay_present() {
         vehicles: vec![],
         obstacles: vec![],
         min_separation: None,
-        arrival: None,
+        arrive_together: false,
+        arrival_time: None,
     };
     assert_eq!(decode(&encode(&empty)).unwrap(), empty);
 }
@@ -503,7 +507,8 @@ fn scenario() -> impl Strategy<Value = Scenario> {
                     goal,
                     turn_radius,
                     speed,
-                    speed_range: None,
+                    min_speed: None,
+                    max_speed: None,
                 })
                 .collect(),
             obstacles: os
@@ -519,7 +524,8 @@ fn scenario() -> impl Strategy<Value = Scenario> {
                 })
                 .collect(),
             min_separation: None,
-            arrival: None,
+            arrive_together: false,
+            arrival_time: None,
         })
 }
 
