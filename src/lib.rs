@@ -8,6 +8,11 @@ pub use glam;
 
 // --- planning core (no web or GPU types) -------------------------------------------------
 // (planning modules are declared here)
+/// The wasm builds' allocator.
+#[cfg(target_arch = "wasm32")]
+#[global_allocator]
+static TALC: talc::wasm::WasmDynamicTalc = talc::wasm::new_wasm_dynamic_allocator();
+
 pub mod arrival;
 pub mod avoid;
 pub mod dubins;
