@@ -21,6 +21,9 @@ pub const MAX_TURN_RADIUS: f64 = 1e6;
 pub const MAX_RADIUS: f64 = 1e7;
 /// The largest speed, or velocity component, (m/s).
 pub const MAX_SPEED: f64 = 1e4;
+/// The latest arrival time (s) a scenario may ask for: about 11.6 days, so that a UAV at
+/// [`MAX_SPEED`] flies at most 10¹⁰ m and every length stays far from overflow.
+pub const MAX_ARRIVAL_TIME: f64 = 1e6;
 
 /// A planning problem: vehicles to route and obstacles to avoid.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -34,6 +37,14 @@ pub struct Scenario {
     /// optional, [`Scenario::separation`] gives the default.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub min_separation: Option<f64>,
+    /// Whether the timed vehicles must arrive at the same time (Tsourdos, White &
+    /// Shanmugavel 2011, ch. 5); optional, default `false`: each on its own clock.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub arrive_together: bool,
+    /// The time (s) at which they must arrive, > 0, ≤ [`MAX_ARRIVAL_TIME`]; optional (needs
+    /// `arrive_together`), absent: the earliest at which every vehicle can.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub arrival_time: Option<f64>,
 }
 
 /// A UAV: where it starts, where it must arrive, how tightly it can turn.
@@ -51,6 +62,27 @@ pub struct Vehicle {
     /// Airspeed (m/s), > 0; optional.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speed: Option<f64>,
+    /// The least speed (m/s) it may fly at to arrive with the others, > 0, ≤ `speed`;
+    /// optional (needs `speed`), absent: `speed`. Flat fields rather than a range object:
+    /// each nested object costs the app's parser about 1 KB of wasm.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_speed: Option<f64>,
+    /// The greatest speed (m/s), ≥ `speed`, ≤ [`MAX_SPEED`]; optional (needs `speed`), absent:
+    /// `speed`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_speed: Option<f64>,
+}
+
+impl Vehicle {
+    /// The least and greatest speed (m/s): `min_speed` and `max_speed`, each `speed` where
+    /// absent; `None` without a speed.
+    pub fn speeds(&self) -> Option<(f64, f64)> {
+        let speed = self.speed?;
+        Some((
+            self.min_speed.unwrap_or(speed),
+            self.max_speed.unwrap_or(speed),
+        ))
+    }
 }
 
 /// A pose as written in a scenario: metres, heading in degrees counter-clockwise from +x.
@@ -159,6 +191,11 @@ impl Scenario {
         })
     }
 
+    /// Whether the vehicles must arrive together (`arrive_together`).
+    pub fn together(&self) -> bool {
+        self.arrive_together
+    }
+
     /// The id of obstacle `i`, or `#i` when there is none (for messages naming obstacles).
     pub fn obstacle_name(&self, i: usize) -> String {
         self.obstacles
@@ -168,8 +205,9 @@ impl Scenario {
 
     /// Checks that every number is finite and in its supported range (see docs/formats.md:
     /// |x|, |y| ≤ [`MAX_COORDINATE`], [`MIN_TURN_RADIUS`] ≤ ρ ≤ [`MAX_TURN_RADIUS`], radii,
-    /// margins and separation ≤ [`MAX_RADIUS`], speeds ≤ [`MAX_SPEED`]) and that ids are
-    /// unique and non-empty.
+    /// margins and separation ≤ [`MAX_RADIUS`], speeds ≤ [`MAX_SPEED`], speed ranges holding
+    /// the speed, arrival times ≤ [`MAX_ARRIVAL_TIME`]) and that ids are unique and non-empty;
+    /// arriving together needs every vehicle's speed.
     pub fn validate(&self) -> Result<(), ScenarioError> {
         if let Some(sep) = self.min_separation {
             finite(sep, "min_separation")?;
@@ -204,6 +242,39 @@ impl Scenario {
             if let Some(speed) = v.speed {
                 positive(speed, &at("speed"))?;
                 at_most(speed, MAX_SPEED, &at("speed"))?;
+            }
+            for (name, value) in [("min_speed", v.min_speed), ("max_speed", v.max_speed)] {
+                let Some(value) = value else { continue };
+                let Some(speed) = v.speed else {
+                    return Err(invalid(&at(name), "needs a speed".into()));
+                };
+                positive(value, &at(name))?;
+                at_most(value, MAX_SPEED, &at(name))?;
+                let (ok, bound) = if name == "min_speed" {
+                    (value <= speed, "at most")
+                } else {
+                    (value >= speed, "at least")
+                };
+                if !ok {
+                    let reason = format!("must be {bound} speed ({speed}), got {value}");
+                    return Err(invalid(&at(name), reason));
+                }
+            }
+            if self.arrive_together && v.speed.is_none() {
+                return Err(invalid(
+                    &at("speed"),
+                    "arrive together needs a speed".into(),
+                ));
+            }
+        }
+        if let Some(time) = self.arrival_time {
+            positive(time, "arrival_time")?;
+            at_most(time, MAX_ARRIVAL_TIME, "arrival_time")?;
+            if !self.arrive_together {
+                return Err(invalid(
+                    "arrival_time",
+                    "needs \"arrive_together\": true".into(),
+                ));
             }
         }
         let mut ids = HashSet::new();
