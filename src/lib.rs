@@ -21,6 +21,7 @@ pub mod error;
 pub mod fleet;
 pub mod geom;
 pub mod json_path;
+pub(crate) mod minimize;
 pub mod path;
 pub mod plan;
 pub mod presets;
