@@ -25,6 +25,7 @@ pub(crate) mod minimize;
 pub mod path;
 pub mod plan;
 pub mod presets;
+pub mod route;
 pub mod scenario;
 pub mod share;
 pub mod summary;

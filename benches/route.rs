@@ -1,0 +1,151 @@
+//! Routes through waypoints (issue 17): a 20-waypoint route with free headings
+//! (`route::plan`: dynamic programming over 36 headings per waypoint, then Brent per heading),
+//! against the same route with every heading pointing at the next waypoint (20 + 1 Dubins legs,
+//! no search) in the same run.
+//!
+//! Scenes: 8 seeded routes, ρ = 30 m, waypoints 150–400 m apart along a wandering line.
+//!
+//! Run: `CARGO_BUILD_JOBS=1 cargo bench --bench route`. After criterion's report it prints the
+//! time per route and the length saved against pointing at the next waypoint.
+//!
+//! Figures (dev container, 2 shared cores, 2026-12-17): 2.8 ms per 20-waypoint route (target
+//! ≤ 5 ms native); 1.1 % shorter than pointing at the next waypoint (540.7 m over the 8
+//! routes). With 72 headings (5°) the same lengths in 9.5 ms; without the lower-bound cut of
+//! the dynamic programme 37 ms.
+
+use std::f64::consts::TAU;
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+use criterion::{criterion_group, Criterion};
+use glam::DVec2;
+use veer::dubins;
+use veer::geom::Pose;
+use veer::route::{self, Waypoint};
+
+const WAYPOINTS: usize = 20;
+const ROUTES: u64 = 8;
+const RHO: f64 = 30.0;
+
+struct Scene {
+    start: Pose,
+    waypoints: Vec<Waypoint>,
+    goal: Pose,
+}
+
+/// A deterministic value in [0, 1) from `seed` and `k` (a SplitMix64 step).
+fn unit(seed: u64, k: u64) -> f64 {
+    let mut z = seed
+        .wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        .wrapping_add(k.wrapping_mul(0xBF58_476D_1CE4_E5B9));
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+}
+
+fn scenes() -> Vec<Scene> {
+    (1..=ROUTES)
+        .map(|seed| {
+            let mut k = 0;
+            let mut r = || {
+                k += 1;
+                unit(seed, k)
+            };
+            let mut p = DVec2::ZERO;
+            let start = Pose::new(p, TAU * r());
+            let mut dir = TAU * r();
+            let mut waypoints = Vec::new();
+            for _ in 0..WAYPOINTS {
+                dir += 3.0 * r() - 1.5;
+                p += DVec2::from_angle(dir) * (150.0 + 250.0 * r());
+                waypoints.push(Waypoint {
+                    position: p,
+                    heading: None,
+                });
+            }
+            dir += 3.0 * r() - 1.5;
+            p += DVec2::from_angle(dir) * (150.0 + 250.0 * r());
+            Scene {
+                start,
+                waypoints,
+                goal: Pose::new(p, TAU * r()),
+            }
+        })
+        .collect()
+}
+
+fn plan_all(set: &[Scene]) -> f64 {
+    set.iter()
+        .map(|s| {
+            route::plan(s.start, &s.waypoints, s.goal, RHO)
+                .unwrap()
+                .length()
+        })
+        .sum()
+}
+
+/// The same routes with each heading pointing at the next stop.
+fn pointing_all(set: &[Scene]) -> f64 {
+    set.iter()
+        .map(|s| {
+            let mut poses = vec![s.start];
+            for (k, w) in s.waypoints.iter().enumerate() {
+                let next = s
+                    .waypoints
+                    .get(k + 1)
+                    .map_or(s.goal.position, |n| n.position);
+                let d = next - w.position;
+                poses.push(Pose::new(w.position, d.y.atan2(d.x)));
+            }
+            poses.push(s.goal);
+            poses
+                .windows(2)
+                .map(|w| dubins::shortest(w[0], w[1], RHO).unwrap().length())
+                .sum::<f64>()
+        })
+        .sum()
+}
+
+fn bench(c: &mut Criterion) {
+    let set = scenes();
+    let mut group = c.benchmark_group("route_20_waypoints_8_routes");
+    group.sample_size(10);
+    group.bench_function("free_headings", |b| b.iter(|| plan_all(black_box(&set))));
+    group.bench_function("pointing_at_the_next", |b| {
+        b.iter(|| pointing_all(black_box(&set)))
+    });
+    group.finish();
+}
+
+fn per_route(f: impl Fn() -> f64, budget: Duration) -> Duration {
+    f();
+    let t = Instant::now();
+    let mut passes = 0u32;
+    while t.elapsed() < budget || passes < 3 {
+        black_box(f());
+        passes += 1;
+    }
+    t.elapsed() / (passes * ROUTES as u32)
+}
+
+criterion_group!(benches, bench);
+
+fn main() {
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+    let set = scenes();
+    let budget = Duration::from_millis(2000);
+    let (ours, naive) = (plan_all(&set), pointing_all(&set));
+    let (t, base) = (
+        per_route(|| plan_all(&set), budget),
+        per_route(|| pointing_all(&set), budget),
+    );
+    println!(
+        "\nroute summary: {WAYPOINTS} free waypoints, {:.3} ms per route (pointing at the next: {:.4} ms, ratio {:.0}x); {:.1} m shorter in total over {ROUTES} routes ({:.2} %)",
+        t.as_secs_f64() * 1e3,
+        base.as_secs_f64() * 1e3,
+        t.as_secs_f64() / base.as_secs_f64(),
+        naive - ours,
+        100.0 * (naive - ours) / naive
+    );
+}
