@@ -24,12 +24,13 @@ use std::f64::consts::TAU;
 
 use thiserror::Error;
 
+use crate::avoid::dynamic::loiter_circles;
 use crate::avoid::traffic::{Traffic, Who};
 use crate::avoid::{AvoidError, Planner};
 use crate::dubins::{self, DubinsPath, Word};
 use crate::fleet::{self, Airspace, Fleet, FleetObstacle, FleetVehicle};
 use crate::geom::{Pose, Turn};
-use crate::path::{Arc, Path, Segment};
+use crate::path::{Path, Segment};
 
 /// The most whole loiter turns of one stretch: beyond, the turns grow in radius instead.
 pub const MAX_LOITER_TURNS: usize = 100;
@@ -589,7 +590,7 @@ fn stretch(
                 _ => [Turn::Left, Turn::Right],
             };
             for turn in sides {
-                let mut segments = loiter(path.start(), radius, turn, turns);
+                let mut segments = loiter_circles(path.start(), radius, turn, turns);
                 segments.extend_from_slice(path.segments());
                 let stretched = Path::new(path.start(), segments);
                 let speed = stretched.length() / time;
@@ -825,17 +826,4 @@ pub fn loiter_turns(add: f64, room: f64, rho: f64) -> Option<(usize, f64)> {
         return Some((k, add / (TAU * k as f64)));
     }
     (turn <= room * (1.0 + SLACK)).then_some((1, rho))
-}
-
-/// `turns` whole circles of radius `radius` turning `turn` from `start`, back at `start`:
-/// two half circles each (an arc is written with a sweep below 360°).
-pub fn loiter(start: Pose, radius: f64, turn: Turn, turns: usize) -> Vec<Segment> {
-    let half = Arc::from_pose(&start, radius, turn, std::f64::consts::PI);
-    let other = Arc {
-        start_angle: half.start_angle + turn.sign() * std::f64::consts::PI,
-        ..half
-    };
-    (0..turns)
-        .flat_map(|_| [Segment::Arc(half), Segment::Arc(other)])
-        .collect()
 }

@@ -109,18 +109,23 @@ fn spans(path: &Path, c: &Circle) -> Vec<(f64, f64)> {
 
 /// `loops` full circles on the start's `turn` circle, then `direct` (which starts there too).
 fn loiter(start: Pose, rho: f64, turn: Turn, loops: usize, direct: &Path) -> Path {
-    let half = Arc::from_pose(&start, rho, turn, std::f64::consts::PI);
+    let mut segments = loiter_circles(start, rho, turn, loops);
+    segments.extend_from_slice(direct.segments());
+    Path::new(start, segments)
+}
+
+/// `turns` whole circles of radius `radius` turning `turn` from `start`, back at `start`: two
+/// half circles each (an arc is written with a sweep below 360°). A delayed arrival here, a
+/// stretch to arrive together in [`crate::arrival`].
+pub(crate) fn loiter_circles(start: Pose, radius: f64, turn: Turn, turns: usize) -> Vec<Segment> {
+    let half = Arc::from_pose(&start, radius, turn, std::f64::consts::PI);
     let other = Arc {
         start_angle: half.start_angle + turn.sign() * std::f64::consts::PI,
         ..half
     };
-    let mut segments = Vec::with_capacity(2 * loops + direct.segments().len());
-    for _ in 0..loops {
-        segments.push(Segment::Arc(half));
-        segments.push(Segment::Arc(other));
-    }
-    segments.extend_from_slice(direct.segments());
-    Path::new(start, segments)
+    (0..turns)
+        .flat_map(|_| [Segment::Arc(half), Segment::Arc(other)])
+        .collect()
 }
 
 impl Planner {
