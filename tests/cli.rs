@@ -2,8 +2,10 @@
 //! The `veer` binary: `plan` round-trips the example scenario, bad input fails with a message
 //! naming the field (or the line) and a non-zero exit; `dubins` answers line by line.
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
+use std::process::Output;
+
+#[path = "support/cli.rs"]
+mod cli;
 
 use veer::dubins;
 use veer::geom::Pose;
@@ -12,20 +14,7 @@ use veer::plan::Plan;
 const EXAMPLE: &str = include_str!("fixtures/scenario.json");
 
 fn veer(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_veer"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("veer runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(stdin.as_bytes())
-        .unwrap();
-    child.wait_with_output().unwrap()
+    cli::output(args, Some(stdin))
 }
 
 fn stderr(o: &Output) -> String {

@@ -4,20 +4,14 @@
 //! the refusals (a time earlier than a vehicle can arrive; one so late that no stretch is
 //! safe), each naming the vehicle.
 
-use std::process::Command;
-
 use serde_json::Value;
 
-fn run(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_veer"))
-        .args(args)
-        .output()
-        .expect("veer runs");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+#[path = "support/cli.rs"]
+mod cli;
+
+/// `veer plan` of `text` on standard input.
+fn run_stdin(text: &str) -> (bool, String, String) {
+    cli::run(&["plan", "-"], Some(text))
 }
 
 fn path_of(name: &str) -> String {
@@ -28,7 +22,7 @@ fn path_of(name: &str) -> String {
 }
 
 fn plan(name: &str) -> Value {
-    let (ok, out, err) = run(&["plan", &path_of(name)]);
+    let (ok, out, err) = cli::run(&["plan", &path_of(name)], None);
     assert!(ok, "{err}");
     serde_json::from_str(&out).expect("a plan")
 }
@@ -124,7 +118,7 @@ fn a_mover_in_the_way_of_the_slower_flight_moves_it_to_a_loiter() {
 
 #[test]
 fn a_time_earlier_than_possible_is_refused_naming_the_vehicle() {
-    let (ok, out, err) = run(&["plan", &path_of("too_early")]);
+    let (ok, out, err) = cli::run(&["plan", &path_of("too_early")], None);
     assert!(!ok && out.is_empty());
     assert!(
         err.contains("arrival_time: vehicle uav2 cannot arrive by 30 s")
@@ -135,7 +129,7 @@ fn a_time_earlier_than_possible_is_refused_naming_the_vehicle() {
 
 #[test]
 fn a_time_so_late_that_no_stretch_is_safe_is_refused_with_the_reasons() {
-    let (ok, out, err) = run(&["plan", &path_of("too_late")]);
+    let (ok, out, err) = cli::run(&["plan", &path_of("too_late")], None);
     assert!(!ok && out.is_empty());
     assert!(
         err.contains(
@@ -244,28 +238,4 @@ fn together_false_plans_as_without_arrival() {
     assert!(a.0 && b.0, "{} {}", a.2, b.2);
     assert_eq!(a.1, b.1);
     assert!(!a.1.contains("stretch") && !a.1.contains("\"arrival\""));
-}
-
-fn run_stdin(text: &str) -> (bool, String, String) {
-    use std::io::Write;
-    use std::process::Stdio;
-    let mut child = Command::new(env!("CARGO_BIN_EXE_veer"))
-        .args(["plan", "-"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("veer runs");
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(text.as_bytes())
-        .unwrap();
-    let out = child.wait_with_output().unwrap();
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
