@@ -5,7 +5,7 @@
 //! p0 + v·t), not by the planner's checks; the radius stretch against the closed-form LSL
 //! length of Shkel & Lumelsky (2001) as /work/shared/notes/geometry.md writes it.
 
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{PI, TAU};
 
 use glam::DVec2;
 use veer::arrival::{
@@ -15,8 +15,11 @@ use veer::arrival::{
 use veer::dubins::Word;
 use veer::fleet::{inputs, FleetObstacle};
 use veer::geom::{Pose, Turn};
-use veer::path::{Path, Segment};
 use veer::scenario::Scenario;
+
+#[path = "support/flight.rs"]
+mod flight;
+use flight::{position, seg_len};
 
 fn fixture(name: &str) -> Scenario {
     let path = format!(
@@ -48,74 +51,6 @@ fn together(s: &Scenario) -> Result<Together, ArrivalError> {
     plan_together(&obstacles, &team, s.separation(), s.arrival_time)
 }
 
-/// Start position and heading of a segment, and its end, from its own numbers.
-fn ends(seg: &Segment) -> ((DVec2, f64), (DVec2, f64)) {
-    match seg {
-        Segment::Arc(a) => {
-            let s = a.turn.sign();
-            let at = |ang: f64| a.center + a.radius * DVec2::new(ang.cos(), ang.sin());
-            let a1 = a.start_angle + s * a.sweep;
-            (
-                (at(a.start_angle), a.start_angle + s * FRAC_PI_2),
-                (at(a1), a1 + s * FRAC_PI_2),
-            )
-        }
-        Segment::Line(l) => {
-            let d = l.end - l.start;
-            let h = d.y.atan2(d.x);
-            ((l.start, h), (l.end, h))
-        }
-    }
-}
-
-/// The position after arc length `u` into a segment.
-fn point(seg: &Segment, u: f64) -> DVec2 {
-    match seg {
-        Segment::Arc(a) => {
-            let ang = a.start_angle + a.turn.sign() * u / a.radius;
-            a.center + a.radius * DVec2::new(ang.cos(), ang.sin())
-        }
-        Segment::Line(l) => {
-            let len = (l.end - l.start).length();
-            if len > 0.0 {
-                l.start + (l.end - l.start) * (u / len)
-            } else {
-                l.start
-            }
-        }
-    }
-}
-
-fn seg_len(seg: &Segment) -> f64 {
-    match seg {
-        Segment::Arc(a) => a.radius * a.sweep,
-        Segment::Line(l) => (l.end - l.start).length(),
-    }
-}
-
-fn angle_diff(a: f64, b: f64) -> f64 {
-    (a - b + PI).rem_euclid(TAU) - PI
-}
-
-/// Where a UAV flying `path` at `speed` is at `t` (`None` before 0 or after arriving).
-fn position(path: &Path, speed: f64, t: f64) -> Option<DVec2> {
-    let total: f64 = path.segments().iter().map(seg_len).sum();
-    // Rounding may put speed × T a few units in the last place past the end.
-    let s = speed * t;
-    if !(0.0..=total * (1.0 + 1e-12)).contains(&s) {
-        return None;
-    }
-    let mut rest = s;
-    for seg in path.segments() {
-        let len = seg_len(seg);
-        if rest <= len {
-            return Some(point(seg, rest));
-        }
-        rest -= len;
-    }
-    path.segments().last().map(|seg| point(seg, seg_len(seg)))
-}
-
 /// Every requirement of issue 17 checked on `out` for scenario `s`, independently of the
 /// planner.
 fn check_team(s: &Scenario, out: &Together) {
@@ -139,33 +74,15 @@ fn check_team(s: &Scenario, out: &Together) {
             v.id
         );
         // Flyable: starts and ends at its poses, G1 joins, no arc tighter than ρ.
-        let start = v.start.to_pose();
-        let goal = v.goal.to_pose();
-        let mut at = (start.position, start.heading);
-        for seg in path.segments() {
-            let (a, b) = ends(seg);
-            assert!(
-                a.0.distance(at.0) <= 1e-6,
-                "{}: a gap of {}",
-                v.id,
-                a.0.distance(at.0)
-            );
-            if seg_len(seg) > 1e-9 {
-                assert!(angle_diff(a.1, at.1).abs() <= 1e-6, "{}: a kink", v.id);
-                at = b;
-            } else {
-                at.0 = b.0;
-            }
-            if let Segment::Arc(arc) = seg {
-                assert!(arc.radius >= v.turn_radius * (1.0 - 1e-12), "{}", v.id);
-            }
-        }
-        assert!(
-            at.0.distance(goal.position) <= 1e-6,
-            "{}: misses the goal",
-            v.id
+        let (start, goal) = (v.start.to_pose(), v.goal.to_pose());
+        flight::assert_flyable(
+            path,
+            (start.position, start.heading),
+            (goal.position, goal.heading),
+            v.turn_radius,
+            1e-6,
+            &v.id,
         );
-        assert!(angle_diff(at.1, goal.heading).abs() <= 1e-6, "{}", v.id);
         // Outside every safety circle at every sampled instant.
         let steps = 20_000;
         for k in 0..=steps {

@@ -27,7 +27,7 @@
 
 use super::traffic::{TimedHit, Traffic};
 use super::{
-    collide, graph, keep, shortest, single, winding, winding_between, AvoidError, Candidate,
+    graph, keep, shortest, single, winding, winding_between, AvoidError, Candidate,
     Chosen, Obstacles, Planner, Raw, Side, VehicleAvoidance,
 };
 use crate::error::{GeomError, TimedError};
@@ -93,18 +93,6 @@ impl TimedAvoidance {
             .and_then(|k| self.ghosts.get(k))
             .map(|g| g.mover)
     }
-}
-
-/// The arc-length spans of `path` strictly inside `c` (in flight order).
-fn spans(path: &Path, c: &Circle) -> Vec<(f64, f64)> {
-    let mut out = Vec::new();
-    let mut s0 = 0.0;
-    for seg in path.segments() {
-        let (sp, n) = collide::segment_spans(seg, c, 0.0);
-        out.extend(sp[..n].iter().map(|&(a, b)| (s0 + a, s0 + b)));
-        s0 += seg.length();
-    }
-    out
 }
 
 /// `loops` full circles on the start's `turn` circle, then `direct` (which starts there too).
@@ -246,7 +234,7 @@ impl Planner {
                     + winding_between(&out.direct, exit, f64::INFINITY, pivot)
             }
             Conflict::Mover(_) => {
-                let sp = spans(&out.direct, &pivot_circle);
+                let sp = super::path_spans(&out.direct, &pivot_circle);
                 match (sp.first(), sp.last()) {
                     (Some(a), Some(b)) => {
                         winding_between(&out.direct, 0.0, a.0, pivot)

@@ -443,6 +443,18 @@ fn sub_segment(seg: &Segment, a: f64, b: f64) -> Segment {
     }
 }
 
+/// The arc-length spans of `path` strictly inside `c` (in flight order).
+pub(crate) fn path_spans(path: &Path, c: &Circle) -> Vec<(f64, f64)> {
+    let mut out = Vec::new();
+    let mut s0 = 0.0;
+    for seg in path.segments() {
+        let (sp, n) = collide::segment_spans(seg, c, 0.0);
+        out.extend(sp[..n].iter().map(|&(a, b)| (s0 + a, s0 + b)));
+        s0 += seg.length();
+    }
+    out
+}
+
 /// The winding angle about `c` of the part of `path` between arc lengths `s0` and `s1`.
 pub fn winding_between(path: &Path, s0: f64, s1: f64, c: DVec2) -> f64 {
     let mut total = 0.0;

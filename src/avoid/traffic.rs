@@ -82,6 +82,30 @@ impl Traffic {
         });
     }
 
+    /// The same traffic seen from time `dt` (s): every mover where it is at `dt` at the new
+    /// time 0 (each piece's interval moved back by `dt`; pieces over by then dropped), for a
+    /// flight that starts at `dt`, such as a later leg of a route. Mover indices are kept.
+    pub fn shifted(&self, dt: f64) -> Traffic {
+        let movers = self
+            .movers
+            .iter()
+            .map(|m| Mover {
+                pieces: m
+                    .pieces
+                    .iter()
+                    .filter(|p| p.t1 >= dt)
+                    .map(|p| Piece {
+                        t0: p.t0 - dt,
+                        t1: p.t1 - dt,
+                        ..*p
+                    })
+                    .collect(),
+                ..m.clone()
+            })
+            .collect();
+        Traffic { movers }
+    }
+
     /// The movers.
     pub fn movers(&self) -> &[Mover] {
         &self.movers
