@@ -61,7 +61,10 @@ fn frozen(s: &Scene) -> Scene {
         vehicles: s
             .vehicles
             .iter()
-            .map(|v| FleetVehicle { speed: None, ..*v })
+            .map(|v| FleetVehicle {
+                speed: None,
+                ..v.clone()
+            })
             .collect(),
     }
 }

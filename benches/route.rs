@@ -1,7 +1,8 @@
 //! Routes through waypoints (issue 17): a 20-waypoint route with free headings
 //! (`route::plan`: dynamic programming over 36 headings per waypoint, then Brent per heading),
 //! against the same route with every heading pointing at the next waypoint (20 + 1 Dubins legs,
-//! no search) in the same run.
+//! no search) in the same run; and the same routes round obstacles (`route::plan_round`: a
+//! safety circle of radius 40 m beside the middle of every third leg of the free route).
 //!
 //! Scenes: 8 seeded routes, ρ = 30 m, waypoints 150–400 m apart along a wandering line.
 //!
@@ -19,8 +20,9 @@ use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, Criterion};
 use glam::DVec2;
+use veer::avoid::{Obstacles, Planner};
 use veer::dubins;
-use veer::geom::Pose;
+use veer::geom::{Circle, Pose};
 use veer::route::{self, Waypoint};
 
 const WAYPOINTS: usize = 20;
@@ -84,6 +86,42 @@ fn plan_all(set: &[Scene]) -> f64 {
         .sum()
 }
 
+/// For each route, a safety circle of radius 40 m 20 m beside the middle of every third leg of
+/// its free route: most of those legs must be flown round it.
+fn obstacles(set: &[Scene]) -> Vec<Obstacles> {
+    set.iter()
+        .map(|s| {
+            let free = route::plan(s.start, &s.waypoints, s.goal, RHO).unwrap();
+            let circles: Vec<Circle> = free
+                .legs
+                .iter()
+                .step_by(3)
+                .map(|leg| {
+                    let mid = leg.to_path().pose_at(0.5 * leg.length());
+                    Circle {
+                        center: mid.position + 20.0 * DVec2::from_angle(mid.heading).perp(),
+                        radius: 40.0,
+                    }
+                })
+                .collect();
+            Obstacles::new(&circles).unwrap()
+        })
+        .collect()
+}
+
+/// The routes round `obstacles` (+∞ for one without a path).
+fn round_all(set: &[Scene], obstacles: &[Obstacles]) -> f64 {
+    let mut planner = Planner::new();
+    set.iter()
+        .zip(obstacles)
+        .map(|(s, o)| {
+            let r = route::plan_round(&mut planner, o, s.start, &s.waypoints, s.goal, RHO, Planner::plan)
+                .unwrap();
+            r.avoidance.chosen_path().map_or(f64::INFINITY, |p| p.length())
+        })
+        .sum()
+}
+
 /// The same routes with each heading pointing at the next stop.
 fn pointing_all(set: &[Scene]) -> f64 {
     set.iter()
@@ -114,6 +152,10 @@ fn bench(c: &mut Criterion) {
     group.bench_function("pointing_at_the_next", |b| {
         b.iter(|| pointing_all(black_box(&set)))
     });
+    let obs = obstacles(&set);
+    group.bench_function("round_obstacles", |b| {
+        b.iter(|| round_all(black_box(&set), &obs))
+    });
     group.finish();
 }
 
@@ -139,6 +181,14 @@ fn main() {
     let (t, base) = (
         per_route(|| plan_all(&set), budget),
         per_route(|| pointing_all(&set), budget),
+    );
+    let obs = obstacles(&set);
+    let round = per_route(|| round_all(&set, &obs), budget);
+    println!(
+        "\nround obstacles (a circle beside every third leg): {:.3} ms per route ({:.1}x the free route), {:.1} m longer in total",
+        round.as_secs_f64() * 1e3,
+        round.as_secs_f64() / t.as_secs_f64(),
+        round_all(&set, &obs) - ours
     );
     println!(
         "\nroute summary: {WAYPOINTS} free waypoints, {:.3} ms per route (pointing at the next: {:.4} ms, ratio {:.0}x); {:.1} m shorter in total over {ROUTES} routes ({:.2} %)",

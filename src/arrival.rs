@@ -43,7 +43,7 @@ const STEPS_PER_DOUBLING: f64 = 16.0;
 const BISECTIONS: usize = 200;
 
 /// One vehicle of the team.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct TeamVehicle {
     /// Start, goal and turn radius; `speed` is ignored (the range decides).
     pub vehicle: FleetVehicle,
@@ -107,6 +107,9 @@ pub struct Stretch {
     /// Whether the unstretched path was planned again round the stretched flights before it
     /// (its first plan could not be stretched safely).
     pub replanned: bool,
+    /// Where `path` passes the route's waypoints: the index of the segment after each (a
+    /// stretch never replaces segments across one).
+    pub stops: Vec<usize>,
 }
 
 /// The leg of a [`Method::Radius`] stretch.
@@ -339,7 +342,7 @@ pub fn plan_together(
         .iter()
         .map(|t| FleetVehicle {
             speed: Some(t.max_speed),
-            ..t.vehicle
+            ..t.vehicle.clone()
         })
         .collect();
     let first = fleet::plan_fleet(obstacles, &fastest, separation)?;
@@ -399,20 +402,22 @@ pub fn plan_together(
             .cloned()
             .unwrap_or_else(|| Path::new(t.vehicle.start, Vec::new()));
         let mut attempts = Vec::new();
-        let mut found = stretch(&path, t, time, &check, &mut attempts);
+        let stops: Vec<usize> = entries[k].stops.iter().map(|s| s.segment).collect();
+        let mut found = stretch(&path, &stops, t, time, &check, &mut attempts);
         if found.is_none() && movers.len() > air.movers_who.len() {
             // Planned again round the stretched flights (its first plan was round the
             // earlier vehicles' unstretched flights), at the top speed.
-            let v = &t.vehicle;
-            let again =
-                planner.plan_timed(&air.fixed, &traffic, v.start, v.goal, v.rho, t.max_speed);
+            let (again, again_stops) =
+                t.vehicle
+                    .plan_timed(&mut planner, &air.fixed, &traffic, t.max_speed);
             if let Ok(a) = again {
                 if let Some(p) = a
                     .chosen_path()
                     .filter(|p| p.length() <= t.max_speed * time * (1.0 + SLACK))
                 {
                     let p = p.clone();
-                    found = stretch(&p, t, time, &check, &mut attempts).map(|mut s| {
+                    let stops: Vec<usize> = again_stops.iter().map(|s| s.segment).collect();
+                    found = stretch(&p, &stops, t, time, &check, &mut attempts).map(|mut s| {
                         s.replanned = true;
                         s
                     });
@@ -420,6 +425,7 @@ pub fn plan_together(
                         entries[k].avoidance = Ok(a);
                         entries[k].movers = movers.clone();
                         entries[k].ignores_vehicles = false;
+                        entries[k].stops = again_stops;
                     }
                 }
             }
@@ -486,9 +492,11 @@ impl Check<'_> {
 }
 
 /// The simplest safe stretch of `path` to last `time` for `t` (speed, radius, loiter), the
-/// refused ones added to `attempts`.
+/// refused ones added to `attempts`; `stops` are the segment indices after the route's
+/// waypoints, which a stretch keeps.
 fn stretch(
     path: &Path,
+    stops: &[usize],
     t: &TeamVehicle,
     time: f64,
     check: &Check,
@@ -507,6 +515,7 @@ fn stretch(
         leg: None,
         path: path.clone(),
         replanned: false,
+        stops: stops.to_vec(),
     };
     let mut refused = |method, refusal| attempts.push(Attempt { method, refusal });
     let slowest = t.min_speed * time;
@@ -530,7 +539,12 @@ fn stretch(
     let target = slowest.max(length);
     let grows = target - length > length_tolerance(target);
     let mut any_leg = false;
-    for (first, end) in legs(path.segments().len()).into_iter().filter(|_| grows) {
+    let within = |&(first, end): &(usize, usize)| !stops.iter().any(|&b| first < b && b < end);
+    for (first, end) in legs(path.segments().len())
+        .into_iter()
+        .filter(|_| grows)
+        .filter(within)
+    {
         let segs = path.segments();
         let from = pose_before(path, first);
         let to = pose_before(path, end);
@@ -550,14 +564,17 @@ fn stretch(
         let speed = stretched.length() / time;
         match check.clear(&stretched, speed) {
             Ok(()) => {
+                // The leg's three segments replace `end − first`.
+                let stops = shifted(stops, end, 3 + first, end);
                 return Some(Stretch {
                     method: Method::Radius,
                     speed,
                     radius: Some(leg_path.radius()),
                     leg: Some(Leg { first, end, ..leg }),
                     path: stretched,
+                    stops,
                     ..base
-                })
+                });
             }
             Err(r) => refused(Method::Radius, r),
         }
@@ -603,8 +620,9 @@ fn stretch(
                             turns: Some(turns),
                             turn: Some(turn),
                             path: stretched,
+                            stops: shifted(stops, 0, 2 * turns, 0),
                             ..base
-                        })
+                        });
                     }
                     Err(r) => refused(Method::Loiter, r),
                 }
@@ -640,6 +658,7 @@ fn stretch(
             let speed = stretched.length() / time;
             match check.clear(&stretched, speed) {
                 Ok(()) => {
+                    // Two Dubins legs (six segments) replace line `i`.
                     return Some(Stretch {
                         method: Method::Waypoint,
                         speed,
@@ -647,8 +666,9 @@ fn stretch(
                         turn: Some(side),
                         waypoint: Some(w.position),
                         path: stretched,
+                        stops: shifted(stops, i + 1, i + 6, i + 1),
                         ..base
-                    })
+                    });
                 }
                 Err(r) => refused(Method::Waypoint, r),
             }
@@ -658,6 +678,15 @@ fn stretch(
         refused(Method::Waypoint, Refusal::NoDetour);
     }
     None
+}
+
+/// `stops` after segments up to `from` were replaced: a stop at `from` or later moves by
+/// `to − was` (`was` the old index where the new segments end at `to`).
+fn shifted(stops: &[usize], from: usize, to: usize, was: usize) -> Vec<usize> {
+    stops
+        .iter()
+        .map(|&b| if b >= from { b + to - was } else { b })
+        .collect()
 }
 
 /// The legs `first..end` of a path of `n` segments that [`Method::Radius`] may replace,

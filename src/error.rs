@@ -137,6 +137,31 @@ pub enum AvoidError {
     /// A failure of planning in time against moving obstacles or other UAVs.
     #[error(transparent)]
     Timed(#[from] TimedError),
+    /// A waypoint of the route is strictly inside an obstacle's safety circle. (Routes are
+    /// native only for now, see [`crate::route`].)
+    #[cfg(not(target_arch = "wasm32"))]
+    #[error("waypoint {waypoint} is inside the safety circle of obstacle #{obstacle} ({distance} m from its centre, safety radius {safety_radius} m)")]
+    WaypointInside {
+        /// Index of the waypoint in the vehicle's `waypoints`.
+        waypoint: usize,
+        /// Index of the obstacle.
+        obstacle: usize,
+        /// Distance from the obstacle's centre.
+        distance: f64,
+        /// Radius + margin.
+        safety_radius: f64,
+    },
+    /// One leg of a route (from stop `leg` to stop `leg + 1`; stop 0 is the start, stop k the
+    /// waypoint k − 1, the last the goal) has no path; `error` says why, its "start" and
+    /// "goal" being the leg's.
+    #[cfg(not(target_arch = "wasm32"))]
+    #[error("leg {leg} of the route: {error}")]
+    Leg {
+        /// Index of the leg (0: from the start to the first waypoint).
+        leg: usize,
+        /// Why the leg has no path.
+        error: Box<AvoidError>,
+    },
 }
 
 /// Why planning in time ([`crate::avoid::Planner::plan_timed`]) has no plan. Movers (moving
@@ -180,6 +205,10 @@ impl AvoidError {
             | AvoidError::Timed(TimedError::NoSafePath { mover: i, .. }) => {
                 self.to_string().replacen(&format!("#{i}"), &mover(*i), 1)
             }
+            #[cfg(not(target_arch = "wasm32"))]
+            AvoidError::Leg { leg, error } => {
+                format!("leg {leg} of the route: {}", error.describe_timed(obstacle, mover))
+            }
             _ => self.describe(obstacle),
         }
     }
@@ -194,6 +223,14 @@ impl AvoidError {
             | AvoidError::NoSafePath { obstacle: i }
             | AvoidError::SearchLimit { obstacle: i, .. } => {
                 text.replacen(&format!("#{i}"), &name(*i), 1)
+            }
+            #[cfg(not(target_arch = "wasm32"))]
+            AvoidError::WaypointInside { obstacle: i, .. } => {
+                text.replacen(&format!("#{i}"), &name(*i), 1)
+            }
+            #[cfg(not(target_arch = "wasm32"))]
+            AvoidError::Leg { leg, error } => {
+                format!("leg {leg} of the route: {}", error.describe(name))
             }
             // The ring, named in order: "(o3, o4 and o5)". Written out rather than with
             // `summary::list` (the same wording): this is in the app's wasm, where sharing it

@@ -23,12 +23,15 @@ use crate::avoid::{collide, AvoidError, Obstacles, Planner, VehicleAvoidance};
 use crate::geom::{Circle, Pose};
 use crate::path::Path;
 use crate::timed::{self, Approach, Piece};
+#[cfg(not(target_arch = "wasm32"))]
+use crate::route;
+use crate::route::{Stop, Waypoint};
 
 /// The distance tolerance (m) of reported closest approaches that involve an arc.
 pub const APPROACH_TOL: f64 = 1e-6;
 
 /// One vehicle to plan.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct FleetVehicle {
     /// Start pose (at t = 0).
     pub start: Pose,
@@ -38,6 +41,55 @@ pub struct FleetVehicle {
     pub rho: f64,
     /// Airspeed (m/s); `None`: not timed.
     pub speed: Option<f64>,
+    /// The waypoints of its route, in order ([`crate::route`]); empty: a single leg.
+    pub waypoints: Vec<Waypoint>,
+}
+
+impl FleetVehicle {
+    /// Plans it round the static `obstacles` alone (not timed): the route through its
+    /// waypoints ([`route::plan_round`]) or one leg ([`Planner::plan`]), with the stops.
+    pub(crate) fn plan_static(
+        &self,
+        planner: &mut Planner,
+        obstacles: &Obstacles,
+    ) -> (Result<VehicleAvoidance, AvoidError>, Vec<Stop>) {
+        #[cfg(not(target_arch = "wasm32"))]
+        if !self.waypoints.is_empty() {
+            let (start, goal, rho) = (self.start, self.goal, self.rho);
+            let w = &self.waypoints;
+            return split(route::plan_round(planner, obstacles, start, w, goal, rho, Planner::plan));
+        }
+        (planner.plan(obstacles, self.start, self.goal, self.rho), Vec::new())
+    }
+
+    /// Plans it in time at `speed` round the static `obstacles` and the `traffic`: the route
+    /// ([`route::plan_in_time`]) or one leg ([`Planner::plan_timed`]), with the stops.
+    pub(crate) fn plan_timed(
+        &self,
+        planner: &mut Planner,
+        obstacles: &Obstacles,
+        traffic: &Traffic,
+        speed: f64,
+    ) -> (Result<VehicleAvoidance, AvoidError>, Vec<Stop>) {
+        let (start, goal, rho) = (self.start, self.goal, self.rho);
+        #[cfg(not(target_arch = "wasm32"))]
+        if !self.waypoints.is_empty() {
+            let w = &self.waypoints;
+            return split(route::plan_in_time(planner, obstacles, traffic, start, w, goal, rho, speed));
+        }
+        (planner.plan_timed(obstacles, traffic, start, goal, rho, speed), Vec::new())
+    }
+}
+
+/// A route's plan as the avoidance and the stops apart.
+#[cfg(not(target_arch = "wasm32"))]
+fn split(
+    plan: Result<route::RoutePlan, AvoidError>,
+) -> (Result<VehicleAvoidance, AvoidError>, Vec<Stop>) {
+    match plan {
+        Ok(p) => (Ok(p.avoidance), p.stops),
+        Err(e) => (Err(e), Vec::new()),
+    }
 }
 
 /// One obstacle: its safety circle at time 0 and its velocity (zero: static).
@@ -77,6 +129,8 @@ pub struct FleetEntry {
     pub residual: Vec<Closest>,
     /// The chosen path ignores the other vehicles (none was found that keeps clear of them).
     pub ignores_vehicles: bool,
+    /// Where the chosen path passes the route's waypoints (empty without waypoints).
+    pub stops: Vec<Stop>,
 }
 
 impl FleetEntry {
@@ -149,6 +203,13 @@ fn input_indexed_error(
         | AvoidError::GoalInside { obstacle: i, .. }
         | AvoidError::NoSafePath { obstacle: i }
         | AvoidError::SearchLimit { obstacle: i, .. } => *i = fixed(*i),
+        #[cfg(not(target_arch = "wasm32"))]
+        AvoidError::WaypointInside { obstacle: i, .. } => *i = fixed(*i),
+        #[cfg(not(target_arch = "wasm32"))]
+        AvoidError::Leg { error, .. } => {
+            let inner = input_indexed_error(error, fixed, moving);
+            **error = inner;
+        }
         AvoidError::Timed(TimedError::StartInside {
             mover,
             distance,
@@ -246,11 +307,26 @@ impl FleetMemo {
                 v.speed.unwrap_or(f64::NAN),
             ])
         };
+        // The route's numbers, bit for bit (always empty in the wasm builds).
+        #[cfg(target_arch = "wasm32")]
+        let route = |_: &FleetVehicle| ();
+        #[cfg(not(target_arch = "wasm32"))]
+        let route = |v: &FleetVehicle| {
+            v.waypoints
+                .iter()
+                .map(|w| {
+                    let h = w.heading.map_or(u64::MAX, f64::to_bits);
+                    [w.position.x.to_bits(), w.position.y.to_bits(), h, u64::from(w.heading.is_some())]
+                })
+                .collect::<Vec<_>>()
+        };
         self.vehicles
             .iter()
             .zip(vehicles)
             .zip(&self.entries)
-            .take_while(|((a, b), _)| key(a) == key(b) && a.speed.is_some() == b.speed.is_some())
+            .take_while(|((a, b), _)| {
+                key(a) == key(b) && a.speed.is_some() == b.speed.is_some() && route(a) == route(b)
+            })
             .count()
     }
 }
@@ -279,6 +355,7 @@ pub fn inputs(scenario: &crate::scenario::Scenario) -> (Vec<FleetObstacle>, Vec<
             goal: v.goal.to_pose(),
             rho: v.turn_radius,
             speed: v.speed,
+            waypoints: v.route(),
         })
         .collect();
     (obstacles, vehicles)
@@ -394,13 +471,15 @@ fn plan_after(
     out.extend_from_slice(known);
     for v in &vehicles[known.len()..] {
         let Some(speed) = v.speed else {
+            let (avoidance, stops) = v.plan_static(&mut planner, &all_set);
             out.push(FleetEntry {
-                avoidance: planner.plan(&all_set, v.start, v.goal, v.rho),
+                avoidance,
                 timed: false,
                 movers: Vec::new(),
                 approaches: Vec::new(),
                 residual: Vec::new(),
                 ignores_vehicles: false,
+                stops,
             });
             continue;
         };
@@ -414,13 +493,14 @@ fn plan_after(
                 }
             }
         }
-        let mut avoidance = planner.plan_timed(&fixed_set, &traffic, v.start, v.goal, v.rho, speed);
+        let (mut avoidance, mut stops) = v.plan_timed(&mut planner, &fixed_set, &traffic, speed);
         let mut ignores_vehicles = false;
         let failed = avoidance.as_ref().is_ok_and(|a| a.chosen.is_err());
         if failed && movers.len() > base_who.len() {
-            let alone = planner.plan_timed(&fixed_set, &base, v.start, v.goal, v.rho, speed);
+            let (alone, alone_stops) = v.plan_timed(&mut planner, &fixed_set, &base, speed);
             if alone.as_ref().is_ok_and(|a| a.chosen.is_ok()) {
                 avoidance = alone;
+                stops = alone_stops;
                 movers = base_who.clone();
                 ignores_vehicles = true;
             }
@@ -432,6 +512,7 @@ fn plan_after(
             approaches: Vec::new(),
             residual: Vec::new(),
             ignores_vehicles,
+            stops,
         });
     }
     // Closest approaches and residual conflicts, now that every path is known.

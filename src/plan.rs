@@ -158,6 +158,46 @@ pub struct VehiclePlan {
     /// flown (`arrival_time` and `closest_approaches` are its); absent otherwise.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stretch: Option<StretchJson>,
+    /// A route's waypoints as the path flown (the chosen path, or the stretched one) passes
+    /// them, in order; absent for a vehicle without waypoints, or without a path.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub waypoints: Vec<WaypointJson>,
+}
+
+/// A waypoint as the path flown passes it, as written.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WaypointJson {
+    /// x (m).
+    pub x: f64,
+    /// y (m).
+    pub y: f64,
+    /// The heading it is passed at (degrees, counter-clockwise from +x): the scenario's, or
+    /// the one chosen to make the route shortest.
+    pub heading: f64,
+    /// Whether the scenario gave the heading.
+    pub given: bool,
+    /// The arc length along the path flown at which it is passed (m).
+    pub s: f64,
+    /// When it is passed (s); `null` without a speed.
+    pub time: Option<f64>,
+}
+
+impl WaypointJson {
+    /// The stops of a path flown at `speed` (if any), as written.
+    fn list(stops: &[crate::route::Stop], speed: Option<f64>) -> Vec<Self> {
+        stops
+            .iter()
+            .map(|st| WaypointJson {
+                x: st.pose.position.x,
+                y: st.pose.position.y,
+                heading: crate::geom::angle::wrap_2pi(st.pose.heading).to_degrees(),
+                given: st.given,
+                s: st.s,
+                time: speed.map(|v| st.s / v),
+            })
+            .collect()
+    }
 }
 
 /// A path as written in a plan.
@@ -310,6 +350,12 @@ fn each_vehicle(
         .iter()
         .map(|v| {
             let (start, goal) = (v.start.to_pose(), v.goal.to_pose());
+            #[cfg(not(target_arch = "wasm32"))]
+            if !v.waypoints.is_empty() {
+                let (route, rho) = (v.route(), v.turn_radius);
+                return crate::route::plan_round(&mut planner, obstacles, start, &route, goal, rho, plan)
+                    .map(|r| r.avoidance);
+            }
             plan(&mut planner, obstacles, start, goal, v.turn_radius)
         })
         .collect()
@@ -437,11 +483,11 @@ fn plan_together(scenario: &Scenario) -> Result<Plan, ScenarioError> {
     let team: Vec<TeamVehicle> = vehicles
         .iter()
         .zip(&scenario.vehicles)
-        .map(|(&vehicle, v)| {
+        .map(|(vehicle, v)| {
             // Validation has made sure that every vehicle has a speed.
             let (min_speed, max_speed) = v.speeds().unwrap_or((f64::NAN, f64::NAN));
             TeamVehicle {
-                vehicle,
+                vehicle: vehicle.clone(),
                 min_speed,
                 max_speed,
             }
@@ -465,7 +511,12 @@ fn plan_together(scenario: &Scenario) -> Result<Plan, ScenarioError> {
                 }
             })?;
     let mut plan = of_fleet(scenario, &together.fleet);
-    for (p, s) in plan.vehicles.iter_mut().zip(&together.stretches) {
+    for ((p, s), entry) in plan
+        .vehicles
+        .iter_mut()
+        .zip(&together.stretches)
+        .zip(&together.fleet.vehicles)
+    {
         p.arrival_time = Some(s.path.length() / s.speed);
         p.stretch = Some(StretchJson {
             method: s.method.name().into(),
@@ -477,6 +528,18 @@ fn plan_together(scenario: &Scenario) -> Result<Plan, ScenarioError> {
             waypoint: s.waypoint.map(|w| w.to_array()),
             path: PathJson::from(&s.path),
         });
+        if !entry.stops.is_empty() {
+            let waypoints: Vec<crate::route::Waypoint> = entry
+                .stops
+                .iter()
+                .map(|st| crate::route::Waypoint {
+                    position: st.pose.position,
+                    heading: st.given.then_some(st.pose.heading),
+                })
+                .collect();
+            let stops = crate::route::stops_at(&s.path, &waypoints, &s.stops);
+            p.waypoints = WaypointJson::list(&stops, Some(s.speed));
+        }
     }
     plan.arrival = Some(ArrivalJson {
         time: together.time,
@@ -537,6 +600,7 @@ fn vehicle_plan(
                 separation: None,
                 residual_conflicts: Vec::new(),
                 stretch: None,
+                waypoints: Vec::new(),
             }
         }
     };
@@ -634,6 +698,10 @@ fn vehicle_plan(
             .map(|c| approach_json(c, who_name))
             .collect(),
         stretch: None,
+        waypoints: match a.chosen_path() {
+            Some(_) => WaypointJson::list(&e.stops, speed.filter(|_| e.timed)),
+            None => Vec::new(),
+        },
     }
 }
 

@@ -341,13 +341,8 @@ type PoseSpec = (f64, f64, f64);
 fn vehicle(start: PoseSpec, goal: PoseSpec) -> Vehicle {
     let pose = |(x, y, heading): PoseSpec| ScenarioPose { x, y, heading };
     Vehicle {
-        id: "uav1".into(),
-        start: pose(start),
-        goal: pose(goal),
-        turn_radius: TURN_RADIUS,
         speed: Some(SPEED),
-        min_speed: None,
-        max_speed: None,
+        ..Vehicle::new("uav1", pose(start), pose(goal), TURN_RADIUS)
     }
 }
 

@@ -24,6 +24,10 @@ pub const MAX_SPEED: f64 = 1e4;
 /// The latest arrival time (s) a scenario may ask for: about 11.6 days, so that a UAV at
 /// [`MAX_SPEED`] flies at most 10¹⁰ m and every length stays far from overflow.
 pub const MAX_ARRIVAL_TIME: f64 = 1e6;
+/// The most waypoints of one vehicle's route: the route's search grows with their number
+/// (36² Dubins legs per free waypoint, more where legs are planned round obstacles).
+pub const MAX_WAYPOINTS: usize = 100;
+
 
 /// A planning problem: vehicles to route and obstacles to avoid.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -71,9 +75,43 @@ pub struct Vehicle {
     /// `speed`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_speed: Option<f64>,
+    /// The points to pass between start and goal, in order ([`crate::route`]); optional,
+    /// absent or empty: a single leg. Native only for now: the page cannot show routes yet,
+    /// so its wasm builds refuse the field by name, and leave the route planner out.
+    #[cfg(not(target_arch = "wasm32"))]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub waypoints: Vec<ScenarioWaypoint>,
 }
 
 impl Vehicle {
+    /// A vehicle without a speed (planned round the obstacles at time 0) or waypoints.
+    pub fn new(id: impl Into<String>, start: ScenarioPose, goal: ScenarioPose, turn_radius: f64) -> Self {
+        Vehicle {
+            id: id.into(),
+            start,
+            goal,
+            turn_radius,
+            speed: None,
+            min_speed: None,
+            max_speed: None,
+            #[cfg(not(target_arch = "wasm32"))]
+            waypoints: Vec::new(),
+        }
+    }
+
+    /// The route's waypoints (empty for a single leg, and in the wasm builds).
+    pub fn waypoints(&self) -> &[ScenarioWaypoint] {
+        #[cfg(not(target_arch = "wasm32"))]
+        return &self.waypoints;
+        #[cfg(target_arch = "wasm32")]
+        return &[];
+    }
+
+    /// The route's waypoints in the library's units (headings in radians).
+    pub fn route(&self) -> Vec<crate::route::Waypoint> {
+        self.waypoints().iter().map(ScenarioWaypoint::to_waypoint).collect()
+    }
+
     /// The least and greatest speed (m/s): `min_speed` and `max_speed`, each `speed` where
     /// absent; `None` without a speed.
     pub fn speeds(&self) -> Option<(f64, f64)> {
@@ -101,6 +139,31 @@ impl ScenarioPose {
     /// The pose in the library's units (heading in radians).
     pub fn to_pose(&self) -> Pose {
         Pose::from_degrees(self.x, self.y, self.heading)
+    }
+}
+
+/// A waypoint as written in a scenario: metres, and a heading in degrees counter-clockwise
+/// from +x, or none for the planner to choose.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioWaypoint {
+    /// x (metres).
+    pub x: f64,
+    /// y (metres, up).
+    pub y: f64,
+    /// Heading (degrees, counter-clockwise from +x); optional, absent: chosen to make the
+    /// route shortest.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heading: Option<f64>,
+}
+
+impl ScenarioWaypoint {
+    /// The waypoint in the library's units (heading in radians).
+    pub fn to_waypoint(&self) -> crate::route::Waypoint {
+        crate::route::Waypoint {
+            position: glam::DVec2::new(self.x, self.y),
+            heading: self.heading.map(f64::to_radians),
+        }
     }
 }
 
@@ -227,6 +290,21 @@ impl Scenario {
                 coordinate(pose.x, &at(&format!("{name}.x")))?;
                 coordinate(pose.y, &at(&format!("{name}.y")))?;
                 finite(pose.heading, &at(&format!("{name}.heading")))?;
+            }
+            let waypoints = v.waypoints();
+            if waypoints.len() > MAX_WAYPOINTS {
+                let reason = format!(
+                    "{} waypoints is more than the limit of {MAX_WAYPOINTS}",
+                    waypoints.len()
+                );
+                return Err(invalid(&at("waypoints"), reason));
+            }
+            for (k, w) in waypoints.iter().enumerate() {
+                coordinate(w.x, &at(&format!("waypoints[{k}].x")))?;
+                coordinate(w.y, &at(&format!("waypoints[{k}].y")))?;
+                if let Some(h) = w.heading {
+                    finite(h, &at(&format!("waypoints[{k}].heading")))?;
+                }
             }
             positive(v.turn_radius, &at("turn_radius"))?;
             if v.turn_radius < MIN_TURN_RADIUS {

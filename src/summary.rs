@@ -158,7 +158,11 @@ fn failed_with_paths(
             obstacle_at(*obstacle)
         }
         AvoidError::BadObstacle { index, .. } => obstacle_at(*index),
+        #[cfg(not(target_arch = "wasm32"))]
+        AvoidError::WaypointInside { obstacle, .. } => obstacle_at(*obstacle),
         AvoidError::TooManyObstacles { .. } | AvoidError::Timed(_) => None,
+        #[cfg(not(target_arch = "wasm32"))]
+        AvoidError::Leg { .. } => None,
     };
     VehicleSummary {
         id: v.id.clone(),

@@ -245,12 +245,14 @@ fn two_uavs_swapping_places_are_kept_apart() {
         goal: Pose::from_xy(1000.0, 0.0, 0.0),
         rho: RHO,
         speed: Some(SPEED),
+        waypoints: Vec::new(),
     };
     let b = FleetVehicle {
         start: Pose::from_xy(1000.0, 0.0, std::f64::consts::PI),
         goal: Pose::from_xy(0.0, 0.0, std::f64::consts::PI),
         rho: RHO,
         speed: Some(SPEED),
+        waypoints: Vec::new(),
     };
     let f = plan_fleet(&[], &[a, b], 40.0).unwrap();
     let (pa, pb) = (f.vehicles[0].path().unwrap(), f.vehicles[1].path().unwrap());
@@ -329,6 +331,7 @@ fn scene() -> impl Strategy<Value = Scene> {
                     goal: Pose::from_xy(1200.0, 250.0 - 250.0 * i as f64, 0.0),
                     rho: 40.0,
                     speed: Some(speed),
+                    waypoints: Vec::new(),
                 })
                 .collect();
             (obstacles, vehicles, sep)

@@ -466,3 +466,46 @@ fn a_query_that_would_overflow_is_refused_by_field() {
         other => panic!("{other:?}"),
     }
 }
+
+/// The route example of docs/formats.md ("Routes through waypoints") is `veer plan`'s output for
+/// tests/fixtures/route/static.json, field for field.
+#[test]
+fn the_documented_route_waypoints_are_what_the_planner_writes() {
+    let text = include_str!("fixtures/route/static.json");
+    let planned = plan(&Scenario::from_json(text).unwrap()).unwrap();
+    let v: Value = serde_json::from_str(&planned.to_json()).unwrap();
+    let waypoints = &v["vehicles"][0]["waypoints"];
+    for w in waypoints.as_array().unwrap() {
+        assert_eq!(keys(w), ["given", "heading", "s", "time", "x", "y"]);
+    }
+    // Written as the doc writes it: one line, ", " and ": " between items.
+    let written: Vec<String> = waypoints
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| {
+            format!(
+                r#"{{"x": {}, "y": {}, "heading": {}, "given": {}, "s": {}, "time": {}}}"#,
+                json_number(&w["x"]),
+                json_number(&w["y"]),
+                json_number(&w["heading"]),
+                w["given"],
+                json_number(&w["s"]),
+                w["time"]
+            )
+        })
+        .collect();
+    let line = format!(r#""waypoints": [{}]"#, written.join(", "));
+    let doc: String = DOC.split_whitespace().collect::<Vec<_>>().join(" ");
+    assert!(doc.contains(&line), "docs/formats.md should say:\n{line}");
+}
+
+/// A JSON number as the plan writes it (`400.0`, not `400`).
+fn json_number(v: &Value) -> String {
+    let x = v.as_f64().unwrap();
+    if x.fract() == 0.0 && x.abs() < 1e15 {
+        format!("{x:.1}")
+    } else {
+        format!("{x}")
+    }
+}

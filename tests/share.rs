@@ -45,6 +45,7 @@ fn awkward() -> Scenario {
                 speed: None,
                 min_speed: None,
                 max_speed: None,
+                waypoints: Vec::new(),
             },
             Vehicle {
                 id: "uav2".into(),
@@ -54,6 +55,7 @@ fn awkward() -> Scenario {
                 speed: Some(20.000000000000004),
                 min_speed: None,
                 max_speed: None,
+                waypoints: Vec::new(),
             },
         ],
         obstacles: vec![
@@ -509,6 +511,7 @@ fn scenario() -> impl Strategy<Value = Scenario> {
                     speed,
                     min_speed: None,
                     max_speed: None,
+                    waypoints: Vec::new(),
                 })
                 .collect(),
             obstacles: os

@@ -150,6 +150,23 @@ fn push_error(out: &mut Vec<f64>, e: &AvoidError) {
             out.extend(ring.iter().map(|&i| i as f64));
             return;
         }
+        #[cfg(not(target_arch = "wasm32"))]
+        AvoidError::WaypointInside {
+            waypoint,
+            obstacle,
+            distance,
+            safety_radius,
+        } => {
+            out.extend([11.0, *obstacle as f64, *distance, *safety_radius]);
+            out.push(*waypoint as f64);
+            return;
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        AvoidError::Leg { leg, error } => {
+            out.extend([12.0, *leg as f64, 0.0, 0.0]);
+            push_error(out, error);
+            return;
+        }
     };
     out.extend([f64::from(code), index as f64, a, b]);
 }
@@ -339,6 +356,19 @@ impl Reader<'_> {
             10.0 => AvoidError::Enclosed {
                 end: if a != 0.0 { "goal" } else { "start" },
                 ring: self.indices()?,
+            },
+            #[cfg(not(target_arch = "wasm32"))]
+            11.0 => AvoidError::WaypointInside {
+                obstacle: i,
+                distance: a,
+                safety_radius: b,
+                waypoint: Self::index(self.num()?)?,
+            },
+            // One level: a leg's error is never a leg's (and the list cannot nest deeply).
+            #[cfg(not(target_arch = "wasm32"))]
+            12.0 if self.list.get(self.at) != Some(&12.0) => AvoidError::Leg {
+                leg: i,
+                error: Box::new(self.error()?),
             },
             9.0 => AvoidError::Geom(GeomError::NonFinite {
                 name: "plan",

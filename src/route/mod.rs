@@ -10,9 +10,15 @@
 //!    bracket that shrinks as the headings settle, so that the answer is not quantised by the
 //!    samples. Only improvements are kept.
 //!
-//! Exact: every leg (closed-form Dubins words), the route's length. Searched: the headings (the
-//! best sampled route, then a local optimum from it). Obstacles are not yet considered here,
-//! nor is the route in the scenario format: the next steps of issue 17.
+//! Round obstacles ([`plan_round`]) a leg that its Dubins path cannot fly safely is planned
+//! round them like any path (by the planner the caller names), and costs that path's length:
+//! the Dubins length stays a lower bound, so the programme evaluates a leg's avoided length
+//! only where that bound could still win, and stays exact over the sampled headings. In time
+//! ([`plan_in_time`]) the headings are chosen round the static obstacles, then each leg is
+//! planned in time from when the one before it ends, among the movers seen from then.
+//!
+//! Exact: every leg (closed-form Dubins words, or the planner's path), the route's length.
+//! Searched: the headings (the best sampled route, then a local optimum from it).
 
 use std::f64::consts::TAU;
 
@@ -25,6 +31,13 @@ use crate::geom::angle::wrap_2pi;
 use crate::geom::Pose;
 use crate::minimize::brent;
 use crate::path::{Path, Segment};
+
+// Round obstacles and in time: native only for now, as the page cannot show routes yet (see
+// `crate::scenario::Vehicle::waypoints`), so that this code stays out of its wasm downloads.
+#[cfg(not(target_arch = "wasm32"))]
+mod avoided;
+#[cfg(not(target_arch = "wasm32"))]
+pub use avoided::{plan_in_time, plan_round, LegPlanner, RoutePlan};
 
 /// Headings sampled per free waypoint by the dynamic programme (every 10°). Refinement takes
 /// the rest: on `benches/route.rs` 5° gives the same lengths at 3.4× the time, and on
@@ -76,6 +89,54 @@ impl Route {
     }
 }
 
+/// A waypoint as a planned route passes it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stop {
+    /// Where and at which heading (given, or chosen by the planner).
+    pub pose: Pose,
+    /// Whether the heading was given.
+    pub given: bool,
+    /// The index in the path's segments of the first segment after it.
+    pub segment: usize,
+    /// The arc length along the path at which it is passed (m).
+    pub s: f64,
+}
+
+/// The stops of `path` at segment indices `at` (one per waypoint, in order).
+pub fn stops_at(path: &Path, waypoints: &[Waypoint], at: &[usize]) -> Vec<Stop> {
+    let segs = path.segments();
+    let mut out = Vec::with_capacity(at.len());
+    let (mut s, mut k) = (0.0, 0);
+    for (w, &i) in waypoints.iter().zip(at) {
+        while k < i.min(segs.len()) {
+            s += segs[k].length();
+            k += 1;
+        }
+        out.push(Stop {
+            pose: Pose::new(w.position, w.heading.unwrap_or(path.pose_at(s).heading)),
+            given: w.heading.is_some(),
+            segment: i,
+            s,
+        });
+    }
+    out
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+impl From<RouteError> for crate::error::AvoidError {
+    fn from(e: RouteError) -> Self {
+        use crate::error::AvoidError;
+        match e {
+            RouteError::Geom(g) => AvoidError::Geom(g),
+            RouteError::NonFinite { part, value, .. } => AvoidError::Geom(GeomError::NonFinite {
+                name: "waypoint",
+                part,
+                value,
+            }),
+        }
+    }
+}
+
 /// Why a route cannot be computed.
 #[derive(Clone, Debug, Error, PartialEq)]
 pub enum RouteError {
@@ -94,14 +155,24 @@ pub enum RouteError {
     },
 }
 
-/// The shortest route from `start` through `waypoints` (in order) to `goal` with turn radius
-/// `rho`, over the free waypoints' headings (see the module docs).
-pub fn plan(
-    start: Pose,
-    waypoints: &[Waypoint],
-    goal: Pose,
-    rho: f64,
-) -> Result<Route, RouteError> {
+/// The cost of a route's legs: at least the Dubins length of the leg's end poses.
+pub(crate) trait Legs {
+    /// The length of leg `j` (from stop j to stop j + 1) whose shortest Dubins path is `d`;
+    /// +∞ where it cannot be flown.
+    fn length(&mut self, j: usize, d: &DubinsPath) -> f64;
+}
+
+/// Legs flown as Dubins paths, obstacles ignored.
+pub(crate) struct Free;
+
+impl Legs for Free {
+    fn length(&mut self, _: usize, d: &DubinsPath) -> f64 {
+        d.length()
+    }
+}
+
+/// Checks the waypoints' numbers, then the start, the goal and ρ (the error names which).
+fn check(start: Pose, waypoints: &[Waypoint], goal: Pose, rho: f64) -> Result<(), RouteError> {
     for (index, w) in waypoints.iter().enumerate() {
         let parts = [("x", w.position.x), ("y", w.position.y)];
         for (part, value) in parts.into_iter().chain(w.heading.map(|h| ("heading", h))) {
@@ -110,12 +181,47 @@ pub fn plan(
             }
         }
     }
-    // Checks the start, the goal and ρ (the error names which).
     Dubins::new(start, goal, rho)?;
-    let positions: Vec<DVec2> = std::iter::once(start.position)
+    Ok(())
+}
+
+/// The stops' positions: start, waypoints, goal.
+fn positions(start: Pose, waypoints: &[Waypoint], goal: Pose) -> Vec<DVec2> {
+    std::iter::once(start.position)
         .chain(waypoints.iter().map(|w| w.position))
         .chain(std::iter::once(goal.position))
-        .collect();
+        .collect()
+}
+
+/// The shortest route from `start` through `waypoints` (in order) to `goal` with turn radius
+/// `rho`, over the free waypoints' headings (see the module docs).
+pub fn plan(
+    start: Pose,
+    waypoints: &[Waypoint],
+    goal: Pose,
+    rho: f64,
+) -> Result<Route, RouteError> {
+    check(start, waypoints, goal, rho)?;
+    let poses = headings(start, waypoints, goal, rho, &mut Free, None)?;
+    let legs = poses
+        .windows(2)
+        .map(|w| Ok(Dubins::new(w[0], w[1], rho)?.shortest()))
+        .collect::<Result<_, RouteError>>()?;
+    Ok(Route { poses, legs })
+}
+
+/// The stops' poses with the free headings that make the route shortest for the leg costs
+/// `legs` (see the module docs). Refinement starts from the best sampled route, or from
+/// `seed` (every stop's heading) where that is shorter.
+pub(crate) fn headings(
+    start: Pose,
+    waypoints: &[Waypoint],
+    goal: Pose,
+    rho: f64,
+    legs: &mut dyn Legs,
+    seed: Option<&[Pose]>,
+) -> Result<Vec<Pose>, RouteError> {
+    let positions = positions(start, waypoints, goal);
     // Candidate headings per stop.
     let step = TAU / HEADINGS as f64;
     let options: Vec<Vec<f64>> = std::iter::once(vec![start.heading])
@@ -125,13 +231,14 @@ pub fn plan(
         }))
         .chain(std::iter::once(vec![goal.heading]))
         .collect();
-    let leg = |a: Pose, b: Pose| -> Result<f64, RouteError> {
-        Ok(Dubins::new(a, b, rho)?.shortest().length())
+    let dubins = |a: Pose, b: Pose| -> Result<DubinsPath, RouteError> {
+        Ok(Dubins::new(a, b, rho)?.shortest())
     };
     // Bellman: best[k] the least length to stop j at heading options[j][k]; from[j][k] the
     // heading index at stop j − 1 it came from.
     // The previous stop's headings are tried best first, and no further once its best plus
-    // the straight distance (a lower bound of any leg) cannot beat the least found: exact.
+    // the straight distance (a lower bound of any leg) cannot beat the least found; a leg's
+    // cost is asked for only where its Dubins length (its lower bound) could still win: exact.
     let mut best: Vec<f64> = vec![0.0];
     let mut from: Vec<Vec<usize>> = vec![vec![0]];
     let mut order: Vec<usize> = Vec::with_capacity(HEADINGS);
@@ -149,7 +256,11 @@ pub fn plan(
                 if best[k] + chord >= least.0 {
                     break;
                 }
-                let total = best[k] + leg(Pose::new(positions[j - 1], options[j - 1][k]), to)?;
+                let d = dubins(Pose::new(positions[j - 1], options[j - 1][k]), to)?;
+                if best[k] + d.length() >= least.0 {
+                    continue;
+                }
+                let total = best[k] + legs.length(j - 1, &d);
                 if total < least.0 {
                     least = (total, k);
                 }
@@ -166,17 +277,32 @@ pub fn plan(
         headings[j] = options[j][k];
         k = from[j][k];
     }
+    if let Some(seed) = seed.filter(|s| s.len() == positions.len()) {
+        let mut total = 0.0;
+        for w in seed.windows(2).enumerate() {
+            total += legs.length(w.0, &dubins(w.1[0], w.1[1])?);
+        }
+        if total < best[0] {
+            headings = seed.iter().map(|p| p.heading).collect();
+        }
+    }
     // Coordinate descent on the free headings.
     let free: Vec<usize> = (1..positions.len() - 1)
         .filter(|&j| waypoints[j - 1].heading.is_none())
         .collect();
+    // Brent's method takes a plain function: the legs are borrowed for each call.
+    let legs = std::cell::RefCell::new(legs);
     let joined = |headings: &[f64], j: usize, h: f64| -> f64 {
         let at = Pose::new(positions[j], h);
-        let before = leg(Pose::new(positions[j - 1], headings[j - 1]), at);
-        let after = leg(at, Pose::new(positions[j + 1], headings[j + 1]));
-        before
-            .and_then(|a| after.map(|b| a + b))
-            .unwrap_or(f64::INFINITY)
+        let before = dubins(Pose::new(positions[j - 1], headings[j - 1]), at);
+        let after = dubins(at, Pose::new(positions[j + 1], headings[j + 1]));
+        match (before, after) {
+            (Ok(a), Ok(b)) => {
+                let mut legs = legs.borrow_mut();
+                legs.length(j - 1, &a) + legs.length(j, &b)
+            }
+            _ => f64::INFINITY,
+        }
     };
     let mut half = step;
     for _ in 0..MAX_SWEEPS {
@@ -205,14 +331,10 @@ pub fn plan(
     for &j in &free {
         headings[j] = wrap_2pi(headings[j]);
     }
-    let poses: Vec<Pose> = positions
+    Ok(positions
         .iter()
         .zip(&headings)
         .map(|(&p, &h)| Pose::new(p, h))
-        .collect();
-    let legs = poses
-        .windows(2)
-        .map(|w| Ok(Dubins::new(w[0], w[1], rho)?.shortest()))
-        .collect::<Result<_, RouteError>>()?;
-    Ok(Route { poses, legs })
+        .collect())
 }
+
