@@ -115,9 +115,19 @@ fn round_all(set: &[Scene], obstacles: &[Obstacles]) -> f64 {
     set.iter()
         .zip(obstacles)
         .map(|(s, o)| {
-            let r = route::plan_round(&mut planner, o, s.start, &s.waypoints, s.goal, RHO, Planner::plan)
-                .unwrap();
-            r.avoidance.chosen_path().map_or(f64::INFINITY, |p| p.length())
+            let r = route::plan_round(
+                &mut planner,
+                o,
+                s.start,
+                &s.waypoints,
+                s.goal,
+                RHO,
+                Planner::plan,
+            )
+            .unwrap();
+            r.avoidance
+                .chosen_path()
+                .map_or(f64::INFINITY, |p| p.length())
         })
         .sum()
 }

@@ -207,7 +207,10 @@ impl AvoidError {
             }
             #[cfg(not(target_arch = "wasm32"))]
             AvoidError::Leg { leg, error } => {
-                format!("leg {leg} of the route: {}", error.describe_timed(obstacle, mover))
+                format!(
+                    "leg {leg} of the route: {}",
+                    error.describe_timed(obstacle, mover)
+                )
             }
             _ => self.describe(obstacle),
         }

@@ -22,10 +22,10 @@ use crate::avoid::traffic::{closest_pieces, Traffic, Who};
 use crate::avoid::{collide, AvoidError, Obstacles, Planner, VehicleAvoidance};
 use crate::geom::{Circle, Pose};
 use crate::path::Path;
-use crate::timed::{self, Approach, Piece};
 #[cfg(not(target_arch = "wasm32"))]
 use crate::route;
 use crate::route::{Stop, Waypoint};
+use crate::timed::{self, Approach, Piece};
 
 /// The distance tolerance (m) of reported closest approaches that involve an arc.
 pub const APPROACH_TOL: f64 = 1e-6;
@@ -57,9 +57,20 @@ impl FleetVehicle {
         if !self.waypoints.is_empty() {
             let (start, goal, rho) = (self.start, self.goal, self.rho);
             let w = &self.waypoints;
-            return split(route::plan_round(planner, obstacles, start, w, goal, rho, Planner::plan));
+            return split(route::plan_round(
+                planner,
+                obstacles,
+                start,
+                w,
+                goal,
+                rho,
+                Planner::plan,
+            ));
         }
-        (planner.plan(obstacles, self.start, self.goal, self.rho), Vec::new())
+        (
+            planner.plan(obstacles, self.start, self.goal, self.rho),
+            Vec::new(),
+        )
     }
 
     /// Plans it in time at `speed` round the static `obstacles` and the `traffic`: the route
@@ -75,9 +86,14 @@ impl FleetVehicle {
         #[cfg(not(target_arch = "wasm32"))]
         if !self.waypoints.is_empty() {
             let w = &self.waypoints;
-            return split(route::plan_in_time(planner, obstacles, traffic, start, w, goal, rho, speed));
+            return split(route::plan_in_time(
+                planner, obstacles, traffic, start, w, goal, rho, speed,
+            ));
         }
-        (planner.plan_timed(obstacles, traffic, start, goal, rho, speed), Vec::new())
+        (
+            planner.plan_timed(obstacles, traffic, start, goal, rho, speed),
+            Vec::new(),
+        )
     }
 }
 
@@ -316,7 +332,12 @@ impl FleetMemo {
                 .iter()
                 .map(|w| {
                     let h = w.heading.map_or(u64::MAX, f64::to_bits);
-                    [w.position.x.to_bits(), w.position.y.to_bits(), h, u64::from(w.heading.is_some())]
+                    [
+                        w.position.x.to_bits(),
+                        w.position.y.to_bits(),
+                        h,
+                        u64::from(w.heading.is_some()),
+                    ]
                 })
                 .collect::<Vec<_>>()
         };

@@ -353,8 +353,16 @@ fn each_vehicle(
             #[cfg(not(target_arch = "wasm32"))]
             if !v.waypoints.is_empty() {
                 let (route, rho) = (v.route(), v.turn_radius);
-                return crate::route::plan_round(&mut planner, obstacles, start, &route, goal, rho, plan)
-                    .map(|r| r.avoidance);
+                return crate::route::plan_round(
+                    &mut planner,
+                    obstacles,
+                    start,
+                    &route,
+                    goal,
+                    rho,
+                    plan,
+                )
+                .map(|r| r.avoidance);
             }
             plan(&mut planner, obstacles, start, goal, v.turn_radius)
         })

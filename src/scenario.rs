@@ -28,7 +28,6 @@ pub const MAX_ARRIVAL_TIME: f64 = 1e6;
 /// (36² Dubins legs per free waypoint, more where legs are planned round obstacles).
 pub const MAX_WAYPOINTS: usize = 100;
 
-
 /// A planning problem: vehicles to route and obstacles to avoid.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -85,7 +84,12 @@ pub struct Vehicle {
 
 impl Vehicle {
     /// A vehicle without a speed (planned round the obstacles at time 0) or waypoints.
-    pub fn new(id: impl Into<String>, start: ScenarioPose, goal: ScenarioPose, turn_radius: f64) -> Self {
+    pub fn new(
+        id: impl Into<String>,
+        start: ScenarioPose,
+        goal: ScenarioPose,
+        turn_radius: f64,
+    ) -> Self {
         Vehicle {
             id: id.into(),
             start,
@@ -109,7 +113,10 @@ impl Vehicle {
 
     /// The route's waypoints in the library's units (headings in radians).
     pub fn route(&self) -> Vec<crate::route::Waypoint> {
-        self.waypoints().iter().map(ScenarioWaypoint::to_waypoint).collect()
+        self.waypoints()
+            .iter()
+            .map(ScenarioWaypoint::to_waypoint)
+            .collect()
     }
 
     /// The least and greatest speed (m/s): `min_speed` and `max_speed`, each `speed` where

@@ -78,11 +78,18 @@ pub fn vehicle(
             chosen: chosen == Some(c.side.into()),
         });
     }
+    // A route (native only: always empty in the page's wasm, where this is compiled out).
+    let stops = v.waypoints().len();
+    let direct_name = match stops {
+        0 => "direct Dubins path".to_owned(),
+        1 => "direct route through 1 waypoint".to_owned(),
+        n => format!("direct route through {n} waypoints"),
+    };
     let (chosen_name, reason, fault) = match &plan.chosen {
         Ok(Chosen::Direct) => (
             "direct",
             format!(
-                "The direct Dubins path ({}, {:.1} m) clears every safety circle.",
+                "The {direct_name} ({}, {:.1} m) clears every safety circle.",
                 plan.direct.word(),
                 plan.direct.length()
             ),
@@ -109,6 +116,7 @@ pub fn vehicle(
                     b.path.length() - a.path.length(),
                     other.name()
                 ),
+                _ if stops > 0 => "each leg it blocks is flown round the obstacles".to_owned(),
                 _ => format!("only the {} side has a safe path", side.name()),
             };
             let what = if first.is_empty() {
@@ -117,7 +125,12 @@ pub fn vehicle(
             } else {
                 format!("enters {first}'s safety circle")
             };
-            (side.name(), format!("The direct path {what}; {why}."), None)
+            let direct = if stops > 0 {
+                "direct route"
+            } else {
+                "direct path"
+            };
+            (side.name(), format!("The {direct} {what}; {why}."), None)
         }
         Err(e) => return failed_with_paths(v, e, scenario, &name, paths),
     };

@@ -886,6 +886,28 @@ impl Figure<'_> {
                 );
                 out.extend(self.glyph(pose.position, pose.heading, &attrs, &style));
             }
+            // A route's waypoints: rings, with a stem along a given heading.
+            let r = f64::from(self.theme.pose_marker_px) * self.metres_per_px;
+            let line = format!(
+                "{} stroke-width=\"{}\"",
+                paint("stroke", self.theme.goal),
+                number(1.5 * self.metres_per_px).unwrap_or_else(|| "1".into())
+            );
+            let ring = format!("{}{line}", paint("fill", self.theme.background));
+            for (k, w) in v.waypoints().iter().enumerate() {
+                let at = DVec2::new(w.x, w.y);
+                let attrs = format!(
+                    " class=\"pose waypoint\" data-vehicle=\"{}\" data-waypoint=\"{k}\"",
+                    escape(&v.id)
+                );
+                if let Some(h) = w.heading {
+                    let tip = at + 2.5 * r * DVec2::from_angle(h.to_radians());
+                    if let (Some(a), Some(b)) = (point(at), point(tip)) {
+                        out.push(format!("<path{attrs} d=\"M{a}L{b}\" fill=\"none\"{line}/>"));
+                    }
+                }
+                out.extend(self.circle(at, r, &attrs, &ring));
+            }
         }
         out
     }

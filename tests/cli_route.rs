@@ -10,7 +10,10 @@ use serde_json::Value;
 mod cli;
 
 fn path_of(name: &str) -> String {
-    format!("{}/tests/fixtures/route/{name}.json", env!("CARGO_MANIFEST_DIR"))
+    format!(
+        "{}/tests/fixtures/route/{name}.json",
+        env!("CARGO_MANIFEST_DIR")
+    )
 }
 
 fn plan(name: &str) -> Value {
@@ -145,12 +148,30 @@ fn bad_waypoints_are_refused_naming_the_field() {
     let many: Vec<String> = (0..101).map(|i| format!(r#"{{"x":{i},"y":0}}"#)).collect();
     let many = format!("[{}]", many.join(","));
     for (waypoints, says) in [
-        (r#"[{"x":500,"y":1e8}]"#, "vehicles[0].waypoints[0].y: must be within ±10000000 m"),
-        (r#"[{"x":500,"y":0,"heading":"n"}]"#, "vehicles[0].waypoints[0].heading: invalid type"),
-        (r#"[{"x":500,"y":0,"z":1}]"#, "vehicles[0].waypoints[0].z: unknown field `z`"),
-        (r#"[{"x":500}]"#, "vehicles[0].waypoints[0]: missing field `y`"),
-        ("{}", "vehicles[0].waypoints: invalid type: map, expected a sequence"),
-        (&many, "vehicles[0].waypoints: 101 waypoints is more than the limit of 100"),
+        (
+            r#"[{"x":500,"y":1e8}]"#,
+            "vehicles[0].waypoints[0].y: must be within ±10000000 m",
+        ),
+        (
+            r#"[{"x":500,"y":0,"heading":"n"}]"#,
+            "vehicles[0].waypoints[0].heading: invalid type",
+        ),
+        (
+            r#"[{"x":500,"y":0,"z":1}]"#,
+            "vehicles[0].waypoints[0].z: unknown field `z`",
+        ),
+        (
+            r#"[{"x":500}]"#,
+            "vehicles[0].waypoints[0]: missing field `y`",
+        ),
+        (
+            "{}",
+            "vehicles[0].waypoints: invalid type: map, expected a sequence",
+        ),
+        (
+            &many,
+            "vehicles[0].waypoints: 101 waypoints is more than the limit of 100",
+        ),
     ] {
         let (ok, out, err) = with_waypoints(waypoints);
         assert!(!ok && out.is_empty(), "{waypoints}");
@@ -162,7 +183,9 @@ fn bad_waypoints_are_refused_naming_the_field() {
 fn no_waypoints_plan_as_a_single_leg() {
     let (ok, none, _) = cli::run(
         &["plan", "-"],
-        Some(r#"{"vehicles":[{"id":"u","start":{"x":0,"y":0,"heading":0},"goal":{"x":1000,"y":0,"heading":0},"turn_radius":50}],"obstacles":[]}"#),
+        Some(
+            r#"{"vehicles":[{"id":"u","start":{"x":0,"y":0,"heading":0},"goal":{"x":1000,"y":0,"heading":0},"turn_radius":50}],"obstacles":[]}"#,
+        ),
     );
     assert!(ok);
     let (ok, empty, _) = with_waypoints("[]");

@@ -214,7 +214,10 @@ fn obstacles_on(rng: &mut Rng, poses: &[Pose], rho: f64, count: usize) -> Vec<Ci
         let (a, b) = (poses[k].position, poses[k + 1].position);
         let center = (a + b) / 2.0 + DVec2::new(rng.range(-40.0, 40.0), rng.range(-40.0, 40.0));
         let radius = rng.range(30.0, 80.0);
-        if poses.iter().all(|p| p.position.distance(center) > radius + 2.0 * rho) {
+        if poses
+            .iter()
+            .all(|p| p.position.distance(center) > radius + 2.0 * rho)
+        {
             out.push(Circle { center, radius });
         }
     }
@@ -241,13 +244,24 @@ fn assert_passes(path: &Path, waypoints: &[Waypoint], stops: &[Stop]) {
     let segs = path.segments();
     for (k, (w, st)) in waypoints.iter().zip(stops).enumerate() {
         let ((p, h), _) = flight::ends(&segs[st.segment]);
-        assert!(p.distance(w.position) <= 1e-9, "waypoint {k}: missed by {}", p.distance(w.position));
+        assert!(
+            p.distance(w.position) <= 1e-9,
+            "waypoint {k}: missed by {}",
+            p.distance(w.position)
+        );
         if let Some(given) = w.heading {
-            assert!(flight::angle_diff(h, given).abs() <= 1e-9, "waypoint {k}: heading {h}");
+            assert!(
+                flight::angle_diff(h, given).abs() <= 1e-9,
+                "waypoint {k}: heading {h}"
+            );
             assert!(st.given && st.pose.heading == given);
         }
         let s: f64 = segs[..st.segment].iter().map(flight::seg_len).sum();
-        assert!((s - st.s).abs() <= 1e-9 * s.max(1.0), "waypoint {k}: s {} vs {s}", st.s);
+        assert!(
+            (s - st.s).abs() <= 1e-9 * s.max(1.0),
+            "waypoint {k}: s {} vs {s}",
+            st.s
+        );
     }
 }
 
@@ -273,9 +287,16 @@ fn a_route_round_obstacles_passes_every_waypoint_and_keeps_outside_every_circle(
         let free = route::plan(start, &waypoints, goal, rho).unwrap();
         let circles = obstacles_on(&mut rng, &free.poses, rho, 2);
         let obstacles = Obstacles::new(&circles).unwrap();
-        let RoutePlan { avoidance, stops } =
-            route::plan_round(&mut Planner::new(), &obstacles, start, &waypoints, goal, rho, Planner::plan)
-                .unwrap();
+        let RoutePlan { avoidance, stops } = route::plan_round(
+            &mut Planner::new(),
+            &obstacles,
+            start,
+            &waypoints,
+            goal,
+            rho,
+            Planner::plan,
+        )
+        .unwrap();
         // The direct route is the obstacle-free one.
         assert_eq!(avoidance.direct, free.path(), "case {case}");
         if !avoidance.conflicts.is_empty() {
@@ -297,10 +318,20 @@ fn a_route_round_obstacles_passes_every_waypoint_and_keeps_outside_every_circle(
         assert_outside(path, &circles);
         // Never longer than flying the obstacle-free route's headings, each leg avoided.
         let baseline = avoided_legs(&free.poses, rho, &obstacles);
-        assert!(path.length() <= baseline + 1e-9, "case {case}: {} > {baseline}", path.length());
+        assert!(
+            path.length() <= baseline + 1e-9,
+            "case {case}: {} > {baseline}",
+            path.length()
+        );
     }
-    assert!(blocked >= cases / 2, "only {blocked} of {cases} routes met an obstacle");
-    assert!(planned >= cases * 9 / 10, "only {planned} of {cases} routes planned");
+    assert!(
+        blocked >= cases / 2,
+        "only {blocked} of {cases} routes met an obstacle"
+    );
+    assert!(
+        planned >= cases * 9 / 10,
+        "only {planned} of {cases} routes planned"
+    );
 }
 
 #[test]
@@ -313,14 +344,24 @@ fn round_obstacles_a_free_heading_is_no_worse_than_a_brute_force_search_at_one_d
         let free = route::plan(start, &waypoints, goal, rho).unwrap();
         let circles = obstacles_on(&mut rng, &free.poses, rho, 1);
         let obstacles = Obstacles::new(&circles).unwrap();
-        let plan =
-            route::plan_round(&mut Planner::new(), &obstacles, start, &waypoints, goal, rho, Planner::plan)
-                .unwrap();
+        let plan = route::plan_round(
+            &mut Planner::new(),
+            &obstacles,
+            start,
+            &waypoints,
+            goal,
+            rho,
+            Planner::plan,
+        )
+        .unwrap();
         if plan.avoidance.conflicts.is_empty() {
             continue;
         }
         tried += 1;
-        let ours = plan.avoidance.chosen_path().map_or(f64::INFINITY, Path::length);
+        let ours = plan
+            .avoidance
+            .chosen_path()
+            .map_or(f64::INFINITY, Path::length);
         let w = waypoints[0].position;
         let brute = (0..360)
             .map(|i| {
@@ -337,17 +378,40 @@ fn a_waypoint_inside_a_safety_circle_is_named() {
     let start = Pose::from_xy(0.0, 0.0, 0.0);
     let goal = Pose::from_xy(1200.0, 0.0, 0.0);
     let waypoints = [
-        Waypoint { position: DVec2::new(400.0, 300.0), heading: None },
-        Waypoint { position: DVec2::new(610.0, 20.0), heading: None },
+        Waypoint {
+            position: DVec2::new(400.0, 300.0),
+            heading: None,
+        },
+        Waypoint {
+            position: DVec2::new(610.0, 20.0),
+            heading: None,
+        },
     ];
-    let circle = Circle { center: DVec2::new(600.0, 0.0), radius: 70.0 };
+    let circle = Circle {
+        center: DVec2::new(600.0, 0.0),
+        radius: 70.0,
+    };
     let obstacles = Obstacles::new(&[circle]).unwrap();
-    let plan =
-        route::plan_round(&mut Planner::new(), &obstacles, start, &waypoints, goal, 50.0, Planner::plan)
-            .unwrap();
+    let plan = route::plan_round(
+        &mut Planner::new(),
+        &obstacles,
+        start,
+        &waypoints,
+        goal,
+        50.0,
+        Planner::plan,
+    )
+    .unwrap();
     let e = plan.avoidance.chosen.unwrap_err();
     assert!(
-        matches!(e, AvoidError::WaypointInside { waypoint: 1, obstacle: 0, .. }),
+        matches!(
+            e,
+            AvoidError::WaypointInside {
+                waypoint: 1,
+                obstacle: 0,
+                ..
+            }
+        ),
         "{e:?}"
     );
     assert_eq!(
@@ -369,14 +433,27 @@ fn a_waypoint_enclosed_by_a_ring_names_the_leg_that_cannot_reach_it() {
         })
         .collect();
     let obstacles = Obstacles::new(&ring).unwrap();
-    let waypoints = [Waypoint { position: centre, heading: None }];
-    let plan =
-        route::plan_round(&mut Planner::new(), &obstacles, start, &waypoints, goal, 30.0, Planner::plan)
-            .unwrap();
+    let waypoints = [Waypoint {
+        position: centre,
+        heading: None,
+    }];
+    let plan = route::plan_round(
+        &mut Planner::new(),
+        &obstacles,
+        start,
+        &waypoints,
+        goal,
+        30.0,
+        Planner::plan,
+    )
+    .unwrap();
     let e = plan.avoidance.chosen.unwrap_err();
     match &e {
         AvoidError::Leg { leg: 0, error } => {
-            assert!(matches!(**error, AvoidError::Enclosed { end: "goal", .. }), "{error:?}")
+            assert!(
+                matches!(**error, AvoidError::Enclosed { end: "goal", .. }),
+                "{error:?}"
+            )
         }
         other => panic!("{other:?}"),
     }
@@ -390,7 +467,10 @@ fn a_waypoint_enclosed_by_a_ring_names_the_leg_that_cannot_reach_it() {
 }
 
 fn scenario(name: &str) -> Scenario {
-    let path = format!("{}/tests/fixtures/route/{name}.json", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/tests/fixtures/route/{name}.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
     Scenario::from_json(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
@@ -437,10 +517,15 @@ fn arriving_together_a_stretched_route_still_passes_every_waypoint() {
         .zip(&s.vehicles)
         .map(|(vehicle, v)| {
             let (min_speed, max_speed) = v.speeds().unwrap();
-            veer::arrival::TeamVehicle { vehicle, min_speed, max_speed }
+            veer::arrival::TeamVehicle {
+                vehicle,
+                min_speed,
+                max_speed,
+            }
         })
         .collect();
-    let out = veer::arrival::plan_together(&obstacles, &team, s.separation(), s.arrival_time).unwrap();
+    let out =
+        veer::arrival::plan_together(&obstacles, &team, s.separation(), s.arrival_time).unwrap();
     let st = &out.stretches[0];
     // The fixture's time is late enough that speed alone cannot absorb it.
     assert_ne!(st.method, veer::arrival::Method::Speed);
@@ -459,7 +544,10 @@ fn arriving_together_a_stretched_route_still_passes_every_waypoint() {
     assert_passes(&st.path, &v.route(), &stops);
     assert_outside(
         &st.path,
-        &s.obstacles.iter().map(|o| o.safety_circle()).collect::<Vec<_>>(),
+        &s.obstacles
+            .iter()
+            .map(|o| o.safety_circle())
+            .collect::<Vec<_>>(),
     );
 }
 
@@ -484,8 +572,15 @@ fn the_wire_carries_a_routes_errors() {
     for (s, leg) in [(inside, false), (ringed, true)] {
         let tl = Timeline::plan(&s).unwrap();
         let chosen = &tl.plans[0].as_ref().unwrap().chosen;
-        assert_eq!(matches!(chosen, Err(AvoidError::Leg { .. })), leg, "{chosen:?}");
-        assert_eq!(matches!(chosen, Err(AvoidError::WaypointInside { .. })), !leg);
+        assert_eq!(
+            matches!(chosen, Err(AvoidError::Leg { .. })),
+            leg,
+            "{chosen:?}"
+        );
+        assert_eq!(
+            matches!(chosen, Err(AvoidError::WaypointInside { .. })),
+            !leg
+        );
         let list = wire::encode(&tl, &tl.marks(&s));
         let d = wire::decode(&list).unwrap();
         assert_eq!(&d.plans[0].as_ref().unwrap().chosen, chosen);

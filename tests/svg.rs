@@ -358,11 +358,18 @@ fn drawn_segments<'a>(ds: impl IntoIterator<Item = &'a str>) -> Vec<Drawn> {
 /// Checks that `drawn` is `path`'s segments of non-zero length: kind, end points, centre,
 /// radius and sweep, each to [`TOL`].
 fn assert_matches(what: &str, drawn: &[Drawn], path: &Path) {
-    let expected: Vec<&Segment> = path
-        .segments()
-        .iter()
-        .filter(|s| s.length() > 0.0)
-        .collect();
+    // Arcs that go on round the same circle (a route's turn through a waypoint) read back as
+    // one, as `drawn_segments` joins the pieces of one arc.
+    let mut expected: Vec<Segment> = Vec::new();
+    for seg in path.segments().iter().filter(|s| s.length() > 0.0) {
+        if let (Some(Segment::Arc(last)), Segment::Arc(a)) = (expected.last_mut(), seg) {
+            if near(last.center, a.center) && last.radius == a.radius && last.turn == a.turn {
+                last.sweep += a.sweep;
+                continue;
+            }
+        }
+        expected.push(*seg);
+    }
     assert_eq!(
         drawn.len(),
         expected.len(),
@@ -532,46 +539,82 @@ fn every_path_is_drawn_with_the_plans_exact_arcs_and_lines() {
 #[test]
 fn every_presets_figure_draws_the_path_veer_plan_reports() {
     for p in presets::PRESETS {
-        let scenario = presets::preset(p.id, 1).unwrap();
+        draws_what_veer_plan_reports(p.id, &presets::preset(p.id, 1).unwrap());
+    }
+}
+
+/// A route's figure draws the route `veer plan` reports, and marks every waypoint.
+#[test]
+fn a_routes_figure_draws_the_route_veer_plan_reports_and_marks_its_waypoints() {
+    for name in ["static", "in_time", "waypoint_inside"] {
+        let path = format!(
+            "{}/tests/fixtures/route/{name}.json",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let scenario = Scenario::from_json(&std::fs::read_to_string(path).unwrap()).unwrap();
+        draws_what_veer_plan_reports(name, &scenario);
         let text = svg::figure_for(&scenario, &SvgOptions::default()).unwrap();
         let doc = parse(&text);
-        let planned = veer::plan::plan(&scenario).unwrap();
-        let json: serde_json::Value = serde_json::from_str(&planned.to_json()).unwrap();
-        let drawn = veer::plan::drawn_plans(&scenario).unwrap();
-        let best = veer::plan::best_plans(&scenario).unwrap();
-        for (i, v) in scenario.vehicles.iter().enumerate() {
-            let entry = &json["vehicles"][i];
-            let shown = veer::scene::shown_chosen(&best, i, &drawn[i]);
-            let ds = path_ds(&doc, &v.id, "chosen");
-            let Some((_, path)) = shown else {
-                assert!(
-                    ds.is_empty(),
-                    "{}/{}: a chosen path without a plan",
-                    p.id,
-                    v.id
-                );
-                assert!(!entry["error"].is_null(), "{}/{}: {entry}", p.id, v.id);
-                continue;
-            };
-            assert_matches(&format!("{}/{}", p.id, v.id), &drawn_segments(ds), path);
-            let length = match entry["chosen"].as_str().unwrap() {
-                "direct" => entry["direct"]["length"].as_f64(),
-                side => entry["candidates"]
-                    .as_array()
-                    .unwrap()
-                    .iter()
-                    .find(|c| c["side"] == side)
-                    .and_then(|c| c["length"].as_f64()),
-            };
-            let length = length.unwrap();
+        let v = &scenario.vehicles[0];
+        for (k, w) in v.waypoints.iter().enumerate() {
+            let marks: Vec<Node> = elements(&doc, "circle", "data-waypoint", &k.to_string());
+            assert_eq!(marks.len(), 1, "{name}: waypoint {k}");
+            assert_eq!(layer_of(marks[0]), Some("poses"));
             assert!(
-                (path.length() - length).abs() <= 1e-6 * length.max(1.0),
-                "{}/{}: drawn {} m, veer plan {length} m",
-                p.id,
-                v.id,
-                path.length()
+                (num(marks[0], "cx") - w.x).abs() <= TOL
+                    && (num(marks[0], "cy") - w.y).abs() <= TOL
+            );
+            let stems = elements(&doc, "path", "data-waypoint", &k.to_string());
+            assert_eq!(
+                stems.len(),
+                usize::from(w.heading.is_some()),
+                "{name}: waypoint {k}"
             );
         }
+    }
+}
+
+/// `scenario`'s figure (`veer svg`) draws, for each vehicle, the chosen path `veer plan`
+/// reports, with its length; none for a vehicle without a plan.
+fn draws_what_veer_plan_reports(id: &str, scenario: &Scenario) {
+    let text = svg::figure_for(scenario, &SvgOptions::default()).unwrap();
+    let doc = parse(&text);
+    let planned = veer::plan::plan(scenario).unwrap();
+    let json: serde_json::Value = serde_json::from_str(&planned.to_json()).unwrap();
+    let drawn = veer::plan::drawn_plans(scenario).unwrap();
+    let best = veer::plan::best_plans(scenario).unwrap();
+    for (i, v) in scenario.vehicles.iter().enumerate() {
+        let entry = &json["vehicles"][i];
+        let shown = veer::scene::shown_chosen(&best, i, &drawn[i]);
+        let ds = path_ds(&doc, &v.id, "chosen");
+        let Some((_, path)) = shown else {
+            assert!(
+                ds.is_empty(),
+                "{}/{}: a chosen path without a plan",
+                id,
+                v.id
+            );
+            assert!(!entry["error"].is_null(), "{}/{}: {entry}", id, v.id);
+            continue;
+        };
+        assert_matches(&format!("{}/{}", id, v.id), &drawn_segments(ds), path);
+        let length = match entry["chosen"].as_str().unwrap() {
+            "direct" => entry["direct"]["length"].as_f64(),
+            side => entry["candidates"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|c| c["side"] == side)
+                .and_then(|c| c["length"].as_f64()),
+        };
+        let length = length.unwrap();
+        assert!(
+            (path.length() - length).abs() <= 1e-6 * length.max(1.0),
+            "{}/{}: drawn {} m, veer plan {length} m",
+            id,
+            v.id,
+            path.length()
+        );
     }
 }
 

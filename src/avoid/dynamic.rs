@@ -27,8 +27,8 @@
 
 use super::traffic::{TimedHit, Traffic};
 use super::{
-    graph, keep, shortest, single, winding, winding_between, AvoidError, Candidate,
-    Chosen, Obstacles, Planner, Raw, Side, VehicleAvoidance,
+    graph, keep, shortest, single, winding, winding_between, AvoidError, Candidate, Chosen,
+    Obstacles, Planner, Raw, Side, VehicleAvoidance,
 };
 use crate::error::{GeomError, TimedError};
 use crate::geom::{Circle, Pose, Turn};

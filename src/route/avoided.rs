@@ -43,7 +43,13 @@ impl Avoided<'_> {
         if self.obstacles.segments_safe(&segments, self.tol) {
             return Ok((segments.to_vec(), Vec::new()));
         }
-        let a = (self.leg)(self.planner, self.obstacles, d.start(), d.end_pose(), d.radius())?;
+        let a = (self.leg)(
+            self.planner,
+            self.obstacles,
+            d.start(),
+            d.end_pose(),
+            d.radius(),
+        )?;
         let side = a.chosen.clone()?.side();
         let candidate = side.and_then(|s| a.candidate(s));
         match (a.chosen_path(), candidate) {
@@ -330,10 +336,12 @@ pub fn plan_in_time(
                     push_new(&mut around, if i < n_static { i } else { i + offset });
                 }
             }
-            timed.ghosts.extend(leg.ghosts.iter().map(|g| crate::avoid::dynamic::Ghost {
-                time: g.time + t0,
-                ..*g
-            }));
+            timed
+                .ghosts
+                .extend(leg.ghosts.iter().map(|g| crate::avoid::dynamic::Ghost {
+                    time: g.time + t0,
+                    ..*g
+                }));
             timed.loiters += leg.loiters;
         }
     }

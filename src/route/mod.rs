@@ -337,4 +337,3 @@ pub(crate) fn headings(
         .map(|(&p, &h)| Pose::new(p, h))
         .collect())
 }
-

@@ -681,6 +681,31 @@ pub fn build_with_best(
                 color,
             });
         }
+        // A route's waypoints: rings, with a stem along a given heading (none in the page's
+        // wasm, which has no routes yet).
+        let r = f64::from(theme.pose_marker_px) * metres_per_css_px;
+        for w in v.waypoints() {
+            let at = DVec2::new(w.x, w.y);
+            if let Some(h) = w.heading {
+                let stem = Style {
+                    color: theme.goal,
+                    half_width_px: 0.75 * px,
+                    dash_px: [0.0; 2],
+                };
+                frame.strokes.push(line(
+                    at,
+                    at + 2.5 * r * DVec2::from_angle(h.to_radians()),
+                    stem,
+                ));
+            }
+            frame.discs.push(DiscInstance {
+                center: f32s(at),
+                radius: r as f32,
+                stroke_px: 1.5 * px,
+                fill: theme.background,
+                stroke: theme.goal,
+            });
+        }
     }
 
     // Moving obstacles' velocity arrows, to the knob that sets the velocity.

@@ -79,7 +79,14 @@ pub fn position(path: &Path, speed: f64, t: f64) -> Option<DVec2> {
 /// Panics unless `path` is flyable with turn radius `rho` from `from` to `to` (position and
 /// heading, within `tol`): every segment starts where the one before ends, with its heading
 /// (G1), and no arc is tighter than ρ. `what` names it in the message.
-pub fn assert_flyable(path: &Path, from: (DVec2, f64), to: (DVec2, f64), rho: f64, tol: f64, what: &str) {
+pub fn assert_flyable(
+    path: &Path,
+    from: (DVec2, f64),
+    to: (DVec2, f64),
+    rho: f64,
+    tol: f64,
+    what: &str,
+) {
     let mut at = from;
     for (k, seg) in path.segments().iter().enumerate() {
         let (a, b) = ends(seg);
@@ -98,9 +105,20 @@ pub fn assert_flyable(path: &Path, from: (DVec2, f64), to: (DVec2, f64), rho: f6
             at.0 = b.0;
         }
         if let Segment::Arc(arc) = seg {
-            assert!(arc.radius >= rho * (1.0 - 1e-12), "{what}: an arc of radius {}", arc.radius);
+            assert!(
+                arc.radius >= rho * (1.0 - 1e-12),
+                "{what}: an arc of radius {}",
+                arc.radius
+            );
         }
     }
-    assert!(at.0.distance(to.0) <= tol, "{what}: misses the end by {}", at.0.distance(to.0));
-    assert!(angle_diff(at.1, to.1).abs() <= tol, "{what}: ends at the wrong heading");
+    assert!(
+        at.0.distance(to.0) <= tol,
+        "{what}: misses the end by {}",
+        at.0.distance(to.0)
+    );
+    assert!(
+        angle_diff(at.1, to.1).abs() <= tol,
+        "{what}: ends at the wrong heading"
+    );
 }
