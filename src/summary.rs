@@ -78,21 +78,30 @@ pub fn vehicle(
             chosen: chosen == Some(c.side.into()),
         });
     }
-    // A route (native only: always empty in the page's wasm, where this is compiled out).
+    // A route's waypoints (native only: none in the page's wasm, where the route wording is
+    // compiled out).
     let stops = v.waypoints().len();
-    let direct_name = match stops {
-        0 => "direct Dubins path".to_owned(),
-        1 => "direct route through 1 waypoint".to_owned(),
-        n => format!("direct route through {n} waypoints"),
-    };
     let (chosen_name, reason, fault) = match &plan.chosen {
         Ok(Chosen::Direct) => (
             "direct",
-            format!(
-                "The {direct_name} ({}, {:.1} m) clears every safety circle.",
-                plan.direct.word(),
-                plan.direct.length()
-            ),
+            if stops > 0 {
+                let n = if stops == 1 {
+                    "1 waypoint".to_owned()
+                } else {
+                    format!("{stops} waypoints")
+                };
+                format!(
+                    "The direct route through {n} ({}, {:.1} m) clears every safety circle.",
+                    plan.direct.word(),
+                    plan.direct.length()
+                )
+            } else {
+                format!(
+                    "The direct Dubins path ({}, {:.1} m) clears every safety circle.",
+                    plan.direct.word(),
+                    plan.direct.length()
+                )
+            },
             None,
         ),
         Ok(side @ (Chosen::Left | Chosen::Right)) => {
@@ -125,12 +134,12 @@ pub fn vehicle(
             } else {
                 format!("enters {first}'s safety circle")
             };
-            let direct = if stops > 0 {
-                "direct route"
+            let reason = if stops > 0 {
+                format!("The direct route {what}; {why}.")
             } else {
-                "direct path"
+                format!("The direct path {what}; {why}.")
             };
-            (side.name(), format!("The {direct} {what}; {why}."), None)
+            (side.name(), reason, None)
         }
         Err(e) => return failed_with_paths(v, e, scenario, &name, paths),
     };
