@@ -146,9 +146,9 @@ pub fn main() -> ExitCode {
     }
 }
 
-/// Reads and parses the scenario at `source` (`-`: standard input); also returns the name its
-/// errors are reported under.
-fn read_scenario(source: &str) -> Result<(Scenario, &str), String> {
+/// Reads the text at `source` (`-`: standard input); also returns the name its errors are
+/// reported under.
+fn read_text(source: &str) -> Result<(String, &str), String> {
     let text = if source == "-" {
         let mut s = String::new();
         io::stdin()
@@ -159,14 +159,22 @@ fn read_scenario(source: &str) -> Result<(Scenario, &str), String> {
         std::fs::read_to_string(source).map_err(|e| format!("reading {source}: {e}"))?
     };
     let name = if source == "-" { "<stdin>" } else { source };
+    Ok((text, name))
+}
+
+/// Reads and parses the scenario at `source` (`-`: standard input); also returns the name its
+/// errors are reported under.
+fn read_scenario(source: &str) -> Result<(Scenario, &str), String> {
+    let (text, name) = read_text(source)?;
     let scenario = Scenario::from_json(&text).map_err(|e| format!("{name}: {e}"))?;
     Ok((scenario, name))
 }
 
 fn run_plan(source: &str) -> Result<(), String> {
-    let (scenario, name) = read_scenario(source)?;
-    let plan = plan::plan(&scenario).map_err(|e| format!("{name}: {e}"))?;
-    println!("{}", plan.to_json());
+    let (text, name) = read_text(source)?;
+    // The library's one path from text to plan JSON, which the Python package calls too.
+    let plan = plan::plan_json(&text).map_err(|e| format!("{name}: {e}"))?;
+    println!("{plan}");
     Ok(())
 }
 

@@ -17,6 +17,9 @@ use crate::geom::{Circle, Pose};
 use crate::path::{Path, Segment};
 use crate::scenario::Scenario;
 
+mod read;
+pub use read::read_path;
+
 /// The value of [`VehiclePlan::chosen`] when the vehicle flies its direct path, as written.
 pub const CHOSEN_DIRECT: &str = "direct";
 
@@ -403,6 +406,13 @@ pub fn plan(scenario: &Scenario) -> Result<Plan, ScenarioError> {
     // Validation has checked everything the planner checks.
     let fleet = fleet::plan_scenario(scenario).map_err(|e| obstacles_error(scenario, &e))?;
     Ok(of_fleet(scenario, &fleet))
+}
+
+/// The scenario JSON `text` parsed, validated and planned ([`Scenario::from_json`], [`plan`]):
+/// the plan JSON `veer plan` prints (without its final newline) and the Python package returns,
+/// or the error naming the field.
+pub fn plan_json(text: &str) -> Result<String, ScenarioError> {
+    Ok(plan(&Scenario::from_json(text)?)?.to_json())
 }
 
 /// The plan JSON of `fleet`, planned from `scenario` ([`fleet::plan_scenario`]).
