@@ -251,3 +251,22 @@ fn plan_json_is_the_plan_written() {
         matches!(e, Err(ScenarioError::Invalid { field, .. }) if field == "vehicles[0].turn_radius")
     );
 }
+
+#[test]
+fn a_path_made_in_code_with_a_non_finite_number_is_refused() {
+    let line = |end: [f64; 2]| PathJson {
+        length: 1.0,
+        word: "S".into(),
+        segments: vec![SegmentJson::Line {
+            start: [0.0, 0.0],
+            end,
+            length: 1.0,
+        }],
+    };
+    assert!(line([1.0, 0.0]).to_path().is_ok());
+    let e = line([f64::NAN, 0.0]).to_path().unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "segments[0].end: must be a finite number, got NaN"
+    );
+}

@@ -171,12 +171,21 @@ fn segment(seg: &SegmentJson, at: &dyn Fn(&str) -> String) -> Result<Segment, Sc
         field: at(field),
         reason,
     };
+    // JSON has no NaN or infinity, but a PathJson made in code may.
+    let finite = |field: &str, values: &[f64]| match values.iter().find(|v| !v.is_finite()) {
+        Some(v) => Err(invalid(field, format!("must be a finite number, got {v}"))),
+        None => Ok(()),
+    };
     match *seg {
-        SegmentJson::Line { start, end, .. } => Ok(Line {
-            start: DVec2::from(start),
-            end: DVec2::from(end),
+        SegmentJson::Line { start, end, .. } => {
+            finite("start", &start)?;
+            finite("end", &end)?;
+            Ok(Line {
+                start: DVec2::from(start),
+                end: DVec2::from(end),
+            }
+            .into())
         }
-        .into()),
         SegmentJson::Arc {
             center,
             radius,
@@ -185,13 +194,17 @@ fn segment(seg: &SegmentJson, at: &dyn Fn(&str) -> String) -> Result<Segment, Sc
             sweep_deg,
             ..
         } => {
-            if !(radius > 0.0) {
+            finite("center", &center)?;
+            finite("radius", &[radius])?;
+            finite("start", &start)?;
+            finite("sweep_deg", &[sweep_deg])?;
+            if radius <= 0.0 {
                 return Err(invalid(
                     "radius",
                     format!("must be greater than 0, got {radius}"),
                 ));
             }
-            if !(sweep_deg >= 0.0) {
+            if sweep_deg < 0.0 {
                 return Err(invalid(
                     "sweep_deg",
                     format!("must be at least 0, got {sweep_deg}"),
