@@ -3,6 +3,7 @@
 //! Every task installs what it needs first, and only what is missing.
 
 mod dist;
+mod python;
 mod serve;
 mod setup;
 mod test;
@@ -38,8 +39,11 @@ enum Task {
         #[arg(long, default_value = "127.0.0.1")]
         host: String,
     },
-    /// Run every test: native, wasm in Node, wasm in Chromium, end-to-end.
+    /// Run every test: native, the Python package, wasm in Node, wasm in Chromium, end-to-end.
     Test,
+    /// Run the Python package's suite alone (`python/tests`), as `cargo xtask test` does.
+    #[command(hide = true)]
+    TestPython,
 }
 
 fn main() {
@@ -50,6 +54,7 @@ fn main() {
         Task::Dist => dist(),
         Task::Serve { port, host } => serve(&host, port),
         Task::Test => test::run(),
+        Task::TestPython => test::run_python(),
     };
     if let Err(e) = result {
         eprintln!("xtask: error: {e}");

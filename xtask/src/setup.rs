@@ -227,6 +227,40 @@ pub fn npm_packages() -> Result {
     std::fs::write(&stamp, lock).map_err(|e| format!("cannot write {}: {e}", stamp.display()))
 }
 
+/// A `python3` of at least 3.9 (the Python package's floor), Debian's where there is none.
+pub fn python3() -> Result<PathBuf> {
+    let recent = |exe: &Path| {
+        util::output(
+            Command::new(exe).args(["-c", "import sys; print(int(sys.version_info >= (3, 9)))"]),
+        )
+        .as_deref()
+            == Some("1")
+    };
+    if let Some(exe) = util::find_program("python3").filter(|exe| recent(exe)) {
+        println!("xtask: ✓ python3 ({})", exe.display());
+        return Ok(exe);
+    }
+    apt_install(&["python3", "python3-venv"])?;
+    let exe = PathBuf::from("/usr/bin/python3");
+    if recent(&exe) {
+        Ok(exe)
+    } else {
+        Err("Debian's python3 is older than 3.9, which the Python package needs".into())
+    }
+}
+
+/// A virtual environment at `dir` made by `python`; Debian's `python3-venv` where its `venv`
+/// module cannot (Debian splits it off).
+pub fn python_venv(python: &Path, dir: &Path) -> Result {
+    let make = || util::run(Command::new(python).args(["-m", "venv"]).arg(dir));
+    if make().is_ok() {
+        return Ok(());
+    }
+    let _ = std::fs::remove_dir_all(dir);
+    apt_install(&["python3-venv"])?;
+    make()
+}
+
 fn apt_install(packages: &[&str]) -> Result {
     let sudo = !util::is_root();
     let apt = |args: &[&str]| {

@@ -1,12 +1,12 @@
-//! `cargo xtask test`: every suite (native, wasm in Node, wasm in Chromium, end-to-end), then one
-//! summary line. Exits non-zero if anything failed.
+//! `cargo xtask test`: every suite (native, the Python package, wasm in Node, wasm in Chromium,
+//! end-to-end), then one summary line. Exits non-zero if anything failed.
 
 use std::path::PathBuf;
 use std::process::Command;
 
 use crate::setup::{self, WasmToolchain};
 use crate::util::{self, Result};
-use crate::{serve, wasm};
+use crate::{python, serve, wasm};
 
 /// The outcome of one suite.
 struct Suite {
@@ -20,9 +20,15 @@ struct Suite {
 /// Adds the counts a test runner prints on `line` to `passed` / `failed`.
 ///
 /// libtest and wasm-bindgen-test-runner: `test result: ok. 12 passed; 0 failed; …`;
-/// node's test runner (spec reporter): `ℹ pass 3` / `ℹ fail 0`.
+/// node's test runner (spec reporter): `ℹ pass 3` / `ℹ fail 0`; pytest's last line:
+/// `===== 3 passed, 1 failed, 2 skipped in 0.52s =====` (errors count as failures).
 fn count(line: &str, passed: &mut u64, failed: &mut u64) {
     let line = line.trim();
+    if let Some((p, f)) = pytest_totals(line) {
+        *passed += p;
+        *failed += f;
+        return;
+    }
     if let Some(rest) = line.strip_prefix("test result: ") {
         let number_before = |word: &str| {
             rest.split(';').find_map(|part| {
@@ -48,6 +54,27 @@ fn count(line: &str, passed: &mut u64, failed: &mut u64) {
     {
         *failed += n;
     }
+}
+
+/// The passed and failed (or errored) counts of pytest's summary line, `None` for any other
+/// line: `N word` parts, comma-separated, then ` in 1.23s` (and maybe ` (0:01:05)`), in `=`s.
+fn pytest_totals(line: &str) -> Option<(u64, u64)> {
+    let line = line.trim_matches(|c: char| c == '=' || c.is_whitespace());
+    let (parts, time) = line.rsplit_once(" in ")?;
+    let seconds = time.split(' ').next()?.strip_suffix('s')?;
+    seconds.parse::<f64>().ok()?;
+    let (mut passed, mut failed) = (0, 0);
+    for part in parts.split(", ") {
+        let (n, word) = part.split_once(' ')?;
+        let n: u64 = n.parse().ok()?;
+        match word {
+            "passed" => passed += n,
+            "failed" | "error" | "errors" => failed += n,
+            "skipped" | "deselected" | "xfailed" | "xpassed" | "warning" | "warnings" => {}
+            _ => return None,
+        }
+    }
+    Some((passed, failed))
 }
 
 fn run_suite(name: &'static str, cmd: &mut Command) -> Suite {
@@ -108,6 +135,24 @@ fn wasm_suite(name: &'static str, toolchain: &WasmToolchain, prefix: &str, brows
     run_suite(name, &mut cmd)
 }
 
+/// The Python package (`python/`): its venv, `pip install ./python`, then pytest.
+fn python_suite() -> Suite {
+    const NAME: &str = "python (pytest)";
+    println!("\nxtask: ===== {NAME}: venv, pip install ./python =====");
+    match python::prepare() {
+        Ok((venv, cli)) => run_suite(NAME, &mut python::pytest(&venv, &cli)),
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            Suite {
+                name: "python (not run: install failed)",
+                passed: 0,
+                failed: 0,
+                ok: false,
+            }
+        }
+    }
+}
+
 fn e2e_suite(site: PathBuf) -> Result<Suite> {
     // The static site too, for its own test (served under a sub-path by the test itself).
     let dist = util::target_dir().join("dist-test");
@@ -142,9 +187,17 @@ pub fn run() -> Result {
         "native (cargo test)",
         util::cargo()
             .current_dir(util::root())
-            // Every test target runs, even after one fails, so the counts are complete.
-            .args(["test", "--workspace", "--no-fail-fast"]),
+            // Every test target runs, even after one fails, so the counts are complete. The
+            // Python extension is built and tested by its own suite (maturin, pytest).
+            .args([
+                "test",
+                "--workspace",
+                "--exclude",
+                "veer-python",
+                "--no-fail-fast",
+            ]),
     )];
+    suites.push(python_suite());
     suites.push(wasm_suite("wasm in Node", &toolchain, "wasm_", false));
     suites.push(wasm_suite("wasm in Chromium", &toolchain, "browser_", true));
 
@@ -175,11 +228,22 @@ pub fn run() -> Result {
         }
     }
 
+    summary(&suites, started)
+}
+
+/// `cargo xtask test-python`: the Python suite alone, with the same summary.
+pub fn run_python() -> Result {
+    let started = std::time::Instant::now();
+    summary(&[python_suite()], started)
+}
+
+/// Prints each suite's verdict and the `summary:` line; fails if any suite did.
+fn summary(suites: &[Suite], started: std::time::Instant) -> Result {
     println!(
         "\nxtask: ===== summary ({:.0} s) =====",
         started.elapsed().as_secs_f64()
     );
-    for s in &suites {
+    for s in suites {
         let verdict = if s.ok && s.failed == 0 {
             "ok"
         } else {
@@ -223,6 +287,22 @@ mod tests {
                 "test something ... ok",
             ]),
             (15, 2)
+        );
+    }
+
+    #[test]
+    fn reads_pytest_summary_lines() {
+        assert_eq!(
+            counts(&[
+                "============ 135 passed, 2 warnings in 8.44s ============",
+                "2 failed, 40 passed, 3 skipped, 1 error in 65.02s (0:01:05)",
+                "=== 1 passed in 0.01s ===",
+                // Not summaries: a test's own output, a progress line, a libtest line.
+                "copied 3 passed files in 2.5s",
+                "python/tests/test_plan.py ......F..  [ 53%]",
+                "== 7 passed in no time ==",
+            ]),
+            (176, 3)
         );
     }
 
