@@ -120,9 +120,10 @@ def svg(
     """
     box = None
     if view is not None:
-        box = tuple(_number(v, "view") for v in view)
-        if len(box) != 4:
-            raise ValueError(f"view must be 4 numbers (x0, y0, x1, y1), got {len(box)}")
+        numbers = [_number(v, "view") for v in view]
+        if len(numbers) != 4:
+            raise ValueError(f"view must be 4 numbers (x0, y0, x1, y1), got {len(numbers)}")
+        box = (numbers[0], numbers[1], numbers[2], numbers[3])
     return _veer.svg(
         _document(scenario, "scenario"),
         direct=direct,
@@ -154,11 +155,22 @@ def _pose(value: Any, what: str) -> Tuple[float, float, float]:
 def dubins(start: PoseLike, goal: PoseLike, turn_radius: float) -> Tuple[float, str]: ...
 
 
+# Vectorised: any one argument a numpy array.
 @overload
 def dubins(
-    start: Union[PoseLike, npt.NDArray[Any]],
-    goal: Union[PoseLike, npt.NDArray[Any]],
-    turn_radius: Union[float, npt.NDArray[Any]],
+    start: npt.NDArray[Any], goal: npt.ArrayLike, turn_radius: npt.ArrayLike
+) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.str_]]: ...
+
+
+@overload
+def dubins(
+    start: npt.ArrayLike, goal: npt.NDArray[Any], turn_radius: npt.ArrayLike
+) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.str_]]: ...
+
+
+@overload
+def dubins(
+    start: npt.ArrayLike, goal: npt.ArrayLike, turn_radius: npt.NDArray[Any]
 ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.str_]]: ...
 
 
