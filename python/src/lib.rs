@@ -157,9 +157,7 @@ fn dubins_many<'py>(
             }
             Ok((lengths, codes))
         })
-        .map_err(|(i, e): (usize, GeomError)| {
-            value_error(&format!("{}: ", index(i, &shape)), &e)
-        })?;
+        .map_err(|(i, e): (usize, GeomError)| value_error(&index(i, &shape), &e))?;
     Ok((PyByteArray::new(py, &lengths), PyByteArray::new(py, &codes)))
 }
 
@@ -171,8 +169,12 @@ fn floats(bytes: &[u8]) -> Vec<f64> {
         .collect()
 }
 
-/// Flat index `i` as numpy writes an index into an array of `shape`: `[3]`, `[1, 2]`.
+/// Flat index `i` as numpy writes an index into an array of `shape`, to start a message:
+/// `"[3]: "`, `"[1, 2]: "`; nothing for a single pair (shape `()`).
 fn index(mut i: usize, shape: &[usize]) -> String {
+    if shape.is_empty() {
+        return String::new();
+    }
     let mut parts = vec![0; shape.len()];
     for (k, &len) in shape.iter().enumerate().rev() {
         if len > 0 {
@@ -181,7 +183,7 @@ fn index(mut i: usize, shape: &[usize]) -> String {
         }
     }
     let parts: Vec<String> = parts.iter().map(usize::to_string).collect();
-    format!("[{}]", parts.join(", "))
+    format!("[{}]: ", parts.join(", "))
 }
 
 /// Poses every `step` metres along the PATH or CANDIDATE JSON `path` (`veer::plan::read_path`,

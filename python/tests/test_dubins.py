@@ -119,6 +119,9 @@ def test_bad_pairs_in_a_batch_are_named_by_index() -> None:
     goals[1, 2, 2] = np.nan
     with pytest.raises(ValueError, match=r"^\[1, 2\]: goal.heading must be a finite number"):
         veer.dubins(starts.reshape(2, 5, 3), goals, 1.0)
+    # One pair as arrays: no index to name.
+    with pytest.raises(ValueError, match=r"^turn radius must be greater than 0, got 0$"):
+        veer.dubins(np.zeros(3), np.ones(3), 0.0)
 
 
 def test_bad_shapes_and_types() -> None:

@@ -68,7 +68,7 @@ def test_the_detector_sees_a_call_that_holds_the_gil() -> None:
 @pytest.mark.parametrize("name", ["plan", "svg", "dubins"])
 def test_the_gil_is_released_while_working(name: str) -> None:
     rng = np.random.default_rng(1)
-    starts, goals = rng.uniform(-1e3, 1e3, (600_000, 3)), rng.uniform(-1e3, 1e3, (600_000, 3))
+    starts, goals = rng.uniform(-1e3, 1e3, (300_000, 3)), rng.uniform(-1e3, 1e3, (300_000, 3))
     work = {
         "plan": lambda: veer.plan_json(HEAVY_TEXT),
         "svg": lambda: veer.svg(HEAVY_TEXT),

@@ -106,8 +106,8 @@ def svg(
     right: bool = True,
     construction: bool = False,
     view: Optional[Sequence[float]] = None,
-    width: int = 900,
-    height: int = 600,
+    width: Optional[int] = None,
+    height: Optional[int] = None,
 ) -> str:
     """The SVG figure ``veer svg`` writes for ``scenario`` (docs/formats.md, "Figures").
 
@@ -115,7 +115,7 @@ def svg(
     ``--no-direct``, ``--no-left``, ``--no-right`` (the chosen path is always drawn);
     ``construction=True`` is ``--construction``; ``view=(x0, y0, x1, y1)`` the world rectangle
     shown (metres, lower-left then upper-right; default: fit the scene); ``width`` and ``height``
-    the size in pixels, 1 to 100000. An unknown keyword is a ``TypeError`` naming it; a bad
+    the size in pixels, 1 to 100000 (default: ``veer svg``'s, 900 × 600). An unknown keyword is a ``TypeError`` naming it; a bad
     value a ``ValueError``; a bad scenario a :class:`ScenarioError`, as in :func:`plan`.
     """
     box = None
@@ -124,6 +124,8 @@ def svg(
         if len(numbers) != 4:
             raise ValueError(f"view must be 4 numbers (x0, y0, x1, y1), got {len(numbers)}")
         box = (numbers[0], numbers[1], numbers[2], numbers[3])
+    # The size only where given, so that the default is the CLI's own.
+    size = {k: v for k, v in (("width", width), ("height", height)) if v is not None}
     return _veer.svg(
         _document(scenario, "scenario"),
         direct=direct,
@@ -131,8 +133,7 @@ def svg(
         right=right,
         construction=construction,
         view=box,
-        width=width,
-        height=height,
+        **size,
     )
 
 

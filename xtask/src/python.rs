@@ -83,15 +83,15 @@ pub fn install(venv: &Venv) -> Result {
     )
 }
 
-/// The CLI the tests compare with: the one the native tests build (`--no-run` builds only what
-/// is missing, so after the native suite it is instant).
+/// The CLI the tests compare with: the one the native tests build, built as they build it (the
+/// same packages, so the same features: nothing rebuilt, and after the native suite nothing to
+/// do).
 pub fn cli() -> Result<PathBuf> {
     util::run(util::cargo().current_dir(util::root()).args([
         "test",
-        "--package",
-        "veer",
-        "--test",
-        "cli",
+        "--workspace",
+        "--exclude",
+        "veer-python",
         "--no-run",
         "--quiet",
     ]))?;
