@@ -16,7 +16,7 @@ from conftest import FIXTURES, Cli
 def test_the_example_pair() -> None:
     length, word = veer.dubins((0, 0, 0), (400, 100, 90), 50)
     assert word == "LSL"
-    assert length == pytest.approx(432.0932069330186, rel=1e-15)
+    assert length == 432.0932069330186  # as `veer dubins` prints it (docs/formats.md)
     assert veer.dubins([1.5, -2, 45], (1.5, -2, 45), 3.0) == (0.0, "LSL")
 
 

@@ -181,7 +181,7 @@ def dubins(start: Any, goal: Any, turn_radius: Any) -> Any:
 
     Poses are ``(x, y, heading)``, heading in degrees counter-clockwise from +x; the word is one
     of :data:`WORDS` (``"LSL"``, …). ``dubins((0, 0, 0), (400, 100, 90), 50)`` is
-    ``(432.09320693301856, "LSL")``.
+    ``(432.0932069330186, "LSL")``.
 
     Vectorised: where any argument is a numpy array, ``start`` and ``goal`` are arrays of poses
     of shape ``(..., 3)`` and ``turn_radius`` a number or an array of shape ``(...)``,
