@@ -15,20 +15,15 @@ fn run_stdin(text: &str) -> (bool, String, String) {
 }
 
 fn path_of(name: &str) -> String {
-    format!(
-        "{}/tests/fixtures/arrival/{name}.json",
-        env!("CARGO_MANIFEST_DIR")
-    )
+    cli::fixture("arrival", name)
 }
 
 fn plan(name: &str) -> Value {
-    let (ok, out, err) = cli::run(&["plan", &path_of(name)], None);
-    assert!(ok, "{err}");
-    serde_json::from_str(&out).expect("a plan")
+    cli::plan_fixture("arrival", name)
 }
 
 fn f(v: &Value) -> f64 {
-    v.as_f64().unwrap_or_else(|| panic!("a number: {v}"))
+    cli::num(v)
 }
 
 /// Every vehicle arrives at the plan's `arrival.time`, flying `stretch.path` at `stretch.speed`, and the

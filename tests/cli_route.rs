@@ -10,20 +10,15 @@ use serde_json::Value;
 mod cli;
 
 fn path_of(name: &str) -> String {
-    format!(
-        "{}/tests/fixtures/route/{name}.json",
-        env!("CARGO_MANIFEST_DIR")
-    )
+    cli::fixture("route", name)
 }
 
 fn plan(name: &str) -> Value {
-    let (ok, out, err) = cli::run(&["plan", &path_of(name)], None);
-    assert!(ok, "{err}");
-    serde_json::from_str(&out).expect("a plan")
+    cli::plan_fixture("route", name)
 }
 
 fn f(v: &Value) -> f64 {
-    v.as_f64().unwrap_or_else(|| panic!("a number: {v}"))
+    cli::num(v)
 }
 
 /// The scenario's waypoints of vehicle `i` of fixture `name`.

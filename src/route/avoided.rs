@@ -175,19 +175,13 @@ pub fn plan_round(
     leg: LegPlanner,
 ) -> Result<RoutePlan, AvoidError> {
     let direct = plan(start, waypoints, goal, rho)?;
-    let (mut out, stops, tol) = begin(obstacles, &direct, waypoints, rho);
-    let Some(&first) = out.conflicts.first() else {
+    let (out, stops, tol) = begin(obstacles, &direct, waypoints, rho);
+    let (Some(&first), true) = (out.conflicts.first(), out.chosen.is_ok()) else {
         return Ok(RoutePlan {
             avoidance: out,
             stops,
         });
     };
-    if out.chosen.is_err() {
-        return Ok(RoutePlan {
-            avoidance: out,
-            stops,
-        });
-    }
     let mut legs = Avoided {
         planner,
         obstacles,
@@ -211,21 +205,29 @@ pub fn plan_round(
                     push_new(&mut around, o);
                 }
             }
-            Err(error) => {
-                out.chosen = Err(AvoidError::Leg {
-                    leg: j,
-                    error: Box::new(error),
-                });
-                return Ok(RoutePlan {
-                    avoidance: out,
-                    stops,
-                });
-            }
+            Err(error) => return Ok(leg_failed(out, stops, j, error)),
         }
     }
-    let path = Path::new(start, segments);
-    let side = side_against(&out.direct, &obstacles.circles()[first], &path);
-    let stops = stops_at(&path, waypoints, &at);
+    let pivot = obstacles.circles()[first];
+    let flown = Path::new(start, segments);
+    Ok(flown_round(
+        out, &pivot, flown, around, obstacles, waypoints, &at,
+    ))
+}
+
+/// `out` with the candidate `path` (going round `around`, passing the waypoints at segments
+/// `at`) chosen, on the side of `pivot` it passes.
+fn flown_round(
+    mut out: VehicleAvoidance,
+    pivot: &Circle,
+    path: Path,
+    around: Vec<usize>,
+    obstacles: &Obstacles,
+    waypoints: &[Waypoint],
+    at: &[usize],
+) -> RoutePlan {
+    let side = side_against(&out.direct, pivot, &path);
+    let stops = stops_at(&path, waypoints, at);
     out.candidates.push(Candidate {
         side,
         rotation: side.rotation(),
@@ -234,10 +236,27 @@ pub fn plan_round(
         path,
     });
     out.chosen = Ok(side.into());
-    Ok(RoutePlan {
+    RoutePlan {
         avoidance: out,
         stops,
-    })
+    }
+}
+
+/// `out` (the direct route's, with its `stops`) where leg `leg` has no path, for `error`.
+fn leg_failed(
+    mut out: VehicleAvoidance,
+    stops: Vec<Stop>,
+    leg: usize,
+    error: AvoidError,
+) -> RoutePlan {
+    out.chosen = Err(AvoidError::Leg {
+        leg,
+        error: Box::new(error),
+    });
+    RoutePlan {
+        avoidance: out,
+        stops,
+    }
 }
 
 /// [`plan_round`] in time: the UAV flies at `speed` from t = 0 round the static `obstacles`
@@ -316,15 +335,8 @@ pub fn plan_in_time(
             let error = a.chosen.err().unwrap_or(AvoidError::NoSafePath {
                 obstacle: a.conflicts.first().copied().unwrap_or(0),
             });
-            out.chosen = Err(AvoidError::Leg {
-                leg: j,
-                error: Box::new(error),
-            });
             out.timed = Some(timed);
-            return Ok(RoutePlan {
-                avoidance: out,
-                stops,
-            });
+            return Ok(leg_failed(out, stops, j, error));
         };
         let t0 = t;
         t += path.length() / speed;
@@ -345,20 +357,9 @@ pub fn plan_in_time(
             timed.loiters += leg.loiters;
         }
     }
-    let path = Path::new(start, segments);
-    let side = side_against(&out.direct, &pivot, &path);
-    let stops = stops_at(&path, waypoints, &at);
-    out.candidates.push(Candidate {
-        side,
-        rotation: side.rotation(),
-        around,
-        min_clearance: obstacles.min_clearance(&path),
-        path,
-    });
-    out.chosen = Ok(side.into());
     out.timed = Some(timed);
-    Ok(RoutePlan {
-        avoidance: out,
-        stops,
-    })
+    let flown = Path::new(start, segments);
+    Ok(flown_round(
+        out, &pivot, flown, around, obstacles, waypoints, &at,
+    ))
 }

@@ -33,3 +33,23 @@ pub fn run(args: &[&str], stdin: Option<&str>) -> (bool, String, String) {
         String::from_utf8_lossy(&out.stderr).into_owned(),
     )
 }
+
+/// The path of fixture `name` (no `.json`) under tests/fixtures/`dir`.
+pub fn fixture(dir: &str, name: &str) -> String {
+    format!(
+        "{}/tests/fixtures/{dir}/{name}.json",
+        env!("CARGO_MANIFEST_DIR")
+    )
+}
+
+/// `veer plan` of fixture `dir`/`name`, which must succeed, as JSON.
+pub fn plan_fixture(dir: &str, name: &str) -> serde_json::Value {
+    let (ok, out, err) = run(&["plan", &fixture(dir, name)], None);
+    assert!(ok, "{err}");
+    serde_json::from_str(&out).expect("a plan")
+}
+
+/// A JSON number (panics, naming the value, on anything else).
+pub fn num(v: &serde_json::Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("a number: {v}"))
+}
