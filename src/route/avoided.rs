@@ -182,17 +182,65 @@ pub fn plan_round(
             stops,
         });
     };
+    // The headings searched with each blocked leg priced by the planner's first answer (the
+    // book's constructions and the tangent graph: a fraction of the shortest planner's time),
+    // the direct route's headings a seed; then the route flown with `leg` at those headings or
+    // at the direct route's, whichever is shorter: never longer than the direct route's
+    // headings with each leg avoided.
+    let mut search = Avoided {
+        planner: &mut *planner,
+        obstacles,
+        tol,
+        leg: Planner::plan_first,
+    };
+    let poses = headings(
+        start,
+        waypoints,
+        goal,
+        rho,
+        &mut search,
+        Some(&direct.poses),
+    )?;
     let mut legs = Avoided {
         planner,
         obstacles,
         tol,
         leg,
     };
-    // The direct route's headings are a seed: never worse than those, each leg avoided.
-    let poses = headings(start, waypoints, goal, rho, &mut legs, Some(&direct.poses))?;
+    let found = fly_route(&mut legs, &poses, rho)?;
+    let seed = fly_route(&mut legs, &direct.poses, rho)?;
+    let (segments, around, at) = match (found, seed) {
+        (Ok(a), Ok(b)) => {
+            let len = |f: &Flown| f.0.iter().map(Segment::length).sum::<f64>();
+            if len(&b) < len(&a) {
+                b
+            } else {
+                a
+            }
+        }
+        (Ok(a), Err(_)) | (Err(_), Ok(a)) => a,
+        (Err((j, error)), Err(_)) => return Ok(leg_failed(out, stops, j, error)),
+    };
+    let pivot = obstacles.circles()[first];
+    let flown = Path::new(start, segments);
+    Ok(flown_round(
+        out, &pivot, flown, around, obstacles, waypoints, &at,
+    ))
+}
+
+/// A route flown leg by leg: its segments, the obstacles it goes round, and the index of the
+/// segment after each waypoint.
+type Flown = (Vec<Segment>, Vec<usize>, Vec<usize>);
+
+/// The route through `poses` flown by `legs`, or the first leg without a path and why.
+fn fly_route(
+    legs: &mut Avoided,
+    poses: &[Pose],
+    rho: f64,
+) -> Result<Result<Flown, (usize, AvoidError)>, AvoidError> {
     let mut segments = Vec::new();
     let mut around: Vec<usize> = Vec::new();
-    let mut at = Vec::with_capacity(waypoints.len());
+    let mut at = Vec::with_capacity(poses.len().saturating_sub(2));
     for (j, w) in poses.windows(2).enumerate() {
         if j > 0 {
             at.push(segments.len());
@@ -205,14 +253,10 @@ pub fn plan_round(
                     push_new(&mut around, o);
                 }
             }
-            Err(error) => return Ok(leg_failed(out, stops, j, error)),
+            Err(error) => return Ok(Err((j, error))),
         }
     }
-    let pivot = obstacles.circles()[first];
-    let flown = Path::new(start, segments);
-    Ok(flown_round(
-        out, &pivot, flown, around, obstacles, waypoints, &at,
-    ))
+    Ok(Ok((segments, around, at)))
 }
 
 /// `out` with the candidate `path` (going round `around`, passing the waypoints at segments
@@ -261,7 +305,7 @@ fn leg_failed(
 
 /// [`plan_round`] in time: the UAV flies at `speed` from t = 0 round the static `obstacles`
 /// and the `traffic`. The headings are those of the shortest route round the static
-/// obstacles; each leg is then planned in time ([`Planner::plan_timed`]) from when the leg
+/// obstacles (searched as in [`plan_round`]); each leg is then planned in time ([`Planner::plan_timed`]) from when the leg
 /// before it ends, among the movers as they are then ([`Traffic::shifted`]).
 #[allow(clippy::too_many_arguments)]
 pub fn plan_in_time(
@@ -312,11 +356,12 @@ pub fn plan_in_time(
     let poses = if out.conflicts.is_empty() {
         direct.poses.clone()
     } else {
+        // Priced as in `plan_round`, by the planner's first answer.
         let mut legs = Avoided {
             planner: &mut *planner,
             obstacles,
             tol,
-            leg: Planner::plan,
+            leg: Planner::plan_first,
         };
         headings(start, waypoints, goal, rho, &mut legs, Some(&direct.poses))?
     };

@@ -10,10 +10,12 @@
 //!    bracket that shrinks as the headings settle, so that the answer is not quantised by the
 //!    samples. Only improvements are kept.
 //!
-//! Round obstacles ([`plan_round`]) a leg that its Dubins path cannot fly safely is planned
-//! round them like any path (by the planner the caller names), and costs that path's length:
-//! the Dubins length stays a lower bound, so the programme evaluates a leg's avoided length
-//! only where that bound could still win, and stays exact over the sampled headings. In time
+//! Round obstacles ([`plan_round`]) a leg that its Dubins path cannot fly safely costs the
+//! length of the planner's first answer round them ([`crate::avoid::Planner::plan_first`], a
+//! fraction of the shortest planner's time): the Dubins length stays a lower bound, so the
+//! programme evaluates a leg's avoided length only where that bound could still win, and
+//! stays exact over the sampled headings for that cost. The route is then flown with the
+//! planner the caller names, at those headings or the obstacle-free route's if shorter. In time
 //! ([`plan_in_time`]) the headings are chosen round the static obstacles, then each leg is
 //! planned in time from when the one before it ends, among the movers seen from then.
 //!
