@@ -90,3 +90,15 @@ fn links_of_edited_scenes_come_back_bit_for_bit_in_wasm() {
         assert_eq!(back, scenario, "q = {q}");
     }
 }
+
+/// Routes are native only for now (the page cannot show them): the wasm builds refuse a
+/// scenario with waypoints, naming the field, rather than plan it without them.
+#[wasm_bindgen_test]
+fn a_scenario_with_waypoints_is_refused_naming_the_field() {
+    let e = Scenario::from_json(include_str!("fixtures/route/static.json")).unwrap_err();
+    let text = e.to_string();
+    assert!(
+        text.contains("vehicles[0].waypoints") && text.contains("unknown field `waypoints`"),
+        "{text}"
+    );
+}
