@@ -12,7 +12,9 @@
 //! Figures (dev container, 2 shared cores, 2026-12-17): 2.8 ms per 20-waypoint route (target
 //! ≤ 5 ms native); 1.1 % shorter than pointing at the next waypoint (540.7 m over the 8
 //! routes). With 72 headings (5°) the same lengths in 9.5 ms; without the lower-bound cut of
-//! the dynamic programme 37 ms.
+//! the dynamic programme 37 ms. Round obstacles (7 circles per route): 120 ms per route, 38×
+//! the free route in the same run (3.15 ms then), 191.5 m longer over the 8 routes; the search
+//! prices each blocked leg by the planner's first answer, which dominates.
 
 use std::f64::consts::TAU;
 use std::hint::black_box;
