@@ -338,3 +338,22 @@ fn a_time_so_late_that_no_stretch_is_safe_is_refused_with_the_reasons() {
         .iter()
         .all(|a| matches!(a.refusal, Refusal::Obstacle { .. })));
 }
+
+#[test]
+fn a_team_with_a_route_arrives_together_and_still_passes_its_waypoints() {
+    let path = format!(
+        "{}/tests/fixtures/route/together.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let s = Scenario::from_json(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let out = together(&s).unwrap();
+    check_team(&s, &out);
+    // The survey's stretched path starts a segment at each waypoint.
+    let st = &out.stretches[0];
+    let route = s.vehicles[0].route();
+    assert_eq!(st.stops.len(), route.len());
+    for (w, &i) in route.iter().zip(&st.stops) {
+        let p = flight::ends(&st.path.segments()[i]).0 .0;
+        assert!(p.distance(w.position) <= 1e-9, "{p} vs {}", w.position);
+    }
+}
