@@ -86,3 +86,30 @@ fn uavs_added_or_removed_at_the_end_keep_the_others() {
     // Removing the first changes every vehicle's place in the order: nothing reused.
     assert_eq!(check(&mut memo, &obstacles, &vehicles[1..], separation), 0);
 }
+
+#[test]
+fn dragging_a_waypoint_replans_its_uav_as_afresh_and_keeps_the_uavs_before_it() {
+    let scenario = busy_traffic(3, 10, 4);
+    let (obstacles, mut vehicles, separation) = inputs(&scenario);
+    let k = 2;
+    let (a, b) = (vehicles[k].start.position, vehicles[k].goal.position);
+    vehicles[k].waypoints = vec![veer::route::Waypoint {
+        position: a.lerp(b, 0.5) + DVec2::new(0.0, 60.0),
+        heading: None,
+    }];
+    let mut memo = FleetMemo::default();
+    assert_eq!(check(&mut memo, &obstacles, &vehicles, separation), 0);
+    for i in 1..=6 {
+        vehicles[k].waypoints[0].position.x += 10.0 * i as f64;
+        assert_eq!(check(&mut memo, &obstacles, &vehicles, separation), k);
+    }
+    // Given a heading, then cleared: each a change.
+    vehicles[k].waypoints[0].heading = Some(0.5);
+    assert_eq!(check(&mut memo, &obstacles, &vehicles, separation), k);
+    vehicles[k].waypoints[0].heading = None;
+    assert_eq!(check(&mut memo, &obstacles, &vehicles, separation), k);
+    assert_eq!(
+        check(&mut memo, &obstacles, &vehicles, separation),
+        vehicles.len()
+    );
+}
