@@ -162,6 +162,11 @@ pub(crate) trait Legs {
     /// The length of leg `j` (from stop j to stop j + 1) whose shortest Dubins path is `d`;
     /// +∞ where it cannot be flown.
     fn length(&mut self, j: usize, d: &DubinsPath) -> f64;
+
+    /// Whether [`Legs::length`] is always the Dubins length (so it costs nothing to ask).
+    fn free(&self) -> bool {
+        false
+    }
 }
 
 /// Legs flown as Dubins paths, obstacles ignored.
@@ -170,6 +175,10 @@ pub(crate) struct Free;
 impl Legs for Free {
     fn length(&mut self, _: usize, d: &DubinsPath) -> f64 {
         d.length()
+    }
+
+    fn free(&self) -> bool {
+        true
     }
 }
 
@@ -238,12 +247,14 @@ pub(crate) fn headings(
     };
     // Bellman: best[k] the least length to stop j at heading options[j][k]; from[j][k] the
     // heading index at stop j − 1 it came from.
-    // The previous stop's headings are tried best first, and no further once its best plus
-    // the straight distance (a lower bound of any leg) cannot beat the least found; a leg's
-    // cost is asked for only where its Dubins length (its lower bound) could still win: exact.
+    // Free legs: the previous stop's headings are tried best first, and no further once its
+    // best plus the straight distance (a lower bound of any leg) cannot beat the least found.
+    // Dear legs: asked for only where their Dubins length (a lower bound) could still win,
+    // best bound first. Exact either way.
     let mut best: Vec<f64> = vec![0.0];
     let mut from: Vec<Vec<usize>> = vec![vec![0]];
     let mut order: Vec<usize> = Vec::with_capacity(HEADINGS);
+    let mut bounds: Vec<(f64, usize, DubinsPath)> = Vec::with_capacity(HEADINGS);
     for j in 1..positions.len() {
         order.clear();
         order.extend(0..best.len());
@@ -254,17 +265,38 @@ pub(crate) fn headings(
         for &h in &options[j] {
             let to = Pose::new(positions[j], h);
             let mut least = (f64::INFINITY, 0);
-            for &k in &order {
-                if best[k] + chord >= least.0 {
-                    break;
+            if legs.free() {
+                for &k in &order {
+                    if best[k] + chord >= least.0 {
+                        break;
+                    }
+                    let d = dubins(Pose::new(positions[j - 1], options[j - 1][k]), to)?;
+                    let total = best[k] + d.length();
+                    if total < least.0 {
+                        least = (total, k);
+                    }
                 }
-                let d = dubins(Pose::new(positions[j - 1], options[j - 1][k]), to)?;
-                if best[k] + d.length() >= least.0 {
-                    continue;
+            } else {
+                // A leg's cost is dear (planned round obstacles where its Dubins path is not
+                // safe): every previous heading's bound first, then the costs best bound
+                // first, until a bound cannot win.
+                bounds.clear();
+                for &k in &order {
+                    if best[k] + chord >= f64::INFINITY {
+                        break;
+                    }
+                    let d = dubins(Pose::new(positions[j - 1], options[j - 1][k]), to)?;
+                    bounds.push((best[k] + d.length(), k, d));
                 }
-                let total = best[k] + legs.length(j - 1, &d);
-                if total < least.0 {
-                    least = (total, k);
+                bounds.sort_by(|a, b| a.0.total_cmp(&b.0));
+                for (bound, k, d) in &bounds {
+                    if *bound >= least.0 {
+                        break;
+                    }
+                    let total = best[*k] + legs.length(j - 1, d);
+                    if total < least.0 {
+                        least = (total, *k);
+                    }
                 }
             }
             next.push(least.0);
