@@ -7,18 +7,14 @@
 
 import { $, download, fmt, linkOf, message, setRows } from './dom.js';
 import { attachExplain } from './explain.js';
+import { attachKeys } from './keys.js';
 import { createPlanner } from './planner.js';
 import { attachPlanned } from './planned.js';
 import { attachTimeline } from './timeline.js';
+import { followLink, observeSize, openLink, placeFault, resultOf } from './view.js';
 
 const STORAGE_KEY = 'veer.scenario.v1';
 const MAX_FILE_BYTES = 1_000_000;
-
-/** Is the key going to a form control (which keeps its own keys)? */
-function typing(target) {
-  return target instanceof HTMLElement &&
-    (target.isContentEditable || ['INPUT', 'SELECT', 'TEXTAREA'].includes(target.tagName));
-}
 
 export function attach(app) {
   const canvas = $('view');
@@ -28,13 +24,13 @@ export function attach(app) {
 
   // --- the scene to open with: a link wins, then what was saved, then the default ---
   let opening = null;
-  if (location.hash.length > 1) {
-    try {
-      app.loadLink(location.hash);
-    } catch (e) {
-      opening = `The link's scene could not be opened: ${message(e)}`;
-    }
-  } else {
+  let linked = true;
+  try {
+    linked = openLink(app);
+  } catch (e) {
+    opening = message(e);
+  }
+  if (!linked) {
     const saved = localStorage.getItem(STORAGE_KEY);
     if (saved) {
       try {
@@ -86,19 +82,6 @@ export function attach(app) {
     if (document.activeElement !== input) input.value = value ?? '';
   }
 
-  function placeFault(fault) {
-    const el = $('fault');
-    if (!fault) {
-      el.hidden = true;
-      return;
-    }
-    el.textContent = fault.message;
-    el.hidden = false;
-    const x = canvas.offsetLeft + canvas.clientLeft + fault.css[0];
-    const y = canvas.offsetTop + canvas.clientTop + fault.css[1];
-    el.style.transform = `translate(${Math.round(x + 12)}px, ${Math.round(y + 12)}px)`;
-  }
-
   /** The panel's planning time for panel state `p`, and "replanning…" while a newer plan is on
    * its way (the plan shown stays drawn until it lands). */
   function showPlanTime(p) {
@@ -119,29 +102,10 @@ export function attach(app) {
     planned.update(p, committed);
     // A static scene's shortest paths, where shorter than the first answer (drawn instead).
     const taken = p.timeline ? null : planned.of(p.revision);
-    const many = p.vehicles.length > 1;
-    const reasons = [];
-    const errors = [];
+    const { many, reasons, errors, fault, vehicles } = resultOf(p, taken);
     const rows = [];
-    let fault = null;
-    for (const [i, v] of p.vehicles.entries()) {
-      if (!v) continue;
-      const shorter = taken?.shorter?.[i];
-      // Where the first answer has no path, `veer plan`'s reason once planned: a ring of
-      // obstacles that proves there is none, or what the wider search did not find.
-      const failure = !v.chosen && !shorter ? taken?.plan?.vehicles?.[i]?.error : null;
-      const reason = failure ? `${v.id}: ${failure}` : v.reason;
-      reasons.push(many ? `${v.id}: ${reason}` : reason);
-      if (shorter) reasons.push(shorter.sentence);
-      else if (!v.chosen) errors.push(reason);
-      if (v.fault && !fault && !shorter) fault = failure ? { ...v.fault, message: reason } : v.fault;
-      const paths = shorter
-        ? [
-            ...v.paths.map((x) => ({ ...x, chosen: false })),
-            { name: 'shortest', side: shorter.side, word: shorter.word, length: shorter.length, min_clearance: shorter.min_clearance, chosen: true },
-          ]
-        : v.paths;
-      for (const path of paths) {
+    for (const v of vehicles) {
+      for (const path of v.paths) {
         const tr = document.createElement('tr');
         if (path.chosen) tr.className = 'chosen';
         tr.dataset.path = path.name;
@@ -163,7 +127,7 @@ export function attach(app) {
     setStatus($('reason'), reasons.join(' '));
     setRows($('paths').tBodies[0], rows);
     setStatus($('errors'), errors.join(' '));
-    placeFault(fault);
+    placeFault($('fault'), canvas, fault);
     showPlanTime(p);
     setStatus($('backend'), p.backend);
     $('undo').disabled = !p.can_undo;
@@ -488,83 +452,13 @@ export function attach(app) {
       setStatus(fileStatus, 'The link is in the address bar.');
     }
   });
-  window.addEventListener('hashchange', () => {
-    if (location.hash.length > 1 && location.hash.slice(1) !== linkOf(app.scenarioJson())) {
-      attempt(() => app.loadLink(location.hash));
-    }
-  });
+  followLink(app, attempt);
 
-  // --- keys (preventDefault only for the keys handled) ---
-  // A press on the canvas gives it the keys; scrolling it into view would move what is under
-  // the pointer, so it does not scroll.
-  canvas.addEventListener('pointerdown', () => canvas.focus({ preventScroll: true }));
-  let tabLeaves = false;
-  canvas.addEventListener('focus', () => { tabLeaves = false; });
-  window.addEventListener('keydown', (e) => {
-    // A modal dialog (the keys) keeps its keys: Escape closes it, nothing reaches the scene.
-    if (typing(e.target) || e.altKey || document.querySelector('dialog[open]')) return;
-    const mod = e.ctrlKey || e.metaKey;
-    const key = e.key;
-    let handled = true;
-    if (mod && (key === 'z' || key === 'Z')) {
-      attempt(() => (e.shiftKey ? app.redo() : app.undo()));
-    } else if (mod && (key === 'y' || key === 'Y')) {
-      attempt(() => app.redo());
-    } else if (mod) {
-      handled = false;
-    } else if (key === 'Tab') {
-      // On the canvas Tab walks the objects; past the last one, or right after Escape, focus
-      // moves on (no keyboard trap, however many obstacles there are).
-      handled = e.target === canvas && !tabLeaves && app.selectNext(e.shiftKey);
-      tabLeaves = false;
-    } else if ((key === 'ArrowLeft' || key === 'ArrowRight') && explain.active() && !app.hasSelection()) {
-      explain.go(key === 'ArrowLeft' ? -1 : 1);
-    } else if (key.startsWith('Arrow') && app.hasSelection()) {
-      const [dx, dy] = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] }[key];
-      attempt(() => app.nudge(dx, dy, e.shiftKey));
-    } else if ('[]{}'.includes(key) && app.hasSelection()) {
-      const steps = (key === '[' || key === '{' ? 1 : -1) * (e.shiftKey ? 3 : 1);
-      attempt(() => app.rotateSelected(steps));
-    } else if ('+=-_'.includes(key) && app.hasSelection()) {
-      attempt(() => app.resizeSelected(key === '+' || key === '='));
-    } else if ((key === 'Delete' || key === 'Backspace') && app.hasSelection()) {
-      attempt(() => app.deleteSelected());
-    } else if (key === 'Escape') {
-      // In Explain's box, Escape leaves Explain; on the canvas it lets Tab move on.
-      if (e.target instanceof Element && e.target.closest('#explain') && explain.close()) return e.preventDefault();
-      app.clearSelection();
-      tabLeaves = true;
-    } else if (key === ' ' && !(e.target instanceof HTMLButtonElement)) {
-      // (A focused button keeps Space for its own click.)
-      handled = timeline.toggle();
-    } else if (key === '?') {
-      $('keys').showModal();
-    } else {
-      handled = false;
-    }
-    if (handled) e.preventDefault();
-  });
+  // --- keys ---
+  attachKeys(app, canvas, { explain, timeline, attempt, help: () => $('keys').showModal() });
 
-  // --- the canvas's size: a ResizeObserver, in device pixels where the browser reports them ---
-  if (typeof ResizeObserver === 'function') {
-    const observer = new ResizeObserver((entries) => {
-      const entry = entries[entries.length - 1];
-      const css = entry.contentBoxSize?.[0];
-      if (!css) return;
-      const ratio = window.devicePixelRatio || 1;
-      // Exact device pixels where reported; where they disagree with CSS × ratio by more than
-      // rounding (Chromium's emulated pixel ratios report CSS pixels there), CSS × ratio.
-      const [w, h] = [Math.round(css.inlineSize * ratio), Math.round(css.blockSize * ratio)];
-      const device = entry.devicePixelContentBoxSize?.[0];
-      const exact = device && Math.abs(device.inlineSize - w) <= 1 && Math.abs(device.blockSize - h) <= 1;
-      app.setCanvasSize(css.inlineSize, css.blockSize, exact ? device.inlineSize : w, exact ? device.blockSize : h, ratio);
-    });
-    try {
-      observer.observe(canvas, { box: 'device-pixel-content-box' });
-    } catch {
-      observer.observe(canvas);
-    }
-  }
+  // --- the canvas's size ---
+  observeSize(app, canvas);
 
   app.onChange(refresh);
   refresh(true);

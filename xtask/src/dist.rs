@@ -32,31 +32,35 @@ const ASSETS: &[(&str, &[&str])] = &[
     ("planned.js", &["dom.js"]),
     ("timeline.js", &["dom.js"]),
     ("explain.js", &["dom.js"]),
+    ("keys.js", &[]),
+    ("view.js", &["dom.js"]),
     (
         "ui.js",
         &[
             "pkg/figure/veer.js",
             "pkg/figure/veer_bg.wasm",
             "dom.js",
+            "explain.js",
+            "keys.js",
             "planner.js",
             "planned.js",
             "timeline.js",
-            "explain.js",
+            "view.js",
         ],
     ),
     ("style.css", &[]),
     ("favicon.svg", &[]),
     (
-        "main.js",
+        "boot.js",
         &[
             "dom.js",
-            "ui.js",
             "pkg/webgpu/veer.js",
             "pkg/webgpu/veer_bg.wasm",
             "pkg/webgl/veer.js",
             "pkg/webgl/veer_bg.wasm",
         ],
     ),
+    ("main.js", &["boot.js", "dom.js", "ui.js"]),
 ];
 /// The page, kept by name, and the assets it names.
 const PAGE: (&str, &[&str]) = ("index.html", &["style.css", "main.js", "favicon.svg"]);

@@ -1,0 +1,96 @@
+// What both pages do round the canvas (the app, ui.js, and the embed, embed.js): the scene the
+// link opens, the canvas's backing-store size, the fault note at the canvas and the result in
+// words.
+
+import { linkOf, message } from './dom.js';
+
+/** Opens the scene in the page's fragment (`#v1.…`), if there is one: true when it did, false
+ * without a link; throws the reason where the link's scene cannot be opened (the app's scene
+ * is then unchanged). */
+export function openLink(app) {
+  if (location.hash.length <= 1) return false;
+  try {
+    app.loadLink(location.hash);
+  } catch (e) {
+    throw new Error(`The link's scene could not be opened: ${message(e)}`);
+  }
+  return true;
+}
+
+/** Opens a link's scene when the fragment changes to another scene than the one shown
+ * (`attempt(f)`: runs the load, showing its refusal). */
+export function followLink(app, attempt) {
+  window.addEventListener('hashchange', () => {
+    if (location.hash.length > 1 && location.hash.slice(1) !== linkOf(app.scenarioJson())) {
+      attempt(() => app.loadLink(location.hash));
+    }
+  });
+}
+
+/** The canvas's size from a ResizeObserver, in device pixels where the browser reports them. */
+export function observeSize(app, canvas) {
+  if (typeof ResizeObserver !== 'function') return;
+  const observer = new ResizeObserver((entries) => {
+    const entry = entries[entries.length - 1];
+    const css = entry.contentBoxSize?.[0];
+    if (!css) return;
+    const ratio = window.devicePixelRatio || 1;
+    // Exact device pixels where reported; where they disagree with CSS × ratio by more than
+    // rounding (Chromium's emulated pixel ratios report CSS pixels there), CSS × ratio.
+    const [w, h] = [Math.round(css.inlineSize * ratio), Math.round(css.blockSize * ratio)];
+    const device = entry.devicePixelContentBoxSize?.[0];
+    const exact = device && Math.abs(device.inlineSize - w) <= 1 && Math.abs(device.blockSize - h) <= 1;
+    app.setCanvasSize(css.inlineSize, css.blockSize, exact ? device.inlineSize : w, exact ? device.blockSize : h, ratio);
+  });
+  try {
+    observer.observe(canvas, { box: 'device-pixel-content-box' });
+  } catch {
+    observer.observe(canvas);
+  }
+}
+
+/** Shows `fault` (`{ message, css }`, where the first path fails) in `el` next to that point of
+ * `canvas`, or hides it for none. */
+export function placeFault(el, canvas, fault) {
+  if (!fault) {
+    el.hidden = true;
+    return;
+  }
+  el.textContent = fault.message;
+  el.hidden = false;
+  const x = canvas.offsetLeft + canvas.clientLeft + fault.css[0];
+  const y = canvas.offsetTop + canvas.clientTop + fault.css[1];
+  el.style.transform = `translate(${Math.round(x + 12)}px, ${Math.round(y + 12)}px)`;
+}
+
+/** The result of panel state `p` in words: each vehicle's reason (`reasons`), the reasons where
+ * none has a path (`errors`), the first fault to mark on the canvas, and each vehicle's paths
+ * (`vehicles`: `{ id, paths }`, the chosen one marked). `taken`: the extras' plan of `p`'s
+ * revision (planned.js), whose shortest paths, where shorter, are chosen instead. */
+export function resultOf(p, taken) {
+  const many = p.vehicles.length > 1;
+  const reasons = [];
+  const errors = [];
+  const vehicles = [];
+  let fault = null;
+  for (const [i, v] of p.vehicles.entries()) {
+    if (!v) continue;
+    const shorter = taken?.shorter?.[i];
+    // Where the first answer has no path, `veer plan`'s reason once planned: a ring of
+    // obstacles that proves there is none, or what the wider search did not find.
+    const failure = !v.chosen && !shorter ? taken?.plan?.vehicles?.[i]?.error : null;
+    const reason = failure ? `${v.id}: ${failure}` : v.reason;
+    reasons.push(many ? `${v.id}: ${reason}` : reason);
+    if (shorter) reasons.push(shorter.sentence);
+    else if (!v.chosen) errors.push(reason);
+    if (v.fault && !fault && !shorter) fault = failure ? { ...v.fault, message: reason } : v.fault;
+    const paths = shorter
+      ? [
+          ...v.paths.map((x) => ({ ...x, chosen: false })),
+          { name: 'shortest', side: shorter.side, word: shorter.word, length: shorter.length, min_clearance: shorter.min_clearance, chosen: true },
+        ]
+      : v.paths;
+    vehicles.push({ id: v.id, paths });
+  }
+  return { many, reasons, errors, fault, vehicles };
+}
