@@ -44,6 +44,10 @@ enum Task {
     /// Run the Python package's suite alone (`python/tests`), as `cargo xtask test` does.
     #[command(hide = true)]
     TestPython,
+    /// Run the end-to-end suite alone (or the files named, e.g. tests/e2e/embed.test.mjs)
+    /// against the site last built, as `cargo xtask test` does.
+    #[command(hide = true)]
+    TestE2e { files: Vec<String> },
 }
 
 fn main() {
@@ -55,6 +59,7 @@ fn main() {
         Task::Serve { port, host } => serve(&host, port),
         Task::Test => test::run(),
         Task::TestPython => test::run_python(),
+        Task::TestE2e { files } => test::run_e2e(&files),
     };
     if let Err(e) = result {
         eprintln!("xtask: error: {e}");

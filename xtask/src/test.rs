@@ -153,7 +153,9 @@ fn python_suite() -> Suite {
     }
 }
 
-fn e2e_suite(site: PathBuf) -> Result<Suite> {
+/// The end-to-end tests `files` (paths under the root; none: all of `tests/e2e`) against the
+/// built `site`, served as `xtask serve` serves it, and its `dist/` written to the target dir.
+fn e2e_suite(site: PathBuf, files: &[String]) -> Result<Suite> {
     // The static site too, for its own test (served under a sub-path by the test itself).
     let dist = util::target_dir().join("dist-test");
     crate::dist::write(&site, &dist)?;
@@ -161,12 +163,16 @@ fn e2e_suite(site: PathBuf) -> Result<Suite> {
     let url = format!("http://127.0.0.1:{}/", server.port());
     std::thread::spawn(move || server.run());
     let root = util::root();
+    let mut node = Command::new("node");
+    node.args(["--test", "--test-reporter=spec", "--test-concurrency=1"]);
+    if files.is_empty() {
+        node.arg(root.join("tests/e2e"));
+    } else {
+        node.args(files.iter().map(|f| root.join(f)));
+    }
     Ok(run_suite(
         "end-to-end (Chromium + playwright-core)",
-        Command::new("node")
-            .args(["--test", "--test-reporter=spec", "--test-concurrency=1"])
-            .arg(root.join("tests/e2e"))
-            .current_dir(&root)
+        node.current_dir(&root)
             .env("VEER_URL", url)
             .env("VEER_DIST", &dist)
             // The CLI the native tests built, for the figure test (page and CLI agree).
@@ -215,7 +221,7 @@ pub fn run() -> Result {
                 failed: over,
                 ok: true,
             });
-            suites.push(e2e_suite(site)?);
+            suites.push(e2e_suite(site, &[])?);
         }
         Err(e) => {
             eprintln!("xtask: {e}");
@@ -235,6 +241,17 @@ pub fn run() -> Result {
 pub fn run_python() -> Result {
     let started = std::time::Instant::now();
     summary(&[python_suite()], started)
+}
+
+/// `cargo xtask test-e2e [FILES]`: the end-to-end suite alone (or those files of it) against
+/// the site last built (`cargo xtask build`), as `cargo xtask test` runs it.
+pub fn run_e2e(files: &[String]) -> Result {
+    let started = std::time::Instant::now();
+    let site = util::root().join("www");
+    if !site.join("pkg/webgpu/veer_bg.wasm").is_file() {
+        return Err("www/pkg/ is not built: run `cargo xtask build` first".to_owned());
+    }
+    summary(&[e2e_suite(site, files)?], started)
 }
 
 /// Prints each suite's verdict and the `summary:` line; fails if any suite did.
