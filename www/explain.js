@@ -155,12 +155,13 @@ export function attachExplain(app, { onClose, shorter = () => null } = {}) {
     $('explain-next').disabled = index === steps.length - 1;
   }
 
-  function start() {
+  /** Opens Explain at step `at` (from 0; past the last: the last). */
+  function start(at = 0) {
     const p = JSON.parse(app.panel());
     saved = p.layers;
     revision = `${p.revision}:${Boolean(shorter(p))}`;
     steps = explainSteps(p, shorter(p));
-    index = 0;
+    index = Math.min(Math.max(at, 0), steps.length - 1);
     box.hidden = false;
     open.setAttribute('aria-pressed', 'true');
     show();
@@ -201,8 +202,12 @@ export function attachExplain(app, { onClose, shorter = () => null } = {}) {
       show();
     },
     active: () => !box.hidden,
+    /** Opens Explain at step `at` (from 0), as the embed's `explain=N` does. */
+    open: (at) => start(at),
     go,
     close,
+    /** The layers shown outside Explain (those it puts back when it closes). */
+    layersOutside: () => (box.hidden ? JSON.parse(app.panel()).layers : saved),
     /** For tests: the current step's index and the number of steps. */
     where: () => ({ index, count: steps.length, step: steps[index] }),
   };

@@ -7,8 +7,10 @@
 
 import { $, fmt, setRows } from './dom.js';
 
-/** `planned`: what the extras wasm planned (planned.js), whose plan JSON the panel lists. */
-export function attachTimeline(app, planned) {
+/** `planned`: what the extras wasm planned (planned.js), whose plan JSON the panel lists;
+ * `controls`: whether the bar is shown (the embed's `timeline=0` hides it). The panel's "In
+ * time" section is the app's only: a page without one (the embed) has the bar alone. */
+export function attachTimeline(app, planned, { controls = true } = {}) {
   const bar = $('timeline');
   const section = $('in-time');
   const play = $('play');
@@ -153,8 +155,8 @@ export function attachTimeline(app, planned) {
   /** Follows the panel (after every change). */
   function update(panel) {
     const tl = panel.timeline;
-    bar.hidden = !tl;
-    section.hidden = !tl;
+    bar.hidden = !tl || !controls;
+    if (section) section.hidden = !tl;
     if (!tl) {
       setPlaying(false);
       plan = null;
@@ -166,6 +168,7 @@ export function attachTimeline(app, planned) {
     slider.max = String(duration || 1);
     if (document.activeElement !== slider) slider.value = String(time);
     clock.textContent = `t = ${fmt(time)} s of ${fmt(duration)} s`;
+    if (!section) return;
     // The scene and the approach list change with the scene or its plan, not with the time:
     // while playing, only the distances now are redone.
     if (shown?.revision !== panel.revision || shown.plan !== plan) {
@@ -184,6 +187,11 @@ export function attachTimeline(app, planned) {
       if (bar.hidden) return false;
       setPlaying(!playing);
       return true;
+    },
+    /** Plays from the time shown (the embed's `autoplay=1`); false without a timeline. */
+    play() {
+      if (!playing) setPlaying(true);
+      return playing;
     },
     /** For tests: the plan JSON shown. */
     plan: () => plan,

@@ -47,18 +47,22 @@ async function files(dir, prefix = '') {
   return out;
 }
 
-test('dist/ has hashed asset names and only index.html unhashed', async () => {
+const PAGES = ['index.html', 'embed.html'];
+
+test('dist/ has hashed asset names and only the pages unhashed', async () => {
   const all = (await files(dist)).sort();
-  assert.ok(all.includes('index.html'));
-  for (const f of all.filter((f) => f !== 'index.html')) {
+  for (const f of PAGES) assert.ok(all.includes(f), f);
+  for (const f of all.filter((f) => !PAGES.includes(f))) {
     assert.match(f, /\.[0-9a-f]{10}\.(js|wasm|css|svg)$/, f);
   }
   // The two app builds, the SVG export and the extras.
   assert.equal(all.filter((f) => f.endsWith('.wasm')).length, 4, all.join(' '));
-  const html = await readFile(join(dist, 'index.html'), 'utf8');
-  assert.match(html, /Content-Security-Policy/);
-  assert.doesNotMatch(html, /<script>(?!<\/script>)/, 'no inline script');
-  assert.doesNotMatch(html, /(src|href)="(\/|https?:)/, 'only relative references');
+  for (const page of PAGES) {
+    const html = await readFile(join(dist, page), 'utf8');
+    assert.match(html, /Content-Security-Policy/);
+    assert.doesNotMatch(html, /<script>(?!<\/script>)/, 'no inline script');
+    assert.doesNotMatch(html, /(src|href)="(\/|https?:)/, 'only relative references');
+  }
 });
 
 // (Init scripts run in the page: each is a self-contained function.)

@@ -1,7 +1,7 @@
 //! `cargo xtask dist`: the static site for any host. `www/` (with both wasm builds) is copied to
 //! `dist/` with a content hash in every asset's name, so that a host may cache them forever;
-//! `index.html` keeps its name and is the only file to revalidate. Every reference is relative,
-//! so the site works under any sub-path.
+//! the pages (`index.html`, `embed.html`) keep their names and are the only files to
+//! revalidate. Every reference is relative, so the site works under any sub-path.
 
 use std::path::Path;
 
@@ -34,6 +34,7 @@ const ASSETS: &[(&str, &[&str])] = &[
     ("explain.js", &["dom.js"]),
     ("keys.js", &[]),
     ("view.js", &["dom.js"]),
+    ("embedding.js", &[]),
     (
         "ui.js",
         &[
@@ -49,6 +50,7 @@ const ASSETS: &[(&str, &[&str])] = &[
         ],
     ),
     ("style.css", &[]),
+    ("embed.css", &[]),
     ("favicon.svg", &[]),
     (
         "boot.js",
@@ -61,9 +63,29 @@ const ASSETS: &[(&str, &[&str])] = &[
         ],
     ),
     ("main.js", &["boot.js", "dom.js", "ui.js"]),
+    (
+        "embed.js",
+        &[
+            "boot.js",
+            "dom.js",
+            "embedding.js",
+            "explain.js",
+            "keys.js",
+            "planner.js",
+            "planned.js",
+            "timeline.js",
+            "view.js",
+        ],
+    ),
 ];
-/// The page, kept by name, and the assets it names.
-const PAGE: (&str, &[&str]) = ("index.html", &["style.css", "main.js", "favicon.svg"]);
+/// The pages, kept by name, and the assets each names.
+const PAGES: &[(&str, &[&str])] = &[
+    ("index.html", &["style.css", "main.js", "favicon.svg"]),
+    (
+        "embed.html",
+        &["style.css", "embed.css", "embed.js", "favicon.svg"],
+    ),
+];
 
 /// FNV-1a, 64 bit (Fowler, Noll & Vo): a content hash for cache busting, not for security.
 fn fnv1a(bytes: &[u8]) -> u64 {
@@ -117,7 +139,7 @@ pub fn write(site: &Path, out: &Path) -> Result<Vec<(String, String)>> {
         std::fs::remove_dir_all(out).map_err(|e| format!("cannot empty {}: {e}", out.display()))?;
     }
     let mut renamed: Vec<(String, String)> = Vec::new();
-    for (file, names) in ASSETS.iter().copied().chain(std::iter::once(PAGE)) {
+    for (file, names) in ASSETS.iter().chain(PAGES).copied() {
         let bytes = std::fs::read(site.join(file)).map_err(|e| {
             format!(
                 "dist: cannot read {} (run `cargo xtask build` first): {e}",
@@ -131,7 +153,7 @@ pub fn write(site: &Path, out: &Path) -> Result<Vec<(String, String)>> {
                 String::from_utf8(bytes).map_err(|_| format!("dist: {file} is not UTF-8"))?;
             rewrite(file, text, names, &renamed)?.into_bytes()
         };
-        let name = if file == PAGE.0 {
+        let name = if PAGES.iter().any(|(p, _)| *p == file) {
             file.to_owned()
         } else {
             hashed_name(file, &bytes)

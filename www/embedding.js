@@ -1,0 +1,58 @@
+// Embed links (docs/formats.md, "Embed links"): `embed.html?edit=0&layers=…&explain=N
+// &timeline=0&autoplay=1#v1.…`. The embed (embed.js) reads them; the app's "Copy embed code"
+// (ui.js) writes them, with the `<iframe>` snippet round one.
+
+/** The layers a link may name, as `App.setLayer` takes them. */
+export const LAYERS = ['direct', 'left', 'right', 'construction', 'chosen'];
+
+/** The options of an embed link's query (`location.search`): `editable` (true unless
+ * `edit=0`), `layers` (each of LAYERS shown or not, or null: the app's own), `explain` (the
+ * step to open Explain at, from 1, or null), `timeline` (whether its bar is shown), `autoplay`;
+ * `problems`: what was not understood (and left at its default). */
+export function readOptions(search) {
+  const q = new URLSearchParams(search);
+  const problems = [];
+  const flag = (name, fallback) => {
+    const v = q.get(name);
+    if (v === null) return fallback;
+    if (v === '0' || v === '1') return v === '1';
+    problems.push(`${name}=${v} (expected 0 or 1)`);
+    return fallback;
+  };
+  let layers = null;
+  if (q.has('layers')) {
+    const named = q.get('layers').split(',').filter(Boolean);
+    for (const n of named) if (!LAYERS.includes(n)) problems.push(`layers: no layer "${n}"`);
+    layers = Object.fromEntries(LAYERS.map((n) => [n, named.includes(n)]));
+  }
+  let explain = null;
+  if (q.has('explain')) {
+    const n = Number(q.get('explain'));
+    if (Number.isInteger(n) && n >= 1) explain = n;
+    else problems.push(`explain=${q.get('explain')} (expected a step number from 1)`);
+  }
+  return { editable: flag('edit', true), layers, explain, timeline: flag('timeline', true), autoplay: flag('autoplay', false), problems };
+}
+
+/** The embed link of scene link `link` (`v1.…`) next to the app at `appUrl`, with options as
+ * readOptions gives them (those at their default are left out; `layers` always written). */
+export function embedUrl(appUrl, link, { editable = true, layers = null, explain = null, timeline = true, autoplay = false } = {}) {
+  const url = new URL('embed.html', appUrl);
+  const q = [];
+  if (!editable) q.push('edit=0');
+  if (layers) q.push(`layers=${LAYERS.filter((n) => layers[n]).join(',')}`);
+  if (explain) q.push(`explain=${explain}`);
+  if (!timeline) q.push('timeline=0');
+  if (autoplay) q.push('autoplay=1');
+  url.search = q.join('&');
+  url.hash = link;
+  return url.href;
+}
+
+const escapeHtml = (text) => text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
+
+/** The `<iframe>` of embed link `url`, titled `title`: 640 × 400 CSS px, narrower where its
+ * container is. */
+export function embedCode(url, title) {
+  return `<iframe src="${escapeHtml(url)}" title="${escapeHtml(title)}" width="640" height="400" style="border: 0; max-width: 100%" loading="lazy"></iframe>`;
+}
