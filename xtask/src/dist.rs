@@ -1,7 +1,8 @@
 //! `cargo xtask dist`: the static site for any host. `www/` (with both wasm builds) is copied to
 //! `dist/` with a content hash in every asset's name, so that a host may cache them forever;
 //! the pages (`index.html`, `embed.html`) keep their names and are the only files to
-//! revalidate. Every reference is relative, so the site works under any sub-path.
+//! revalidate. Every reference is relative, so the site works under any sub-path. `_headers`
+//! gives the pages' policies as headers, for hosts that read it (`crate::headers`).
 
 use std::path::Path;
 
@@ -139,6 +140,7 @@ pub fn write(site: &Path, out: &Path) -> Result<Vec<(String, String)>> {
         std::fs::remove_dir_all(out).map_err(|e| format!("cannot empty {}: {e}", out.display()))?;
     }
     let mut renamed: Vec<(String, String)> = Vec::new();
+    let mut pages = Vec::new();
     for (file, names) in ASSETS.iter().chain(PAGES).copied() {
         let bytes = std::fs::read(site.join(file)).map_err(|e| {
             format!(
@@ -153,7 +155,11 @@ pub fn write(site: &Path, out: &Path) -> Result<Vec<(String, String)>> {
                 String::from_utf8(bytes).map_err(|_| format!("dist: {file} is not UTF-8"))?;
             rewrite(file, text, names, &renamed)?.into_bytes()
         };
-        let name = if PAGES.iter().any(|(p, _)| *p == file) {
+        let page = PAGES.iter().any(|(p, _)| *p == file);
+        if page {
+            pages.push((file, String::from_utf8_lossy(&bytes).into_owned()));
+        }
+        let name = if page {
             file.to_owned()
         } else {
             hashed_name(file, &bytes)
@@ -169,6 +175,11 @@ pub fn write(site: &Path, out: &Path) -> Result<Vec<(String, String)>> {
         // (also at the root) too.
         renamed.push((file.to_owned(), name));
     }
+    let pages: Vec<(&str, &str)> = pages.iter().map(|(f, t)| (*f, t.as_str())).collect();
+    let target = out.join("_headers");
+    std::fs::write(&target, crate::headers::netlify(&pages))
+        .map_err(|e| format!("cannot write {}: {e}", target.display()))?;
+    renamed.push(("_headers".to_owned(), "_headers".to_owned()));
     Ok(renamed)
 }
 

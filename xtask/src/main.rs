@@ -3,6 +3,7 @@
 //! Every task installs what it needs first, and only what is missing.
 
 mod dist;
+mod headers;
 mod python;
 mod serve;
 mod setup;

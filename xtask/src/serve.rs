@@ -4,13 +4,15 @@
 //! connection queued behind connections that a browser keeps alive, so that a page load hangs
 //! (`tests::a_burst_of_kept_alive_connections_is_answered`). Here each connection has a thread
 //! of its own and is answered once, with `Connection: close`: a static dev server needs nothing
-//! more.
+//! more. A page is sent with its Content-Security-Policy as a header too, for what only a
+//! header can say: who may frame it (`crate::headers`).
 
 use std::io::{Read, Write};
 use std::net::{TcpListener, TcpStream};
 use std::path::{Component, Path, PathBuf};
 use std::time::Duration;
 
+use crate::headers;
 use crate::util::Result;
 
 /// The longest request head read (bytes); a longer one is refused.
@@ -51,10 +53,11 @@ impl Server {
     }
 }
 
-/// A response: status, content type and body.
+/// A response: status, content type, a page's Content-Security-Policy and the body.
 struct Reply {
     status: u16,
     content_type: &'static str,
+    policy: Option<String>,
     body: Vec<u8>,
 }
 
@@ -89,8 +92,13 @@ fn send(stream: &mut TcpStream, reply: &Reply, body: bool) -> std::io::Result<()
         405 => "Method Not Allowed",
         _ => "Request Header Fields Too Large",
     };
+    let policy = reply
+        .policy
+        .as_ref()
+        .map(|p| format!("Content-Security-Policy: {p}\r\n"))
+        .unwrap_or_default();
     let head = format!(
-        "HTTP/1.1 {} {reason}\r\nContent-Type: {}\r\nContent-Length: {}\r\n\
+        "HTTP/1.1 {} {reason}\r\nContent-Type: {}\r\nContent-Length: {}\r\n{policy}\
          Cache-Control: no-store\r\nConnection: close\r\n\r\n",
         reply.status,
         reply.content_type,
@@ -115,10 +123,21 @@ fn respond(root: &Path, method: &str, url: &str) -> Reply {
         Ok(body) => Reply {
             status: 200,
             content_type: content_type(&file),
+            policy: page_policy(&file, &body),
             body,
         },
         Err(_) => text(404, "not found"),
     }
+}
+
+/// The Content-Security-Policy header of an HTML page (`headers::page_policy`); none for
+/// other files.
+fn page_policy(file: &Path, body: &[u8]) -> Option<String> {
+    if file.extension().and_then(|e| e.to_str()) != Some("html") {
+        return None;
+    }
+    let name = file.file_name()?.to_str()?;
+    Some(headers::page_policy(name, &String::from_utf8_lossy(body)))
 }
 
 /// Maps a request path to a file below `root`; `None` for anything that would escape it.
@@ -176,6 +195,7 @@ fn text(status: u16, body: &str) -> Reply {
     Reply {
         status,
         content_type: "text/plain; charset=utf-8",
+        policy: None,
         body: body.as_bytes().to_vec(),
     }
 }
@@ -188,6 +208,11 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("veer-serve-test-{}", std::process::id()));
         std::fs::create_dir_all(dir.join("pkg")).unwrap();
         std::fs::write(dir.join("index.html"), "<!doctype html>").unwrap();
+        std::fs::write(
+            dir.join("embed.html"),
+            "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'self'\">",
+        )
+        .unwrap();
         std::fs::write(dir.join("pkg/veer_bg.wasm"), b"\0asm").unwrap();
         dir
     }
@@ -276,6 +301,26 @@ mod tests {
         );
         let post = fetch(port, "POST / HTTP/1.1\r\nContent-Length: 0\r\n\r\n");
         assert!(post.starts_with("HTTP/1.1 405 "), "{post}");
+    }
+
+    #[test]
+    fn pages_say_who_may_frame_them() {
+        let server = Server::bind("127.0.0.1:0", &site()).unwrap();
+        let port = server.port();
+        std::thread::spawn(move || server.run());
+        let app = fetch(port, "GET / HTTP/1.1\r\n\r\n");
+        assert!(
+            app.contains("\r\nContent-Security-Policy: frame-ancestors 'none'\r\n"),
+            "{app}"
+        );
+        let embed = fetch(port, "GET /embed.html?edit=0 HTTP/1.1\r\n\r\n");
+        assert!(
+            embed
+                .contains("\r\nContent-Security-Policy: default-src 'self'; frame-ancestors *\r\n"),
+            "{embed}"
+        );
+        let wasm = fetch(port, "GET /pkg/veer_bg.wasm HTTP/1.1\r\n\r\n");
+        assert!(!wasm.contains("Content-Security-Policy"), "{wasm}");
     }
 
     #[test]
