@@ -6,6 +6,7 @@
 // plans with it.
 
 import { $, download, fmt, linkOf, message, setRows } from './dom.js';
+import { embedCode, embedUrl } from './embedding.js';
 import { attachExplain } from './explain.js';
 import { attachKeys } from './keys.js';
 import { createPlanner } from './planner.js';
@@ -453,6 +454,29 @@ export function attach(app) {
     }
   });
   followLink(app, attempt);
+
+  /** The embed of the scene and view shown: its layers (outside Explain), Explain's step
+   * (docs/formats.md, "Embed links"); `{ url, code }`: its link and its `<iframe>`. */
+  function embedOfView() {
+    const url = embedUrl(location.href, linkOf(app.scenarioJson()), {
+      editable: $('embed-editable').checked,
+      layers: explain.layersOutside(),
+      explain: explain.active() ? explain.where().index + 1 : null,
+    });
+    return { url, code: embedCode(url, `veer: ${JSON.parse(app.panel()).description}`) };
+  }
+  $('copy-embed').addEventListener('click', async () => {
+    const { url, code } = embedOfView();
+    $('embed-code').value = code;
+    $('embed-link').value = url;
+    $('embed-out').hidden = false;
+    try {
+      await navigator.clipboard.writeText(code);
+      setStatus(fileStatus, 'Embed code copied; below it is, with a plain link for places that take no iframe.');
+    } catch {
+      setStatus(fileStatus, 'The embed code is below (select and copy it), with a plain link for places that take no iframe.');
+    }
+  });
 
   // --- keys ---
   attachKeys(app, canvas, { explain, timeline, attempt, help: () => $('keys').showModal() });

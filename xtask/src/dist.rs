@@ -42,6 +42,7 @@ const ASSETS: &[(&str, &[&str])] = &[
             "pkg/figure/veer.js",
             "pkg/figure/veer_bg.wasm",
             "dom.js",
+            "embedding.js",
             "explain.js",
             "keys.js",
             "planner.js",
