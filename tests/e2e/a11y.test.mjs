@@ -53,11 +53,9 @@ test('with a timeline and Explain open too, every control is labelled and reacha
   await context.close();
 });
 
-for (const [what, prepare] of [['', async () => {}], [' (timeline and Explain shown)', everythingShown]]) test(`page text has at least 4.5:1 contrast${what}`, async () => {
-  const { page, context } = await open();
-  await firstFrame(page);
-  await prepare(page);
-  const worst = await page.evaluate(() => {
+/** The page's three texts of least contrast against what is behind them. */
+function lowestContrast(page) {
+  return page.evaluate(() => {
     const rgb = (c) => c.match(/[\d.]+/g).map(Number);
     const lum = ([r, g, b]) => {
       const f = (v) => {
@@ -90,6 +88,13 @@ for (const [what, prepare] of [['', async () => {}], [' (timeline and Explain sh
     results.sort((x, y) => x.ratio - y.ratio);
     return results.slice(0, 3);
   });
+}
+
+for (const [what, prepare] of [['', async () => {}], [' (timeline and Explain shown)', everythingShown]]) test(`page text has at least 4.5:1 contrast${what}`, async () => {
+  const { page, context } = await open();
+  await firstFrame(page);
+  await prepare(page);
+  const worst = await lowestContrast(page);
   assert.ok(worst.length > 0);
   assert.ok(worst[0].ratio >= 4.5, `lowest contrast ${worst[0].ratio.toFixed(2)}:1 for ${JSON.stringify(worst[0])}`);
   await context.close();
@@ -103,5 +108,24 @@ test('the result is stated in text: the canvas label and the panel', async () =>
   assert.equal(await page.locator('#view').getAttribute('aria-label'), state.description);
   assert.match(await page.locator('#reason').textContent(), /safety circle|clears/);
   assert.equal(await page.locator('#reason').getAttribute('aria-live'), 'polite');
+  await context.close();
+});
+
+test('the embed: its controls labelled and reachable, its text at 4.5:1, its result a live region', async () => {
+  // A scene in time, Explain open: the timeline and Explain's buttons show.
+  const scene = {
+    vehicles: [{ id: 'uav1', start: { x: 0, y: 0, heading: 0 }, goal: { x: 400, y: 100, heading: 90 }, turn_radius: 50, speed: 20 }],
+    obstacles: [{ id: 'o1', x: 200, y: 160, radius: 30, margin: 10, velocity: { x: 0, y: -8 } }],
+  };
+  const { page, context } = await open({ path: `embed.html?explain=1#v1.${Buffer.from(JSON.stringify(scene)).toString('base64url')}` });
+  await firstFrame(page);
+  await page.locator('#explain').waitFor({ state: 'visible' });
+  await page.locator('#timeline').waitFor({ state: 'visible' });
+  await assertControlsReachable(page, 7);
+  const worst = await lowestContrast(page);
+  assert.ok(worst[0].ratio >= 4.5, `lowest contrast ${worst[0].ratio.toFixed(2)}:1 for ${JSON.stringify(worst[0])}`);
+  assert.equal(await page.locator('#result').getAttribute('role'), 'status');
+  assert.match(await page.locator('#result').textContent(), /^(shortest \()?(left|right|direct)/);
+  assert.equal(await page.locator('#view').getAttribute('aria-label'), JSON.parse(await page.evaluate(() => window.veer.debugState())).description);
   await context.close();
 });
