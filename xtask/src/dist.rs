@@ -1,7 +1,8 @@
 //! `cargo xtask dist`: the static site for any host. `www/` (with both wasm builds) is copied to
 //! `dist/` with a content hash in every asset's name, so that a host may cache them forever;
-//! `index.html` keeps its name and is the only file to revalidate. Every reference is relative,
-//! so the site works under any sub-path.
+//! the pages (`index.html`, `embed.html`) keep their names and are the only files to
+//! revalidate. Every reference is relative, so the site works under any sub-path. `_headers`
+//! gives the pages' policies as headers, for hosts that read it (`crate::headers`).
 
 use std::path::Path;
 
@@ -32,34 +33,61 @@ const ASSETS: &[(&str, &[&str])] = &[
     ("planned.js", &["dom.js"]),
     ("timeline.js", &["dom.js"]),
     ("explain.js", &["dom.js"]),
+    ("keys.js", &[]),
+    ("view.js", &["dom.js"]),
+    ("embedding.js", &[]),
     (
         "ui.js",
         &[
             "pkg/figure/veer.js",
             "pkg/figure/veer_bg.wasm",
             "dom.js",
+            "embedding.js",
+            "explain.js",
+            "keys.js",
             "planner.js",
             "planned.js",
             "timeline.js",
-            "explain.js",
+            "view.js",
         ],
     ),
     ("style.css", &[]),
+    ("embed.css", &[]),
     ("favicon.svg", &[]),
     (
-        "main.js",
+        "boot.js",
         &[
             "dom.js",
-            "ui.js",
             "pkg/webgpu/veer.js",
             "pkg/webgpu/veer_bg.wasm",
             "pkg/webgl/veer.js",
             "pkg/webgl/veer_bg.wasm",
         ],
     ),
+    ("main.js", &["boot.js", "dom.js", "ui.js"]),
+    (
+        "embed.js",
+        &[
+            "boot.js",
+            "dom.js",
+            "embedding.js",
+            "explain.js",
+            "keys.js",
+            "planner.js",
+            "planned.js",
+            "timeline.js",
+            "view.js",
+        ],
+    ),
 ];
-/// The page, kept by name, and the assets it names.
-const PAGE: (&str, &[&str]) = ("index.html", &["style.css", "main.js", "favicon.svg"]);
+/// The pages, kept by name, and the assets each names.
+const PAGES: &[(&str, &[&str])] = &[
+    ("index.html", &["style.css", "main.js", "favicon.svg"]),
+    (
+        "embed.html",
+        &["style.css", "embed.css", "embed.js", "favicon.svg"],
+    ),
+];
 
 /// FNV-1a, 64 bit (Fowler, Noll & Vo): a content hash for cache busting, not for security.
 fn fnv1a(bytes: &[u8]) -> u64 {
@@ -113,7 +141,8 @@ pub fn write(site: &Path, out: &Path) -> Result<Vec<(String, String)>> {
         std::fs::remove_dir_all(out).map_err(|e| format!("cannot empty {}: {e}", out.display()))?;
     }
     let mut renamed: Vec<(String, String)> = Vec::new();
-    for (file, names) in ASSETS.iter().copied().chain(std::iter::once(PAGE)) {
+    let mut pages = Vec::new();
+    for (file, names) in ASSETS.iter().chain(PAGES).copied() {
         let bytes = std::fs::read(site.join(file)).map_err(|e| {
             format!(
                 "dist: cannot read {} (run `cargo xtask build` first): {e}",
@@ -127,7 +156,11 @@ pub fn write(site: &Path, out: &Path) -> Result<Vec<(String, String)>> {
                 String::from_utf8(bytes).map_err(|_| format!("dist: {file} is not UTF-8"))?;
             rewrite(file, text, names, &renamed)?.into_bytes()
         };
-        let name = if file == PAGE.0 {
+        let page = PAGES.iter().any(|(p, _)| *p == file);
+        if page {
+            pages.push((file, String::from_utf8_lossy(&bytes).into_owned()));
+        }
+        let name = if page {
             file.to_owned()
         } else {
             hashed_name(file, &bytes)
@@ -143,6 +176,11 @@ pub fn write(site: &Path, out: &Path) -> Result<Vec<(String, String)>> {
         // (also at the root) too.
         renamed.push((file.to_owned(), name));
     }
+    let pages: Vec<(&str, &str)> = pages.iter().map(|(f, t)| (*f, t.as_str())).collect();
+    let target = out.join("_headers");
+    std::fs::write(&target, crate::headers::netlify(&pages))
+        .map_err(|e| format!("cannot write {}: {e}", target.display()))?;
+    renamed.push(("_headers".to_owned(), "_headers".to_owned()));
     Ok(renamed)
 }
 
