@@ -46,6 +46,9 @@ function attachEmbed(app, options) {
     note = message(e);
   }
   for (const [layer, on] of Object.entries(options.layers ?? {})) app.setLayer(layer, on);
+  // The view the link asks for (at least that rectangle), at every size of the frame.
+  const showView = () => options.view && app.setView(...options.view);
+  showView();
   for (const p of options.problems) console.warn(`veer embed: ignored ${p}`);
 
   if (!options.editable) {
@@ -114,7 +117,7 @@ function attachEmbed(app, options) {
 
   attachKeys(app, canvas, { explain, timeline, attempt, editable: options.editable });
   followLink(app, attempt);
-  observeSize(app, canvas);
+  observeSize(app, canvas, showView);
   app.onChange(refresh);
   refresh(true);
   // For tests and the console, as the app's page has them.

@@ -1,12 +1,13 @@
-// Embed links (docs/formats.md, "Embed links"): `embed.html?edit=0&layers=…&explain=N
-// &timeline=0&autoplay=1#v1.…`. The embed (embed.js) reads them; the app's "Copy embed code"
+// Embed links (docs/formats.md, "Embed links"): `embed.html?edit=0&layers=…&view=x0,y0,x1,y1
+// &explain=N&timeline=0&autoplay=1#v1.…`. The embed (embed.js) reads them; the app's "Copy embed code"
 // (ui.js) writes them, with the `<iframe>` snippet round one.
 
 /** The layers a link may name, as `App.setLayer` takes them. */
 export const LAYERS = ['direct', 'left', 'right', 'construction', 'chosen'];
 
 /** The options of an embed link's query (`location.search`): `editable` (true unless
- * `edit=0`), `layers` (each of LAYERS shown or not, or null: the app's own), `explain` (the
+ * `edit=0`), `layers` (each of LAYERS shown or not, or null: the app's own), `view` (the world
+ * rectangle `[x0, y0, x1, y1]` to show at least, or null: the whole scene), `explain` (the
  * step to open Explain at, from 1, or null), `timeline` (whether its bar is shown), `autoplay`;
  * `problems`: what was not understood (and left at its default). */
 export function readOptions(search) {
@@ -25,22 +26,29 @@ export function readOptions(search) {
     for (const n of named) if (!LAYERS.includes(n)) problems.push(`layers: no layer "${n}"`);
     layers = Object.fromEntries(LAYERS.map((n) => [n, named.includes(n)]));
   }
+  let view = null;
+  if (q.has('view')) {
+    const v = q.get('view').split(',').map((x) => (x.trim() === '' ? NaN : Number(x)));
+    if (v.length === 4 && v.every(Number.isFinite) && v[2] > v[0] && v[3] > v[1]) view = v;
+    else problems.push(`view=${q.get('view')} (expected x0,y0,x1,y1 in metres, x1 > x0, y1 > y0)`);
+  }
   let explain = null;
   if (q.has('explain')) {
     const n = Number(q.get('explain'));
     if (Number.isInteger(n) && n >= 1) explain = n;
     else problems.push(`explain=${q.get('explain')} (expected a step number from 1)`);
   }
-  return { editable: flag('edit', true), layers, explain, timeline: flag('timeline', true), autoplay: flag('autoplay', false), problems };
+  return { editable: flag('edit', true), layers, view, explain, timeline: flag('timeline', true), autoplay: flag('autoplay', false), problems };
 }
 
 /** The embed link of scene link `link` (`v1.…`) next to the app at `appUrl`, with options as
  * readOptions gives them (those at their default are left out; `layers` always written). */
-export function embedUrl(appUrl, link, { editable = true, layers = null, explain = null, timeline = true, autoplay = false } = {}) {
+export function embedUrl(appUrl, link, { editable = true, layers = null, view = null, explain = null, timeline = true, autoplay = false } = {}) {
   const url = new URL('embed.html', appUrl);
   const q = [];
   if (!editable) q.push('edit=0');
   if (layers) q.push(`layers=${LAYERS.filter((n) => layers[n]).join(',')}`);
+  if (view) q.push(`view=${view.join(',')}`);
   if (explain) q.push(`explain=${explain}`);
   if (!timeline) q.push('timeline=0');
   if (autoplay) q.push('autoplay=1');

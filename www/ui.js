@@ -455,12 +455,14 @@ export function attach(app) {
   });
   followLink(app, attempt);
 
-  /** The embed of the scene and view shown: its layers (outside Explain), Explain's step
-   * (docs/formats.md, "Embed links"); `{ url, code }`: its link and its `<iframe>`. */
+  /** The embed of the scene and view shown: its layers (outside Explain), the world
+   * rectangle the canvas shows, Explain's step (docs/formats.md, "Embed links"); `{ url, code }`:
+   * its link and its `<iframe>`. */
   function embedOfView() {
     const url = embedUrl(location.href, linkOf(app.scenarioJson()), {
       editable: $('embed-editable').checked,
       layers: explain.layersOutside(),
+      view: app.viewBox().slice(0, 4),
       explain: explain.active() ? explain.where().index + 1 : null,
     });
     return { url, code: embedCode(url, `veer: ${JSON.parse(app.panel()).description}`) };

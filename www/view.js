@@ -27,8 +27,9 @@ export function followLink(app, attempt) {
   });
 }
 
-/** The canvas's size from a ResizeObserver, in device pixels where the browser reports them. */
-export function observeSize(app, canvas) {
+/** The canvas's size from a ResizeObserver, in device pixels where the browser reports them;
+ * `resized()` after each new size (the embed shows its view again). */
+export function observeSize(app, canvas, resized = () => {}) {
   if (typeof ResizeObserver !== 'function') return;
   const observer = new ResizeObserver((entries) => {
     const entry = entries[entries.length - 1];
@@ -41,6 +42,7 @@ export function observeSize(app, canvas) {
     const device = entry.devicePixelContentBoxSize?.[0];
     const exact = device && Math.abs(device.inlineSize - w) <= 1 && Math.abs(device.blockSize - h) <= 1;
     app.setCanvasSize(css.inlineSize, css.blockSize, exact ? device.inlineSize : w, exact ? device.blockSize : h, ratio);
+    resized();
   });
   try {
     observer.observe(canvas, { box: 'device-pixel-content-box' });

@@ -131,6 +131,23 @@ impl App {
         ]
     }
 
+    /// Shows at least the world rectangle (`x0`, `y0`)–(`x1`, `y1`) m, centred, at the canvas's
+    /// latest size: `viewBox`'s first four numbers, as an embed is given them. A rectangle
+    /// that is not finite or has no area changes nothing.
+    #[wasm_bindgen(js_name = setView)]
+    pub fn set_view(&self, x0: f64, y0: f64, x1: f64, y1: f64) {
+        let (lo, hi) = (DVec2::new(x0, y0), DVec2::new(x1, y1));
+        if !(lo.is_finite() && hi.is_finite() && hi.x > lo.x && hi.y > lo.y) {
+            return;
+        }
+        let mut s = self.state.borrow_mut();
+        let size = s.observed_size.unwrap_or(s.size);
+        s.camera.resize(size.physical());
+        s.camera.fit_to(lo, hi, 0.0);
+        s.dirty = true;
+        s.notify.get_or_insert(false);
+    }
+
     /// CSS pixel position (from the canvas's content-box corner) of world point (`x`, `y`) m.
     #[wasm_bindgen(js_name = worldToCss)]
     pub fn world_to_css(&self, x: f64, y: f64) -> Vec<f64> {

@@ -367,6 +367,12 @@ test('the embed code copied from the panel, pasted into a page, shows the same s
   await page.click('#explain-next');
   await page.click('#explain-next');
   const step = await page.evaluate(() => window.veerExplain.where());
+  // A view of its own: zoomed in about a point off the centre (not the whole scene).
+  const box = await page.locator('#view').boundingBox();
+  await page.mouse.move(box.x + box.width * 0.6, box.y + box.height * 0.4);
+  await page.mouse.wheel(0, -300);
+  await nextFrame(page);
+  const view = await page.evaluate(() => window.veer.viewBox().slice(0, 4));
   await page.uncheck('#embed-editable');
   await page.click('#copy-embed');
   await page.locator('#embed-out').waitFor({ state: 'visible' });
@@ -377,7 +383,7 @@ test('the embed code copied from the panel, pasted into a page, shows the same s
   const src = m[1].replace(/&amp;/g, '&');
   assert.equal(await page.locator('#embed-link').inputValue(), src, 'the plain link is the embed\'s');
   const link = await page.evaluate(() => window.veerLinkOf(window.veer.scenarioJson()));
-  assert.equal(src, `${url}embed.html?edit=0&layers=direct,left,right,construction,chosen&explain=3#${link}`);
+  assert.equal(src, `${url}embed.html?edit=0&layers=direct,left,right,construction,chosen&view=${view.join(',')}&explain=3#${link}`);
   const panelOf = (p) => p.evaluate(() => JSON.parse(window.veer.panel()));
   const appState = await nextFrame(page);
   const app = await panelOf(page);
@@ -395,6 +401,12 @@ test('the embed code copied from the panel, pasted into a page, shows the same s
   assert.deepEqual([w.index, w.count, w.step.title], [step.index, step.count, step.step.title]);
   const state = await nextFrame(frame);
   assert.deepEqual(state.chosen, appState.chosen);
+  // The same view: the app's rectangle, whole, fitted to the frame (tight in one direction).
+  const [x0, y0, x1, y1] = await frame.evaluate(() => window.veer.viewBox().slice(0, 4));
+  const q = Math.max(view[2] - view[0], view[3] - view[1]) * 0.01;
+  assert.ok(x0 <= view[0] + q && y0 <= view[1] + q && x1 >= view[2] - q && y1 >= view[3] - q, `${[x0, y0, x1, y1]} holds ${view}`);
+  const slack = Math.min(x1 - x0 - (view[2] - view[0]), y1 - y0 - (view[3] - view[1]));
+  assert.ok(Math.abs(slack) <= 2 * q, `fitted: ${[x0, y0, x1, y1]} to ${view}`);
   // (The grid, layer 0, has as many lines as the canvas's size takes.)
   const drawnLayers = (s) => s.layers.filter(([k]) => k !== 0).map(([k, d, st, g]) => [k, d + st + g]);
   assert.deepEqual(drawnLayers(state), drawnLayers(appState), 'the same instances drawn');
