@@ -323,30 +323,23 @@ impl FleetMemo {
                 v.speed.unwrap_or(f64::NAN),
             ])
         };
-        // The route's numbers, bit for bit (always empty in the wasm builds).
+        // The routes' numbers, bit for bit (always empty in the wasm builds).
         #[cfg(target_arch = "wasm32")]
-        let route = |_: &FleetVehicle| ();
+        let same_route = |_: &FleetVehicle, _: &FleetVehicle| true;
         #[cfg(not(target_arch = "wasm32"))]
-        let route = |v: &FleetVehicle| {
-            v.waypoints
-                .iter()
-                .map(|w| {
-                    let h = w.heading.map_or(u64::MAX, f64::to_bits);
-                    [
-                        w.position.x.to_bits(),
-                        w.position.y.to_bits(),
-                        h,
-                        u64::from(w.heading.is_some()),
-                    ]
+        let same_route = |a: &FleetVehicle, b: &FleetVehicle| {
+            a.waypoints.len() == b.waypoints.len()
+                && a.waypoints.iter().zip(&b.waypoints).all(|(p, q)| {
+                    bits(&[p.position.x, p.position.y]) == bits(&[q.position.x, q.position.y])
+                        && p.heading.map(f64::to_bits) == q.heading.map(f64::to_bits)
                 })
-                .collect::<Vec<_>>()
         };
         self.vehicles
             .iter()
             .zip(vehicles)
             .zip(&self.entries)
             .take_while(|((a, b), _)| {
-                key(a) == key(b) && a.speed.is_some() == b.speed.is_some() && route(a) == route(b)
+                key(a) == key(b) && a.speed.is_some() == b.speed.is_some() && same_route(a, b)
             })
             .count()
     }

@@ -208,9 +208,13 @@ pub fn plan_round(
         leg,
     };
     let found = fly_route(&mut legs, &poses, rho)?;
-    let seed = fly_route(&mut legs, &direct.poses, rho)?;
+    // Where the search kept the seed's headings, that route is the one just flown.
+    let seed = match poses == direct.poses {
+        true => None,
+        false => Some(fly_route(&mut legs, &direct.poses, rho)?),
+    };
     let (segments, around, at) = match (found, seed) {
-        (Ok(a), Ok(b)) => {
+        (Ok(a), Some(Ok(b))) => {
             let len = |f: &Flown| f.0.iter().map(Segment::length).sum::<f64>();
             if len(&b) < len(&a) {
                 b
@@ -218,8 +222,8 @@ pub fn plan_round(
                 a
             }
         }
-        (Ok(a), Err(_)) | (Err(_), Ok(a)) => a,
-        (Err((j, error)), Err(_)) => return Ok(leg_failed(out, stops, j, error)),
+        (Ok(a), _) | (Err(_), Some(Ok(a))) => a,
+        (Err((j, error)), _) => return Ok(leg_failed(out, stops, j, error)),
     };
     let pivot = obstacles.circles()[first];
     let flown = Path::new(start, segments);

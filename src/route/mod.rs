@@ -282,7 +282,8 @@ pub(crate) fn headings(
                 // first, until a bound cannot win.
                 bounds.clear();
                 for &k in &order {
-                    if best[k] + chord >= f64::INFINITY {
+                    // (Unreachable headings, +∞, come last.)
+                    if !best[k].is_finite() {
                         break;
                     }
                     let d = dubins(Pose::new(positions[j - 1], options[j - 1][k]), to)?;
