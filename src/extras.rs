@@ -86,6 +86,21 @@ pub fn plan(scenario: &str) -> Result<Planned, JsError> {
     })
 }
 
+/// Explain's steps for `scenario` (the CLI's JSON, validated by the page), as JSON: a list of
+/// [`crate::explain::Step`] (`{title, caption, formula, layers, reveal, emphasis, time, focus,
+/// about}`), written from the plan the page shows: a static scene's first answer and its
+/// shortest path, a scene in time as planned here (the last plan's vehicles reused).
+#[wasm_bindgen]
+pub fn explain(scenario: &str) -> Result<String, JsError> {
+    let scenario = Scenario::from_json(scenario).map_err(|e| JsError::new(&e.to_string()))?;
+    let fleet = MEMO
+        .with_borrow_mut(|memo| crate::fleet::plan_scenario_with(memo, &scenario))
+        .map_err(|e| JsError::new(&e.describe(|i| scenario.obstacle_name(i))))?;
+    let timeline = Timeline::of_fleet(&scenario, &fleet);
+    serde_json::to_string(&crate::explain::steps(&scenario, &timeline))
+        .map_err(|e| JsError::new(&e.to_string()))
+}
+
 /// The example scenes as JSON: `[{id, title, description}]`, in the order the page lists them.
 #[wasm_bindgen]
 pub fn presets() -> String {

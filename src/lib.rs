@@ -18,6 +18,7 @@ pub mod avoid;
 pub mod dubins;
 pub mod edit;
 pub mod error;
+pub mod explain;
 pub mod fleet;
 pub mod geom;
 pub mod json_path;

@@ -13,6 +13,7 @@ export const CALLS = {
     planned.free();
     return [value, [value.wire.buffer]];
   },
+  explain: (m, scenario) => [m.explain(scenario), []],
   presets: (m) => [m.presets(), []],
   preset: (m, id, seed) => [m.preset(id, seed), []],
   busySky: (m, seed, count) => [m.busySky(seed, count), []],

@@ -63,14 +63,16 @@ function attachEmbed(app, options) {
   }
 
   let status = ''; // the planner's message, if any
-  const planned = attachPlanned(app, createPlanner(), {
+  const planner = createPlanner();
+  const planned = attachPlanned(app, planner, {
     onStatus: (text) => { status = text; },
     onBusy: () => show(JSON.parse(app.panel())),
   });
   const timeline = attachTimeline(app, planned, { controls: options.timeline });
   const explain = attachExplain(app, {
     onClose: () => canvas.focus({ preventScroll: true }),
-    shorter: (p) => planned.of(p.revision)?.shorter ?? null,
+    explain: (scenario) => planner.call('explain', scenario),
+    seek: (t) => timeline.seek(t),
   });
   $('explain-open').hidden = options.explain === null;
   let explainDue = options.explain; // opened once the first plan has landed (its steps are final)
@@ -106,7 +108,7 @@ function attachEmbed(app, options) {
     result.title = [...r.reasons, clearances(r)].join(' ');
     placeFault($('fault'), canvas, r.fault);
     timeline.update(p);
-    explain.update(p);
+    explain.update();
     if (explainDue !== null && planned.idle()) {
       const step = explainDue;
       explainDue = null;

@@ -193,6 +193,11 @@ export function attachTimeline(app, planned, { controls = true } = {}) {
       if (!playing) setPlaying(true);
       return playing;
     },
+    /** Shows time `t` (s), paused (Explain's steps about time). */
+    seek(t) {
+      setPlaying(false);
+      setTime(t);
+    },
     /** For tests: the plan JSON shown. */
     plan: () => plan,
   };

@@ -70,7 +70,8 @@ export function attach(app) {
   const timeline = attachTimeline(app, planned);
   const explain = attachExplain(app, {
     onClose: () => canvas.focus({ preventScroll: true }),
-    shorter: (p) => planned.of(p.revision)?.shorter ?? null,
+    explain: (scenario) => extras.call('explain', scenario),
+    seek: (t) => timeline.seek(t),
   });
 
   // --- the panel, refreshed after every frame that follows a change ---
@@ -156,7 +157,7 @@ export function attach(app) {
     }
     drawProfiles(p, taken?.shorter?.[0]);
     timeline.update(p);
-    explain.update(p);
+    explain.update();
     if (committed) save();
   }
 

@@ -274,7 +274,7 @@ test('Explain starts at the step asked and steps; the saved scene of the app is 
   const opened = await openHost(hostPage(iframe('a', `?explain=2&layers=direct,left,right,chosen&veerSeed=${seed}`)), ['a']);
   const { page, context, frames: { a } } = opened;
   assert.equal(JSON.parse(await scenarioOf(a)).obstacles[0].y !== 130, true, 'the default scene, not the saved one');
-  await a.waitForFunction(() => window.veerExplain.active());
+  await a.waitForFunction(() => window.veerExplain.ready());
   const where = () => a.evaluate(() => window.veerExplain.where());
   let w = await where();
   assert.equal(w.index, 1, 'step 2');
@@ -364,6 +364,7 @@ test('the embed code copied from the panel, pasted into a page, shows the same s
   await page.waitForFunction(() => window.veerPlanned.idle() && window.veerPlanned.of(window.veer.revision()));
   // In Explain at step 3.
   await page.click('#explain-open');
+  await page.waitForFunction(() => window.veerExplain.ready());
   await page.click('#explain-next');
   await page.click('#explain-next');
   const step = await page.evaluate(() => window.veerExplain.where());
@@ -392,7 +393,7 @@ test('the embed code copied from the panel, pasted into a page, shows the same s
   // Pasted into a course page on another origin.
   const opened = await openHost(hostPage(code.replace('<iframe ', '<iframe id="pasted" ')), ['pasted'], { context });
   const frame = opened.frames.pasted;
-  await frame.waitForFunction(() => window.veerExplain.active());
+  await frame.waitForFunction(() => window.veerExplain.ready());
   assert.equal(await scenarioOf(frame), await page.evaluate(() => window.veer.scenarioJson()), 'the same scene');
   const embedded = await panelOf(frame);
   assert.deepEqual(embedded.layers, app.layers, 'the same layers (Explain\'s step 3)');

@@ -15,6 +15,8 @@ function layers(state) {
 
 async function step(page, button) {
   await page.click(button);
+  // The steps come from the planning worker (the extras wasm's `explain`).
+  await page.waitForFunction(() => window.veerExplain.ready());
   // The buttons are below the canvas: bring it back into view for the screenshots.
   await page.evaluate(() => window.scrollTo(0, 0));
   return nextFrame(page);
@@ -62,8 +64,13 @@ test('Explain steps through the construction, each step drawing what it says, an
     assert.equal(l.chosen, 0);
     const png = await canvasPixels(page);
     const n = countColor(png, state.colors.left);
-    assert.ok(n >= leftPixels, `the left path grows (${n} < ${leftPixels})`);
-    leftPixels = n;
+    // The view goes to the step's geometry (so pixel counts differ from step to step).
+    assert.ok(n > 0, `step ${w.index}: the left path is drawn`);
+    leftPixels = Math.max(leftPixels, n);
+    const [x0, y0, x1, y1] = await page.evaluate(() => window.veer.viewBox());
+    const [f0, g0, f1, g1] = w.step.focus;
+    const q = 0.01 * Math.max(f1 - f0, g1 - g0);
+    assert.ok(x0 <= f0 + q && y0 <= g0 + q && x1 >= f1 - q && y1 >= g1 - q, `step ${w.index}: the view ${[x0, y0, x1, y1]} shows the step's geometry ${w.step.focus}`);
     assert.equal(countColor(png, state.colors.right), 0);
     // Each step's notes name what is drawn so far.
     assert.ok(state.notes.length <= w.step.reveal[0]);
@@ -78,7 +85,7 @@ test('Explain steps through the construction, each step drawing what it says, an
   assert.equal(w.index, w.count - 2);
   l = layers(state);
   assert.ok(l.chosen > 0 && l.candidates === before.candidates, JSON.stringify(l));
-  assert.match(await page.locator('#explain-caption').textContent(), /shorter than on the.*A shorter path still is flown/);
+  assert.match(await page.locator('#explain-caption').textContent(), /shorter than the (left|right) \(.*A shorter path still is flown/);
   // Last, what the path flown does instead of the book's construction, as the panel says it.
   state = await step(page, '#explain-next');
   w = await where();

@@ -81,8 +81,10 @@ impl Variant {
             Variant::WebGpuOnly => 150_000,
             // Loaded on demand or after the start; ceilings against growth.
             Variant::Figure => 120_000,
-            // Built for speed (see `cargo_config`), fetched by the planning worker.
-            Variant::Extras => 150_000,
+            // Built for speed (see `cargo_config`), fetched by the planning worker after the
+            // first frame; Explain's captions (`src/explain.rs`, ~15 KB of it) live here, out
+            // of the app's first download, as issue 14 asks.
+            Variant::Extras => 175_000,
         }
     }
 }
