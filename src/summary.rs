@@ -119,6 +119,11 @@ pub fn vehicle(
                 Side::Right => Side::Left,
             };
             let why = match (plan.candidate(side), plan.candidate(other)) {
+                // Equal to the 0.1 m shown: a tie, not "0.0 m shorter".
+                (Some(a), Some(b)) if b.path.length() - a.path.length() < 0.05 => format!(
+                    "both sides are equally long; the {} is taken",
+                    side.name()
+                ),
                 (Some(a), Some(b)) => format!(
                     "passing it on the {} is {:.1} m shorter than on the {}",
                     side.name(),
@@ -131,6 +136,13 @@ pub fn vehicle(
             let what = if first.is_empty() {
                 // Planned in time round another UAV only (no obstacle is in the way).
                 "comes closer to another UAV in flight than the separation".to_owned()
+            } else if plan
+                .timed
+                .as_ref()
+                .is_some_and(|t| matches!(t.first, Some(crate::avoid::dynamic::Conflict::Mover(_))))
+            {
+                // A conflict in time: at rest the path may be clear of it.
+                format!("would meet {first} in flight (it moves)")
             } else {
                 format!("enters {first}'s safety circle")
             };

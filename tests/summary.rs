@@ -96,3 +96,22 @@ fn marked_word_spaces_letters() {
         "LSR".contains(c)
     }));
 }
+
+#[test]
+fn sides_equal_to_the_tenth_shown_read_as_a_tie() {
+    // The straight preset is symmetric: left and right are equally long (issue 14: not
+    // "0.0 m shorter", never "-0.0 m").
+    for id in ["straight", "two"] {
+        let s = veer::presets::preset(id, 1).unwrap();
+        let sum = summarise(&s);
+        assert!(
+            sum.reason.contains("both sides are equally long; the"),
+            "{id}: {}",
+            sum.reason
+        );
+        assert!(!sum.reason.contains("0.0 m shorter"), "{id}: {}", sum.reason);
+    }
+    // A scene that is not symmetric still says by how much.
+    let sum = summarise(&example());
+    assert!(sum.reason.contains(" m shorter than on the "), "{}", sum.reason);
+}

@@ -81,11 +81,13 @@ fn a_timeline_names_obstacles_by_their_input_index() {
     let obstacles = veer::plan::static_obstacles(&s).unwrap();
     let sum = veer::summary::vehicle(&s, 0, tl.plans[0].as_ref(), &obstacles);
     assert_eq!(s.obstacles[1].id, "o1");
+    // In time: at rest the direct path clears o1 (issue 14), so the reason says it moves.
     assert!(
-        sum.reason.contains("enters o1's safety circle"),
+        sum.reason.contains("would meet o1 in flight (it moves)"),
         "{}",
         sum.reason
     );
+    assert!(!sum.reason.contains("safety circle"), "{}", sum.reason);
 }
 
 #[test]
