@@ -8,6 +8,7 @@ import { boot } from './boot.js';
 import { $, fmt, linkOf, message } from './dom.js';
 import { readOptions } from './embedding.js';
 import { attachExplain } from './explain.js';
+import { attachIds } from './ids.js';
 import { attachKeys } from './keys.js';
 import { createPlanner } from './planner.js';
 import { attachPlanned } from './planned.js';
@@ -69,6 +70,7 @@ function attachEmbed(app, options) {
     onBusy: () => show(JSON.parse(app.panel())),
   });
   const timeline = attachTimeline(app, planned, { controls: options.timeline });
+  const ids = attachIds(app, $('ids'));
   const explain = attachExplain(app, {
     onClose: () => canvas.focus({ preventScroll: true }),
     explain: (scenario) => planner.call('explain', scenario),
@@ -108,6 +110,7 @@ function attachEmbed(app, options) {
     result.title = [...r.reasons, clearances(r)].join(' ');
     placeFault($('fault'), canvas, r.fault);
     timeline.update(p);
+    ids.update(p);
     explain.update();
     if (explainDue !== null && planned.idle()) {
       const step = explainDue;
@@ -126,6 +129,7 @@ function attachEmbed(app, options) {
   window.veerTimeline = timeline;
   window.veerPlanned = planned;
   window.veerExplain = explain;
+  window.veerIds = ids;
   window.veerLinkOf = linkOf;
   window.veerEmbed = options;
 }

@@ -8,6 +8,7 @@
 import { $, download, fmt, linkOf, message, setRows } from './dom.js';
 import { embedCode, embedUrl } from './embedding.js';
 import { attachExplain } from './explain.js';
+import { attachIds } from './ids.js';
 import { attachKeys } from './keys.js';
 import { createPlanner } from './planner.js';
 import { attachPlanned } from './planned.js';
@@ -68,6 +69,7 @@ export function attach(app) {
     onBusy: () => showPlanTime(JSON.parse(app.panel())),
   });
   const timeline = attachTimeline(app, planned);
+  const ids = attachIds(app, $('ids'));
   const explain = attachExplain(app, {
     onClose: () => canvas.focus({ preventScroll: true }),
     explain: (scenario) => extras.call('explain', scenario),
@@ -157,6 +159,7 @@ export function attach(app) {
     }
     drawProfiles(p, taken?.shorter?.[0]);
     timeline.update(p);
+    ids.update(p);
     explain.update();
     if (committed) save();
   }
@@ -495,5 +498,6 @@ export function attach(app) {
   window.veerPlanned = planned;
   window.veerLinkOf = linkOf;
   window.veerExplain = explain;
+  window.veerIds = ids;
   if (opening) setStatus(fileStatus, opening);
 }

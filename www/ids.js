@@ -1,0 +1,55 @@
+// Ids on the canvas (issue 14): each obstacle's id above its safety circle, where it is at the
+// time shown, and each UAV's beside its icon (at its start; in time, where it flies now), so
+// that the words of the panel and of Explain ("o7", "uav2") can be found in the picture.
+// Page text over the canvas, placed with the app's own projection (`App.worldToCss`).
+
+/** `overlay`: the element over the canvas that holds the ids (`#ids`). */
+export function attachIds(app, overlay) {
+  let scene = null; // { revision, obstacles, vehicles } of the scenario shown
+  const spans = [];
+
+  function span(i) {
+    while (spans.length <= i) {
+      const s = document.createElement('span');
+      s.className = 'id';
+      overlay.append(s);
+      spans.push(s);
+    }
+    return spans[i];
+  }
+
+  /** Places the ids for panel state `p` (after every change, pan and zoom included). */
+  function update(p) {
+    if (scene?.revision !== p.revision) {
+      const s = JSON.parse(app.scenarioJson());
+      scene = { revision: p.revision, obstacles: s.obstacles, vehicles: s.vehicles };
+    }
+    const t = p.timeline?.time ?? 0;
+    const placed = [];
+    for (const o of scene.obstacles) {
+      const v = o.velocity ?? { x: 0, y: 0 };
+      // The top of the safety circle, where the obstacle is at time t.
+      const [x, y] = app.worldToCss(o.x + v.x * t, o.y + v.y * t + o.radius + o.margin);
+      placed.push({ text: o.id, x, y, kind: 'obstacle' });
+    }
+    scene.vehicles.forEach((v, i) => {
+      const at = p.timeline?.uavs?.[i] ?? [v.start.x, v.start.y];
+      const [x, y] = app.worldToCss(at[0], at[1]);
+      placed.push({ text: v.id, x, y, kind: 'uav' });
+    });
+    placed.forEach((l, i) => {
+      const s = span(i);
+      s.textContent = l.text;
+      s.dataset.kind = l.kind;
+      s.style.transform = `translate(${l.x.toFixed(1)}px, ${l.y.toFixed(1)}px)`;
+      s.hidden = false;
+    });
+    for (const s of spans.slice(placed.length)) s.hidden = true;
+  }
+
+  return {
+    update,
+    /** For tests: each id shown and its point (CSS px from the canvas's corner). */
+    shown: () => spans.filter((s) => !s.hidden).map((s) => ({ text: s.textContent, kind: s.dataset.kind, transform: s.style.transform })),
+  };
+}
