@@ -68,7 +68,21 @@ pub struct Step {
     pub time: Option<f64>,
     /// The world rectangle `[x0, y0, x1, y1]` of the step's geometry, for the view to show.
     pub focus: Option<[f64; 4]>,
+    /// For the direct path: all six Dubins words between the poses, each with its length
+    /// (`None`: no such path), the shortest marked.
+    pub words: Vec<WordLength>,
     pub about: About,
+}
+
+/// One Dubins word between the poses, for the direct path's table.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct WordLength {
+    /// `"LSL"` … `"LRL"`.
+    pub word: &'static str,
+    /// Metres, or `None` where no path of that word exists.
+    pub length: Option<f64>,
+    /// Whether it is the shortest of the six (the direct path).
+    pub shortest: bool,
 }
 
 /// `x` to `digits` decimals, never "-0.0".
@@ -640,6 +654,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
         emphasis: -1,
         time: None,
         focus: None,
+        words: Vec::new(),
         about: About::Nothing,
     };
     let Some(v) = scenario.vehicles.first() else {
@@ -693,6 +708,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
                 emphasis: -1,
                 time: None,
                 focus: None,
+                words: Vec::new(),
                 about: About::Outcome,
             });
             return steps;
@@ -721,6 +737,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
             emphasis: -1,
             time: None,
             focus: None,
+            words: Vec::new(),
             about: About::Outcome,
         });
         if let Some(s) = &shorter {
@@ -747,6 +764,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
                 emphasis: conflict as i32,
                 time: None,
                 focus: None,
+                words: Vec::new(),
                 about: About::NoSide { side: side.name() },
             });
             continue;
@@ -782,6 +800,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
                 emphasis: emph.unwrap_or(conflict) as i32,
                 time: None,
                 focus: Some(padded(lo, hi)),
+                words: Vec::new(),
                 about: About::Segment {
                     side: side.name(),
                     index: i,
@@ -875,6 +894,11 @@ fn direct_step(ctx: &Ctx, plan: &VehicleAvoidance, base: Layers) -> Step {
         emphasis: -1,
         time: None,
         focus: None,
+        words: if stops > 0 {
+            Vec::new()
+        } else {
+            all_words(ctx.v)
+        },
         about: About::Direct,
     }
 }
@@ -886,6 +910,25 @@ fn clearance_at_rest(path: &Path, o: &crate::scenario::Obstacle) -> f64 {
         .map(|s| crate::avoid::collide::distance_to_segment(s, o.center()))
         .fold(f64::INFINITY, f64::min)
         - o.safety_radius()
+}
+
+/// All six Dubins words between `v`'s poses ([`crate::dubins::Dubins::all`]), the shortest
+/// marked (the first of equals, as [`crate::dubins::Dubins::shortest`] breaks ties).
+fn all_words(v: &Vehicle) -> Vec<WordLength> {
+    let Ok(d) = crate::dubins::Dubins::new(v.start.to_pose(), v.goal.to_pose(), v.turn_radius)
+    else {
+        return Vec::new();
+    };
+    let shortest = d.shortest().word();
+    crate::dubins::Word::ALL
+        .into_iter()
+        .zip(d.all())
+        .map(|(word, p)| WordLength {
+            word: word.as_str(),
+            length: p.map(|p| p.length()),
+            shortest: word == shortest,
+        })
+        .collect()
 }
 
 /// ₁, ₂, ₃ …
@@ -935,6 +978,7 @@ fn meets_step(ctx: &Ctx, plan: &VehicleAvoidance, k: usize, base: Layers) -> Ste
             emphasis: k as i32,
             time: Some(time),
             focus: Some(padded(uav.min(at) - o.safety_radius(), uav.max(at) + o.safety_radius())),
+            words: Vec::new(),
             about: About::Meets { obstacle: k },
         };
     }
@@ -967,6 +1011,7 @@ fn meets_step(ctx: &Ctx, plan: &VehicleAvoidance, k: usize, base: Layers) -> Ste
         emphasis: k as i32,
         time: None,
         focus: None,
+        words: Vec::new(),
         about: About::Meets { obstacle: k },
     }
 }
@@ -1040,6 +1085,7 @@ fn choice_step(ctx: &Ctx, plan: &VehicleAvoidance, shorter: bool) -> Step {
         emphasis: -1,
         time: None,
         focus: None,
+        words: Vec::new(),
         about: About::Choice,
     }
 }
@@ -1079,6 +1125,7 @@ fn shorter_step(ctx: &Ctx, s: &Shorter) -> Step {
         emphasis: -1,
         time: None,
         focus: None,
+        words: Vec::new(),
         about: About::Shorter,
     }
 }

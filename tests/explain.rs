@@ -739,3 +739,46 @@ fn a_path_that_is_not_the_books_shape_says_why() {
         }
     }
 }
+
+#[test]
+fn the_direct_step_lists_all_six_words_with_the_shortest_marked() {
+    let mut rng = Rng::new(6);
+    for i in 0..30 {
+        let s = random_scene(&mut rng, false, false);
+        let steps = explain::steps(&s, &Timeline::plan(&s).unwrap());
+        let direct = steps.iter().find(|st| st.about == About::Direct).unwrap();
+        let v = &s.vehicles[0];
+        let d =
+            veer::dubins::Dubins::new(v.start.to_pose(), v.goal.to_pose(), v.turn_radius).unwrap();
+        let words: Vec<&str> = direct.words.iter().map(|w| w.word).collect();
+        assert_eq!(
+            words,
+            ["LSL", "LSR", "RSL", "RSR", "RLR", "LRL"],
+            "scene {i}"
+        );
+        for w in &direct.words {
+            let want = d.word(w.word.parse().unwrap()).map(|p| p.length());
+            assert_eq!(w.length, want, "scene {i}: {}", w.word);
+        }
+        let marked: Vec<_> = direct.words.iter().filter(|w| w.shortest).collect();
+        assert_eq!(marked.len(), 1, "scene {i}");
+        let least = direct
+            .words
+            .iter()
+            .filter_map(|w| w.length)
+            .fold(f64::INFINITY, f64::min);
+        assert_eq!(
+            marked[0].length,
+            Some(least),
+            "scene {i}: the shortest is marked"
+        );
+        // The direct path drawn is that word (its length, to rounding).
+        let plan = drawn(&s).unwrap();
+        assert!(
+            (plan.direct.length() - least).abs() <= 1e-9 * least.max(1.0),
+            "scene {i}"
+        );
+        // Every other step has no table.
+        assert!(steps.iter().filter(|st| !st.words.is_empty()).count() == 1);
+    }
+}

@@ -7,12 +7,20 @@
 // geometry, the time shown) and its caption and formula. Leaving Explain puts the layers and
 // the view back as they were.
 
-import { $, message } from './dom.js';
+import { $, fmt, message } from './dom.js';
 
 /** `explain(scenarioJson)`: a promise of the steps' JSON (the extras wasm's `explain`, in the
  * planning worker); `seek(t)`: shows time t on the timeline. */
 export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
   const box = $('explain');
+  // The direct step's table of all six Dubins words (each length, or none), after the formula.
+  const words = document.createElement('table');
+  words.id = 'explain-words';
+  words.hidden = true;
+  words.createCaption().textContent = 'All six Dubins words between the poses';
+  words.createTHead().insertRow().append(...['word', 'length'].map((t) => Object.assign(document.createElement('th'), { scope: 'col', textContent: t })));
+  words.createTBody();
+  $('explain-formula').after(words);
   const open = $('explain-open');
   let steps = [];
   let index = 0;
@@ -32,6 +40,7 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
       $('explain-title').textContent = current ? 'Nothing to explain' : 'Explaining…';
       $('explain-caption').textContent = '';
       $('explain-formula').textContent = '';
+      showWords([]);
       $('explain-back').disabled = true;
       $('explain-next').disabled = true;
       return;
@@ -47,8 +56,24 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
     // this scene's.
     $('explain-caption').textContent = current ? s.caption : `Updating for the changed scene… ${s.caption}`;
     $('explain-formula').textContent = s.formula;
+    showWords(s.words ?? []);
     $('explain-back').disabled = index === 0;
     $('explain-next').disabled = index === steps.length - 1;
+  }
+
+  /** The six words' table, or none. */
+  function showWords(list) {
+    words.hidden = list.length === 0;
+    words.tBodies[0].replaceChildren(...list.map((w) => {
+      const tr = document.createElement('tr');
+      if (w.shortest) tr.className = 'shortest';
+      const name = document.createElement('td');
+      name.textContent = w.shortest ? `${w.word} (shortest)` : w.word;
+      const length = document.createElement('td');
+      length.textContent = w.length === null ? 'no such path' : `${fmt(w.length)} m`;
+      tr.append(name, length);
+      return tr;
+    }));
   }
 
   /** Asks for the steps of the scene shown, unless they are here or on their way; latest

@@ -45,10 +45,19 @@ test('Explain steps through the construction, each step drawing what it says, an
   assert.equal(countColor(first, state.colors.left), 0, 'no left path drawn');
   assert.equal(countColor(first, state.colors.right), 0, 'no right path drawn');
   const firstLayers = l;
+  // With the table of all six Dubins words, the shortest marked: the direct path's word.
+  const rows = await page.locator('#explain-words tbody tr').evaluateAll((trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
+  assert.deepEqual(rows.map((r) => r[0].slice(0, 3)), ['LSL', 'LSR', 'RSL', 'RSR', 'RLR', 'LRL']);
+  const direct = (await page.evaluate(() => JSON.parse(window.veer.panel()))).vehicles[0].paths.find((x) => x.name === 'direct');
+  const marked = rows.filter((r) => r[0].endsWith('(shortest)'));
+  assert.equal(marked.length, 1);
+  assert.equal(marked[0][0], `${direct.word.replaceAll(' ', '')} (shortest)`);
+  assert.equal(marked[0][1], `${direct.length.toFixed(1)} m`);
 
   // Step 2: the obstacle hit is ringed.
   state = await step(page, '#explain-next');
   assert.match(await page.locator('#explain-title').textContent(), /Where it meets o1/);
+  assert.ok(await page.locator('#explain-words').isHidden(), 'the table is the direct step\'s');
   assert.equal(layers(state).highlights, firstLayers.highlights + 1);
 
   // The left path, segment by segment: each step draws one segment more, in the left colour.
