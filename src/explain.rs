@@ -963,7 +963,7 @@ fn meets_step(ctx: &Ctx, plan: &VehicleAvoidance, k: usize, base: Layers) -> Ste
         return Step {
             title: format!("When it meets {name}"),
             caption: format!(
-                "Flown at {} m/s, the direct path would enter {name}'s safety circle ({} m round it as it moves) at t = {} s: the UAV at ({}, {}), {name} at ({}, {}). The timeline shows that instant.{rest} The UAV must avoid {name} in time: on its left, or on its right, or by arriving later.{more}",
+                "Flown at {} m/s, the direct path would enter {name}'s safety circle ({} m round it as it moves) at t = {} s, at ({}, {}), with {name} at ({}, {}). The timeline shows that instant: {name} there, and the UAV where it really flies, on its detour.{rest} The UAV must avoid {name} in time: on its left, or on its right, or by arriving later.{more}",
                 m(speed),
                 m(o.safety_radius()),
                 m(time),

@@ -101,6 +101,18 @@ pub fn explain(scenario: &str) -> Result<String, JsError> {
         .map_err(|e| JsError::new(&e.to_string()))
 }
 
+/// The second, third, … UAV's own colours, as CSS (`["#009e73", …]`, the theme's `fleet`): the
+/// panel's swatches for them, which the app's wasm has no bytes to report.
+#[wasm_bindgen(js_name = fleetColors)]
+pub fn fleet_colors() -> String {
+    let colors: Vec<String> = crate::theme::Theme::default()
+        .fleet
+        .iter()
+        .map(|c| c.css())
+        .collect();
+    serde_json::Value::from(colors).to_string()
+}
+
 /// The example scenes as JSON: `[{id, title, description}]`, in the order the page lists them.
 #[wasm_bindgen]
 pub fn presets() -> String {

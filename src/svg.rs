@@ -792,16 +792,19 @@ impl Figure<'_> {
         out
     }
 
-    fn side_stroke(&self, side: Side, scale: f64) -> Stroke {
+    /// Vehicle `k`'s stroke on `side`: its own colour after the first (left solid, right
+    /// dashed), as the canvas draws it.
+    fn side_stroke(&self, k: usize, side: Side, scale: f64) -> Stroke {
         let width_px = self.path_width() * scale;
+        let own = self.theme.vehicle(k);
         match side {
             Side::Left => Stroke {
-                color: self.theme.left_path,
+                color: own.unwrap_or(self.theme.left_path),
                 width_px,
                 dash_px: None,
             },
             Side::Right => Stroke {
-                color: self.theme.right_path,
+                color: own.unwrap_or(self.theme.right_path),
                 width_px,
                 dash_px: Some(RIGHT_DASH_PX.map(f64::from)),
             },
@@ -810,7 +813,7 @@ impl Figure<'_> {
 
     fn candidates(&self) -> Vec<String> {
         let mut out = Vec::new();
-        for (_, v, plan) in self.vehicle_plans() {
+        for (k, v, plan) in self.vehicle_plans() {
             for c in &plan.candidates {
                 let shown = match c.side {
                     Side::Left => self.options.show_left,
@@ -824,7 +827,7 @@ impl Figure<'_> {
                     " class=\"path {name}\" data-vehicle=\"{}\" data-path=\"{name}\"",
                     escape(&v.id)
                 );
-                out.extend(self.path_element(&c.path, &attrs, self.side_stroke(c.side, 1.0)));
+                out.extend(self.path_element(&c.path, &attrs, self.side_stroke(k, c.side, 1.0)));
             }
         }
         out
@@ -841,12 +844,12 @@ impl Figure<'_> {
             };
             let stroke = match chosen {
                 Chosen::Direct => Stroke {
-                    color: self.theme.chosen_direct,
+                    color: self.theme.vehicle(i).unwrap_or(self.theme.chosen_direct),
                     width_px: self.path_width() * scale,
                     dash_px: None,
                 },
-                Chosen::Left => self.side_stroke(Side::Left, scale),
-                Chosen::Right => self.side_stroke(Side::Right, scale),
+                Chosen::Left => self.side_stroke(i, Side::Left, scale),
+                Chosen::Right => self.side_stroke(i, Side::Right, scale),
             };
             let side = chosen.name();
             let attrs = format!(
@@ -869,11 +872,12 @@ impl Figure<'_> {
     /// Start (filled) and goal (outlined) aircraft glyphs, rotated to their headings.
     fn poses(&self) -> Vec<String> {
         let mut out = Vec::new();
-        for v in &self.scenario.vehicles {
-            let start = paint("fill", self.theme.start);
+        for (k, v) in self.scenario.vehicles.iter().enumerate() {
+            let own = self.theme.vehicle(k);
+            let start = paint("fill", own.unwrap_or(self.theme.start));
             let goal = format!(
                 " fill=\"none\"{} stroke-width=\"{}\" stroke-linejoin=\"round\"",
-                paint("stroke", self.theme.goal),
+                paint("stroke", own.unwrap_or(self.theme.goal)),
                 number(2.0 * self.metres_per_px).unwrap_or_else(|| "1".into())
             );
             for (which, pose, style) in [

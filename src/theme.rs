@@ -87,6 +87,17 @@ pub struct Theme {
     pub uav: Srgba,
     /// Closest-approach marks and the predicted positions (ghosts) there.
     pub approach: Srgba,
+    /// The second, third, … UAV's own colour, in turn (issue 14: a fleet told apart): its
+    /// poses, its icon in flight and its paths (left solid, right dashed). The first UAV keeps
+    /// the colours above. Okabe & Ito's bluish green, reddish purple, sky blue and orange.
+    pub fleet: [Srgba; 4],
+}
+
+impl Theme {
+    /// Vehicle `k`'s own colour, `None` for the first (which has the colours of each kind).
+    pub fn vehicle(&self, k: usize) -> Option<Srgba> {
+        k.checked_sub(1).map(|i| self.fleet[i % self.fleet.len()])
+    }
 }
 
 impl Default for Theme {
@@ -112,6 +123,12 @@ impl Default for Theme {
             velocity: Srgba::hex(0x7a3e9d),
             uav: Srgba::hex(0x202020),
             approach: Srgba::hex(0x7a3e9d),
+            fleet: [
+                Srgba::hex(0x009e73),
+                Srgba::hex(0xcc79a7),
+                Srgba::hex(0x56b4e9),
+                Srgba::hex(0xe69f00),
+            ],
         }
     }
 }

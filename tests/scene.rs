@@ -548,3 +548,75 @@ fn a_shorter_path_is_drawn_as_the_chosen_one_and_the_book_candidates_stay() {
     );
     assert_eq!(again.strokes(Layer::Chosen), plain.strokes(Layer::Chosen));
 }
+
+#[test]
+fn each_uav_of_a_fleet_has_its_own_colour_the_first_keeps_the_themes() {
+    // Four UAVs through one gap (issue 14: with every UAV black and every left path blue, one
+    // could not tell them apart).
+    let s = veer::presets::preset("gap", 1).unwrap();
+    let theme = Theme::default();
+    let at = built(
+        &s,
+        &Options {
+            time: Some(10.0),
+            ..Options::default()
+        },
+    );
+    let poses = at.glyphs(Layer::Poses);
+    for (k, v) in s.vehicles.iter().enumerate() {
+        let want = |first: veer::theme::Srgba| theme.vehicle(k).unwrap_or(first);
+        let at_pose = |x: f64, y: f64| {
+            poses
+                .iter()
+                .find(|g| g.center == [x as f32, y as f32])
+                .unwrap_or_else(|| panic!("{}: no glyph at ({x}, {y})", v.id))
+        };
+        assert_eq!(
+            at_pose(v.start.x, v.start.y).color,
+            want(theme.start),
+            "{}",
+            v.id
+        );
+        assert_eq!(
+            at_pose(v.goal.x, v.goal.y).color,
+            want(theme.goal),
+            "{}",
+            v.id
+        );
+        if k > 0 {
+            let own = theme.vehicle(k).unwrap();
+            // Its chosen path in its colour; its start, goal and icon in flight at t = 10 s.
+            assert!(
+                at.strokes(Layer::Chosen).iter().any(|st| st.color == own),
+                "{}",
+                v.id
+            );
+            assert_eq!(
+                poses.iter().filter(|g| g.color == own).count(),
+                3,
+                "{}",
+                v.id
+            );
+        }
+    }
+    // The four differ from each other, and the first is the theme's own.
+    let starts: Vec<_> = s
+        .vehicles
+        .iter()
+        .map(|v| {
+            poses
+                .iter()
+                .find(|g| g.center == [v.start.x as f32, v.start.y as f32])
+                .unwrap()
+                .color
+        })
+        .collect();
+    assert_eq!(starts[0], theme.start);
+    for i in 0..starts.len() {
+        for j in 0..i {
+            assert_ne!(starts[i], starts[j], "uav{} and uav{}", i + 1, j + 1);
+        }
+    }
+    // The first flies in the theme's colour.
+    assert_eq!(poses.iter().filter(|g| g.color == theme.uav).count(), 1);
+}

@@ -1378,3 +1378,39 @@ fn the_cli_shows_a_given_view_and_refuses_a_bad_one() {
         );
     }
 }
+
+#[test]
+fn each_uav_of_a_fleet_is_drawn_in_its_own_colour_as_on_the_canvas() {
+    let s = veer::presets::preset("gap", 1).unwrap();
+    let text = svg::figure_for(&s, &SvgOptions::default()).unwrap();
+    let theme = veer::theme::Theme::default();
+    // An element's stroke (or fill) colour, found by its attributes.
+    let paint = |attrs: &str, what: &str| -> Vec<String> {
+        text.lines()
+            .filter(|l| l.contains(attrs))
+            .filter_map(|l| {
+                let at = l.find(&format!("{what}=\""))? + what.len() + 2;
+                Some(l[at..at + 7].to_owned())
+            })
+            .collect()
+    };
+    for (k, v) in s.vehicles.iter().enumerate().skip(1) {
+        let own = theme.vehicle(k).unwrap().css();
+        let starts = paint(
+            &format!("data-vehicle=\"{}\" data-pose=\"start\"", v.id),
+            "fill",
+        );
+        assert_eq!(starts, vec![own.clone()], "{}", v.id);
+        for side in ["left", "right"] {
+            for stroke in paint(
+                &format!("data-vehicle=\"{}\" data-path=\"{side}\"", v.id),
+                "stroke",
+            ) {
+                assert_eq!(stroke, own, "{} {side}", v.id);
+            }
+        }
+    }
+    // The first keeps the theme's side colours.
+    let first = paint("data-vehicle=\"uav1\" data-pose=\"start\"", "fill");
+    assert_eq!(first, vec![theme.start.css()]);
+}

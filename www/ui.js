@@ -22,6 +22,7 @@ export function attach(app) {
   const canvas = $('view');
   const colors = JSON.parse(app.debugState()).colors;
   const swatch = { direct: colors.direct, left: colors.left, right: colors.right };
+  let fleet = null; // the second, third, … UAV's own colours, from the extras wasm
   // (The chosen path's line in the plot uses the same colours as the canvas.)
 
   // --- the scene to open with: a link wins, then what was saved, then the default ---
@@ -64,6 +65,10 @@ export function attach(app) {
   // For benchmarks and the console: a busy sky of `count` obstacles.
   window.veerLoadBusySky = async (seed, count) => app.loadScenario(await extras.call('busySky', seed, count));
 
+  extras.call('fleetColors').then((json) => {
+    fleet = JSON.parse(json);
+    refresh(false);
+  }, () => {});
   const planned = attachPlanned(app, extras, {
     onStatus: (text) => setStatus($('timeline-status'), text),
     onBusy: () => showPlanTime(JSON.parse(app.panel())),
@@ -109,6 +114,7 @@ export function attach(app) {
     const { many, reasons, errors, fault, vehicles } = resultOf(p, taken);
     const rows = [];
     for (const v of vehicles) {
+      const k = v.index;
       for (const path of v.paths) {
         const tr = document.createElement('tr');
         if (path.chosen) tr.className = 'chosen';
@@ -116,7 +122,8 @@ export function attach(app) {
         const name = document.createElement('td');
         const sw = document.createElement('span');
         sw.className = 'swatch';
-        sw.style.background = swatch[path.side ?? path.name];
+        // The second, third, … UAV in its own colour, as drawn (its right path dashed there).
+        sw.style.background = k > 0 && fleet && path.name !== 'direct' ? fleet[(k - 1) % fleet.length] : swatch[path.side ?? path.name];
         name.append(sw, `${many ? `${v.id} ` : ''}${path.name}${path.chosen ? ' (chosen)' : ''}`);
         const word = document.createElement('td');
         word.textContent = path.word;

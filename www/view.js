@@ -92,7 +92,7 @@ export function resultOf(p, taken) {
           { name: 'shortest', side: shorter.side, word: shorter.word, length: shorter.length, min_clearance: shorter.min_clearance, chosen: true },
         ]
       : v.paths;
-    vehicles.push({ id: v.id, paths });
+    vehicles.push({ id: v.id, index: i, paths });
   }
   return { many, reasons, errors, fault, vehicles };
 }

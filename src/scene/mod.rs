@@ -583,21 +583,23 @@ pub fn build_with_best(
     }
 
     // Left and right trajectories.
-    let side_style = |side: Side, scale: f32| match side {
+    // Vehicle k's: its own colour after the first (left solid, right dashed).
+    let side_style = |k: usize, side: Side, scale: f32| match side {
         Side::Left => Style {
-            color: theme.left_path,
+            color: theme.vehicle(k).unwrap_or(theme.left_path),
             half_width_px: width * scale,
             dash_px: [0.0; 2],
         },
         Side::Right => Style {
-            color: theme.right_path,
+            color: theme.vehicle(k).unwrap_or(theme.right_path),
             half_width_px: width * scale,
             dash_px: RIGHT_DASH_PX.map(|d| d * px),
         },
     };
     frame.new_layer();
     scene.layers.push(Layer::Candidates);
-    for plan in plans.iter().flatten() {
+    for (k, plan) in plans.iter().enumerate() {
+        let Some(plan) = plan else { continue };
         for c in &plan.candidates {
             if shows(options, c.side) {
                 let segments = options.reveal[usize::from(c.side == Side::Right)];
@@ -615,7 +617,7 @@ pub fn build_with_best(
                         &c.path,
                         0.0,
                         to,
-                        side_style(c.side, 1.0),
+                        side_style(k, c.side, 1.0),
                     );
                 }
             }
@@ -633,12 +635,12 @@ pub fn build_with_best(
         };
         let style = match chosen {
             Chosen::Direct => Style {
-                color: theme.chosen_direct,
+                color: theme.vehicle(i).unwrap_or(theme.chosen_direct),
                 half_width_px: width * theme.chosen_scale,
                 dash_px: [0.0; 2],
             },
-            Chosen::Left => side_style(Side::Left, theme.chosen_scale),
-            Chosen::Right => side_style(Side::Right, theme.chosen_scale),
+            Chosen::Left => side_style(i, Side::Left, theme.chosen_scale),
+            Chosen::Right => side_style(i, Side::Right, theme.chosen_scale),
         };
         let style = Style {
             dash_px: [0.0; 2],
@@ -651,10 +653,19 @@ pub fn build_with_best(
     frame.new_layer();
     scene.layers.push(Layer::Poses);
     let metres_per_css_px = f64::from(px) / camera.pixels_per_metre;
-    for v in &scenario.vehicles {
+    for (k, v) in scenario.vehicles.iter().enumerate() {
+        let own = theme.vehicle(k);
         for (pose, glyph, color) in [
-            (v.start.to_pose(), Glyph::Aircraft, theme.start),
-            (v.goal.to_pose(), Glyph::AircraftOutline, theme.goal),
+            (
+                v.start.to_pose(),
+                Glyph::Aircraft,
+                own.unwrap_or(theme.start),
+            ),
+            (
+                v.goal.to_pose(),
+                Glyph::AircraftOutline,
+                own.unwrap_or(theme.goal),
+            ),
         ] {
             let knob = edit::heading_handle(pose, metres_per_css_px);
             frame.strokes.push(line(
@@ -729,7 +740,7 @@ pub fn build_with_best(
     }
     // Each UAV with a speed where it is at the timeline's time (at the goal once arrived).
     if let Some(t) = options.time {
-        for (v, plan) in scenario.vehicles.iter().zip(plans) {
+        for (k, (v, plan)) in scenario.vehicles.iter().zip(plans).enumerate() {
             let path = plan.as_ref().and_then(|p| p.chosen_path());
             if let (Some(path), Some(speed)) = (path, v.speed) {
                 let pose = path.pose_at((speed * t).clamp(0.0, path.length()));
@@ -738,7 +749,7 @@ pub fn build_with_best(
                     center: f32s(pose.position),
                     heading: pose.heading as f32,
                     size_px: theme.pose_glyph_px * px,
-                    color: theme.uav,
+                    color: theme.vehicle(k).unwrap_or(theme.uav),
                 });
             }
         }

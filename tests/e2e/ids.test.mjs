@@ -3,7 +3,7 @@
 // time shown, and drawn there (dark text pixels in the screenshot).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { start, panel, scene, nextFrame, canvasPixels, contentBox, loadPreset } from './support.mjs';
+import { start, panel, scene, nextFrame, canvasPixels, contentBox, loadPreset, pixel } from './support.mjs';
 
 /** The ids' boxes, in the canvas's content box (CSS px), by text. */
 async function idBoxes(page) {
@@ -81,6 +81,49 @@ test('in time, a moving obstacle\'s id and a UAV\'s follow them along the timeli
   const p = await panel(page);
   assert.ok(Math.abs(p.timeline.time - 20) < 1e-9, `t = ${p.timeline.time}`);
   await assertPlaced(page, p.timeline.time, p.timeline.uavs);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('each UAV of a fleet is drawn in its own colour', async () => {
+  const { page, context, errors } = await start();
+  await loadPreset(page, 'gap');
+  // Nothing hovered or selected: no highlight ring over a pose.
+  await page.mouse.move(0, 0);
+  await page.evaluate(() => window.veer.clearSelection());
+  const state = await nextFrame(page);
+  assert.equal(state.hover ?? null, null);
+  const s = await scene(page);
+  const png = await canvasPixels(page);
+  const colours = [];
+  for (const v of s.vehicles) {
+    // On the icon's body, 5 px behind its centre (a mark may sit on the centre itself).
+    const [x, y] = await page.evaluate(([a, b]) => window.veer.worldToCss(a, b), [v.start.x, v.start.y]);
+    const h = (v.start.heading * Math.PI) / 180;
+    colours.push(pixel(png, x - 5 * Math.cos(h), y + 5 * Math.sin(h)));
+  }
+  // The panel's swatches of the second, third, … UAV's paths are its colour too.
+  await page.waitForFunction(() => document.querySelectorAll('#paths tbody tr').length > 0);
+  const swatches = await page.locator('#paths tbody tr').evaluateAll((rows) => rows.map((tr) => [tr.cells[0].textContent, getComputedStyle(tr.querySelector('.swatch')).backgroundColor]));
+  let checked = 0;
+  for (const [i, v] of s.vehicles.entries()) {
+    if (i === 0) continue;
+    // (A UAV flying its direct path has only the direct path's row.)
+    const rows = swatches.filter(([name]) => name.startsWith(`${v.id} `) && !name.includes('direct'));
+    for (const [name, bg] of rows) {
+      checked += 1;
+      const rgb = bg.match(/\d+/g).slice(0, 3).map(Number);
+      const d = Math.max(...rgb.map((c, n) => Math.abs(c - colours[i][n])));
+      assert.ok(d <= 8, `${name}: swatch ${bg} is the drawn rgb(${colours[i]})`);
+    }
+  }
+  assert.ok(checked >= 2, JSON.stringify(swatches));
+  for (let i = 0; i < colours.length; i += 1) {
+    for (let j = 0; j < i; j += 1) {
+      const d = Math.max(...colours[i].map((c, n) => Math.abs(c - colours[j][n])));
+      assert.ok(d > 40, `${s.vehicles[i].id} rgb(${colours[i]}) and ${s.vehicles[j].id} rgb(${colours[j]}) differ`);
+    }
+  }
   assert.deepEqual(errors, []);
   await context.close();
 });
