@@ -487,6 +487,21 @@ export function attach(app) {
   // --- keys ---
   attachKeys(app, canvas, { explain, timeline, attempt, help: () => $('keys').showModal() });
 
+  // --- Explain opened: its box and the canvas in view together ---
+  // The button may be far down the panel (scrolled to): bring the canvas back into view, above
+  // the box where that is a sheet at the bottom of the screen (a narrow screen, style.css); the
+  // box beside it stays in view (sticky).
+  $('explain-open').addEventListener('click', () => {
+    if (!explain.active()) return;
+    const stage = $('stage').getBoundingClientRect();
+    const box = $('explain').getBoundingClientRect();
+    const bottom = getComputedStyle($('explain')).position === 'fixed' ? box.top : window.innerHeight;
+    if (stage.top >= 0 && stage.bottom <= bottom) return;
+    // The page's top where the canvas fits below the header, else the canvas at the top.
+    const top = stage.top + window.scrollY;
+    window.scrollTo({ top: top + stage.height <= bottom ? 0 : Math.max(0, top - 8), behavior: 'instant' });
+  });
+
   // --- the canvas's size ---
   observeSize(app, canvas);
 
