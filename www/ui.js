@@ -487,6 +487,20 @@ export function attach(app) {
   // --- keys ---
   attachKeys(app, canvas, { explain, timeline, attempt, help: () => $('keys').showModal() });
 
+  // --- touch wording: "double-tap", and no keys to press, on a touch screen ---
+  const hint = $('hint');
+  const mouseHint = [...hint.childNodes];
+  const touch = window.matchMedia?.('(pointer: coarse), (hover: none)');
+  function showHint() {
+    if (touch?.matches) {
+      hint.textContent = 'Drag obstacles, poses, heading knobs and velocity arrows; drag empty space to pan, pinch to zoom; double-tap empty space to add an obstacle.';
+    } else {
+      hint.replaceChildren(...mouseHint);
+    }
+  }
+  touch?.addEventListener?.('change', showHint);
+  showHint();
+
   // --- Explain opened: its box and the canvas in view together ---
   // The button may be far down the panel (scrolled to): bring the canvas back into view, above
   // the box where that is a sheet at the bottom of the screen (a narrow screen, style.css); the
