@@ -16,6 +16,10 @@ import { attachTimeline } from './timeline.js';
 import { followLink, observeSize, openLink, placeFault, resultOf } from './view.js';
 
 const STORAGE_KEY = 'veer.scenario.v1';
+// What the clearance column is in a scene in time (src/summary.rs: the direct path measured by
+// the app against every safety circle where it is at t = 0; the candidates as planned in time,
+// src/avoid/dynamic.rs, `Traffic::least_clearance`).
+const CLEARANCE_IN_TIME = " In time, the direct path's is to the circles where they start (as if at rest); the left and right paths' is as flown, to each circle where it is at that moment (and to the UAVs planned before, less the separation).";
 const MAX_FILE_BYTES = 1_000_000;
 
 export function attach(app) {
@@ -140,7 +144,9 @@ export function attach(app) {
       setInput($('turn-radius'), p.vehicle.turn_radius);
       setInput($('speed'), p.vehicle.speed ?? '');
     }
-    setInput($('all-margins'), p.default_margin);
+    showMargins(p);
+    // In time the rows mix two clearances: say which is which.
+    setStatus($('clearance-time'), p.timeline ? CLEARANCE_IN_TIME : '');
     const sel = p.selected;
     const isObstacle = sel?.kind === 'obstacle';
     $('selection').disabled = !isObstacle;
@@ -162,6 +168,20 @@ export function attach(app) {
     ids.update(p);
     explain.update();
     if (committed) save();
+  }
+
+  /** "Safety margin, all obstacles": the obstacles' margin where they all have the same one,
+   * else empty with "mixed" as placeholder (setting it still sets all); with no obstacle, the
+   * margin new ones get. Read from the scenario once per revision (the panel has one margin). */
+  let margins = null; // { revision, value }
+  function showMargins(p) {
+    if (margins?.revision !== p.revision) {
+      const values = new Set(JSON.parse(app.scenarioJson()).obstacles.map((o) => o.margin));
+      margins = { revision: p.revision, value: values.size > 1 ? null : values.size ? [...values][0] : p.default_margin };
+    }
+    const input = $('all-margins');
+    input.placeholder = margins.value === null ? 'mixed' : '';
+    setInput(input, margins.value ?? '');
   }
 
   // --- the profile plot: curvature and heading against arc length ---
