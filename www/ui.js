@@ -13,7 +13,7 @@ import { attachKeys } from './keys.js';
 import { createPlanner } from './planner.js';
 import { attachPlanned } from './planned.js';
 import { attachTimeline } from './timeline.js';
-import { followLink, observeSize, openLink, placeFault, resultOf } from './view.js';
+import { followLink, keepLabelsInside, labelShift, observeSize, openLink, placeFault, resultOf } from './view.js';
 
 const STORAGE_KEY = 'veer.scenario.v1';
 // What the clearance column is in a scene in time (src/summary.rs: the direct path measured by
@@ -416,7 +416,9 @@ export function attach(app) {
       if (!m) continue;
       const style = getComputedStyle(span);
       g.font = `${style.fontSize} ${style.fontFamily}`;
-      let [x, y] = [Number(m[1]), Number(m[2])];
+      // (Shifted into the canvas where it would be cut off: keepLabelsInside.)
+      const [cx, cy] = labelShift(span);
+      let [x, y] = [Number(m[1]) + cx, Number(m[2]) + cy];
       if (span.classList.contains('note')) {
         const width = g.measureText(span.textContent).width;
         [x, y] = [x - width / 2, y - parseFloat(style.fontSize) / 2];
@@ -535,6 +537,9 @@ export function attach(app) {
     const top = stage.top + window.scrollY;
     window.scrollTo({ top: top + stage.height <= bottom ? 0 : Math.max(0, top - 8), behavior: 'instant' });
   });
+
+  // --- the grid labels kept inside the canvas ---
+  keepLabelsInside($('labels'));
 
   // --- the canvas's size ---
   observeSize(app, canvas);

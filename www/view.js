@@ -1,6 +1,6 @@
 // What both pages do round the canvas (the app, ui.js, and the embed, embed.js): the scene the
-// link opens, the canvas's backing-store size, the fault note at the canvas and the result in
-// words.
+// link opens, the canvas's backing-store size, the fault note at the canvas, the grid labels
+// kept inside it and the result in words.
 
 import { linkOf, message } from './dom.js';
 
@@ -95,4 +95,56 @@ export function resultOf(p, taken) {
     vehicles.push({ id: v.id, paths });
   }
   return { many, reasons, errors, fault, vehicles };
+}
+
+/** Keeps the labels the app writes into `overlay` (src/web/labels.rs: each span placed by an
+ * inline `transform: translate(x, y)`, a grid label starting 3 px right of its line, above it
+ * on the left edge) inside it: a label that would be cut off at an edge (the right-most line's
+ * at the right, the top line's at the top) is shifted in by the CSS `translate` property, which
+ * adds to the app's transform without touching it. Run after the app writes them (a mutation
+ * observer); widths measured once per text. */
+export function keepLabelsInside(overlay) {
+  if (typeof ResizeObserver !== 'function' || typeof MutationObserver !== 'function') return;
+  const widths = new Map(); // text → [width, height]
+  let size = [overlay.clientWidth, overlay.clientHeight];
+  new ResizeObserver(() => {
+    size = [overlay.clientWidth, overlay.clientHeight];
+    clamp();
+  }).observe(overlay);
+  function clamp() {
+    const [w, h] = size;
+    for (const span of overlay.children) {
+      const m = /translate\(([-\d.]+)px, ([-\d.]+)px\)/.exec(span.style.transform);
+      if (!m || span.style.display === 'none' || span.classList.contains('note')) {
+        if (span.dataset.clamp) setClamp(span, 0, 0);
+        continue;
+      }
+      const text = span.textContent;
+      let box = widths.get(text);
+      if (!box) {
+        // (Measured without the shift: translate does not change offsetWidth.)
+        box = [span.offsetWidth, span.offsetHeight];
+        if (box[0] > 0) widths.set(text, box);
+      }
+      // In by as much as it sticks out, right or left, bottom or top (left and top win).
+      const [x, y] = [Number(m[1]), Number(m[2])];
+      const dx = Math.min(Math.max(0, -x), Math.max(w - box[0] - x, -x));
+      const dy = Math.min(Math.max(0, -y), Math.max(h - box[1] - y, -y));
+      setClamp(span, Math.round(dx * 10) / 10, Math.round(dy * 10) / 10);
+    }
+  }
+  function setClamp(span, dx, dy) {
+    const value = dx || dy ? `${dx} ${dy}` : '';
+    if ((span.dataset.clamp ?? '') === value) return;
+    if (value) span.dataset.clamp = value;
+    else delete span.dataset.clamp;
+    span.style.translate = value ? `${dx}px ${dy}px` : '';
+  }
+  new MutationObserver(clamp).observe(overlay, { childList: true, subtree: true, attributes: true, attributeFilter: ['style'], characterData: true });
+}
+
+/** The shift `keepLabelsInside` gave label `span`, `[dx, dy]` CSS pixels (the PNG export draws
+ * the labels where they are shown). */
+export function labelShift(span) {
+  return span.dataset.clamp?.split(' ').map(Number) ?? [0, 0];
 }
