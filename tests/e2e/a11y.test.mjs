@@ -100,6 +100,21 @@ for (const [what, prepare] of [['', async () => {}], [' (timeline and Explain sh
   await context.close();
 });
 
+test('on a phone, Explain as a sheet: its text at 4.5:1, its buttons big enough for a finger', async () => {
+  const { page, context } = await open({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  await firstFrame(page);
+  await page.tap('#explain-open');
+  await page.locator('#explain').waitFor({ state: 'visible' });
+  const worst = await lowestContrast(page);
+  assert.ok(worst[0].ratio >= 4.5, `lowest contrast ${worst[0].ratio.toFixed(2)}:1 for ${JSON.stringify(worst[0])}`);
+  // WCAG 2.5.8: targets of at least 24 × 24 CSS px (these are larger on a touch screen).
+  for (const id of ['explain-back', 'explain-next', 'explain-close']) {
+    const box = await page.locator(`#${id}`).boundingBox();
+    assert.ok(box.width >= 24 && box.height >= 24, `#${id} is ${box.width} × ${box.height}`);
+  }
+  await context.close();
+});
+
 test('the result is stated in text: the canvas label and the panel', async () => {
   const { page, context } = await open();
   const state = await firstFrame(page);

@@ -33,6 +33,15 @@ test('a static scene shows the shortest path once planned, with veer plan\'s num
   assert.deepEqual(rows.map((r) => r.path), ['direct', 'left', 'right', 'shortest']);
   assert.deepEqual(rows.map((r) => r.chosen), [false, false, false, true]);
   assert.equal(rows[3].cells[2], `${flown.length.toFixed(1)} m`);
+  // Each cell on one line ("1302.1 m", not "1302.1 / m"; layout.test.mjs: the canvas stays put).
+  const wrapped = await page.locator('#paths tbody td').evaluateAll((tds) => tds.filter((td) => [...td.childNodes].some((n) => {
+    // Each text on one line (the swatch beside the name is a box of its own).
+    if (n.nodeType !== Node.TEXT_NODE) return false;
+    const range = document.createRange();
+    range.selectNodeContents(n);
+    return range.getClientRects().length > 1;
+  })).map((td) => td.textContent));
+  assert.deepEqual(wrapped, [], 'cells that wrap');
   const book = (await panel(page)).vehicles[0].paths.find((q) => q.chosen);
   assert.ok(flown.length < book.length - 400, `${flown.length} vs the book's ${book.length}`);
   const reason = await page.locator('#reason').textContent();

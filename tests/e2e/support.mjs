@@ -26,9 +26,10 @@ before(async () => {
 after(async () => browser?.close());
 
 /** Opens the app (at `url` + `path`, or another base `url`); `init` runs in the page before any
- * of its scripts; `routes`: `[pattern, handler]` pairs for `context.route` (set before it loads). */
-export async function open({ init, scale = 1, path = '', hasTouch = false, context: given, url: base = url, routes = [] } = {}) {
-  const context = given ?? (await browser.newContext({ viewport: { width: 900, height: 600 }, deviceScaleFactor: scale, hasTouch }));
+ * of its scripts; `routes`: `[pattern, handler]` pairs for `context.route` (set before it loads);
+ * `viewport`, `isMobile` (a phone: the page's viewport meta applies) for a new context. */
+export async function open({ init, scale = 1, path = '', hasTouch = false, isMobile = false, viewport = { width: 900, height: 600 }, context: given, url: base = url, routes = [] } = {}) {
+  const context = given ?? (await browser.newContext({ viewport, deviceScaleFactor: scale, hasTouch, isMobile }));
   if (init) await context.addInitScript(init);
   for (const [pattern, handler] of routes) await context.route(pattern, handler);
   const page = await context.newPage();
