@@ -144,7 +144,7 @@ export function attach(app) {
       setInput($('turn-radius'), p.vehicle.turn_radius);
       setInput($('speed'), p.vehicle.speed ?? '');
     }
-    showMargins(p);
+    showMargins(p, committed);
     // In time the rows mix two clearances: say which is which.
     setStatus($('clearance-time'), p.timeline ? CLEARANCE_IN_TIME : '');
     const sel = p.selected;
@@ -172,16 +172,21 @@ export function attach(app) {
 
   /** "Safety margin, all obstacles": the obstacles' margin where they all have the same one,
    * else empty with "mixed" as placeholder (setting it still sets all); with no obstacle, the
-   * margin new ones get. Read from the scenario once per revision (the panel has one margin). */
-  let margins = null; // { revision, value }
-  function showMargins(p) {
-    if (margins?.revision !== p.revision) {
+   * margin new ones get. Read from the scenario after a completed edit only (`committed`):
+   * parsing it takes about 0.6 ms at 200 obstacles, too much for every frame of a drag, which
+   * moves an obstacle (a drag of a safety circle's edge shows its margin at its end). */
+  let margins = null; // { count, value }: the obstacles' margin (null: mixed) when there were `count`
+  function showMargins(p, committed) {
+    if (p.obstacles === 0) {
+      margins = { count: 0, value: p.default_margin };
+    } else if (committed || margins?.count !== p.obstacles) {
       const values = new Set(JSON.parse(app.scenarioJson()).obstacles.map((o) => o.margin));
-      margins = { revision: p.revision, value: values.size > 1 ? null : values.size ? [...values][0] : p.default_margin };
+      margins = { count: p.obstacles, value: values.size > 1 ? null : [...values][0] };
     }
+    const margin = margins.value;
     const input = $('all-margins');
-    input.placeholder = margins.value === null ? 'mixed' : '';
-    setInput(input, margins.value ?? '');
+    input.placeholder = margin === null ? 'mixed' : '';
+    setInput(input, margin ?? '');
   }
 
   // --- the profile plot: curvature and heading against arc length ---

@@ -189,6 +189,16 @@ test('"Safety margin, all obstacles" shows "mixed" where the margins differ, and
   await nextFrame(page);
   assert.equal(await field.inputValue(), '');
   assert.equal(await field.getAttribute('placeholder'), 'mixed');
+  // Without obstacles, the margin a new one gets (and setting it sets that).
+  await load(page, { ...margins(2, 20), obstacles: [] });
+  assert.equal(await field.inputValue(), String((await page.evaluate(() => JSON.parse(window.veer.panel()))).default_margin));
+  await field.fill('12');
+  await field.press('Enter');
+  await field.blur();
+  await page.click('#add');
+  await nextFrame(page);
+  assert.deepEqual(JSON.parse(await page.evaluate(() => window.veer.scenarioJson())).obstacles.map((o) => o.margin), [12]);
+  assert.equal(await field.inputValue(), '12');
   await context.close();
 });
 
