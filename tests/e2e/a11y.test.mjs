@@ -105,6 +105,7 @@ test('on a phone, Explain as a sheet: its text at 4.5:1, its buttons big enough 
   await firstFrame(page);
   await page.tap('#explain-open');
   await page.locator('#explain').waitFor({ state: 'visible' });
+  await page.waitForFunction(() => window.veerExplain.ready());
   const worst = await lowestContrast(page);
   assert.ok(worst[0].ratio >= 4.5, `lowest contrast ${worst[0].ratio.toFixed(2)}:1 for ${JSON.stringify(worst[0])}`);
   // WCAG 2.5.8: targets of at least 24 × 24 CSS px (these are larger on a touch screen).

@@ -63,6 +63,9 @@ async function assertOnScreen(page, selectors, what) {
 async function walkExplain(page, what, tap = false) {
   await (tap ? page.tap('#explain-open') : page.click('#explain-open'));
   await page.locator('#explain').waitFor({ state: 'visible' });
+  // (The steps come from the extras wasm, in the planning worker.)
+  await page.waitForFunction(() => window.veerExplain.ready());
+  await nextFrame(page);
   const { count } = await page.evaluate(() => window.veerExplain.where());
   assert.ok(count >= 3, `${what}: ${count} steps`);
   let next = null;
