@@ -13,9 +13,13 @@ import { attachKeys } from './keys.js';
 import { createPlanner } from './planner.js';
 import { attachPlanned } from './planned.js';
 import { attachTimeline } from './timeline.js';
-import { followLink, observeSize, openLink, placeFault, resultOf } from './view.js';
+import { followLink, keepLabelsInside, labelShift, observeSize, openLink, placeFault, resultOf } from './view.js';
 
 const STORAGE_KEY = 'veer.scenario.v1';
+// What the clearance column is in a scene in time (src/summary.rs: the direct path measured by
+// the app against every safety circle where it is at t = 0; the candidates as planned in time,
+// src/avoid/dynamic.rs, `Traffic::least_clearance`).
+const CLEARANCE_IN_TIME = " In time, the direct path's is to the circles where they start (as if at rest); the left and right paths' is as flown, to each circle where it is at that moment (and to the UAVs planned before, less the separation).";
 const MAX_FILE_BYTES = 1_000_000;
 
 export function attach(app) {
@@ -147,7 +151,9 @@ export function attach(app) {
       setInput($('turn-radius'), p.vehicle.turn_radius);
       setInput($('speed'), p.vehicle.speed ?? '');
     }
-    setInput($('all-margins'), p.default_margin);
+    showMargins(p, committed);
+    // In time the rows mix two clearances: say which is which.
+    setStatus($('clearance-time'), p.timeline ? CLEARANCE_IN_TIME : '');
     const sel = p.selected;
     const isObstacle = sel?.kind === 'obstacle';
     $('selection').disabled = !isObstacle;
@@ -169,6 +175,25 @@ export function attach(app) {
     ids.update(p);
     explain.update();
     if (committed) save();
+  }
+
+  /** "Safety margin, all obstacles": the obstacles' margin where they all have the same one,
+   * else empty with "mixed" as placeholder (setting it still sets all); with no obstacle, the
+   * margin new ones get. Read from the scenario after a completed edit only (`committed`):
+   * parsing it takes about 0.6 ms at 200 obstacles, too much for every frame of a drag, which
+   * moves an obstacle (a drag of a safety circle's edge shows its margin at its end). */
+  let margins = null; // { count, value }: the obstacles' margin (null: mixed) when there were `count`
+  function showMargins(p, committed) {
+    if (p.obstacles === 0) {
+      margins = { count: 0, value: p.default_margin };
+    } else if (committed || margins?.count !== p.obstacles) {
+      const values = new Set(JSON.parse(app.scenarioJson()).obstacles.map((o) => o.margin));
+      margins = { count: p.obstacles, value: values.size > 1 ? null : [...values][0] };
+    }
+    const margin = margins.value;
+    const input = $('all-margins');
+    input.placeholder = margin === null ? 'mixed' : '';
+    setInput(input, margin ?? '');
   }
 
   // --- the profile plot: curvature and heading against arc length ---
@@ -403,7 +428,9 @@ export function attach(app) {
       if (!m) continue;
       const style = getComputedStyle(span);
       g.font = `${style.fontSize} ${style.fontFamily}`;
-      let [x, y] = [Number(m[1]), Number(m[2])];
+      // (Shifted into the canvas where it would be cut off: keepLabelsInside.)
+      const [cx, cy] = labelShift(span);
+      let [x, y] = [Number(m[1]) + cx, Number(m[2]) + cy];
       if (span.classList.contains('note')) {
         const width = g.measureText(span.textContent).width;
         [x, y] = [x - width / 2, y - parseFloat(style.fontSize) / 2];
@@ -493,6 +520,38 @@ export function attach(app) {
 
   // --- keys ---
   attachKeys(app, canvas, { explain, timeline, attempt, help: () => $('keys').showModal() });
+
+  // --- touch wording: "double-tap", and no keys to press, on a touch screen ---
+  const hint = $('hint');
+  const mouseHint = [...hint.childNodes];
+  const touch = window.matchMedia?.('(pointer: coarse), (hover: none)');
+  function showHint() {
+    if (touch?.matches) {
+      hint.textContent = 'Drag obstacles, poses, heading knobs and velocity arrows; drag empty space to pan, pinch to zoom; double-tap empty space to add an obstacle.';
+    } else {
+      hint.replaceChildren(...mouseHint);
+    }
+  }
+  touch?.addEventListener?.('change', showHint);
+  showHint();
+
+  // --- Explain opened: its box and the canvas in view together ---
+  // The button may be far down the panel (scrolled to): bring the canvas back into view, above
+  // the box where that is a sheet at the bottom of the screen (a narrow screen, style.css); the
+  // box beside it stays in view (sticky).
+  $('explain-open').addEventListener('click', () => {
+    if (!explain.active()) return;
+    const stage = $('stage').getBoundingClientRect();
+    const box = $('explain').getBoundingClientRect();
+    const bottom = getComputedStyle($('explain')).position === 'fixed' ? box.top : window.innerHeight;
+    if (stage.top >= 0 && stage.bottom <= bottom) return;
+    // The page's top where the canvas fits below the header, else the canvas at the top.
+    const top = stage.top + window.scrollY;
+    window.scrollTo({ top: top + stage.height <= bottom ? 0 : Math.max(0, top - 8), behavior: 'instant' });
+  });
+
+  // --- the grid labels kept inside the canvas ---
+  keepLabelsInside($('labels'));
 
   // --- the canvas's size ---
   observeSize(app, canvas);
