@@ -13,7 +13,7 @@ import { attachKeys } from './keys.js';
 import { createPlanner } from './planner.js';
 import { attachPlanned } from './planned.js';
 import { attachTimeline } from './timeline.js';
-import { followLink, observeSize, openLink, placeFault, resultOf } from './view.js';
+import { followLink, keepLabelsInside, observeSize, openLink, placeFault, resultOf } from './view.js';
 
 const result = $('result');
 
@@ -130,6 +130,8 @@ function attachEmbed(app, options) {
   window.veerPlanned = planned;
   window.veerExplain = explain;
   window.veerIds = ids;
+  // Grid labels cut off at the canvas's edge shifted inside, as in the app.
+  keepLabelsInside($('labels'));
   window.veerLinkOf = linkOf;
   window.veerEmbed = options;
 }

@@ -18,12 +18,29 @@ export function attachIds(app, overlay) {
     return spans[i];
   }
 
-  /** Places the ids for panel state `p` (after every change, pan and zoom included). */
-  function update(p) {
-    if (scene?.revision !== p.revision) {
-      const s = JSON.parse(app.scenarioJson());
-      scene = { revision: p.revision, obstacles: s.obstacles, vehicles: s.vehicles };
+  /** The scene's objects, read again only where needed: the whole scenario after a completed
+   * edit or a change of count; during a drag the one object moving, from the panel's selection
+   * (reading a 200-obstacle scenario takes about 0.6 ms, too much for every frame). */
+  function follow(p, committed) {
+    if (scene?.revision === p.revision) return;
+    const sel = p.selected;
+    const counts = scene && scene.obstacles.length === p.obstacles && scene.vehicles.length === p.vehicles.length;
+    if (!committed && counts && sel) {
+      if (sel.kind === 'obstacle') {
+        const o = scene.obstacles[sel.index];
+        Object.assign(o, { x: sel.x, y: sel.y, radius: sel.radius, margin: sel.margin, velocity: { x: sel.velocity[0], y: sel.velocity[1] } });
+      } else if (sel.kind === 'start') scene.vehicles[sel.index].start = { x: sel.x, y: sel.y };
+      scene.revision = p.revision;
+      return;
     }
+    const s = JSON.parse(app.scenarioJson());
+    scene = { revision: p.revision, obstacles: s.obstacles, vehicles: s.vehicles };
+  }
+
+  /** Places the ids for panel state `p` (after every change, pan and zoom included;
+   * `committed`: an edit completed, not a drag). */
+  function update(p, committed = true) {
+    follow(p, committed);
     const t = p.timeline?.time ?? 0;
     const placed = [];
     for (const o of scene.obstacles) {

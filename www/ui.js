@@ -69,9 +69,10 @@ export function attach(app) {
   // For benchmarks and the console: a busy sky of `count` obstacles.
   window.veerLoadBusySky = async (seed, count) => app.loadScenario(await extras.call('busySky', seed, count));
 
+  // Several UAVs make a scene in time, shown once the worker has planned it: these colours,
+  // asked for first, are here by then (no refresh of their own, which would replan).
   extras.call('fleetColors').then((json) => {
     fleet = JSON.parse(json);
-    refresh(false);
   }, () => {});
   const planned = attachPlanned(app, extras, {
     onStatus: (text) => setStatus($('timeline-status'), text),
@@ -172,7 +173,7 @@ export function attach(app) {
     }
     drawProfiles(p, taken?.shorter?.[0]);
     timeline.update(p);
-    ids.update(p);
+    ids.update(p, committed);
     explain.update();
     if (committed) save();
   }

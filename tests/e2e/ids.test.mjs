@@ -61,6 +61,21 @@ test('each obstacle and UAV has its id on the canvas, where the app projects it,
   for (const b of Object.values(boxes)) {
     assert.ok(darkIn(png, b) >= 4, `the id ${b.text} is drawn (${darkIn(png, b)} dark pixels in ${JSON.stringify(b)})`);
   }
+  // Dragged, an obstacle's id follows it at every step of the drag (read from the selection),
+  // and the whole scene again once it is dropped.
+  const state = await nextFrame(page);
+  const [ox, oy] = state.obstacles[0].css;
+  const canvas = await contentBox(page);
+  await page.mouse.move(canvas.x + ox, canvas.y + oy);
+  await page.mouse.down();
+  for (let i = 1; i <= 3; i += 1) {
+    await page.mouse.move(canvas.x + ox + 15 * i, canvas.y + oy + 10 * i);
+    await nextFrame(page);
+    await assertPlaced(page, 0, null);
+  }
+  await page.mouse.up();
+  await nextFrame(page);
+  await assertPlaced(page, 0, null);
   // Zoomed, they follow.
   const box = await contentBox(page);
   await page.mouse.move(box.x + box.width * 0.3, box.y + box.height * 0.6);
