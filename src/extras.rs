@@ -101,16 +101,30 @@ pub fn explain(scenario: &str) -> Result<String, JsError> {
         .map_err(|e| JsError::new(&e.to_string()))
 }
 
-/// The second, third, … UAV's own colours, as CSS (`["#009e73", …]`, the theme's `fleet`): the
-/// panel's swatches for them, which the app's wasm has no bytes to report.
-#[wasm_bindgen(js_name = fleetColors)]
-pub fn fleet_colors() -> String {
-    let colors: Vec<String> = crate::theme::Theme::default()
-        .fleet
-        .iter()
-        .map(|c| c.css())
-        .collect();
-    serde_json::Value::from(colors).to_string()
+/// The theme's colours the page needs beyond the app's (which has no bytes to report them), as
+/// CSS: `{start, goal, obstacle, safety, left, right, direct, chosen_direct, uav, velocity,
+/// approach, highlight, fleet: [the second, third, … UAV's own]}` — the legend's symbols and the
+/// panel's swatches for a fleet.
+#[wasm_bindgen(js_name = themeColors)]
+pub fn theme_colors() -> String {
+    let t = crate::theme::Theme::default();
+    let fleet: Vec<String> = t.fleet.iter().map(|c| c.css()).collect();
+    serde_json::json!({
+        "start": t.start.css(),
+        "goal": t.goal.css(),
+        "obstacle": t.obstacle_fill.css(),
+        "safety": t.safety_ring.css(),
+        "left": t.left_path.css(),
+        "right": t.right_path.css(),
+        "direct": t.direct_path.css(),
+        "chosen_direct": t.chosen_direct.css(),
+        "uav": t.uav.css(),
+        "velocity": t.velocity.css(),
+        "approach": t.approach.css(),
+        "highlight": t.highlight.css(),
+        "fleet": fleet,
+    })
+    .to_string()
 }
 
 /// The example scenes as JSON: `[{id, title, description}]`, in the order the page lists them.

@@ -14,7 +14,7 @@ export const CALLS = {
     return [value, [value.wire.buffer]];
   },
   explain: (m, scenario) => [m.explain(scenario), []],
-  fleetColors: (m) => [m.fleetColors(), []],
+  themeColors: (m) => [m.themeColors(), []],
   presets: (m) => [m.presets(), []],
   preset: (m, id, seed) => [m.preset(id, seed), []],
   busySky: (m, seed, count) => [m.busySky(seed, count), []],

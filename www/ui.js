@@ -9,6 +9,7 @@ import { $, download, fmt, linkOf, message, setRows } from './dom.js';
 import { embedCode, embedUrl } from './embedding.js';
 import { attachExplain } from './explain.js';
 import { attachIds } from './ids.js';
+import { showLegend } from './legend.js';
 import { attachKeys } from './keys.js';
 import { createPlanner } from './planner.js';
 import { attachPlanned } from './planned.js';
@@ -69,10 +70,13 @@ export function attach(app) {
   // For benchmarks and the console: a busy sky of `count` obstacles.
   window.veerLoadBusySky = async (seed, count) => app.loadScenario(await extras.call('busySky', seed, count));
 
-  // Several UAVs make a scene in time, shown once the worker has planned it: these colours,
-  // asked for first, are here by then (no refresh of their own, which would replan).
-  extras.call('fleetColors').then((json) => {
-    fleet = JSON.parse(json);
+  // The theme's colours for the legend and a fleet's swatches. Several UAVs make a scene in
+  // time, shown once the worker has planned it: the colours, asked for first, are here by
+  // then (no refresh of their own, which would replan).
+  extras.call('themeColors').then((json) => {
+    const theme = JSON.parse(json);
+    fleet = theme.fleet;
+    showLegend($('legend-list'), theme);
   }, () => {});
   const planned = attachPlanned(app, extras, {
     onStatus: (text) => setStatus($('timeline-status'), text),
@@ -150,6 +154,7 @@ export function attach(app) {
     $('redo').disabled = !p.can_redo;
     if (p.vehicle) {
       setInput($('turn-radius'), p.vehicle.turn_radius);
+      setSlide($('turn-radius-slide'), p.vehicle.turn_radius);
       setInput($('speed'), p.vehicle.speed ?? '');
     }
     showMargins(p, committed);
@@ -166,6 +171,7 @@ export function attach(app) {
       : 'Nothing selected';
     setInput($('radius'), isObstacle ? sel.radius : '');
     setInput($('margin'), isObstacle ? sel.margin : '');
+    if (isObstacle) setSlide($('margin-slide'), sel.margin);
     setInput($('velocity-x'), isObstacle ? sel.velocity[0] : '');
     setInput($('velocity-y'), isObstacle ? sel.velocity[1] : '');
     for (const layer of ['direct', 'left', 'right', 'construction']) {
@@ -195,6 +201,14 @@ export function attach(app) {
     const input = $('all-margins');
     input.placeholder = margin === null ? 'mixed' : '';
     setInput(input, margin ?? '');
+    if (margin !== null) setSlide($('all-margins-slide'), margin);
+  }
+
+  /** A slider at `value`, its range widened to hold it (unless it is being slid). */
+  function setSlide(range, value) {
+    if (range.dataset.sliding || !Number.isFinite(value)) return;
+    if (value > Number(range.max)) range.max = String(Math.ceil(value * 2));
+    range.value = String(value);
   }
 
   // --- the profile plot: curvature and heading against arc length ---
@@ -347,6 +361,33 @@ export function attach(app) {
       const text = e.target.value.trim();
       const value = text === '' ? NaN : Number(text);
       attempt(() => app.set(param, value));
+    });
+  }
+  // Live sliders (issue 14): the scene replans at every step of the drag; the whole slide is
+  // one undo step (its steps undone at its end, then its last value set once).
+  for (const [id, param] of [
+    ['turn-radius', 'turn_radius'],
+    ['all-margins', 'all_margins'],
+    ['margin', 'margin'],
+  ]) {
+    const range = $(`${id}-slide`);
+    let steps = 0; // edits made since the slide began
+    range.addEventListener('input', () => {
+      range.dataset.sliding = 'true';
+      try {
+        if (app.set(param, Number(range.value))) steps += 1;
+        setStatus(inputError, '');
+      } catch (e) {
+        setStatus(inputError, message(e));
+      }
+    });
+    range.addEventListener('change', () => {
+      delete range.dataset.sliding;
+      if (steps > 1) {
+        for (let i = 0; i < steps; i += 1) app.undo();
+        attempt(() => app.set(param, Number(range.value)));
+      }
+      steps = 0;
     });
   }
   for (const layer of ['direct', 'left', 'right', 'construction']) {
