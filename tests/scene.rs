@@ -227,21 +227,30 @@ fn toggles_hide_what_they_name() {
         assert!((DVec2::new(f64::from(center[0]), f64::from(center[1])) - o).length() < 1e-3);
         assert!(f64::from(radius) >= s.obstacles[0].safety_radius() - 1e-3);
     }
-    // Notes: the chosen path's segments, letter and length, beside each (none without the
-    // construction layer).
+    // Notes: the chosen path's segments, letter and length, and an arc's sweep α in degrees
+    // ("L 78.5 m · 90°"), beside each (none without the construction layer).
     let chosen = plan.chosen_path().unwrap();
     assert!(built(&s, &Options::default()).notes.is_empty());
     assert!(!with.notes.is_empty() && with.notes.len() <= chosen.segments().len());
     for n in &with.notes {
         let (letter, rest) = n.text.split_once(' ').unwrap();
         assert!(["L", "R", "S"].contains(&letter), "{}", n.text);
+        let (rest, sweep) = match rest.split_once(" · ") {
+            Some((r, deg)) => (r, Some(deg.trim_end_matches('°').parse::<f64>().unwrap())),
+            None => (rest, None),
+        };
+        assert_eq!(sweep.is_some(), letter != "S", "{}", n.text);
         let length: f64 = rest.trim_end_matches(" m").parse().unwrap();
         assert!(
-            chosen
-                .segments()
-                .iter()
-                .any(|seg| seg.letter().to_string() == letter
-                    && (seg.length() - length).abs() <= 0.05)
+            chosen.segments().iter().any(|seg| seg.letter().to_string() == letter
+                && (seg.length() - length).abs() <= 0.05
+                && match (seg, sweep) {
+                    (veer::path::Segment::Arc(a), Some(d)) => (a.sweep.to_degrees() - d).abs() <= 0.5,
+                    (veer::path::Segment::Line(_), None) => true,
+                    _ => false,
+                }),
+            "{}",
+            n.text
         );
     }
 }

@@ -930,13 +930,21 @@ fn the_construction_shows_avoidance_circles_rotation_tangent_points_and_notes() 
     for n in notes {
         let text = n.text().unwrap();
         let (letter, rest) = text.split_once(' ').unwrap();
+        // An arc's note ends with its sweep in whole degrees: "L 78.5 m · 90°".
+        let (rest, sweep) = match rest.split_once(" · ") {
+            Some((r, deg)) => (r, Some(deg.trim_end_matches('°').parse::<f64>().unwrap())),
+            None => (rest, None),
+        };
         let length: f64 = rest.trim_end_matches(" m").parse().unwrap();
         assert!(
-            chosen
-                .segments()
-                .iter()
-                .any(|seg| seg.letter().to_string() == letter
-                    && (seg.length() - length).abs() <= 0.05)
+            chosen.segments().iter().any(|seg| seg.letter().to_string() == letter
+                && (seg.length() - length).abs() <= 0.05
+                && match (seg, sweep) {
+                    (veer::path::Segment::Arc(a), Some(d)) => (a.sweep.to_degrees() - d).abs() <= 0.5,
+                    (veer::path::Segment::Line(_), None) => true,
+                    _ => false,
+                }),
+            "{text}"
         );
         assert!(
             n.attribute("transform").unwrap().ends_with("scale(1 -1)"),

@@ -113,7 +113,7 @@ pub const UNSAFE_DASH_PX: [f32; 2] = [4.0, 4.0];
 #[derive(Clone, Debug, PartialEq)]
 pub struct Note {
     pub screen: DVec2,
-    /// E.g. "L 78.5 m".
+    /// E.g. "L 78.5 m · 90°" (an arc) or "S 120.0 m".
     pub text: String,
 }
 
@@ -335,10 +335,12 @@ pub fn segment_note(seg: &Segment, metres_per_px: f64) -> Option<(DVec2, String)
         ),
     };
     let offset = NOTE_OFFSET_PX + NOTE_HALF_WIDTH_PX * side.x.abs();
-    Some((
-        mid + side * offset * metres_per_px,
-        format!("{} {:.1} m", seg.letter(), len),
-    ))
+    // An arc's sweep α too, in whole degrees (issue 14: the number a lecture reads off).
+    let text = match seg {
+        Segment::Arc(a) => format!("{} {len:.1} m · {:.0}°", seg.letter(), a.sweep.to_degrees()),
+        Segment::Line(_) => format!("{} {len:.1} m", seg.letter()),
+    };
+    Some((mid + side * offset * metres_per_px, text))
 }
 
 /// Notes the first `first` segments of `path` ([`segment_note`]).

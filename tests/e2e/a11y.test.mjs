@@ -16,7 +16,7 @@ async function everythingShown(page) {
 
 async function assertControlsReachable(page, least) {
   const controls = await page.evaluate(() =>
-    [...document.querySelectorAll('button, input, select, canvas#view')].map((el) => {
+    [...document.querySelectorAll('button, input, select, summary, canvas#view')].map((el) => {
       const label = el.labels?.[0]?.textContent?.trim() || el.getAttribute('aria-label') || el.textContent.trim() || el.title;
       return { id: el.id || el.tagName, name: label, hidden: el.offsetParent === null && el.type !== 'file', disabled: el.disabled || Boolean(el.closest('fieldset:disabled')) };
     }),
