@@ -71,7 +71,29 @@ pub struct Step {
     /// For the direct path: all six Dubins words between the poses, each with its length
     /// (`None`: no such path), the shortest marked.
     pub words: Vec<WordLength>,
+    /// Points of the step's geometry to label on the picture (world metres): the centres
+    /// and tangent points a caption speaks of (`c₁`, `T₁`, …).
+    pub marks: Vec<Mark>,
     pub about: About,
+}
+
+/// A labelled point of a step's geometry.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Mark {
+    pub x: f64,
+    pub y: f64,
+    /// E.g. `"c₁"`, `"T₂"`, `"o1 at t = 15.0 s"`.
+    pub label: String,
+}
+
+impl Mark {
+    fn at(p: DVec2, label: impl Into<String>) -> Self {
+        Self {
+            x: p.x,
+            y: p.y,
+            label: label.into(),
+        }
+    }
 }
 
 /// One Dubins word between the poses, for the direct path's table.
@@ -83,6 +105,9 @@ pub struct WordLength {
     pub length: Option<f64>,
     /// Whether it is the shortest of the six (the direct path).
     pub shortest: bool,
+    /// Its path sampled every 1/48 of its length, `[x, y]` world metres, for the page to
+    /// draw on request (empty without a path).
+    pub points: Vec<[f64; 2]>,
 }
 
 /// `x` to `digits` decimals, never "-0.0".
@@ -298,7 +323,7 @@ impl Ctx<'_> {
             let d = p.center.distance(n.center);
             let (r1, r2) = (m(p.radius), m(n.radius));
             let caption = format!(
-                "A tangent: the straight line touching the circle before (r₁ = {r1} m) and the circle after (r₂ = {r2} m), {} m long{when}. They turn {}; their centres are d = {} m apart.",
+                "A tangent: the straight line from T₁ on the circle before (centre c₁, r₁ = {r1} m) to T₂ on the circle after (centre c₂, r₂ = {r2} m), touching both, {} m long{when}. They turn {}; their centres are d = |c₁c₂| = {} m apart.",
                 m(len),
                 if same { "the same way, so it is an outer tangent" } else { "opposite ways, so it is an inner tangent" },
                 m(d),
@@ -655,6 +680,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
         time: None,
         focus: None,
         words: Vec::new(),
+        marks: Vec::new(),
         about: About::Nothing,
     };
     let Some(v) = scenario.vehicles.first() else {
@@ -709,6 +735,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
                 time: None,
                 focus: None,
                 words: Vec::new(),
+                marks: Vec::new(),
                 about: About::Outcome,
             });
             return steps;
@@ -738,6 +765,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
             time: None,
             focus: None,
             words: Vec::new(),
+            marks: Vec::new(),
             about: About::Outcome,
         });
         if let Some(s) = &shorter {
@@ -765,6 +793,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
                 time: None,
                 focus: None,
                 words: Vec::new(),
+                marks: Vec::new(),
                 about: About::NoSide { side: side.name() },
             });
             continue;
@@ -801,6 +830,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
                 time: None,
                 focus: Some(padded(lo, hi)),
                 words: Vec::new(),
+                marks: segment_marks(&c.path, i),
                 about: About::Segment {
                     side: side.name(),
                     index: i,
@@ -899,7 +929,29 @@ fn direct_step(ctx: &Ctx, plan: &VehicleAvoidance, base: Layers) -> Step {
         } else {
             all_words(ctx.v)
         },
+        marks: Vec::new(),
         about: About::Direct,
+    }
+}
+
+/// The points segment `i` of `path` is built on, labelled as its caption names them: a
+/// tangent's centres c₁, c₂ (of the circles before and after) and its tangent points T₁, T₂;
+/// an arc's centre c.
+fn segment_marks(path: &Path, i: usize) -> Vec<Mark> {
+    let segs = path.segments();
+    match &segs[i] {
+        Segment::Line(l) => {
+            let arc = |j: Option<usize>| match j.and_then(|j| segs.get(j)) {
+                Some(Segment::Arc(a)) => Some(a.center),
+                _ => None,
+            };
+            let mut marks = vec![Mark::at(l.start, "T₁"), Mark::at(l.end, "T₂")];
+            if let (Some(c1), Some(c2)) = (arc(i.checked_sub(1)), arc(Some(i + 1))) {
+                marks.extend([Mark::at(c1, "c₁"), Mark::at(c2, "c₂")]);
+            }
+            marks
+        }
+        Segment::Arc(a) => vec![Mark::at(a.center, "c")],
     }
 }
 
@@ -927,6 +979,16 @@ fn all_words(v: &Vehicle) -> Vec<WordLength> {
             word: word.as_str(),
             length: p.map(|p| p.length()),
             shortest: word == shortest,
+            points: p.map_or_else(Vec::new, |p| {
+                let path = p.to_path();
+                (0..=48)
+                    .map(|i| {
+                        path.pose_at(path.length() * f64::from(i) / 48.0)
+                            .position
+                            .to_array()
+                    })
+                    .collect()
+            }),
         })
         .collect()
 }
@@ -979,6 +1041,10 @@ fn meets_step(ctx: &Ctx, plan: &VehicleAvoidance, k: usize, base: Layers) -> Ste
             time: Some(time),
             focus: Some(padded(uav.min(at) - o.safety_radius(), uav.max(at) + o.safety_radius())),
             words: Vec::new(),
+            marks: vec![
+                Mark::at(uav, "on the direct path then"),
+                Mark::at(at, format!("{name} then")),
+            ],
             about: About::Meets { obstacle: k },
         };
     }
@@ -1012,6 +1078,7 @@ fn meets_step(ctx: &Ctx, plan: &VehicleAvoidance, k: usize, base: Layers) -> Ste
         time: None,
         focus: None,
         words: Vec::new(),
+        marks: Vec::new(),
         about: About::Meets { obstacle: k },
     }
 }
@@ -1086,6 +1153,7 @@ fn choice_step(ctx: &Ctx, plan: &VehicleAvoidance, shorter: bool) -> Step {
         time: None,
         focus: None,
         words: Vec::new(),
+        marks: Vec::new(),
         about: About::Choice,
     }
 }
@@ -1126,6 +1194,7 @@ fn shorter_step(ctx: &Ctx, s: &Shorter) -> Step {
         time: None,
         focus: None,
         words: Vec::new(),
+        marks: Vec::new(),
         about: About::Shorter,
     }
 }

@@ -782,3 +782,82 @@ fn the_direct_step_lists_all_six_words_with_the_shortest_marked() {
         assert!(steps.iter().filter(|st| !st.words.is_empty()).count() == 1);
     }
 }
+
+#[test]
+fn the_marks_are_the_points_the_captions_name_and_the_words_are_drawable() {
+    let mut rng = Rng::new(9);
+    let mut tangents = 0;
+    for i in 0..40 {
+        let s = random_scene(&mut rng, false, false);
+        let Some(plan) = drawn(&s) else { continue };
+        let steps = explain::steps(&s, &Timeline::plan(&s).unwrap());
+        for st in &steps {
+            let mark = |label: &str| {
+                st.marks
+                    .iter()
+                    .find(|m| m.label == label)
+                    .map(|m| glam::DVec2::new(m.x, m.y))
+            };
+            let About::Segment { side, index } = st.about else {
+                assert!(st.marks.is_empty() || matches!(st.about, About::Meets { .. }));
+                continue;
+            };
+            let side = if side == "left" {
+                Side::Left
+            } else {
+                Side::Right
+            };
+            let segs = plan.candidate(side).unwrap().path.segments();
+            match &segs[index] {
+                Segment::Arc(a) => assert_eq!(mark("c"), Some(a.center), "scene {i}"),
+                Segment::Line(l) => {
+                    assert_eq!(
+                        (mark("T₁"), mark("T₂")),
+                        (Some(l.start), Some(l.end)),
+                        "scene {i}"
+                    );
+                    if let (Some(Segment::Arc(p)), Some(Segment::Arc(n))) =
+                        (index.checked_sub(1).map(|j| &segs[j]), segs.get(index + 1))
+                    {
+                        let (c1, c2) = (mark("c₁").unwrap(), mark("c₂").unwrap());
+                        // T₁ on the circle before, T₂ on the one after; d is |c₁c₂|.
+                        assert!(
+                            (c1.distance(l.start) - p.radius).abs() <= 1e-6 * p.radius.max(1.0)
+                        );
+                        assert!((c2.distance(l.end) - n.radius).abs() <= 1e-6 * n.radius.max(1.0));
+                        let d = numbers(&st.caption[st.caption.find("|c₁c₂| = ").unwrap()..])[0].0;
+                        assert!(rounds_to(d, 1, c1.distance(c2)), "scene {i}: d = {d}");
+                        tangents += 1;
+                    }
+                }
+            }
+        }
+        // Each word's points run from the start to the goal along a path of its length.
+        let v = &s.vehicles[0];
+        for w in &steps[0].words {
+            let Some(len) = w.length else {
+                assert!(w.points.is_empty());
+                continue;
+            };
+            let p = |k: usize| glam::DVec2::from_array(w.points[k]);
+            let tol = 1e-6 * len.max(1.0);
+            assert!(
+                p(0).distance(glam::DVec2::new(v.start.x, v.start.y)) <= tol,
+                "{}",
+                w.word
+            );
+            assert!(
+                p(48).distance(glam::DVec2::new(v.goal.x, v.goal.y)) <= tol,
+                "{}",
+                w.word
+            );
+            let chord: f64 = (1..=48).map(|k| p(k).distance(p(k - 1))).sum();
+            assert!(
+                chord <= len + tol && chord >= 0.9 * len,
+                "{}: {chord} of {len}",
+                w.word
+            );
+        }
+    }
+    assert!(tangents > 40, "{tangents} tangents");
+}

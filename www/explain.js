@@ -21,6 +21,41 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
   words.createTHead().insertRow().append(...['word', 'length'].map((t) => Object.assign(document.createElement('th'), { scope: 'col', textContent: t })));
   words.createTBody();
   $('explain-formula').after(words);
+  // Over the canvas: the step's labelled points (c₁, T₁, …) and the word clicked in the table.
+  const SVG = 'http://www.w3.org/2000/svg';
+  const overlay = document.createElementNS(SVG, 'svg');
+  overlay.id = 'explain-marks';
+  overlay.setAttribute('aria-hidden', 'true');
+  $('labels').after(overlay);
+  let drawnWord = null; // the word whose path is drawn over the canvas, if any
+
+  /** Draws the current step's marks and the chosen word's path, where the view puts them. */
+  function drawOverlay() {
+    const s = !box.hidden && steps[index];
+    const items = [];
+    const word = s && s.words?.find((w) => w.word === drawnWord);
+    if (word) {
+      const d = word.points.map(([x, y], i) => {
+        const [cx, cy] = app.worldToCss(x, y);
+        return `${i ? 'L' : 'M'} ${cx.toFixed(1)} ${cy.toFixed(1)}`;
+      }).join(' ');
+      const path = document.createElementNS(SVG, 'path');
+      path.setAttribute('d', d);
+      path.setAttribute('class', 'word');
+      path.dataset.word = word.word;
+      items.push(path);
+    }
+    for (const m of (s && s.marks) || []) {
+      const [x, y] = app.worldToCss(m.x, m.y);
+      const dot = document.createElementNS(SVG, 'circle');
+      Object.entries({ cx: x, cy: y, r: 3 }).forEach(([k, v]) => dot.setAttribute(k, String(v)));
+      const text = document.createElementNS(SVG, 'text');
+      Object.entries({ x: x + 5, y: y - 5 }).forEach(([k, v]) => text.setAttribute(k, String(v)));
+      text.textContent = m.label;
+      items.push(dot, text);
+    }
+    overlay.replaceChildren(...items);
+  }
   const open = $('explain-open');
   let steps = [];
   let index = 0;
@@ -59,6 +94,7 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
     showWords(s.words ?? []);
     $('explain-back').disabled = index === 0;
     $('explain-next').disabled = index === steps.length - 1;
+    drawOverlay();
   }
 
   /** The six words' table, or none. */
@@ -68,7 +104,23 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
       const tr = document.createElement('tr');
       if (w.shortest) tr.className = 'shortest';
       const name = document.createElement('td');
-      name.textContent = w.shortest ? `${w.word} (shortest)` : w.word;
+      // Each word with a path is a button that draws it over the canvas (again: hides it).
+      if (w.length === null) name.textContent = w.word;
+      else {
+        const b = document.createElement('button');
+        b.type = 'button';
+        b.className = 'word';
+        b.textContent = w.word;
+        b.title = `Draw the ${w.word} path over the picture`;
+        b.setAttribute('aria-pressed', String(drawnWord === w.word));
+        b.addEventListener('click', () => {
+          drawnWord = drawnWord === w.word ? null : w.word;
+          showWords(list);
+          drawOverlay();
+        });
+        name.append(b);
+      }
+      if (w.shortest) name.append(' (shortest)');
       const length = document.createElement('td');
       length.textContent = w.length === null ? 'no such path' : `${fmt(w.length)} m`;
       tr.append(name, length);
@@ -125,6 +177,8 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
   function close() {
     if (box.hidden) return false;
     box.hidden = true;
+    drawnWord = null;
+    drawOverlay();
     open.setAttribute('aria-pressed', 'false');
     app.setReveal(-1, -1);
     app.setEmphasis(-1);
@@ -152,7 +206,10 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
     /** After a change while explaining: the steps of the new scene, at the same step where
      * there is one (the old ones marked as updating until they land). */
     update() {
-      if (box.hidden || revision === app.revision()) return;
+      if (box.hidden) return;
+      // The marks follow pan and zoom.
+      drawOverlay();
+      if (revision === app.revision()) return;
       show();
       fetchSteps();
     },

@@ -53,6 +53,15 @@ test('Explain steps through the construction, each step drawing what it says, an
   assert.equal(marked.length, 1);
   assert.equal(marked[0][0], `${direct.word.replaceAll(' ', '')} (shortest)`);
   assert.equal(marked[0][1], `${direct.length.toFixed(1)} m`);
+  // A word clicked is drawn over the picture, along its points; clicked again, hidden.
+  const other = (await where()).step.words.find((x) => !x.shortest && x.length !== null);
+  await page.locator('#explain-words button', { hasText: other.word }).click();
+  const d = await page.locator(`#explain-marks path[data-word="${other.word}"]`).getAttribute('d');
+  const from = d.match(/-?[\d.]+/g).slice(0, 2).map(Number);
+  const want = await page.evaluate(([x, y]) => window.veer.worldToCss(x, y), other.points[0]);
+  assert.ok(Math.abs(from[0] - want[0]) < 0.1 && Math.abs(from[1] - want[1]) < 0.1, `${from} at ${want}`);
+  await page.locator('#explain-words button', { hasText: other.word }).click();
+  assert.equal(await page.locator('#explain-marks path').count(), 0);
 
   // Step 2: the obstacle hit is ringed.
   state = await step(page, '#explain-next');
@@ -83,6 +92,14 @@ test('Explain steps through the construction, each step drawing what it says, an
     assert.equal(countColor(png, state.colors.right), 0);
     // Each step's notes name what is drawn so far.
     assert.ok(state.notes.length <= w.step.reveal[0]);
+    // Its marks (c, c₁, T₁, …) labelled where the app projects them.
+    const marks = await page.locator('#explain-marks text').evaluateAll((ts) => ts.map((t) => [t.textContent, Number(t.getAttribute('x')), Number(t.getAttribute('y'))]));
+    assert.equal(marks.length, w.step.marks.length);
+    for (const [i, m] of w.step.marks.entries()) {
+      const [x, y] = await page.evaluate(([a, b]) => window.veer.worldToCss(a, b), [m.x, m.y]);
+      assert.deepEqual([marks[i][0], Math.round(marks[i][1] - 5 - x), Math.round(marks[i][2] + 5 - y)], [m.label, 0, 0]);
+    }
+    if (/A tangent/.test(w.step.caption)) assert.deepEqual(marks.map((m) => m[0]).sort(), ['T₁', 'T₂', 'c₁', 'c₂'].sort());
   }
   assert.ok(leftPixels > 100, 'the whole left path is drawn');
   assert.match(w.step.title, /right path, segment 1/);
