@@ -1,7 +1,11 @@
 // Ids on the canvas (issue 14): each obstacle's id above its safety circle, where it is at the
-// time shown, and each UAV's beside its icon (at its start; in time, where it flies now), so
+// time shown, and each UAV's by its icon (behind its start, where no path goes; in flight,
+// below it), so
 // that the words of the panel and of Explain ("o7", "uav2") can be found in the picture.
 // Page text over the canvas, placed with the app's own projection (`App.worldToCss`).
+
+/** How far a UAV's id is centred from its icon's centre (CSS px): clear of its glyph. */
+export const UAV_OFFSET_PX = 30;
 
 /** `overlay`: the element over the canvas that holds the ids (`#ids`). */
 export function attachIds(app, overlay) {
@@ -50,9 +54,17 @@ export function attachIds(app, overlay) {
       placed.push({ text: o.id, x, y, kind: 'obstacle' });
     }
     scene.vehicles.forEach((v, i) => {
-      const at = p.timeline?.uavs?.[i] ?? [v.start.x, v.start.y];
-      const [x, y] = app.worldToCss(at[0], at[1]);
-      placed.push({ text: v.id, x, y, kind: 'uav' });
+      const flying = p.timeline?.uavs?.[i];
+      if (flying && t > 0) {
+        // In flight: below the icon.
+        const [x, y] = app.worldToCss(flying[0], flying[1]);
+        placed.push({ text: v.id, x, y: y + UAV_OFFSET_PX, kind: 'uav' });
+        return;
+      }
+      // At the start: behind the pose, where no path goes (every path leaves it forwards).
+      const [x, y] = app.worldToCss(v.start.x, v.start.y);
+      const h = (v.start.heading * Math.PI) / 180;
+      placed.push({ text: v.id, x: x - UAV_OFFSET_PX * Math.cos(h), y: y + UAV_OFFSET_PX * Math.sin(h), kind: 'uav' });
     });
     placed.forEach((l, i) => {
       const s = span(i);

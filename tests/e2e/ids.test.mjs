@@ -31,11 +31,16 @@ async function assertPlaced(page, t, uavs) {
     assert.ok(b.y + b.height <= y + 1 && b.y + b.height >= y - b.height, `${o.id} just above ${y}: ${JSON.stringify(b)}`);
   }
   for (const [i, v] of s.vehicles.entries()) {
-    const at = uavs?.[i] ?? [v.start.x, v.start.y];
-    const [x, y] = await page.evaluate(([a, b]) => window.veer.worldToCss(a, b), at);
+    // Centred 30 px behind the start pose; in flight, 30 px below the icon.
+    const flying = uavs?.[i] && t > 0;
+    const at = flying ? uavs[i] : [v.start.x, v.start.y];
+    let [x, y] = await page.evaluate(([a, b]) => window.veer.worldToCss(a, b), at);
+    const h = (v.start.heading * Math.PI) / 180;
+    if (flying) y += 30;
+    else [x, y] = [x - 30 * Math.cos(h), y + 30 * Math.sin(h)];
     const b = boxes[v.id];
     assert.ok(b && b.kind === 'uav', v.id);
-    assert.ok(Math.abs(b.x - (x + 12)) <= 1.5 && Math.abs(b.y + b.height / 2 - y) <= 1.5, `${v.id} beside ${[x, y]}: ${JSON.stringify(b)}`);
+    assert.ok(Math.abs(b.x + b.width / 2 - x) <= 1.5 && Math.abs(b.y + b.height / 2 - y) <= 1.5, `${v.id} by ${[x, y]}: ${JSON.stringify(b)}`);
   }
   return boxes;
 }

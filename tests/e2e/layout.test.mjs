@@ -5,7 +5,8 @@
 // on one line without moving the canvas.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { open, firstFrame, nextFrame, loadPreset, plannedInTime, contentBox } from './support.mjs';
+import { PNG } from 'pngjs';
+import { open, firstFrame, nextFrame, loadPreset, plannedInTime, contentBox, countColor } from './support.mjs';
 
 const PHONE = { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true };
 
@@ -77,6 +78,32 @@ async function walkExplain(page, what, tap = false) {
     next ??= b['#explain-next'];
     assert.ok(Math.abs(b['#explain-next'].left - next.left) < 0.5 && Math.abs(b['#explain-next'].top - next.top) < 0.5,
       `${at}: Next moved from ${JSON.stringify(next)} to ${JSON.stringify(b['#explain-next'])}`);
+    // The step's geometry (its focus rectangle) on screen too, and drawn there: the segment
+    // revealed, in its side's colour.
+    const { step } = await page.evaluate(() => window.veerExplain.where());
+    if (step.focus) {
+      const [x0, y0, x1, y1] = step.focus;
+      const canvas = await contentBox(page);
+      const [l, t] = await page.evaluate(([x, y]) => window.veer.worldToCss(x, y), [x0, y1]);
+      const [r, bot] = await page.evaluate(([x, y]) => window.veer.worldToCss(x, y), [x1, y0]);
+      const rect = { left: canvas.x + l, top: canvas.y + t, right: canvas.x + r, bottom: canvas.y + bot };
+      const { width, height } = page.viewportSize();
+      assert.ok(rect.left >= -1 && rect.top >= -1 && rect.right <= width + 1 && rect.bottom <= height + 1,
+        `${at}: the step's geometry ${JSON.stringify(rect)} is off the ${width} × ${height} screen`);
+      const clip = { x: Math.max(rect.left, canvas.x), y: Math.max(rect.top, canvas.y) };
+      clip.width = Math.min(rect.right, canvas.x + canvas.width) - clip.x;
+      clip.height = Math.min(rect.bottom, canvas.y + canvas.height) - clip.y;
+      // (A segment shorter on screen than a pose glyph may lie under it.)
+      const p = await page.evaluate(() => JSON.parse(window.veer.panel()));
+      const seg = p.vehicles[0]?.profiles?.[step.about.side]?.[1]?.[step.about.index];
+      const onScreen = seg ? (seg[1] * (r - l)) / (x1 - x0) : 0;
+      if (step.about.kind === 'segment' && onScreen > 40) {
+        const png = PNG.sync.read(await page.screenshot({ clip }));
+        const colors = JSON.parse(await page.evaluate(() => window.veer.debugState())).colors;
+        const side = step.about.side === 'right' ? colors.right : colors.left;
+        assert.ok(countColor(png, side) > 0, `${at}: the ${step.about.side} segment is drawn in the step's geometry (${JSON.stringify(clip)}, ${onScreen} px)`);
+      }
+    }
     const [box, view] = [(await boxes(page, ['#explain'])).boxes['#explain'], b['#view']];
     const overlaps = box.left < view.right && view.left < box.right && box.top < view.bottom && view.top < box.bottom;
     assert.ok(!overlaps, `${at}: the box ${JSON.stringify(box)} covers the canvas ${JSON.stringify(view)}`);
