@@ -74,6 +74,9 @@ pub struct Step {
     /// Points of the step's geometry to label on the picture (world metres): the centres
     /// and tangent points a caption speaks of (`c₁`, `T₁`, …).
     pub marks: Vec<Mark>,
+    /// Circles of the step to draw on the picture, `[x, y, radius]` world metres: an arc's own
+    /// circle (a grown turn circle, which the construction layer does not draw, among them).
+    pub circles: Vec<[f64; 3]>,
     pub about: About,
 }
 
@@ -348,8 +351,26 @@ impl Ctx<'_> {
             Turn::Right => "right (clockwise)",
         };
         let deg = num(a.sweep.to_degrees(), 1);
+        // More than a whole turn: the loop is a wait (in a plan in time, it lets a mover pass).
+        let loop_note = if a.sweep > std::f64::consts::TAU * (1.0 + 1e-9) && piece != Piece::Loiter
+        {
+            let wait = match self.speed {
+                Some(v) => format!(
+                    ", {} s at {} m/s",
+                    m(a.radius * std::f64::consts::TAU / v),
+                    m(v)
+                ),
+                None => String::new(),
+            };
+            format!(
+                " — more than a whole turn: one loop of 2πR = {} m{wait} more than the turn needs",
+                m(a.radius * std::f64::consts::TAU)
+            )
+        } else {
+            String::new()
+        };
         let sweep = format!(
-            "turning {turn} through α = {deg}°, {} m{when}",
+            "turning {turn} through α = {deg}°, {} m{when}{loop_note}",
             m(a.length())
         );
         let arc_formula = |r: &str| {
@@ -681,6 +702,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
         focus: None,
         words: Vec::new(),
         marks: Vec::new(),
+        circles: Vec::new(),
         about: About::Nothing,
     };
     let Some(v) = scenario.vehicles.first() else {
@@ -736,6 +758,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
                 focus: None,
                 words: Vec::new(),
                 marks: Vec::new(),
+                circles: Vec::new(),
                 about: About::Outcome,
             });
             return steps;
@@ -766,6 +789,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
             focus: None,
             words: Vec::new(),
             marks: Vec::new(),
+            circles: Vec::new(),
             about: About::Outcome,
         });
         if let Some(s) = &shorter {
@@ -794,6 +818,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
                 focus: None,
                 words: Vec::new(),
                 marks: Vec::new(),
+                circles: Vec::new(),
                 about: About::NoSide { side: side.name() },
             });
             continue;
@@ -831,6 +856,10 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
                 focus: Some(padded(lo, hi)),
                 words: Vec::new(),
                 marks: segment_marks(&c.path, i),
+                circles: match seg {
+                    Segment::Arc(a) => vec![[a.center.x, a.center.y, a.radius]],
+                    Segment::Line(_) => Vec::new(),
+                },
                 about: About::Segment {
                     side: side.name(),
                     index: i,
@@ -930,6 +959,7 @@ fn direct_step(ctx: &Ctx, plan: &VehicleAvoidance, base: Layers) -> Step {
             all_words(ctx.v)
         },
         marks: Vec::new(),
+        circles: Vec::new(),
         about: About::Direct,
     }
 }
@@ -1045,6 +1075,7 @@ fn meets_step(ctx: &Ctx, plan: &VehicleAvoidance, k: usize, base: Layers) -> Ste
                 Mark::at(uav, "on the direct path then"),
                 Mark::at(at, format!("{name} then")),
             ],
+            circles: vec![[at.x, at.y, o.safety_radius()]],
             about: About::Meets { obstacle: k },
         };
     }
@@ -1079,6 +1110,7 @@ fn meets_step(ctx: &Ctx, plan: &VehicleAvoidance, k: usize, base: Layers) -> Ste
         focus: None,
         words: Vec::new(),
         marks: Vec::new(),
+ circles: Vec::new(),
         about: About::Meets { obstacle: k },
     }
 }
@@ -1154,6 +1186,7 @@ fn choice_step(ctx: &Ctx, plan: &VehicleAvoidance, shorter: bool) -> Step {
         focus: None,
         words: Vec::new(),
         marks: Vec::new(),
+        circles: Vec::new(),
         about: About::Choice,
     }
 }
@@ -1195,6 +1228,7 @@ fn shorter_step(ctx: &Ctx, s: &Shorter) -> Step {
         focus: None,
         words: Vec::new(),
         marks: Vec::new(),
+ circles: Vec::new(),
         about: About::Shorter,
     }
 }

@@ -381,6 +381,18 @@ fn check_scene_steps(scene: &str, s: &Scenario) -> Vec<Step> {
                             let speed = speed.unwrap();
                             facts.extend([a.length() / speed]);
                         }
+                        if caption.contains("more than a whole turn") {
+                            assert!(a.sweep > std::f64::consts::TAU, "{scene}: {caption}");
+                            if let Some(speed) = speed {
+                                facts.push(a.radius * std::f64::consts::TAU / speed);
+                            }
+                        }
+                        // Its circle is drawn with it.
+                        assert_eq!(
+                            step.circles,
+                            vec![[a.center.x, a.center.y, a.radius]],
+                            "{scene}"
+                        );
                     }
                 }
                 check_numbers(scene, step, &text, &facts);
@@ -451,7 +463,14 @@ fn time_after(text: &str, prefix: &str) -> Option<f64> {
 fn segment_facts(seg: &Segment) -> Vec<f64> {
     match seg {
         Segment::Line(l) => vec![l.length()],
-        Segment::Arc(a) => vec![a.length(), a.radius, a.sweep, a.sweep.to_degrees()],
+        // (2πR: the length of a whole loop, which an arc of more than 360° flies once more.)
+        Segment::Arc(a) => vec![
+            a.length(),
+            a.radius,
+            a.sweep,
+            a.sweep.to_degrees(),
+            a.radius * std::f64::consts::TAU,
+        ],
     }
 }
 

@@ -242,13 +242,17 @@ fn toggles_hide_what_they_name() {
         assert_eq!(sweep.is_some(), letter != "S", "{}", n.text);
         let length: f64 = rest.trim_end_matches(" m").parse().unwrap();
         assert!(
-            chosen.segments().iter().any(|seg| seg.letter().to_string() == letter
-                && (seg.length() - length).abs() <= 0.05
-                && match (seg, sweep) {
-                    (veer::path::Segment::Arc(a), Some(d)) => (a.sweep.to_degrees() - d).abs() <= 0.5,
-                    (veer::path::Segment::Line(_), None) => true,
-                    _ => false,
-                }),
+            chosen
+                .segments()
+                .iter()
+                .any(|seg| seg.letter().to_string() == letter
+                    && (seg.length() - length).abs() <= 0.05
+                    && match (seg, sweep) {
+                        (veer::path::Segment::Arc(a), Some(d)) =>
+                            (a.sweep.to_degrees() - d).abs() <= 0.5,
+                        (veer::path::Segment::Line(_), None) => true,
+                        _ => false,
+                    }),
             "{}",
             n.text
         );
@@ -628,4 +632,51 @@ fn each_uav_of_a_fleet_has_its_own_colour_the_first_keeps_the_themes() {
     }
     // The first flies in the theme's colour.
     assert_eq!(poses.iter().filter(|g| g.color == theme.uav).count(), 1);
+}
+
+#[test]
+fn while_explain_builds_the_first_uavs_candidates_the_others_are_not_drawn() {
+    // Explain is about the first UAV: its segments one by one, no other UAV's candidates
+    // (which would otherwise show their first segments too). Two copies of the example, far
+    // apart, so that both UAVs detour.
+    let mut s = Scenario::from_json(EXAMPLE).unwrap();
+    let mut v = s.vehicles[0].clone();
+    v.id = "uav2".into();
+    v.start.y += 2000.0;
+    v.goal.y += 2000.0;
+    let mut o = s.obstacles[0].clone();
+    o.id = "o2".into();
+    o.y += 2000.0;
+    s.vehicles[0].speed = Some(20.0);
+    v.speed = Some(20.0);
+    s.vehicles.push(v);
+    s.obstacles.push(o);
+    let drawn = plans(&s);
+    assert!(drawn
+        .iter()
+        .all(|p| p.as_ref().is_some_and(|p| !p.candidates.is_empty())));
+    let theme = Theme::default();
+    let colours = |sc: &Scene| -> std::collections::BTreeSet<[u8; 4]> {
+        sc.strokes(Layer::Candidates)
+            .iter()
+            .map(|st| st.color.0)
+            .collect()
+    };
+    let all = built(&s, &Options::default());
+    assert!(
+        colours(&all).contains(&theme.vehicle(1).unwrap().0),
+        "uav2's candidates drawn"
+    );
+    let revealed = built(
+        &s,
+        &Options {
+            reveal: [1, 0],
+            ..Options::default()
+        },
+    );
+    assert_eq!(
+        colours(&revealed),
+        [theme.left_path.0].into_iter().collect(),
+        "only the first UAV's first left segment"
+    );
 }

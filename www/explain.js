@@ -45,9 +45,18 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
       path.dataset.word = word.word;
       items.push(path);
     }
+    for (const [cx, cy, r] of (s && s.circles) || []) {
+      const [x, y] = app.worldToCss(cx, cy);
+      const [ex] = app.worldToCss(cx + r, cy);
+      const ring = document.createElementNS(SVG, 'circle');
+      Object.entries({ cx: x, cy: y, r: Math.abs(ex - x) }).forEach(([k, v]) => ring.setAttribute(k, String(v)));
+      ring.setAttribute('class', 'circle');
+      items.push(ring);
+    }
     for (const m of (s && s.marks) || []) {
       const [x, y] = app.worldToCss(m.x, m.y);
       const dot = document.createElementNS(SVG, 'circle');
+      dot.setAttribute('class', 'mark');
       Object.entries({ cx: x, cy: y, r: 3 }).forEach(([k, v]) => dot.setAttribute(k, String(v)));
       const text = document.createElementNS(SVG, 'text');
       Object.entries({ x: x + 5, y: y - 5 }).forEach(([k, v]) => text.setAttribute(k, String(v)));

@@ -68,7 +68,8 @@ pub struct Options {
     /// The chosen path emphasised (off while the Explain steps build the candidates).
     pub show_chosen: bool,
     /// How many segments of the left and of the right candidate to draw (the Explain steps
-    /// build them segment by segment); `usize::MAX`: all.
+    /// build them segment by segment, of the first UAV: while some are held back, the other
+    /// UAVs' candidates are not drawn); `usize::MAX`: all.
     pub reveal: [usize; 2],
     /// An obstacle to ring (the Explain step that shows where the direct path hits).
     pub emphasis: Option<usize>,
@@ -600,8 +601,12 @@ pub fn build_with_best(
     };
     frame.new_layer();
     scene.layers.push(Layer::Candidates);
+    let revealing = options.reveal != [usize::MAX; 2];
     for (k, plan) in plans.iter().enumerate() {
         let Some(plan) = plan else { continue };
+        if revealing && k > 0 {
+            continue;
+        }
         for c in &plan.candidates {
             if shows(options, c.side) {
                 let segments = options.reveal[usize::from(c.side == Side::Right)];

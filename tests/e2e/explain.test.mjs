@@ -100,6 +100,14 @@ test('Explain steps through the construction, each step drawing what it says, an
       assert.deepEqual([marks[i][0], Math.round(marks[i][1] - 5 - x), Math.round(marks[i][2] + 5 - y)], [m.label, 0, 0]);
     }
     if (/A tangent/.test(w.step.caption)) assert.deepEqual(marks.map((m) => m[0]).sort(), ['T₁', 'T₂', 'c₁', 'c₂'].sort());
+    // An arc's own circle drawn with it (a grown turn circle too), at the projected radius.
+    const rings = await page.locator('#explain-marks circle.circle').evaluateAll((cs) => cs.map((c) => ['cx', 'cy', 'r'].map((k) => Number(c.getAttribute(k)))));
+    assert.equal(rings.length, w.step.circles.length);
+    for (const [i, [x, y, r]] of w.step.circles.entries()) {
+      const [cx, cy] = await page.evaluate(([a, b]) => window.veer.worldToCss(a, b), [x, y]);
+      const [ex] = await page.evaluate(([a, b]) => window.veer.worldToCss(a, b), [x + r, y]);
+      assert.ok(Math.abs(rings[i][0] - cx) < 0.01 && Math.abs(rings[i][1] - cy) < 0.01 && Math.abs(rings[i][2] - (ex - cx)) < 0.01, `${rings[i]}`);
+    }
   }
   assert.ok(leftPixels > 100, 'the whole left path is drawn');
   assert.match(w.step.title, /right path, segment 1/);
