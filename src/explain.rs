@@ -17,7 +17,7 @@ use crate::error::AvoidError;
 use crate::geom::{Turn, TurnCircle};
 use crate::path::{Arc, Path, Segment};
 use crate::scenario::{Scenario, Vehicle};
-use crate::summary::{self, Shorter, TurnKind};
+use crate::summary::{self, list, Shorter, TurnKind};
 use crate::timeline::Timeline;
 
 /// Which of the page's layers a step shows.
@@ -625,15 +625,6 @@ impl Ctx<'_> {
     }
 }
 
-/// "a", "a and b", "a, b and c".
-fn list(items: impl Iterator<Item = String>) -> String {
-    let items: Vec<String> = items.collect();
-    match items.split_last() {
-        None => String::new(),
-        Some((last, [])) => last.clone(),
-        Some((last, rest)) => format!("{} and {last}", rest.join(", ")),
-    }
-}
 
 /// The world box of segment `seg` with its circle (an arc's whole circle), `None` for nothing.
 fn segment_box(seg: &Segment) -> (DVec2, DVec2) {

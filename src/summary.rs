@@ -435,8 +435,8 @@ pub fn shorter(
     })
 }
 
-/// "a", "a and b", "a, b and c".
-fn list(items: impl Iterator<Item = String>) -> String {
+/// "a", "a and b", "a, b and c" (the panel's and Explain's lists).
+pub(crate) fn list(items: impl Iterator<Item = String>) -> String {
     let items: Vec<String> = items.collect();
     match items.split_last() {
         None => String::new(),
