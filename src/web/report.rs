@@ -80,19 +80,11 @@ struct Hover {
 #[derive(Serialize)]
 struct VehicleReport {
     id: String,
-    /// The obstacle the direct path meets first.
-    conflict: Option<Conflict>,
     chosen: Option<&'static str>,
     reason: String,
     profiles: Option<Profiles>,
     paths: Vec<PathRow>,
     fault: Option<Fault>,
-}
-
-#[derive(Serialize)]
-struct Conflict {
-    index: usize,
-    id: String,
 }
 
 #[derive(Serialize)]
@@ -185,13 +177,6 @@ fn vehicle(s: &AppState, i: usize) -> Option<VehicleReport> {
     let sum = summary::vehicle(&s.scenario, i, plan, s.obstacles());
     Some(VehicleReport {
         id: sum.id,
-        conflict: plan
-            .ok()
-            .and_then(|p| p.conflicts.first())
-            .map(|&i| Conflict {
-                index: i,
-                id: s.scenario.obstacle_name(i),
-            }),
         chosen: sum.chosen,
         reason: sum.reason,
         profiles: plan.ok().map(profiles),
