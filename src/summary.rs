@@ -105,10 +105,8 @@ pub fn vehicle(
             None,
         ),
         Ok(side @ (Chosen::Left | Chosen::Right)) => {
-            let first = plan
-                .conflicts
-                .first()
-                .map_or_else(String::new, |&i| name(i));
+            let first_index = plan.conflicts.first().copied();
+            let first = first_index.map_or_else(String::new, name);
             let side = if *side == Chosen::Left {
                 Side::Left
             } else {
@@ -120,10 +118,9 @@ pub fn vehicle(
             };
             let why = match (plan.candidate(side), plan.candidate(other)) {
                 // Equal to the 0.1 m shown: a tie, not "0.0 m shorter".
-                (Some(a), Some(b)) if b.path.length() - a.path.length() < 0.05 => format!(
-                    "both sides are equally long; the {} is taken",
-                    side.name()
-                ),
+                (Some(a), Some(b)) if (b.path.length() - a.path.length()).abs() < 0.05 => {
+                    format!("both sides are equally long; the {} is taken", side.name())
+                }
                 (Some(a), Some(b)) => format!(
                     "passing it on the {} is {:.1} m shorter than on the {}",
                     side.name(),
@@ -136,15 +133,35 @@ pub fn vehicle(
             let what = if first.is_empty() {
                 // Planned in time round another UAV only (no obstacle is in the way).
                 "comes closer to another UAV in flight than the separation".to_owned()
-            } else if plan
-                .timed
-                .as_ref()
-                .is_some_and(|t| matches!(t.first, Some(crate::avoid::dynamic::Conflict::Mover(_))))
+            } else if first_index
+                .and_then(|i| scenario.obstacles.get(i))
+                .is_some_and(|o| o.is_moving())
             {
-                // A conflict in time: at rest the path may be clear of it.
+                // A conflict in time (a plan in time names a mover first where it meets one
+                // first): at rest the path may be clear of it.
                 format!("would meet {first} in flight (it moves)")
             } else {
                 format!("enters {first}'s safety circle")
+            };
+            // Whole loops flown (a wait, in time): said, not left as "passing it on the left".
+            let (loops, loop_len) = plan
+                .chosen_path()
+                .map_or(&[][..], Path::segments)
+                .iter()
+                .filter_map(|seg| match seg {
+                    Segment::Arc(a) => {
+                        Some(((a.sweep / std::f64::consts::TAU + 1e-9).floor(), a.radius))
+                    }
+                    Segment::Line(_) => None,
+                })
+                .filter(|&(k, _)| k > 0.0)
+                .fold((0.0, 0.0), |(n, _), (k, r)| {
+                    (n + k, std::f64::consts::TAU * r)
+                });
+            let why = if loops > 0.0 {
+                format!("{why}, and it flies {loops} whole loop{} ({loop_len:.1} m each) more than its turns need, which makes it arrive later", if loops > 1.0 { "s" } else { "" })
+            } else {
+                why
             };
             let reason = if stops > 0 {
                 format!("The direct route {what}; {why}.")

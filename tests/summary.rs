@@ -109,9 +109,65 @@ fn sides_equal_to_the_tenth_shown_read_as_a_tie() {
             "{id}: {}",
             sum.reason
         );
-        assert!(!sum.reason.contains("0.0 m shorter"), "{id}: {}", sum.reason);
+        assert!(
+            !sum.reason.contains("0.0 m shorter"),
+            "{id}: {}",
+            sum.reason
+        );
     }
     // A scene that is not symmetric still says by how much.
     let sum = summarise(&example());
-    assert!(sum.reason.contains(" m shorter than on the "), "{}", sum.reason);
+    assert!(
+        sum.reason.contains(" m shorter than on the "),
+        "{}",
+        sum.reason
+    );
+}
+
+#[test]
+fn a_whole_loop_flown_is_said() {
+    // A UAV that waits by flying a whole loop says so (issue 14: in the gap preset two UAVs
+    // looped, described only as "passing it on the left"). The example's chosen detour with a
+    // whole loiter circle flown first, as the planner in time builds one.
+    use veer::path::{Arc, Path, Segment};
+    let s = example();
+    let obstacles = veer::plan::static_obstacles(&s).unwrap();
+    let mut plan = veer::plan::static_plans(&s, &obstacles).remove(0).unwrap();
+    let plain = summary::vehicle(&s, 0, Ok(&plan), &obstacles);
+    assert!(!plain.reason.contains("loop"), "{}", plain.reason);
+    let chosen = match plan.chosen {
+        Ok(veer::avoid::Chosen::Left) => veer::avoid::Side::Left,
+        Ok(veer::avoid::Chosen::Right) => veer::avoid::Side::Right,
+        ref other => panic!("a detour expected, got {other:?}"),
+    };
+    let rho = s.vehicles[0].turn_radius;
+    // (Both sides loop, so that one is still that much shorter than the other.)
+    assert!(plan.candidates.iter().any(|c| c.side == chosen));
+    for c in &mut plan.candidates {
+        let start = c.path.start();
+        let Segment::Arc(first) = c.path.segments()[0] else {
+            panic!("an arc first")
+        };
+        let mut segments = vec![Segment::Arc(Arc::from_pose(
+            &start,
+            rho,
+            first.turn,
+            std::f64::consts::TAU,
+        ))];
+        segments.extend_from_slice(c.path.segments());
+        c.path = Path::new(start, segments);
+    }
+    let looped = summary::vehicle(&s, 0, Ok(&plan), &obstacles);
+    let want = format!(
+        "it flies 1 whole loop ({:.1} m each) more than its turns need, which makes it arrive later.",
+        std::f64::consts::TAU * rho
+    );
+    assert!(looped.reason.ends_with(&want), "{}", looped.reason);
+    assert!(
+        looped
+            .reason
+            .starts_with(plain.reason.trim_end_matches('.')),
+        "{}",
+        looped.reason
+    );
 }

@@ -95,6 +95,8 @@ test('in time, a moving obstacle\'s id and a UAV\'s follow them along the timeli
   const { page, context, errors } = await start();
   await loadPreset(page, 'crossing');
   await assertPlaced(page, 0, (await panel(page)).timeline.uavs);
+  // (The panel says the conflict is in time: at rest the direct path clears o1.)
+  assert.match(await page.locator('#reason').textContent(), /would meet o1 in flight \(it moves\)/);
   // Scrub to 20 s: o1 has moved 200 m; its id with it, the UAV's with the UAV.
   await page.locator('#time').fill('20');
   await nextFrame(page);
