@@ -362,8 +362,12 @@ impl Ctx<'_> {
                 ),
                 None => String::new(),
             };
+            let loops = match a.whole_loops() {
+                1 => "one loop".to_owned(),
+                n => format!("{n} loops"),
+            };
             format!(
-                " — more than a whole turn: one loop of 2πR = {} m{wait} more than the turn needs",
+                " — more than a whole turn: {loops} of 2πR = {} m{wait} more than the turn needs",
                 m(a.radius * std::f64::consts::TAU)
             )
         } else {
@@ -624,7 +628,6 @@ impl Ctx<'_> {
         )
     }
 }
-
 
 /// The world box of segment `seg` with its circle (an arc's whole circle), `None` for nothing.
 fn segment_box(seg: &Segment) -> (DVec2, DVec2) {

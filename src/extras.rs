@@ -50,17 +50,24 @@ impl Planned {
     }
 }
 
-/// Plans `scenario` (the CLI's JSON) as `veer plan` does: in time where it has movers or
-/// several UAVs; a static scene with the shortest paths, which the app draws in place of its
-/// first answer where they are shorter.
-#[wasm_bindgen]
-pub fn plan(scenario: &str) -> Result<Planned, JsError> {
+/// `scenario` (the CLI's JSON) read and planned as `veer plan` plans it, reusing the last
+/// plan's vehicles ([`MEMO`]): what [`plan`] and [`explain`] both start from.
+fn planned(scenario: &str) -> Result<(Scenario, crate::fleet::Fleet, Timeline), JsError> {
     let scenario = Scenario::from_json(scenario).map_err(|e| JsError::new(&e.to_string()))?;
     // Kept between plans: an edit of one UAV replans it and those after it only.
     let fleet = MEMO
         .with_borrow_mut(|memo| crate::fleet::plan_scenario_with(memo, &scenario))
         .map_err(|e| JsError::new(&e.describe(|i| scenario.obstacle_name(i))))?;
     let timeline = Timeline::of_fleet(&scenario, &fleet);
+    Ok((scenario, fleet, timeline))
+}
+
+/// Plans `scenario` (the CLI's JSON) as `veer plan` does: in time where it has movers or
+/// several UAVs; a static scene with the shortest paths, which the app draws in place of its
+/// first answer where they are shorter.
+#[wasm_bindgen]
+pub fn plan(scenario: &str) -> Result<Planned, JsError> {
+    let (scenario, fleet, timeline) = planned(scenario)?;
     let marks = timeline.marks(&scenario);
     let shorter: Vec<serde_json::Value> = crate::plan::shorter(&scenario, &timeline.plans)
         .into_iter()
@@ -88,15 +95,12 @@ pub fn plan(scenario: &str) -> Result<Planned, JsError> {
 
 /// Explain's steps for `scenario` (the CLI's JSON, validated by the page), as JSON: a list of
 /// [`crate::explain::Step`] (`{title, caption, formula, layers, reveal, emphasis, time, focus,
-/// about}`), written from the plan the page shows: a static scene's first answer and its
-/// shortest path, a scene in time as planned here (the last plan's vehicles reused).
+/// words, marks, circles, about}`), written from the plan the page shows: a static scene's first
+/// answer and its shortest path, a scene in time as planned here (the last plan's vehicles
+/// reused).
 #[wasm_bindgen]
 pub fn explain(scenario: &str) -> Result<String, JsError> {
-    let scenario = Scenario::from_json(scenario).map_err(|e| JsError::new(&e.to_string()))?;
-    let fleet = MEMO
-        .with_borrow_mut(|memo| crate::fleet::plan_scenario_with(memo, &scenario))
-        .map_err(|e| JsError::new(&e.describe(|i| scenario.obstacle_name(i))))?;
-    let timeline = Timeline::of_fleet(&scenario, &fleet);
+    let (scenario, _, timeline) = planned(scenario)?;
     serde_json::to_string(&crate::explain::steps(&scenario, &timeline))
         .map_err(|e| JsError::new(&e.to_string()))
 }

@@ -49,6 +49,12 @@ impl Arc {
         self.radius * self.sweep
     }
 
+    /// How many whole turns (2π each, to a relative 10⁻⁹) the arc sweeps: the loops it flies
+    /// beyond what a turn to the same heading needs.
+    pub fn whole_loops(&self) -> u32 {
+        (self.sweep / std::f64::consts::TAU + 1e-9).floor() as u32
+    }
+
     /// Signed curvature σ/r (positive turning left).
     #[inline]
     pub fn curvature(&self) -> f64 {

@@ -149,17 +149,15 @@ pub fn vehicle(
                 .map_or(&[][..], Path::segments)
                 .iter()
                 .filter_map(|seg| match seg {
-                    Segment::Arc(a) => {
-                        Some(((a.sweep / std::f64::consts::TAU + 1e-9).floor(), a.radius))
-                    }
+                    Segment::Arc(a) => Some((a.whole_loops(), a.radius)),
                     Segment::Line(_) => None,
                 })
-                .filter(|&(k, _)| k > 0.0)
-                .fold((0.0, 0.0), |(n, _), (k, r)| {
+                .filter(|&(k, _)| k > 0)
+                .fold((0, 0.0), |(n, _), (k, r)| {
                     (n + k, std::f64::consts::TAU * r)
                 });
-            let why = if loops > 0.0 {
-                format!("{why}, and it flies {loops} whole loop{} ({loop_len:.1} m each) more than its turns need, which makes it arrive later", if loops > 1.0 { "s" } else { "" })
+            let why = if loops > 0 {
+                format!("{why}, and it flies {loops} whole loop{} ({loop_len:.1} m each) more than its turns need, which makes it arrive later", if loops > 1 { "s" } else { "" })
             } else {
                 why
             };

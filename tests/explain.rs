@@ -267,13 +267,11 @@ fn check_scene_steps(scene: &str, s: &Scenario) -> Vec<Step> {
                     }
                     Segment::Arc(a) => {
                         // The obstacle named in the segment's own caption (after the lead).
-                        let own = step.caption.rsplit(". ").next().unwrap_or("");
                         let caption = if index == 0 {
                             own_sentence(&step.caption)
                         } else {
                             step.caption.clone()
                         };
-                        let _ = own;
                         for k in named(s, &caption) {
                             let o = &s.obstacles[k];
                             let d = a.center.distance(o.center());
@@ -383,6 +381,8 @@ fn check_scene_steps(scene: &str, s: &Scenario) -> Vec<Step> {
                         }
                         if caption.contains("more than a whole turn") {
                             assert!(a.sweep > std::f64::consts::TAU, "{scene}: {caption}");
+                            // How many loops ("2 loops"), counted here.
+                            facts.push((a.sweep / std::f64::consts::TAU).floor());
                             if let Some(speed) = speed {
                                 facts.push(a.radius * std::f64::consts::TAU / speed);
                             }
