@@ -115,14 +115,19 @@ pub enum AvoidError {
     },
     /// Proven: a ring of safety circles, each overlapping the next and the last the first,
     /// separates the start from the goal, so every path between them enters one (see
-    /// [`crate::avoid::enclosure`]). `ring` names the obstacles in order round it; `end` is
-    /// `"start"` or `"goal"`, the one it encloses.
-    #[error("no path exists: the {end} is enclosed by a ring of {} safety circles, each overlapping the next", .ring.len())]
+    /// [`crate::avoid::enclosure`]); or, where `turns`, the UAV cannot turn tightly enough to
+    /// get away from the `end` (at the goal, to come in to it): its two tightest turns and a
+    /// chain of safety circles close round it ([`crate::avoid::enclosure::boxed_in`]). `ring`
+    /// names the obstacles in order round the ring (along the chain); `end` is `"start"` or
+    /// `"goal"`, the one it encloses.
+    #[error("no path exists: the {end} is {}", ring_words(*.turns, .ring.len()))]
     Enclosed {
         /// `"start"` or `"goal"`.
         end: &'static str,
         /// Indices of the obstacles, in order round the ring.
         ring: Vec<usize>,
+        /// Whether the end's own tightest turn circles close the ring.
+        turns: bool,
     },
     /// The search gave up after `limit` steps without a safe path.
     #[error(
@@ -344,4 +349,17 @@ pub enum PresetError {
         /// The id asked for (at most 32 characters of it).
         id: String,
     },
+}
+
+/// [`AvoidError::Enclosed`]'s ring in words: of circles alone, or closed by the end's turns.
+fn ring_words(turns: bool, n: usize) -> String {
+    let (what, shape) = if turns {
+        ("boxed in: even its tightest turns meet", "chain")
+    } else {
+        ("enclosed by", "ring")
+    };
+    match n {
+        1 => format!("{what} a safety circle"),
+        _ => format!("{what} a {shape} of {n} safety circles, each overlapping the next"),
+    }
 }

@@ -399,25 +399,13 @@ fn cut(seg: &Segment, u0: f64, u1: f64) -> Segment {
     }
 }
 
-/// Where `plan`'s direct path is inside safety circles: its hits' spans merged, in order.
-fn unsafe_spans(plan: &VehicleAvoidance) -> Vec<(f64, f64)> {
-    let mut spans: Vec<(f64, f64)> = plan.hits.iter().map(|h| (h.s_enter, h.s_exit)).collect();
-    spans.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut merged: Vec<(f64, f64)> = Vec::with_capacity(spans.len());
-    for (a, b) in spans {
-        match merged.last_mut() {
-            Some(last) if a <= last.1 => last.1 = last.1.max(b),
-            _ => merged.push((a, b)),
-        }
-    }
-    merged
-}
-
 /// The direct path cut into stretches, each with whether it is unsafe, in flight order.
 fn direct_stretches(plan: &VehicleAvoidance) -> Vec<(Path, bool)> {
     let mut out = Vec::new();
     let mut s = 0.0;
-    for (a, b) in unsafe_spans(plan) {
+    let mut spans = Vec::new();
+    crate::scene::unsafe_spans(plan, &mut spans);
+    for (a, b) in spans {
         out.push((sub_path(&plan.direct, s, a), false));
         out.push((sub_path(&plan.direct, a, b), true));
         s = b;

@@ -74,7 +74,11 @@ fn a_ring_round_the_goal_is_named_as_the_proof() {
         Pose::from_xy(0.0, 0.0, 0.0),
     );
     match plan(start, goal, &circles) {
-        Err(AvoidError::Enclosed { end, ring }) => {
+        Err(AvoidError::Enclosed {
+            end,
+            ring,
+            turns: false,
+        }) => {
             assert_eq!(end, "goal");
             assert_eq!(ring.len(), 12, "{ring:?}");
             assert_separates(&circles, &ring, start.position, goal.position);
@@ -83,7 +87,11 @@ fn a_ring_round_the_goal_is_named_as_the_proof() {
     }
     // And leaving it.
     match plan(goal, start, &circles) {
-        Err(AvoidError::Enclosed { end, ring }) => {
+        Err(AvoidError::Enclosed {
+            end,
+            ring,
+            turns: false,
+        }) => {
             assert_eq!(end, "start");
             assert_separates(&circles, &ring, goal.position, start.position);
         }
@@ -93,6 +101,7 @@ fn a_ring_round_the_goal_is_named_as_the_proof() {
     let e = AvoidError::Enclosed {
         end: "goal",
         ring: vec![3, 4, 5],
+        turns: false,
     };
     assert_eq!(
         e.describe(|i| format!("o{i}")),
@@ -229,5 +238,226 @@ fn the_wire_carries_the_ring() {
     // Cut anywhere: refused, never a panic.
     for n in 0..list.len() {
         assert!(veer::timeline::wire::decode(&list[..n]).is_err());
+    }
+}
+
+/// Whether a random flight of curvature ≤ 1/ρ from `start` (pieces of random turn, straight or
+/// tightest, flown exactly and sampled every ρ/400) comes inside `slack` of a circle before it
+/// first gets 2ρ from the start: what [`enclosure::boxed_in`] claims of every flight.
+fn stopped_before_2rho(rng: &mut Rng, start: Pose, circles: &[Circle], slack: f64) -> bool {
+    let (mut p, mut h) = (start.position, start.heading);
+    let ds = RHO / 400.0;
+    let pieces = rng.range(1.0, 6.0) as usize;
+    let mut left = std::f64::consts::PI * RHO;
+    for k in 0..pieces {
+        let kappa = match rng.range(0.0, 4.0) as u32 {
+            0 => -1.0 / RHO,
+            1 => 1.0 / RHO,
+            2 => 0.0,
+            _ => rng.range(-1.0, 1.0) / RHO,
+        };
+        let len = if k + 1 == pieces {
+            left
+        } else {
+            rng.range(0.0, left)
+        };
+        left -= len;
+        for _ in 0..(len / ds).ceil() as usize {
+            // The exact step along the piece's arc (or line).
+            let h1 = h + kappa * ds;
+            p += if kappa == 0.0 {
+                ds * DVec2::new(h.cos(), h.sin())
+            } else {
+                DVec2::new(h1.sin() - h.sin(), h.cos() - h1.cos()) / kappa
+            };
+            h = h1;
+            if circles
+                .iter()
+                .any(|c| c.center.distance(p) < c.radius + slack)
+            {
+                return true;
+            }
+            if p.distance(start.position) >= 2.0 * RHO {
+                return false;
+            }
+        }
+    }
+    // By the bow lemma a flight of length πρ is 2ρ from its start: this one got there.
+    false
+}
+
+#[test]
+fn a_wall_too_close_to_turn_away_from_is_named_as_the_proof() {
+    // Heading straight at a circle 15 m ahead that both tightest turns (ρ = 40 m) run into.
+    let wall = [Circle::new(DVec2::new(60.0, 0.0), 45.0)];
+    let start = Pose::from_xy(0.0, 0.0, 0.0);
+    let goal = Pose::from_xy(1000.0, 0.0, 0.0);
+    match plan(start, goal, &wall) {
+        Err(AvoidError::Enclosed {
+            end,
+            ring,
+            turns: true,
+        }) => {
+            assert_eq!((end, ring), ("start", vec![0]));
+        }
+        other => panic!("expected a proof, got {other:?}"),
+    }
+    // Every flight from the start meets it (checked by flying, not by the proof's argument).
+    let mut rng = Rng::new(5);
+    for _ in 0..2000 {
+        assert!(stopped_before_2rho(&mut rng, start, &wall, 0.0));
+    }
+    // Arriving: the same wall just behind the goal leaves no way in (flown backwards, the goal
+    // heads into it).
+    let behind = [Circle::new(DVec2::new(-60.0, 0.0), 45.0)];
+    let far = Pose::from_xy(-1000.0, 300.0, 0.0);
+    match plan(far, start, &behind) {
+        Err(AvoidError::Enclosed {
+            end,
+            ring,
+            turns: true,
+        }) => assert_eq!((end, ring), ("goal", vec![0])),
+        other => panic!("expected a proof, got {other:?}"),
+    }
+    let e = AvoidError::Enclosed {
+        end: "start",
+        ring: vec![3, 4],
+        turns: true,
+    };
+    assert_eq!(
+        e.describe(|i| format!("o{i}")),
+        "no path exists: the start is boxed in: even its tightest turns meet a chain of 2 safety circles, each overlapping the next (o3 and o4)"
+    );
+}
+
+#[test]
+fn room_to_turn_away_or_a_gap_in_the_chain_proves_nothing() {
+    let start = Pose::from_xy(0.0, 0.0, 0.0);
+    let goal = Pose::from_xy(1000.0, 0.0, 0.0);
+    // Farther ahead: the tightest turn clears it.
+    let ahead = [Circle::new(DVec2::new(120.0, 0.0), 45.0)];
+    let o = Obstacles::new(&ahead).unwrap();
+    assert_eq!(
+        enclosure::boxed_in(&o, start, goal.position, RHO, 1e-9),
+        None
+    );
+    assert!(plan(start, goal, &ahead).is_ok());
+    // Two circles that each block one turn, with a gap between them: straight through.
+    let pair = [
+        Circle::new(DVec2::new(45.0, 48.0), 30.0),
+        Circle::new(DVec2::new(45.0, -48.0), 30.0),
+    ];
+    let o = Obstacles::new(&pair).unwrap();
+    assert_eq!(
+        enclosure::boxed_in(&o, start, goal.position, RHO, 1e-9),
+        None
+    );
+    assert!(plan(start, goal, &pair).is_ok());
+    // Closed by a third between them: boxed, the chain named in order from one turn to the
+    // other.
+    let mut closed = pair.to_vec();
+    closed.push(Circle::new(DVec2::new(60.0, 0.0), 25.0));
+    let o = Obstacles::new(&closed).unwrap();
+    let ring = enclosure::boxed_in(&o, start, goal.position, RHO, 1e-9).expect("boxed in");
+    assert!(ring == [0, 2, 1] || ring == [1, 2, 0], "{ring:?}");
+    // A goal inside the box, reached before the tightest turns must leave it, is not cut off.
+    assert_eq!(
+        enclosure::boxed_in(&o, start, DVec2::new(20.0, 0.0), RHO, 1e-9),
+        None
+    );
+}
+
+/// On random scenes of circles round a pose: every proof holds for random flights, and where
+/// the planner finds a path no proof is given.
+#[test]
+fn every_box_is_a_proof_and_none_stands_in_a_path_s_way() {
+    let mut rng = Rng::new(29);
+    let (mut boxes, mut paths, mut unproven) = (0, 0, 0);
+    for _ in 0..600 {
+        let start = Pose::from_xy(0.0, 0.0, rng.range(0.0, TAU));
+        let n = rng.range(1.0, 6.0) as usize;
+        let circles: Vec<Circle> = (0..n)
+            .map(|_| {
+                let t = start.heading + rng.range(-2.0, 2.0);
+                let d = rng.range(0.8, 3.0) * RHO;
+                Circle::new(d * DVec2::new(t.cos(), t.sin()), rng.range(0.3, 1.6) * RHO)
+            })
+            .collect();
+        if circles
+            .iter()
+            .any(|c| c.center.distance(start.position) <= c.radius)
+        {
+            continue;
+        }
+        let t = rng.range(0.0, TAU);
+        let goal = Pose::new(
+            rng.range(300.0, 800.0) * DVec2::new(t.cos(), t.sin()),
+            rng.range(0.0, TAU),
+        );
+        if circles
+            .iter()
+            .any(|c| c.center.distance(goal.position) <= c.radius)
+        {
+            continue;
+        }
+        let o = Obstacles::new(&circles).unwrap();
+        let proof = enclosure::boxed_in(&o, start, goal.position, RHO, 1e-9);
+        if let Some(ring) = &proof {
+            boxes += 1;
+            let mut sorted = ring.clone();
+            sorted.sort_unstable();
+            sorted.dedup();
+            assert_eq!(sorted.len(), ring.len(), "each obstacle once: {ring:?}");
+            for _ in 0..300 {
+                assert!(
+                    stopped_before_2rho(&mut rng, start, &circles, 1e-6),
+                    "a flight got out of {ring:?} in {circles:?} from {start:?}"
+                );
+            }
+        }
+        match plan(start, goal, &circles) {
+            Ok(_) => {
+                paths += 1;
+                assert!(
+                    proof.is_none(),
+                    "a path got out of {proof:?} in {circles:?}"
+                );
+            }
+            Err(AvoidError::Enclosed {
+                end: "start",
+                ring,
+                turns: true,
+            }) => assert_eq!(Some(ring), proof),
+            Err(_) => unproven += 1,
+        }
+    }
+    eprintln!("{boxes} boxes, {paths} paths, {unproven} neither");
+    assert!(boxes >= 40 && paths >= 100, "{boxes} boxes, {paths} paths");
+}
+
+/// A box comes back whole from the wire too (its own code, the end and the chain).
+#[test]
+fn the_wire_carries_the_box() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/avoid/boxed.json"
+    ))
+    .unwrap();
+    let s = veer::scenario::Scenario::from_json(&text).unwrap();
+    let tl = veer::timeline::Timeline::plan(&s).unwrap();
+    for (k, end) in [(0, "start"), (1, "goal")] {
+        assert!(
+            matches!(&tl.plans[k], Ok(a) if matches!(&a.chosen, Err(AvoidError::Enclosed { end: e, turns: true, .. }) if *e == end)),
+            "{:?}",
+            tl.plans[k]
+        );
+    }
+    let list = veer::timeline::wire::encode(&tl, &tl.marks(&s));
+    let d = veer::timeline::wire::decode(&list).unwrap();
+    for k in 0..2 {
+        assert_eq!(
+            d.plans[k].as_ref().unwrap().chosen,
+            tl.plans[k].as_ref().unwrap().chosen
+        );
     }
 }

@@ -173,6 +173,30 @@ fn check(
             prop_assert!(a.candidates.is_empty());
             return Ok(());
         }
+        // Proven (tests/avoid_enclosure.rs checks the proofs): no candidate, and a chain of
+        // overlapping circles; closed by the end's tightest turn circles, where it says so.
+        Err(AvoidError::Enclosed { end, ring, turns }) => {
+            prop_assert!(a.candidates.is_empty());
+            let overlap = |a: Circle, b: Circle| a.center.distance(b.center) < a.radius + b.radius;
+            for w in ring.windows(2) {
+                prop_assert!(overlap(obs[w[0]], obs[w[1]]), "{:?}", ring);
+            }
+            if *turns {
+                let pose = match *end {
+                    "start" => start,
+                    _ => Pose::new(goal.position, goal.heading + std::f64::consts::PI),
+                };
+                let turn = |k: usize| {
+                    let c = pose.position + rho * pose.left();
+                    let d = pose.position - rho * pose.left();
+                    overlap(obs[k], Circle::new(c, rho)) || overlap(obs[k], Circle::new(d, rho))
+                };
+                prop_assert!(turn(ring[0]) && turn(ring[ring.len() - 1]), "{:?}", ring);
+            } else {
+                prop_assert!(ring.len() >= 3, "{:?}", ring);
+            }
+            return Ok(());
+        }
         Err(e) => return Err(TestCaseError::fail(format!("unexpected error {e}"))),
         Ok(Chosen::Direct) => {
             prop_assert!(a.conflicts.is_empty() && a.candidates.is_empty());

@@ -178,3 +178,21 @@ fn goal_inside_a_safety_circle_names_it() {
     );
     assert_eq!(p["vehicles"][1]["chosen"], "direct");
 }
+
+#[test]
+fn an_end_boxed_in_by_its_tightest_turns_is_an_error_naming_the_chain() {
+    let p = plan("boxed");
+    // Heading into three overlapping circles that both its tightest turns run into.
+    let e = p["vehicles"][0]["error"].as_str().unwrap();
+    assert_eq!(
+        e,
+        "no path exists: the start is boxed in: even its tightest turns meet a chain of 3 safety circles, each overlapping the next (n, mid and s)"
+    );
+    assert_eq!(p["vehicles"][0]["chosen"], Value::Null);
+    // The second must arrive flying away from a circle just behind its goal: no way in.
+    let e = p["vehicles"][1]["error"].as_str().unwrap();
+    assert_eq!(
+        e,
+        "no path exists: the goal is boxed in: even its tightest turns meet a safety circle (wall)"
+    );
+}

@@ -331,11 +331,7 @@ impl Obstacles {
         }
         // Merge: same obstacle, overlapping or touching stretches (duplicates from the index
         // overlap exactly).
-        out.sort_by(|a, b| {
-            a.obstacle
-                .cmp(&b.obstacle)
-                .then(a.s_enter.total_cmp(&b.s_enter))
-        });
+        sort_hits(out, true);
         let mut w = 0;
         for r in 0..out.len() {
             if w > 0
@@ -349,7 +345,8 @@ impl Obstacles {
             }
         }
         out.truncate(w);
-        out.sort_by(|a, b| a.s_enter.total_cmp(&b.s_enter));
+        // (Ties were in obstacle order: stable by entry alone, the same order.)
+        sort_hits(out, false);
     }
 
     /// The hits of `path` (see [`Obstacles::hits_into`]).
@@ -426,6 +423,19 @@ impl Obstacles {
         });
         found
     }
+}
+
+/// Sorts hits by obstacle then entry (`by_obstacle`), or by entry then obstacle: one
+/// comparator for both, so that the wasm carries one sort of hits.
+fn sort_hits(hits: &mut [Hit], by_obstacle: bool) {
+    hits.sort_by(|a, b| {
+        let (o, s) = (a.obstacle.cmp(&b.obstacle), a.s_enter.total_cmp(&b.s_enter));
+        if by_obstacle {
+            o.then(s)
+        } else {
+            s.then(o)
+        }
+    });
 }
 
 /// The part of `seg` between arc lengths `a` and `b` (0 ≤ a ≤ b ≤ its length).
@@ -555,6 +565,40 @@ pub(crate) fn keep(best: &mut [Option<Candidate>; 2], raw: Raw, pivot: DVec2, t_
             path: raw.path,
         });
     }
+}
+
+/// The proof that no path joins `start` to `goal`, where one is found: a separating ring
+/// ([`enclosure::separating_ring`]), else an end boxed in ([`enclosure::boxed_in`]; the goal's
+/// test flies its pose backwards).
+fn no_path_proof(
+    obstacles: &Obstacles,
+    start: Pose,
+    goal: Pose,
+    rho: f64,
+    tol: f64,
+) -> Option<AvoidError> {
+    if let Some((ring, at_start)) =
+        enclosure::separating_ring(obstacles, start.position, goal.position, tol)
+    {
+        let end = if at_start { "start" } else { "goal" };
+        return Some(AvoidError::Enclosed {
+            end,
+            ring,
+            turns: false,
+        });
+    }
+    let back = Pose::new(goal.position, goal.heading + std::f64::consts::PI);
+    let ends = [
+        ("start", start, goal.position),
+        ("goal", back, start.position),
+    ];
+    ends.into_iter().find_map(|(end, pose, other)| {
+        enclosure::boxed_in(obstacles, pose, other, rho, tol).map(|ring| AvoidError::Enclosed {
+            end,
+            ring,
+            turns: true,
+        })
+    })
 }
 
 /// Why no candidate was found round obstacle `first`: the search's work limit, or none.
@@ -785,17 +829,11 @@ impl Planner {
             .min_by(|a, b| a.path.length().total_cmp(&b.path.length()))
         {
             Some(c) => Ok(c.side.into()),
-            // Where a ring of overlapping circles separates the start from the goal, say so:
-            // that is proven, not only not found (the first answer leaves it out, for size).
-            None if SHORTEST => {
-                match enclosure::separating_ring(obstacles, start.position, goal.position, tol) {
-                    Some((ring, at_start)) => Err(AvoidError::Enclosed {
-                        end: if at_start { "start" } else { "goal" },
-                        ring,
-                    }),
-                    None => Err(not_found(limited, first)),
-                }
-            }
+            // Where a ring of overlapping circles separates the start from the goal, or an end
+            // is boxed in by its tightest turns and a chain of them, say so: that is proven,
+            // not only not found (the first answer leaves it out, for size).
+            None if SHORTEST => Err(no_path_proof(obstacles, start, goal, rho, tol)
+                .unwrap_or_else(|| not_found(limited, first))),
             None => Err(not_found(limited, first)),
         };
         Ok(out)

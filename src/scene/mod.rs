@@ -363,8 +363,9 @@ fn note_segments(
     }
 }
 
-/// Merges the (enter, exit) arc-length intervals of `avoidance`'s hits into `out`, sorted.
-fn unsafe_spans(avoidance: &VehicleAvoidance, out: &mut Vec<(f64, f64)>) {
+/// Merges the (enter, exit) arc-length intervals of `avoidance`'s hits into `out`, sorted:
+/// where its direct path is inside safety circles (drawn dashed here and in the SVG figure).
+pub(crate) fn unsafe_spans(avoidance: &VehicleAvoidance, out: &mut Vec<(f64, f64)>) {
     out.clear();
     out.extend(avoidance.hits.iter().map(|h| (h.s_enter, h.s_exit)));
     out.sort_by(|a, b| a.0.total_cmp(&b.0));

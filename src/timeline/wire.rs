@@ -144,9 +144,15 @@ fn push_error(out: &mut Vec<f64>, e: &AvoidError) {
             (8, *index, code as f64, *value)
         }
         AvoidError::Geom(_) => (9, 0, f64::NAN, 0.0),
-        AvoidError::Enclosed { end, ring } => {
+        AvoidError::Enclosed { end, ring, turns } => {
             let at_goal = f64::from(u8::from(*end == "goal"));
-            out.extend([10.0, 0.0, at_goal, 0.0, ring.len() as f64]);
+            out.extend([
+                10.0,
+                0.0,
+                at_goal,
+                f64::from(u8::from(*turns)),
+                ring.len() as f64,
+            ]);
             out.extend(ring.iter().map(|&i| i as f64));
             return;
         }
@@ -356,6 +362,7 @@ impl Reader<'_> {
             10.0 => AvoidError::Enclosed {
                 end: if a != 0.0 { "goal" } else { "start" },
                 ring: self.indices()?,
+                turns: b != 0.0,
             },
             #[cfg(not(target_arch = "wasm32"))]
             11.0 => AvoidError::WaypointInside {

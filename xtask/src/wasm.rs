@@ -79,12 +79,13 @@ impl Variant {
         match self {
             Variant::WebGl2Only => 800_000,
             Variant::WebGpuOnly => 150_000,
-            // Loaded on demand or after the start; ceilings against growth.
-            Variant::Figure => 120_000,
+            // Loaded on demand or after the start; ceilings against growth. It plans as
+            // `veer plan` does, with the proofs of "no path" (`avoid::enclosure`, ~3 KB of it).
+            Variant::Figure => 124_000,
             // Built for speed (see `cargo_config`), fetched by the planning worker after the
             // first frame; Explain's captions (`src/explain.rs`, ~15 KB of it) live here, out
-            // of the app's first download, as issue 14 asks.
-            Variant::Extras => 175_000,
+            // of the app's first download, as issue 14 asks; and, as in the figure, the proofs.
+            Variant::Extras => 179_000,
         }
     }
 }
