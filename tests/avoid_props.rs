@@ -324,3 +324,60 @@ fn a_tangent_shorter_than_the_tolerance_is_left_out() {
     assert_eq!(a.candidates.len(), 2);
     check(&a, start, goal, rho, &obs).unwrap();
 }
+
+/// An arc's winding about a point (the planner's side of an obstacle) equals that of the arc
+/// sampled finely: sweeps up to three turns, half turns exactly (the chord through the
+/// centre), points at the centre, inside, on the chord and outside.
+#[test]
+fn arc_winding_is_the_sampled_winding() {
+    use veer::avoid::collide::segment_winding;
+    use veer::geom::Turn;
+    use veer::path::Arc;
+    let mut seed = 0x5EED_u64;
+    let mut unit = || {
+        seed = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = seed;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for k in 0..4000 {
+        let center = DVec2::new(unit() * 200.0 - 100.0, unit() * 200.0 - 100.0);
+        let radius = 1.0 + unit() * 80.0;
+        let turn = if unit() < 0.5 { Turn::Left } else { Turn::Right };
+        let sweep = match k % 4 {
+            0 => PI,
+            1 => TAU * (1.0 + (unit() * 2.0).floor()),
+            _ => unit() * 3.0 * TAU,
+        };
+        let arc = Arc {
+            center,
+            radius,
+            turn,
+            start_angle: unit() * TAU - PI,
+            sweep,
+        };
+        let seg = Segment::Arc(arc);
+        let (s, e) = (arc.start(), arc.end());
+        let c = match k % 5 {
+            0 => center,
+            // On the chord (off the arc).
+            1 => s.lerp(e, 0.3 + 0.4 * unit()),
+            _ => center + DVec2::from_angle(unit() * TAU) * radius * (unit() * 2.0),
+        };
+        let gap = (c.distance(center) - radius).abs();
+        if gap < 1e-6 * radius {
+            continue;
+        }
+        let n = (sweep / TAU * 20_000.0).ceil().max(2.0) as usize;
+        let pts: Vec<DVec2> = (0..=n)
+            .map(|i| {
+                let t = arc.start_angle + turn.sign() * sweep * i as f64 / n as f64;
+                center + radius * DVec2::new(t.cos(), t.sin())
+            })
+            .collect();
+        let want = sampled_winding(&pts, c);
+        let got = segment_winding(&seg, c);
+        assert!((got - want).abs() < 1e-6, "{got} vs {want} for {arc:?} about {c}");
+    }
+}

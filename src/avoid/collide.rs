@@ -5,7 +5,7 @@
 //! when |p − c| < R − tol, so a path touching the circle (an arc flown on it, a tangent line) is
 //! safe (Tsourdos, White & Shanmugavel 2011, §4.2: the path may touch the safety circle).
 
-use std::f64::consts::{FRAC_PI_2, TAU};
+use std::f64::consts::TAU;
 
 use glam::DVec2;
 
@@ -220,9 +220,10 @@ pub fn chord_winding(a: DVec2, b: DVec2, c: DVec2) -> f64 {
 /// flies `seg` (positive counter-clockwise). Exact for any segment that does not pass through
 /// `c`.
 ///
-/// A line turns through its chord angle. An arc is cut into pieces of at most π/2; each turns
-/// through its chord angle plus 2πσ if `c` lies in the region between the piece and its chord
-/// (the closed curve piece + reversed chord winds once, in the arc's direction σ, round the
+/// A line turns through its chord angle. An arc's whole turns each turn σ·2π about the points
+/// inside its circle (σ its direction) and 0 about those outside; what is left, less than a
+/// turn, turns through its chord angle plus 2πσ if `c` lies in the region between it and its
+/// chord (the closed curve arc + reversed chord winds once, in the arc's direction, round the
 /// points of that region and not at all round the others).
 pub fn segment_winding(seg: &Segment, c: DVec2) -> f64 {
     match seg {
@@ -238,20 +239,22 @@ pub fn arc_winding(o: DVec2, r: f64, turn: Turn, start_angle: f64, sweep: f64, c
         return 0.0;
     }
     let sigma = turn.sign();
-    let pieces = (sweep / FRAC_PI_2).ceil().max(1.0);
-    let step = sweep / pieces;
-    let inside_circle = (c - o).length_squared() < r * r;
-    let circle = Circle::new(o, r);
-    let mut total = 0.0;
-    let mut a = circle.point_at(start_angle);
-    for i in 1..=(pieces as usize) {
-        let b = circle.point_at(start_angle + sigma * step * i as f64);
-        total += chord_winding(a, b, c);
-        // The piece bulges to the right of its chord for σ = +1, to the left for σ = −1.
-        if inside_circle && sigma * (b - a).perp_dot(c - a) < 0.0 {
+    let inside = (c - o).length_squared() < r * r;
+    let loops = (sweep / TAU).floor();
+    let mut total = if inside { sigma * TAU * loops } else { 0.0 };
+    if sweep > loops * TAU {
+        let circle = Circle::new(o, r);
+        let (u, v) = (
+            circle.point_at(start_angle) - c,
+            circle.point_at(start_angle + sigma * sweep) - c,
+        );
+        // The chord's angle, and on the same cross product (its sign bit, for ±0 alike) which
+        // side of the chord `c` is: the arc bulges to the right of its chord for σ = +1.
+        let cross = u.perp_dot(v);
+        total += cross.atan2(u.dot(v));
+        if inside && (sigma * cross).is_sign_negative() {
             total += sigma * TAU;
         }
-        a = b;
     }
     total
 }

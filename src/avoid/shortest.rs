@@ -21,7 +21,8 @@
 //!    conflicts, those near the start and goal and those the other candidates go round) — whose
 //!    edges are the best safe Dubins leg between any two poses and, on a circle no tighter
 //!    than ρ, the arc to the next sample. Lazy A*: an edge is computed only when its lower
-//!    bound (the straight distance) reaches the front of the queue. States carry the winding
+//!    bound (the straight distance) reaches the front of the queue; what is left is estimated
+//!    by the obstacle-free Dubins length to the goal. States carry the winding
 //!    class about the pivot, as in [`super::graph`], so that one search gives the best path on
 //!    each side.
 //! 2. [`Ctx::refine`]: the contact angles of a route are moved continuously, one at a time, by
@@ -598,11 +599,19 @@ impl Ctx<'_> {
             }
         }
         let goal = self.goal.position;
-        let h = |p: DVec2| (goal - p).length();
-        // Per node, side by side for the expansion loop: position, distance to the goal, and
+        // The estimate of what is left from a pose: its Dubins length to the goal, obstacles
+        // ignored. A lower bound of any path on, and consistent (a leg is no shorter than the
+        // Dubins path between its poses, and Dubins lengths obey the triangle inequality), so
+        // A* stays exact; far tighter than the straight distance where the goal's heading is
+        // not on the way.
+        let h = |pose: Pose| {
+            Dubins::new(pose, self.goal, self.rho)
+                .map_or((goal - pose.position).length(), |d| d.shortest().length())
+        };
+        // Per node, side by side for the expansion loop: position, estimate to the goal, and
         // its settled winding classes as bits (classes −2..=1 as bits 0..=3).
         let positions: Vec<DVec2> = nodes.iter().map(|n| n.pose.position).collect();
-        let to_goal: Vec<f64> = positions.iter().map(|&p| h(p)).collect();
+        let to_goal: Vec<f64> = nodes.iter().map(|n| h(n.pose)).collect();
         let mut settled = vec![0u8; nodes.len()];
         let mut labels: Vec<Label> = vec![Label {
             node: 0,
@@ -611,7 +620,7 @@ impl Ctx<'_> {
             delta: 0.0,
         }];
         let mut heap = BinaryHeap::new();
-        heap.push(Item::new(h(self.start.position), 0, NONE, false));
+        heap.push(Item::new(to_goal[0], 0, NONE, false));
         let mut found: [Option<u32>; 2] = [None, None];
         let mut legs = 0usize;
         let mut routes = Routes::default();
