@@ -344,7 +344,11 @@ fn arc_winding_is_the_sampled_winding() {
     for k in 0..4000 {
         let center = DVec2::new(unit() * 200.0 - 100.0, unit() * 200.0 - 100.0);
         let radius = 1.0 + unit() * 80.0;
-        let turn = if unit() < 0.5 { Turn::Left } else { Turn::Right };
+        let turn = if unit() < 0.5 {
+            Turn::Left
+        } else {
+            Turn::Right
+        };
         let sweep = match k % 4 {
             0 => PI,
             1 => TAU * (1.0 + (unit() * 2.0).floor()),
@@ -378,6 +382,9 @@ fn arc_winding_is_the_sampled_winding() {
             .collect();
         let want = sampled_winding(&pts, c);
         let got = segment_winding(&seg, c);
-        assert!((got - want).abs() < 1e-6, "{got} vs {want} for {arc:?} about {c}");
+        assert!(
+            (got - want).abs() < 1e-6,
+            "{got} vs {want} for {arc:?} about {c}"
+        );
     }
 }

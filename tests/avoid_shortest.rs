@@ -162,6 +162,15 @@ fn a_free_turn_before_a_blocked_goal_circle() {
     shortest_fixture("free_turn", 673.8);
 }
 
+/// 13 obstacles (benches/ompl_compare.py, seed 2, scene 36): the shortest path goes round o11
+/// and o2, which are neither conflicts nor near the start or goal. Sampling only the first
+/// eight obstacles flew 1280.3 m, 0.44 % longer than OMPL's BIT* (1274.7 m after 5 s); the
+/// search now samples every obstacle a path no longer than the best so far can touch.
+#[test]
+fn an_obstacle_far_from_the_conflicts_can_be_the_one_to_touch() {
+    shortest_fixture("beyond_the_first_eight", 1274.7);
+}
+
 /// Whether `seg` keeps outside circle `c` (to `tol`), by an exact test written here.
 fn seg_clear(seg: &Segment, c: &Circle, tol: f64) -> bool {
     let d = match seg {

@@ -627,7 +627,6 @@ fn shortest_raws(
     for c in best.iter().flatten() {
         first.extend_from_slice(&c.around);
     }
-    let relevant = ctx.relevant(&first);
     // Routes longer than the best so far by more than the margin are not refined: no need
     // to search past them. Where one side has no path yet, search on to half as long again as
     // the other's (a longer one would not be flown); where neither has, to the limit.
@@ -638,6 +637,7 @@ fn shortest_raws(
         [Some(c), None] | [None, Some(c)] => c.path.length() * 1.5,
         [None, None] => f64::INFINITY,
     };
+    let relevant = ctx.relevant(&first, bound);
     let found = ctx.search(&relevant, pivot, t_ref, bound);
     // Refined: the sampled routes that may beat the best so far on their side, and the routes
     // of the best so far that touch a circle tighter than ρ (flown on the concentric circle,

@@ -17,7 +17,8 @@
 //! Two steps:
 //!
 //! 1. [`Ctx::search`]: a graph over poses — start, goal, and contacts sampled every 2π/[`SAMPLES`]
-//!    on the safety circles of the obstacles that matter (all, up to [`MAX_RELEVANT`]; else the
+//!    on the safety circles of the obstacles that matter (those a path no longer than the best so
+//!    far can touch, all up to [`MAX_RELEVANT`]; else the
 //!    conflicts, those near the start and goal and those the other candidates go round) — whose
 //!    edges are the best safe Dubins leg between any two poses and, on a circle no tighter
 //!    than ρ, the arc to the next sample. Lazy A*: an edge is computed only when its lower
@@ -519,24 +520,39 @@ impl Ctx<'_> {
         self.safe(path.segments()).then_some(path)
     }
 
-    /// The obstacles whose circles the search samples: all of them up to [`MAX_RELEVANT`], else
-    /// the `first` ones given (conflicts, obstacles other candidates go round) and then those
-    /// nearest the start and the goal, up to [`MAX_RELEVANT`].
-    pub fn relevant(&self, first: &[usize]) -> Vec<usize> {
+    /// The obstacles whose circles the search samples: those a path no longer than `bound` can
+    /// touch (a point of the circle within the ellipse |p − s| + |p − g| ≤ `bound`, as informed
+    /// sampling prunes: Gammell, Srinivasa & Barfoot 2014), all of them up to [`MAX_RELEVANT`];
+    /// else the `first` ones given (conflicts, obstacles other candidates go round), those
+    /// nearest the start and the goal, then those deepest inside the ellipse.
+    pub fn relevant(&self, first: &[usize], bound: f64) -> Vec<usize> {
         let circles = self.obstacles.circles();
-        if circles.len() <= MAX_RELEVANT {
-            return (0..circles.len()).collect();
+        let (s, g) = (self.start.position, self.goal.position);
+        // How far past the straightest path round its nearest point a circle lies (≤ 0 on the
+        // line s–g); it can be touched within `bound` only if this leaves room.
+        let detour = |k: usize| {
+            let c = &circles[k];
+            (c.center - s).length() + (c.center - g).length() - 2.0 * (c.radius + self.tol)
+        };
+        let within: Vec<usize> = (0..circles.len())
+            .filter(|&k| !(detour(k) > bound))
+            .collect();
+        if within.len() <= MAX_RELEVANT {
+            return within;
         }
         let mut out: Vec<usize> = Vec::with_capacity(MAX_RELEVANT);
-        for &k in first {
-            if out.len() < MAX_RELEVANT && !out.contains(&k) {
+        let mut take = |k: usize| {
+            if out.len() < MAX_RELEVANT && !out.contains(&k) && !(detour(k) > bound) {
                 out.push(k);
             }
+        };
+        for &k in first {
+            take(k);
         }
         // Obstacles whose safety circle comes within 2ρ of the start or the goal, nearest first.
         let reach = 2.0 * self.rho;
         let mut near: Vec<(f64, usize)> = Vec::new();
-        for p in [self.start.position, self.goal.position] {
+        for p in [s, g] {
             self.obstacles.grid().any_in_box(
                 p - DVec2::splat(reach),
                 p + DVec2::splat(reach),
@@ -552,9 +568,12 @@ impl Ctx<'_> {
         }
         near.sort_by(|a, b| a.0.total_cmp(&b.0));
         for (_, k) in near {
-            if out.len() < MAX_RELEVANT && !out.contains(&k) {
-                out.push(k);
-            }
+            take(k);
+        }
+        let mut rest: Vec<(f64, usize)> = within.iter().map(|&k| (detour(k), k)).collect();
+        rest.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (_, k) in rest {
+            take(k);
         }
         out
     }
@@ -824,13 +843,22 @@ impl Ctx<'_> {
                     (m, l0, l1, self.follow_length(&m))
                 };
                 let rest = best - legs[i] - legs[i + 1] - follows[i];
+                // The parts of the best point so far, kept: Brent's answer is that point.
+                let kept = std::cell::Cell::new((f64::NAN, best, None));
                 let f = |x: f64| {
-                    let (_, l0, l1, a) = parts(x);
-                    rest + l0 + l1 + a
+                    let part = parts(x);
+                    let fx = rest + part.1 + part.2 + part.3;
+                    if fx <= kept.get().1 {
+                        kept.set((x, fx, Some(part)));
+                    }
+                    fx
                 };
                 let (x, fx) = brent(f, lo, hi, x0, best, 0.25 * tol);
                 if fx < best {
-                    let (m, l0, l1, a) = parts(x);
+                    let (m, l0, l1, a) = match kept.get() {
+                        (k, _, Some(part)) if k == x => part,
+                        _ => parts(x),
+                    };
                     route[i] = m;
                     (legs[i], legs[i + 1], follows[i]) = (l0, l1, a);
                     best = total(&legs, &follows);
