@@ -215,17 +215,23 @@ fn every_ring_is_a_proof_and_none_stands_in_a_path_s_way() {
     assert!(rings >= 40 && paths >= 100, "{rings} rings, {paths} paths");
 }
 
+/// `tests/fixtures/avoid/{name}.json` and its plan as the page's timeline has it.
+fn planned_fixture(name: &str) -> (veer::scenario::Scenario, veer::timeline::Timeline) {
+    let path = format!(
+        "{}/tests/fixtures/avoid/{name}.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(path).unwrap();
+    let s = veer::scenario::Scenario::from_json(&text).unwrap();
+    let tl = veer::timeline::Timeline::plan(&s).unwrap();
+    (s, tl)
+}
+
 /// The page gets a plan's errors as numbers (`timeline::wire`): a ring comes back whole, and a
 /// list cut inside it is refused.
 #[test]
 fn the_wire_carries_the_ring() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/fixtures/avoid/ring.json"
-    ))
-    .unwrap();
-    let s = veer::scenario::Scenario::from_json(&text).unwrap();
-    let tl = veer::timeline::Timeline::plan(&s).unwrap();
+    let (s, tl) = planned_fixture("ring");
     assert!(
         matches!(&tl.plans[0], Ok(a) if matches!(&a.chosen, Err(AvoidError::Enclosed { ring, .. }) if ring.len() == 12))
     );
@@ -367,8 +373,9 @@ fn room_to_turn_away_or_a_gap_in_the_chain_proves_nothing() {
     );
 }
 
-/// On random scenes of circles round a pose: every proof holds for random flights, and where
-/// the planner finds a path no proof is given.
+/// On random scenes of circles round a pose: each is decided (a path, or a proof that there is
+/// none), every proof holds for random flights, and where the planner finds a path no proof is
+/// given.
 #[test]
 fn every_box_is_a_proof_and_none_stands_in_a_path_s_way() {
     let mut rng = Rng::new(29);
@@ -432,19 +439,15 @@ fn every_box_is_a_proof_and_none_stands_in_a_path_s_way() {
         }
     }
     eprintln!("{boxes} boxes, {paths} paths, {unproven} neither");
+    // Every scene decided: a path, or a proof that there is none.
+    assert_eq!(unproven, 0, "{boxes} boxes, {paths} paths");
     assert!(boxes >= 40 && paths >= 100, "{boxes} boxes, {paths} paths");
 }
 
-/// A box comes back whole from the wire too (its own code, the end and the chain).
+/// A box comes back whole from the wire too (the end, the chain, and that the turns close it).
 #[test]
 fn the_wire_carries_the_box() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/fixtures/avoid/boxed.json"
-    ))
-    .unwrap();
-    let s = veer::scenario::Scenario::from_json(&text).unwrap();
-    let tl = veer::timeline::Timeline::plan(&s).unwrap();
+    let (s, tl) = planned_fixture("boxed");
     for (k, end) in [(0, "start"), (1, "goal")] {
         assert!(
             matches!(&tl.plans[k], Ok(a) if matches!(&a.chosen, Err(AvoidError::Enclosed { end: e, turns: true, .. }) if *e == end)),
