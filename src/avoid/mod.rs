@@ -567,26 +567,16 @@ pub(crate) fn keep(best: &mut [Option<Candidate>; 2], raw: Raw, pivot: DVec2, t_
     }
 }
 
-/// The proof that no path joins `start` to `goal`, where one is found: a separating ring
-/// ([`enclosure::separating_ring`]), else an end boxed in ([`enclosure::boxed_in`]; the goal's
-/// test flies its pose backwards).
-fn no_path_proof(
+/// The proof that no path joins `start` to `goal` because the UAV cannot turn away from the
+/// start or into the goal ([`enclosure::boxed_in`]; the goal's test flies its pose backwards).
+/// Cheap (the circles within 2ρ of each end), so tried before any search.
+fn boxed_proof(
     obstacles: &Obstacles,
     start: Pose,
     goal: Pose,
     rho: f64,
     tol: f64,
 ) -> Option<AvoidError> {
-    if let Some((ring, at_start)) =
-        enclosure::separating_ring(obstacles, start.position, goal.position, tol)
-    {
-        let end = if at_start { "start" } else { "goal" };
-        return Some(AvoidError::Enclosed {
-            end,
-            ring,
-            turns: false,
-        });
-    }
     let back = Pose::new(goal.position, goal.heading + std::f64::consts::PI);
     let ends = [
         ("start", start, goal.position),
@@ -760,6 +750,13 @@ impl Planner {
         let Some(&first) = out.conflicts.first() else {
             return Ok(out);
         };
+        // An end the UAV cannot turn away from (or into): proven at once, no search needed.
+        if SHORTEST {
+            if let Some(e) = boxed_proof(obstacles, start, goal, rho, tol) {
+                out.chosen = Err(e);
+                return Ok(out);
+            }
+        }
         // The direct path's winding about the first obstacle, outside it: T.
         let pivot = circles[first].center;
         let spans = out.hits.iter().filter(|h| h.obstacle == first);
@@ -829,11 +826,18 @@ impl Planner {
             .min_by(|a, b| a.path.length().total_cmp(&b.path.length()))
         {
             Some(c) => Ok(c.side.into()),
-            // Where a ring of overlapping circles separates the start from the goal, or an end
-            // is boxed in by its tightest turns and a chain of them, say so: that is proven,
-            // not only not found (the first answer leaves it out, for size).
-            None if SHORTEST => Err(no_path_proof(obstacles, start, goal, rho, tol)
-                .unwrap_or_else(|| not_found(limited, first))),
+            // Where a ring of overlapping circles separates the start from the goal, say so:
+            // that is proven, not only not found (the first answer leaves it out, for size).
+            None if SHORTEST => {
+                match enclosure::separating_ring(obstacles, start.position, goal.position, tol) {
+                    Some((ring, at_start)) => Err(AvoidError::Enclosed {
+                        end: if at_start { "start" } else { "goal" },
+                        ring,
+                        turns: false,
+                    }),
+                    None => Err(not_found(limited, first)),
+                }
+            }
             None => Err(not_found(limited, first)),
         };
         Ok(out)
