@@ -454,7 +454,7 @@ impl Planner {
             };
             let mut first = conflicts.to_vec();
             first.extend((0..wider.len()).map(|k| n + ghosts.len() + k));
-            let raws = super::shortest_raws(&ctx, &first, pivot, t_ref, best);
+            let raws = super::shortest_raws(&ctx, &first, pivot, t_ref, best, false);
             self.ghosted = ghosted;
             let mut blocked: Vec<TimedHit> = Vec::new();
             for mut raw in raws {

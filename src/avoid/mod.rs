@@ -605,13 +605,16 @@ fn not_found(limited: bool, first: usize) -> AvoidError {
 
 /// The shortest routes with touching and free turns ([`shortest`]): the best sampled route on
 /// each side of the pivot, and the routes of the `best` candidates so far, each refined
-/// continuously.
+/// continuously. `fill`: sample more obstacles, up to the most, from those a shorter path could
+/// touch (the static plan; a plan in time, round many ghosts, keeps to the conflicts and the
+/// ends, for the worker's frame budget).
 fn shortest_raws(
     ctx: &shortest::Ctx,
     conflicts: &[usize],
     pivot: DVec2,
     t_ref: f64,
     best: &[Option<Candidate>; 2],
+    fill: bool,
 ) -> Vec<Raw> {
     let mut first: Vec<usize> = conflicts.iter().copied().take(4).collect();
     for c in best.iter().flatten() {
@@ -627,7 +630,7 @@ fn shortest_raws(
         [Some(c), None] | [None, Some(c)] => c.path.length() * 1.5,
         [None, None] => f64::INFINITY,
     };
-    let relevant = ctx.relevant(&first, bound);
+    let relevant = ctx.relevant(&first, bound, fill);
     let found = ctx.search(&relevant, pivot, t_ref, bound);
     // Refined: the sampled routes that may beat the best so far on their side, and the routes
     // of the best so far that touch a circle tighter than ρ (flown on the concentric circle,
@@ -813,7 +816,7 @@ impl Planner {
                 tol,
                 memo: None,
             };
-            let more = shortest_raws(&ctx, &out.conflicts, pivot, t_ref, &best);
+            let more = shortest_raws(&ctx, &out.conflicts, pivot, t_ref, &best, true);
             keep_best(&mut best, more, obstacles, tol, pivot, t_ref);
         }
         out.candidates = best.into_iter().flatten().collect();

@@ -524,8 +524,8 @@ impl Ctx<'_> {
     /// touch (a point of the circle within the ellipse |p − s| + |p − g| ≤ `bound`, as informed
     /// sampling prunes: Gammell, Srinivasa & Barfoot 2014), all of them up to [`MAX_RELEVANT`];
     /// else the `first` ones given (conflicts, obstacles other candidates go round), those
-    /// nearest the start and the goal, then those deepest inside the ellipse.
-    pub fn relevant(&self, first: &[usize], bound: f64) -> Vec<usize> {
+    /// nearest the start and the goal, then (where `fill`) those deepest inside the ellipse.
+    pub fn relevant(&self, first: &[usize], bound: f64, fill: bool) -> Vec<usize> {
         let circles = self.obstacles.circles();
         let (s, g) = (self.start.position, self.goal.position);
         // How far past the straightest path round its nearest point a circle lies (≤ 0 on the
@@ -570,10 +570,12 @@ impl Ctx<'_> {
         for (_, k) in near {
             take(k);
         }
-        let mut rest: Vec<(f64, usize)> = within.iter().map(|&k| (detour(k), k)).collect();
-        rest.sort_by(|a, b| a.0.total_cmp(&b.0));
-        for (_, k) in rest {
-            take(k);
+        if fill {
+            let mut rest: Vec<(f64, usize)> = within.iter().map(|&k| (detour(k), k)).collect();
+            rest.sort_by(|a, b| a.0.total_cmp(&b.0));
+            for (_, k) in rest {
+                take(k);
+            }
         }
         out
     }
