@@ -17,9 +17,10 @@
 //! Two steps:
 //!
 //! 1. [`Ctx::search`]: a graph over poses — start, goal, and contacts sampled every 2π/[`SAMPLES`]
-//!    on the safety circles of the obstacles that matter (those a path no longer than the best so
-//!    far can touch, all up to [`MAX_RELEVANT`]; else the
-//!    conflicts, those near the start and goal and those the other candidates go round) — whose
+//!    on the safety circles of the obstacles that matter ([`Ctx::relevant`]: those a path no
+//!    longer than the best so far can touch, all up to [`MAX_RELEVANT`]; else the conflicts and
+//!    those the other candidates go round, those near the start and goal, and in the static plan
+//!    those deepest inside the ellipse of such paths) — whose
 //!    edges are the best safe Dubins leg between any two poses and, on a circle no tighter
 //!    than ρ, the arc to the next sample. Lazy A*: an edge is computed only when its lower
 //!    bound (the straight distance) reaches the front of the queue; what is left is estimated
