@@ -34,13 +34,13 @@ struct Scene {
 fn scenes() -> Vec<Scene> {
     (1..=SCENES)
         .map(|seed| {
-            let (obstacles, vehicles) = veer::fleet::inputs(&busy_traffic(seed, 10, 4));
+            let (obstacles, vehicles) = busy_traffic(seed, 10, 4).fleet_inputs();
             let team = vehicles
                 .iter()
-                .map(|&vehicle| {
+                .map(|vehicle| {
                     let speed = vehicle.speed.unwrap_or(TRAFFIC_UAV.1);
                     TeamVehicle {
-                        vehicle,
+                        vehicle: vehicle.clone(),
                         min_speed: speed,
                         max_speed: speed,
                     }

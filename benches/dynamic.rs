@@ -38,7 +38,7 @@ struct Scene {
 fn scenes(n: usize, uavs: usize) -> Vec<Scene> {
     (1..=SCENES)
         .map(|seed| {
-            let (obstacles, vehicles) = veer::fleet::inputs(&busy_traffic(seed, n, uavs));
+            let (obstacles, vehicles) = busy_traffic(seed, n, uavs).fleet_inputs();
             Scene {
                 obstacles,
                 vehicles,

@@ -21,7 +21,7 @@ use std::str::FromStr;
 
 use glam::DVec2;
 
-use crate::error::GeomError;
+use crate::geom::GeomError;
 use crate::geom::{angle::turn_2pi, Pose, Turn};
 use crate::path::{Arc, Line, Path, Segment};
 

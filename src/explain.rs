@@ -12,8 +12,8 @@
 use glam::DVec2;
 use serde::Serialize;
 
+use crate::avoid::AvoidError;
 use crate::avoid::{dynamic, Candidate, Chosen, Obstacles, Side, VehicleAvoidance};
-use crate::error::AvoidError;
 use crate::geom::{Turn, TurnCircle};
 use crate::path::{Arc, Path, Segment};
 use crate::scenario::{Scenario, Vehicle};

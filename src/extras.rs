@@ -41,7 +41,7 @@ impl Planned {
     }
 
     /// For a static scene, per vehicle, `null` or where its path is shorter than the first
-    /// answer the app drew, and why ([`crate::plan::shorter`]): `{side, word, length,
+    /// answer the app drew, and why ([`crate::summary::shorter_each`]): `{side, word, length,
     /// min_clearance, profile, first_length, touches: [id], free_turns, sentence}` (`profile` as
     /// the panel's: [`crate::summary::Profile`]).
     #[wasm_bindgen(getter)]
@@ -56,7 +56,7 @@ fn planned(scenario: &str) -> Result<(Scenario, crate::fleet::Fleet, Timeline), 
     let scenario = Scenario::from_json(scenario).map_err(|e| JsError::new(&e.to_string()))?;
     // Kept between plans: an edit of one UAV replans it and those after it only.
     let fleet = MEMO
-        .with_borrow_mut(|memo| crate::fleet::plan_scenario_with(memo, &scenario))
+        .with_borrow_mut(|memo| scenario.plan_fleet_with(memo))
         .map_err(|e| JsError::new(&e.describe(|i| scenario.obstacle_name(i))))?;
     let timeline = Timeline::of_fleet(&scenario, &fleet);
     Ok((scenario, fleet, timeline))
@@ -69,7 +69,7 @@ fn planned(scenario: &str) -> Result<(Scenario, crate::fleet::Fleet, Timeline), 
 pub fn plan(scenario: &str) -> Result<Planned, JsError> {
     let (scenario, fleet, timeline) = planned(scenario)?;
     let marks = timeline.marks(&scenario);
-    let shorter: Vec<serde_json::Value> = crate::plan::shorter(&scenario, &timeline.plans)
+    let shorter: Vec<serde_json::Value> = crate::summary::shorter_each(&scenario, &timeline.plans)
         .into_iter()
         .map(|s| match s {
             None => serde_json::Value::Null,

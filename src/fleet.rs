@@ -211,7 +211,7 @@ fn input_indexed_error(
     fixed: impl Fn(usize) -> usize,
     moving: impl Fn(usize) -> Option<usize>,
 ) -> AvoidError {
-    use crate::error::TimedError;
+    use crate::avoid::TimedError;
     let mut e = e.clone();
     match &mut e {
         AvoidError::BadObstacle { index: i, .. }
@@ -259,21 +259,6 @@ pub struct Fleet {
     /// [`VehicleAvoidance::conflicts`], [`crate::avoid::Candidate::around`], …) is obstacle
     /// `static_index[k]`. Untimed plans index all obstacles directly.
     pub static_index: Vec<usize>,
-}
-
-/// Plans every vehicle of `scenario` in order ([`plan_fleet`] with its obstacles, vehicles and
-/// separation). The scenario should be valid; errors name obstacles by input index.
-pub fn plan_scenario(scenario: &crate::scenario::Scenario) -> Result<Fleet, AvoidError> {
-    plan_scenario_with(&mut FleetMemo::default(), scenario)
-}
-
-/// [`plan_scenario`] reusing what `memo` kept of the last plan ([`plan_fleet_with`]).
-pub fn plan_scenario_with(
-    memo: &mut FleetMemo,
-    scenario: &crate::scenario::Scenario,
-) -> Result<Fleet, AvoidError> {
-    let (obstacles, vehicles) = inputs(scenario);
-    plan_fleet_with(memo, &obstacles, &vehicles, scenario.separation())
 }
 
 /// What [`plan_fleet_with`] keeps from one plan to the next: the inputs and each vehicle's
@@ -349,30 +334,6 @@ impl FleetMemo {
 /// arithmetic may tell them apart).
 fn bits<const N: usize>(xs: &[f64; N]) -> [u64; N] {
     xs.map(f64::to_bits)
-}
-
-/// `scenario`'s obstacles and vehicles as [`plan_fleet`] takes them.
-pub fn inputs(scenario: &crate::scenario::Scenario) -> (Vec<FleetObstacle>, Vec<FleetVehicle>) {
-    let obstacles = scenario
-        .obstacles
-        .iter()
-        .map(|o| FleetObstacle {
-            circle: o.safety_circle(),
-            velocity: o.velocity(),
-        })
-        .collect();
-    let vehicles = scenario
-        .vehicles
-        .iter()
-        .map(|v| FleetVehicle {
-            start: v.start.to_pose(),
-            goal: v.goal.to_pose(),
-            rho: v.turn_radius,
-            speed: v.speed,
-            waypoints: v.route(),
-        })
-        .collect();
-    (obstacles, vehicles)
 }
 
 /// Plans `vehicles` in order round `obstacles`, keeping timed vehicles `separation` apart (see

@@ -17,7 +17,6 @@ pub mod arrival;
 pub mod avoid;
 pub mod dubins;
 pub mod edit;
-pub mod error;
 pub mod explain;
 pub mod fleet;
 pub mod geom;

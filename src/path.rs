@@ -8,7 +8,7 @@ use std::f64::consts::{FRAC_PI_2, TAU};
 
 use glam::DVec2;
 
-use crate::error::GeomError;
+use crate::geom::GeomError;
 use crate::geom::{angle, Circle, Pose, Turn};
 
 /// The most poses [`Path::sample`] returns, so that a tiny step cannot exhaust memory.

@@ -7,15 +7,15 @@ use serde::{Deserialize, Serialize};
 
 use crate::arrival::{ArrivalError, TeamVehicle};
 use crate::avoid::traffic::Who;
+use crate::avoid::AvoidError;
 use crate::avoid::{Candidate, Obstacles, Planner, VehicleAvoidance, MAX_OBSTACLES};
 pub use crate::avoid::{Chosen, Rotation, Side};
-use crate::error::AvoidError;
-use crate::error::ScenarioError;
 use crate::fleet::{self, Closest, FleetEntry};
 use crate::geom::Turn;
 use crate::geom::{Circle, Pose};
 use crate::path::{Path, Segment};
 use crate::scenario::Scenario;
+use crate::scenario::ScenarioError;
 
 mod read;
 pub use read::read_path;
@@ -414,30 +414,6 @@ pub fn best_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>, 
     Ok(plans.into_iter().map(Result::ok).collect())
 }
 
-/// Where each vehicle's plan `best` (of static `scenario`, as [`plan`] plans it: the shortest
-/// paths) is shorter than its first answer ([`static_plans`], which the page draws at once),
-/// and why ([`crate::summary::shorter`]); `None` for a vehicle where it is not, and for every
-/// vehicle of a scene in time ([`crate::timeline::is_timed`]), whose first answer the page does
-/// not draw. The page says this once its extras wasm has planned (`src/extras.rs`).
-pub fn shorter(
-    scenario: &Scenario,
-    best: &[Result<VehicleAvoidance, AvoidError>],
-) -> Vec<Option<crate::summary::Shorter>> {
-    let obstacles = static_obstacles(scenario).ok();
-    let (Some(obstacles), false) = (obstacles, crate::timeline::is_timed(scenario)) else {
-        return vec![None; best.len()];
-    };
-    let first = static_plans(scenario, &obstacles);
-    (0..best.len())
-        .map(|i| {
-            let (Some(f), Some(Ok(b))) = (first.get(i), best.get(i)) else {
-                return None;
-            };
-            crate::summary::shorter(scenario, i, f.as_ref(), b, &obstacles)
-        })
-        .collect()
-}
-
 /// Validates `scenario` and plans every vehicle in order ([`crate::fleet`]): a vehicle with a
 /// `speed` in time round static and moving obstacles and the vehicles before it; one without
 /// round the obstacles at their positions at time 0. A vehicle that cannot be planned (start
@@ -458,7 +434,9 @@ pub fn plan(scenario: &Scenario) -> Result<Plan, ScenarioError> {
         return plan_together(scenario);
     }
     // Validation has checked everything the planner checks.
-    let fleet = fleet::plan_scenario(scenario).map_err(|e| obstacles_error(scenario, &e))?;
+    let fleet = scenario
+        .plan_fleet()
+        .map_err(|e| obstacles_error(scenario, &e))?;
     Ok(of_fleet(scenario, &fleet))
 }
 
@@ -469,7 +447,7 @@ pub fn plan_json(text: &str) -> Result<String, ScenarioError> {
     Ok(plan(&Scenario::from_json(text)?)?.to_json())
 }
 
-/// The plan JSON of `fleet`, planned from `scenario` ([`fleet::plan_scenario`]).
+/// The plan JSON of `fleet`, planned from `scenario` ([`Scenario::plan_fleet`]).
 pub fn of_fleet(scenario: &Scenario, fleet: &fleet::Fleet) -> Plan {
     let ids: Vec<&str> = scenario.obstacles.iter().map(|o| o.id.as_str()).collect();
     let separation = scenario.separation();
@@ -497,7 +475,7 @@ pub fn of_fleet(scenario: &Scenario, fleet: &fleet::Fleet) -> Plan {
 /// together: `arrival_time` where it is earlier than a vehicle can arrive, else
 /// `arrive_together`.
 fn plan_together(scenario: &Scenario) -> Result<Plan, ScenarioError> {
-    let (obstacles, vehicles) = fleet::inputs(scenario);
+    let (obstacles, vehicles) = scenario.fleet_inputs();
     let team: Vec<TeamVehicle> = vehicles
         .iter()
         .zip(&scenario.vehicles)

@@ -4,8 +4,9 @@
 
 use std::f64::consts::TAU;
 
+use thiserror::Error;
+
 use crate::avoid::MAX_OBSTACLES;
-pub use crate::error::PresetError;
 use crate::scenario::{Obstacle, Scenario, ScenarioPose, Vehicle, Velocity};
 
 /// An example scene, as the app lists it.
@@ -380,6 +381,17 @@ fn scene(start: PoseSpec, goal: PoseSpec, obstacles: &[(f64, f64, f64, f64)]) ->
         arrive_together: false,
         arrival_time: None,
     }
+}
+
+/// An example scene id that [`crate::presets::preset`] does not know.
+#[derive(Clone, Debug, Error, PartialEq, Eq)]
+pub enum PresetError {
+    /// No preset has this id.
+    #[error("unknown example scene {id:?}; the known ones are {}", known_ids())]
+    Unknown {
+        /// The id asked for (at most 32 characters of it).
+        id: String,
+    },
 }
 
 #[cfg(test)]

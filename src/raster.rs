@@ -4,11 +4,11 @@
 //! `png` crate. Text (grid labels) is the page's, not the renderer's: for a labelled figure use
 //! the page's Export PNG or `veer svg`.
 
-use crate::error::ScenarioError;
 use crate::render::headless::{self, HeadlessError};
 use crate::render::readback::{OffscreenTarget, ReadbackError};
 use crate::render::Renderer;
 use crate::scenario::Scenario;
+use crate::scenario::ScenarioError;
 use crate::scene::{self, Options, Scene};
 use crate::svg::{self, SvgOptions};
 

@@ -6,8 +6,10 @@ use std::collections::HashSet;
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
+use thiserror::Error;
 
-use crate::error::ScenarioError;
+use crate::avoid::AvoidError;
+use crate::fleet::{self, Fleet, FleetMemo, FleetObstacle, FleetVehicle};
 use crate::geom::{Circle, Pose};
 
 /// The largest |x| or |y| of any position (m): a scene up to 20 000 km across, where f64
@@ -236,6 +238,43 @@ pub struct Velocity {
 }
 
 impl Scenario {
+    /// Plans every vehicle in order ([`fleet::plan_fleet`] with its obstacles, vehicles and
+    /// separation). The scenario should be valid; errors name obstacles by input index.
+    pub fn plan_fleet(&self) -> Result<Fleet, AvoidError> {
+        self.plan_fleet_with(&mut FleetMemo::default())
+    }
+
+    /// [`Scenario::plan_fleet`] reusing what `memo` kept of the last plan
+    /// ([`fleet::plan_fleet_with`]).
+    pub fn plan_fleet_with(&self, memo: &mut FleetMemo) -> Result<Fleet, AvoidError> {
+        let (obstacles, vehicles) = self.fleet_inputs();
+        fleet::plan_fleet_with(memo, &obstacles, &vehicles, self.separation())
+    }
+
+    /// Its obstacles and vehicles as [`fleet::plan_fleet`] takes them.
+    pub fn fleet_inputs(&self) -> (Vec<FleetObstacle>, Vec<FleetVehicle>) {
+        let obstacles = self
+            .obstacles
+            .iter()
+            .map(|o| FleetObstacle {
+                circle: o.safety_circle(),
+                velocity: o.velocity(),
+            })
+            .collect();
+        let vehicles = self
+            .vehicles
+            .iter()
+            .map(|v| FleetVehicle {
+                start: v.start.to_pose(),
+                goal: v.goal.to_pose(),
+                rho: v.turn_radius,
+                speed: v.speed,
+                waypoints: v.route(),
+            })
+            .collect();
+        (obstacles, vehicles)
+    }
+
     /// Parses and validates a scenario. Errors name the field, e.g.
     /// `vehicles[0].turn_radius: must be greater than 0, got -5`.
     pub fn from_json(text: &str) -> Result<Self, ScenarioError> {
@@ -459,4 +498,27 @@ fn check_id<'a>(
         return Err(invalid(field, format!("duplicate id {id:?}")));
     }
     Ok(())
+}
+
+/// A scenario file that cannot be planned: not JSON of the scenario format, or values out of
+/// range. The message always names the field, as a path like `vehicles[0].turn_radius`.
+#[derive(Clone, Debug, Error, PartialEq)]
+pub enum ScenarioError {
+    /// Not valid JSON, or not the shape of the scenario format (unknown or missing field, wrong
+    /// type, a number too large for f64 such as `1e999`).
+    #[error("{path}: {message}")]
+    Parse {
+        /// Where in the document (`.` for the top level).
+        path: String,
+        /// What is wrong, from the JSON parser (includes line and column).
+        message: String,
+    },
+    /// Well-formed, but a value is out of range (e.g. a negative radius) or an id is repeated.
+    #[error("{field}: {reason}")]
+    Invalid {
+        /// The field, e.g. `obstacles[1].radius`.
+        field: String,
+        /// What is wrong with it.
+        reason: String,
+    },
 }

@@ -4,8 +4,10 @@
 
 pub mod base64url;
 
-pub use crate::error::{ShareError, ShareInput};
+use thiserror::Error;
+
 use crate::scenario::Scenario;
+use crate::scenario::ScenarioError;
 
 /// What every link of this format starts with; a later format gets a new prefix.
 pub const LINK_VERSION_PREFIX: &str = "v1.";
@@ -78,4 +80,78 @@ pub fn import(text: &str) -> Result<Scenario, ShareError> {
         input: ShareInput::File,
         error,
     })
+}
+
+/// Where a shared scene came from, to say so in [`ShareError`]'s messages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShareInput {
+    /// A scene link (the URL fragment made by [`crate::share::encode`]).
+    Link,
+    /// An imported scenario file.
+    File,
+}
+
+impl ShareInput {
+    /// What its size is counted in, for the messages.
+    pub const fn unit(self) -> &'static str {
+        match self {
+            ShareInput::Link => "characters",
+            ShareInput::File => "bytes",
+        }
+    }
+}
+
+impl std::fmt::Display for ShareInput {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            ShareInput::Link => "link",
+            ShareInput::File => "file",
+        })
+    }
+}
+
+/// A scene link or an imported file that does not give a scenario (see [`crate::share`]).
+#[derive(Clone, Debug, Error, PartialEq)]
+pub enum ShareError {
+    /// Longer than a scene of [`crate::share::MAX_SCENARIO_BYTES`] can be; refused before
+    /// decoding anything.
+    #[error("the {input} is {size} {unit}; the limit is {limit}", unit = .input.unit())]
+    TooLarge {
+        /// A link or a file.
+        input: ShareInput,
+        /// Its length (bytes; a valid link is ASCII, so also its characters).
+        size: usize,
+        /// The most allowed.
+        limit: usize,
+    },
+    /// The link does not start with a version this code reads ([`crate::share::LINK_VERSION_PREFIX`]).
+    #[error(
+        "the link does not start with a known version (expected \"v1.\"), it starts with {found:?}"
+    )]
+    UnknownVersion {
+        /// The start of the link up to its first `.` (at most 16 characters).
+        found: String,
+    },
+    /// After the version, the link is not unpadded base64url.
+    #[error("the link is damaged: not valid base64url ({reason})")]
+    NotBase64 {
+        /// What the decoder found, e.g. `Invalid symbol 61, offset 12.`
+        reason: String,
+    },
+    /// The decoded bytes are not UTF-8 text.
+    #[error(
+        "the link is damaged: its scene is not UTF-8 text (invalid byte at position {valid_up_to})"
+    )]
+    NotUtf8 {
+        /// How many bytes are valid text.
+        valid_up_to: usize,
+    },
+    /// The text is not a valid scenario; the message names the field.
+    #[error("the {input}'s scene is not valid: {error}")]
+    Scenario {
+        /// A link or a file.
+        input: ShareInput,
+        /// Why, naming the field (e.g. `vehicles[0].turn_radius: must be greater than 0, got -5`).
+        error: ScenarioError,
+    },
 }

@@ -3,8 +3,8 @@
 
 use glam::DVec2;
 
+use crate::avoid::AvoidError;
 use crate::avoid::{Chosen, Obstacles, Side, VehicleAvoidance};
-use crate::error::AvoidError;
 use crate::path::{Path, Segment};
 use crate::scenario::{Scenario, Vehicle};
 
@@ -352,6 +352,30 @@ pub struct Shorter {
     pub free_turns: usize,
     /// All of it in one sentence.
     pub sentence: String,
+}
+
+/// Where each vehicle's plan `best` (of static `scenario`, as [`plan`] plans it: the shortest
+/// paths) is shorter than its first answer ([`crate::plan::static_plans`], which the page draws at once),
+/// and why ([`shorter`]); `None` for a vehicle where it is not, and for every
+/// vehicle of a scene in time ([`crate::timeline::is_timed`]), whose first answer the page does
+/// not draw. The page says this once its extras wasm has planned (`src/extras.rs`).
+pub fn shorter_each(
+    scenario: &Scenario,
+    best: &[Result<VehicleAvoidance, AvoidError>],
+) -> Vec<Option<Shorter>> {
+    let obstacles = crate::plan::static_obstacles(scenario).ok();
+    let (Some(obstacles), false) = (obstacles, crate::timeline::is_timed(scenario)) else {
+        return vec![None; best.len()];
+    };
+    let first = crate::plan::static_plans(scenario, &obstacles);
+    (0..best.len())
+        .map(|i| {
+            let (Some(f), Some(Ok(b))) = (first.get(i), best.get(i)) else {
+                return None;
+            };
+            shorter(scenario, i, f.as_ref(), b, &obstacles)
+        })
+        .collect()
 }
 
 /// How vehicle `index`'s shortest path (`best`) improves on the first answer (`first`), or

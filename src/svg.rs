@@ -28,9 +28,9 @@ use glam::DVec2;
 
 use crate::avoid::{Chosen, Side, VehicleAvoidance};
 use crate::camera::Camera;
-use crate::error::ScenarioError;
 use crate::geom::{Circle, Turn};
 use crate::path::{Arc, Path, Segment};
+use crate::scenario::ScenarioError;
 use crate::scenario::{Scenario, Vehicle};
 use crate::scene::{self, grid, Layer, RIGHT_DASH_PX, UNSAFE_DASH_PX};
 use crate::summary;

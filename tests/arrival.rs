@@ -13,7 +13,7 @@ use veer::arrival::{
     MAX_LOITER_TURNS,
 };
 use veer::dubins::Word;
-use veer::fleet::{inputs, FleetObstacle};
+use veer::fleet::FleetObstacle;
 use veer::geom::{Pose, Turn};
 use veer::scenario::Scenario;
 
@@ -30,7 +30,7 @@ fn fixture(name: &str) -> Scenario {
 }
 
 fn team(s: &Scenario) -> (Vec<FleetObstacle>, Vec<TeamVehicle>) {
-    let (obstacles, vehicles) = inputs(s);
+    let (obstacles, vehicles) = s.fleet_inputs();
     let team = vehicles
         .into_iter()
         .zip(&s.vehicles)

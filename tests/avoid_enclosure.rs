@@ -8,8 +8,8 @@ use std::f64::consts::TAU;
 
 use common::Rng;
 use glam::DVec2;
+use veer::avoid::AvoidError;
 use veer::avoid::{enclosure, Obstacles, Planner};
-use veer::error::AvoidError;
 use veer::geom::{Circle, Pose};
 
 const RHO: f64 = 40.0;

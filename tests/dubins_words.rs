@@ -8,7 +8,7 @@ use std::f64::consts::{FRAC_PI_2, FRAC_PI_6, PI, TAU};
 
 use common::pose_err;
 use veer::dubins::{self, Dubins, Word};
-use veer::error::GeomError;
+use veer::geom::GeomError;
 use veer::geom::{Pose, Turn};
 use veer::path::Segment;
 

@@ -8,7 +8,7 @@ use veer::fleet::{plan_fleet, plan_fleet_with, FleetMemo, FleetObstacle, FleetVe
 use veer::presets::{busy_traffic, preset};
 
 fn inputs(scenario: &veer::scenario::Scenario) -> (Vec<FleetObstacle>, Vec<FleetVehicle>, f64) {
-    let (o, v) = veer::fleet::inputs(scenario);
+    let (o, v) = scenario.fleet_inputs();
     (o, v, scenario.separation())
 }
 

@@ -3,8 +3,8 @@
 //! scenario and the planner to them, and check every validation rule.
 
 use serde_json::Value;
-use veer::error::ScenarioError;
 use veer::plan::{plan, Plan, CHOSEN_DIRECT};
+use veer::scenario::ScenarioError;
 use veer::scenario::{Obstacle, Scenario, Velocity};
 
 const EXAMPLE: &str = include_str!("fixtures/scenario.json");

@@ -3,9 +3,9 @@
 //! and pretty JSON. (veer's own locator keeps that crate's wrappers out of the browser's wasm.)
 
 use serde_json::Value;
-use veer::error::ScenarioError;
 use veer::presets;
 use veer::scenario::Scenario;
+use veer::scenario::ScenarioError;
 
 /// The path serde_path_to_error gives, or None when the text parses.
 fn oracle(text: &str) -> Option<String> {

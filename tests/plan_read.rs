@@ -3,9 +3,9 @@
 //! CANDIDATE of every fixture's plan gives back the path it was written from, starting at the
 //! vehicle's start pose; bad paths are refused naming the field.
 
-use veer::error::ScenarioError;
 use veer::plan::{read_path, PathJson, SegmentJson};
 use veer::scenario::Scenario;
+use veer::scenario::ScenarioError;
 
 /// The fixtures `veer plan` plans (some are refused as a whole: those are left out).
 fn planned_fixtures() -> Vec<(String, Scenario, veer::plan::Plan)> {

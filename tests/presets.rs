@@ -10,8 +10,8 @@ use std::collections::HashSet;
 
 use glam::DVec2;
 use veer::avoid::{Hit, VehicleAvoidance, MAX_OBSTACLES};
-use veer::error::PresetError;
 use veer::plan::{plan, Chosen, Side, VehiclePlan};
+use veer::presets::PresetError;
 use veer::presets::{busy_sky, preset, BUSY_COUNT, PRESETS};
 use veer::scenario::Scenario;
 
@@ -393,7 +393,7 @@ fn four_uavs_all_fly_through_the_one_gap() {
     let p = timed_plan("gap");
     assert_eq!(p.vehicles.len(), 4);
     let obstacles = veer::plan::static_obstacles(&s).unwrap();
-    let fleet = veer::fleet::plan_scenario(&s).unwrap();
+    let fleet = s.plan_fleet().unwrap();
     for (k, e) in fleet.vehicles.iter().enumerate() {
         let path = e.path().unwrap();
         assert!(obstacles.min_clearance(path) >= -1e-6);
@@ -441,6 +441,6 @@ fn busy_traffic_has_the_movers_and_uavs_asked_for_clear_of_every_pose() {
     }
     assert_eq!(Scenario::from_json(&s.to_json()).unwrap(), s);
     // Every UAV is planned in time, as the benchmark counts.
-    let fleet = veer::fleet::plan_scenario(&veer::presets::busy_traffic(1, 10, 4)).unwrap();
+    let fleet = veer::presets::busy_traffic(1, 10, 4).plan_fleet().unwrap();
     assert!(fleet.vehicles.iter().all(|e| e.path().is_some()));
 }

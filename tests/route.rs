@@ -13,9 +13,9 @@ use std::f64::consts::TAU;
 
 use common::Rng;
 use glam::DVec2;
+use veer::avoid::AvoidError;
 use veer::avoid::{Obstacles, Planner};
 use veer::dubins;
-use veer::error::AvoidError;
 use veer::geom::{Circle, Pose};
 use veer::path::Path;
 use veer::route::{self, RouteError, RoutePlan, Stop, Waypoint};
@@ -477,7 +477,7 @@ fn scenario(name: &str) -> Scenario {
 #[test]
 fn a_route_in_time_keeps_clear_of_the_movers_at_every_instant() {
     let s = scenario("in_time");
-    let fleet = veer::fleet::plan_scenario(&s).unwrap();
+    let fleet = s.plan_fleet().unwrap();
     let e = &fleet.vehicles[0];
     let a = e.avoidance.as_ref().unwrap();
     // The direct route meets the intruder in time (it is clear of it at rest).
@@ -511,7 +511,7 @@ fn a_route_in_time_keeps_clear_of_the_movers_at_every_instant() {
 #[test]
 fn arriving_together_a_stretched_route_still_passes_every_waypoint() {
     let s = scenario("together");
-    let (obstacles, vehicles) = veer::fleet::inputs(&s);
+    let (obstacles, vehicles) = s.fleet_inputs();
     let team: Vec<veer::arrival::TeamVehicle> = vehicles
         .into_iter()
         .zip(&s.vehicles)

@@ -10,8 +10,8 @@
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use base64::Engine;
 use proptest::prelude::*;
-use veer::error::ScenarioError;
 use veer::presets::{busy_sky, preset, PRESETS};
+use veer::scenario::ScenarioError;
 use veer::scenario::{Obstacle, Scenario, ScenarioPose, Vehicle, Velocity};
 use veer::share::{
     decode, encode, import, ShareError, ShareInput, LINK_VERSION_PREFIX, MAX_LINK_LEN,

@@ -1,13 +1,13 @@
 //! What the page adds once its extras wasm has planned a static scene as `veer plan` does:
 //! where the shortest path is shorter than the first answer the app drew at once, and why, in
-//! the construction's terms (`plan::shorter`, `summary::shorter`, `summary::turn_kind`).
+//! the construction's terms (`summary::shorter_each`, `summary::shorter`, `summary::turn_kind`).
 
 mod common;
 
 use common::Rng;
 use glam::DVec2;
+use veer::avoid::AvoidError;
 use veer::avoid::{Chosen, Side};
-use veer::error::AvoidError;
 use veer::path::{Arc, Path, Segment};
 use veer::scenario::Scenario;
 use veer::summary::{self, TurnKind};
@@ -39,7 +39,7 @@ fn cli_chosen(s: &Scenario) -> (String, f64) {
 
 /// What the page gets: the scene planned as `veer plan` plans it (the extras wasm's `plan`).
 fn shorter(s: &Scenario) -> Vec<Option<summary::Shorter>> {
-    veer::plan::shorter(s, &Timeline::plan(s).unwrap().plans)
+    veer::summary::shorter_each(s, &Timeline::plan(s).unwrap().plans)
 }
 
 /// The first answer's chosen path (what the app draws at once).
@@ -181,7 +181,7 @@ fn every_turn_is_what_it_is_said_to_be() {
             continue;
         };
         let Ok(tl) = Timeline::plan(&s) else { continue };
-        let Some(Some(sh)) = veer::plan::shorter(&s, &tl.plans).pop() else {
+        let Some(Some(sh)) = veer::summary::shorter_each(&s, &tl.plans).pop() else {
             continue;
         };
         scenes += 1;

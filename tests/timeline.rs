@@ -37,8 +37,8 @@ fn crossing_behind_a_static_one() -> Scenario {
 
 /// What the wire gives back of a plan: all but its `timed` part.
 fn untimed(
-    plans: &[Result<VehicleAvoidance, veer::error::AvoidError>],
-) -> Vec<Result<VehicleAvoidance, veer::error::AvoidError>> {
+    plans: &[Result<VehicleAvoidance, veer::avoid::AvoidError>],
+) -> Vec<Result<VehicleAvoidance, veer::avoid::AvoidError>> {
     plans
         .iter()
         .map(|p| p.clone().map(|a| VehicleAvoidance { timed: None, ..a }))

@@ -12,9 +12,10 @@ use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyByteArray, PyType};
 
 use veer::dubins::{self, Word};
-use veer::error::{GeomError, ScenarioError};
+use veer::geom::GeomError;
 use veer::geom::Pose;
 use veer::scenario::Scenario;
+use veer::scenario::ScenarioError;
 use veer::svg::{self, SvgOptions};
 
 /// `veer.ScenarioError`, defined in Python (`veer/_errors.py`) so that it is an ordinary class

@@ -30,7 +30,8 @@ use super::{
     graph, keep, shortest, single, winding, winding_between, AvoidError, Candidate, Chosen,
     Obstacles, Planner, Raw, Side, VehicleAvoidance,
 };
-use crate::error::{GeomError, TimedError};
+use crate::avoid::TimedError;
+use crate::geom::GeomError;
 use crate::geom::{Circle, Pose, Turn};
 use crate::path::{Arc, Path, Segment};
 

@@ -53,7 +53,7 @@ pub const FULL_GRAPH_MAX: usize = 200;
 /// (plus the circle's radius) of the circle being expanded.
 pub const WINDOW_CELLS: f64 = 3.0;
 /// When the pruned search finds nothing, it is repeated over the whole graph for up to this
-/// many obstacles; above, the planner reports [`crate::error::AvoidError::SearchLimit`].
+/// many obstacles; above, the planner reports [`crate::avoid::AvoidError::SearchLimit`].
 pub const FALLBACK_MAX: usize = 2_000;
 /// The search stops after this many steps (tangents computed plus states expanded).
 pub const WORK_LIMIT: usize = 1_000_000;

@@ -27,6 +27,7 @@
 pub mod collide;
 pub mod dynamic;
 pub mod enclosure;
+mod error;
 pub mod graph;
 pub mod index;
 pub mod shortest;
@@ -37,9 +38,9 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
 use crate::dubins::Dubins;
-pub use crate::error::AvoidError;
 use crate::geom::{Circle, Pose, Turn};
 use crate::path::{Arc, Line, Path, Segment};
+pub use error::{AvoidError, TimedError};
 use index::Grid;
 
 /// The most obstacles the planner accepts (more are refused with

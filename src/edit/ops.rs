@@ -4,7 +4,7 @@
 use glam::DVec2;
 
 use super::{round_heading, Target};
-use crate::error::ScenarioError;
+use crate::scenario::ScenarioError;
 use crate::scenario::{Obstacle, Scenario};
 
 /// Moves `target`'s object by `delta` metres; returns whether it changed.

@@ -6,9 +6,11 @@
 
 pub mod angle;
 mod circle;
+mod error;
 mod pose;
 mod tangent;
 
 pub use circle::{Circle, Turn, TurnCircle};
+pub use error::GeomError;
 pub use pose::Pose;
 pub use tangent::{leg, tangent, Leg, Tangent};

@@ -2,7 +2,7 @@
 
 use glam::DVec2;
 
-use crate::error::GeomError;
+use crate::geom::GeomError;
 
 /// A position and a heading (radians, counter-clockwise from +x).
 ///

@@ -6,9 +6,9 @@ use glam::DVec2;
 use serde::Deserialize;
 
 use super::{PathJson, Rotation, SegmentJson, Side};
-use crate::error::ScenarioError;
 use crate::geom::{angle, Pose, Turn};
 use crate::path::{Arc, Line, Path, Segment};
+use crate::scenario::ScenarioError;
 
 /// How far (relative to the arc's size and place) an arc's `start` may lie off its circle: far
 /// above the rounding of the written points (~10⁻¹⁵), far below any real disagreement.

@@ -5,9 +5,9 @@
 use super::{headings, plan, stops_at, Legs, Route, Stop, Waypoint};
 use crate::avoid::dynamic::{Conflict, TimedAvoidance};
 use crate::avoid::traffic::Traffic;
+use crate::avoid::AvoidError;
 use crate::avoid::{self, Candidate, Chosen, Obstacles, Planner, VehicleAvoidance};
 use crate::dubins::{Dubins, DubinsPath};
-use crate::error::AvoidError;
 use crate::geom::{Circle, Pose};
 use crate::path::{Path, Segment};
 

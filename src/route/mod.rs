@@ -28,8 +28,8 @@ use glam::DVec2;
 use thiserror::Error;
 
 use crate::dubins::{Dubins, DubinsPath};
-use crate::error::GeomError;
 use crate::geom::angle::wrap_2pi;
+use crate::geom::GeomError;
 use crate::geom::Pose;
 use crate::minimize::brent;
 use crate::path::{Path, Segment};
@@ -125,9 +125,9 @@ pub fn stops_at(path: &Path, waypoints: &[Waypoint], at: &[usize]) -> Vec<Stop> 
 }
 
 #[cfg(not(target_arch = "wasm32"))]
-impl From<RouteError> for crate::error::AvoidError {
+impl From<RouteError> for crate::avoid::AvoidError {
     fn from(e: RouteError) -> Self {
-        use crate::error::AvoidError;
+        use crate::avoid::AvoidError;
         match e {
             RouteError::Geom(g) => AvoidError::Geom(g),
             RouteError::NonFinite { part, value, .. } => AvoidError::Geom(GeomError::NonFinite {

@@ -14,6 +14,7 @@ use crate::geom::{Pose, Turn, TurnCircle};
 use crate::path::{Arc, Path, Segment};
 use crate::scenario::{Scenario, Vehicle};
 use crate::theme::{Srgba, Theme};
+use crate::timeline::ApproachMark;
 pub use grid::GridLabel;
 
 /// The layers of a scene, bottom to top. Every scene has all of them, in this order (some may
@@ -424,7 +425,7 @@ pub fn build(
 
 /// [`build`], with vehicle `i`'s chosen path taken from `best[i]` where that is given (its plan
 /// as `veer plan` plans it, with the shortest paths, which the page gets after the first
-/// answer; see [`crate::plan::shorter`]): drawn as the chosen path, its turns in the
+/// answer; see [`crate::summary::shorter_each`]): drawn as the chosen path, its turns in the
 /// construction, while `plans` keep their candidates (the book's construction).
 pub fn build_with_best(
     scene: &mut Scene,
@@ -820,17 +821,6 @@ pub fn build_with_best(
             stroke: theme.highlight,
         });
     }
-}
-
-/// A closest approach to mark: where the UAV and the other object (obstacle or UAV) are at
-/// that instant, and the other's safety radius (an obstacle's, or the separation).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ApproachMark {
-    pub uav: DVec2,
-    pub other: DVec2,
-    pub radius: f64,
-    /// It is the conflict the chosen path detours for (drawn in the highlight colour).
-    pub caused_detour: bool,
 }
 
 /// Appends `marks` to a scene [`build`] made (into its top layer, the highlights): each the

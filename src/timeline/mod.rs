@@ -6,18 +6,33 @@
 
 pub mod wire;
 
+use glam::DVec2;
+
 use crate::avoid::dynamic::Conflict;
 use crate::avoid::traffic::Who;
+use crate::avoid::AvoidError;
 use crate::avoid::VehicleAvoidance;
-use crate::error::AvoidError;
 use crate::fleet::{self, Closest};
 use crate::scenario::Scenario;
-use crate::scene::ApproachMark;
 
 /// Whether `scenario` needs planning in time: an obstacle moves, or several UAVs share the sky.
 /// A single UAV among static obstacles plans the same either way, and faster statically.
 pub fn is_timed(scenario: &Scenario) -> bool {
     scenario.vehicles.len() > 1 || scenario.obstacles.iter().any(|o| o.is_moving())
+}
+
+/// A closest approach to mark: where the UAV and the other object (obstacle or UAV) are at
+/// that instant, and the other's safety radius (an obstacle's, or the separation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ApproachMark {
+    /// Where the UAV is then.
+    pub uav: DVec2,
+    /// Where the other object is then.
+    pub other: DVec2,
+    /// The other's safety radius (m): an obstacle's, or the separation.
+    pub radius: f64,
+    /// It is the conflict the chosen path detours for (drawn in the highlight colour).
+    pub caused_detour: bool,
 }
 
 /// One vehicle's flight.
@@ -49,10 +64,10 @@ impl Timeline {
     /// Plans `scenario` (valid) in time. `Err` only for obstacles the planner refuses as a
     /// whole (too many), naming them by input index.
     pub fn plan(scenario: &Scenario) -> Result<Self, AvoidError> {
-        Ok(Self::of_fleet(scenario, &fleet::plan_scenario(scenario)?))
+        Ok(Self::of_fleet(scenario, &scenario.plan_fleet()?))
     }
 
-    /// The timeline of `fleet`, planned from `scenario` ([`fleet::plan_scenario`]).
+    /// The timeline of `fleet`, planned from `scenario` ([`Scenario::plan_fleet`]).
     pub fn of_fleet(scenario: &Scenario, fleet: &fleet::Fleet) -> Self {
         let mut plans = Vec::with_capacity(fleet.vehicles.len());
         let mut flights = Vec::with_capacity(fleet.vehicles.len());

@@ -15,12 +15,13 @@
 use glam::DVec2;
 use thiserror::Error;
 
+use super::ApproachMark;
 use super::Timeline;
+use crate::avoid::{AvoidError, TimedError};
 use crate::avoid::{Candidate, Chosen, Hit, Side, VehicleAvoidance};
-use crate::error::{AvoidError, GeomError, TimedError};
+use crate::geom::GeomError;
 use crate::geom::{Pose, Turn};
 use crate::path::{Arc, Line, Path, Segment};
-use crate::scene::ApproachMark;
 
 /// The layout's version, its first number.
 pub const VERSION: f64 = 1.0;

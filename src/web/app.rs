@@ -2,11 +2,11 @@
 
 use glam::DVec2;
 
+use crate::avoid::AvoidError;
 use crate::avoid::{Chosen, Obstacles, Planner, VehicleAvoidance};
 use crate::camera::Camera;
 use crate::draw::View;
 use crate::edit::{Drag, History, Target};
-use crate::error::AvoidError;
 use crate::geom::Circle;
 use crate::path::Path;
 use crate::render::Renderer;
@@ -81,7 +81,7 @@ pub struct AppState {
 /// A plan in time as the app shows it (from the timeline wasm).
 pub struct TimelineView {
     pub plans: Vec<Result<VehicleAvoidance, AvoidError>>,
-    pub marks: Vec<scene::ApproachMark>,
+    pub marks: Vec<crate::timeline::ApproachMark>,
     /// The latest arrival (s).
     pub duration: f64,
     /// The scenario revision it was planned for.

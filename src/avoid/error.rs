@@ -1,64 +1,9 @@
-//! Typed errors of the planning core: bad numbers ([`GeomError`]), bad scenario files
-//! ([`ScenarioError`]), bad scene links or imported files ([`ShareError`]) and unknown example
-//! scenes ([`PresetError`]). Bad input gives one of these, never a panic.
+//! Why avoidance has no plan ([`AvoidError`], [`TimedError`]), with the obstacles and movers
+//! named by index, and [`AvoidError::describe`] to name them by id.
 
 use thiserror::Error;
 
-/// A geometric query given numbers it cannot work with.
-#[derive(Clone, Debug, Error, PartialEq)]
-pub enum GeomError {
-    /// A NaN or infinite coordinate, heading or radius.
-    #[error("{name}.{part} must be a finite number, got {value}")]
-    NonFinite {
-        /// What was given (e.g. `"start"`).
-        name: &'static str,
-        /// Which part of it (e.g. `"heading"`).
-        part: &'static str,
-        /// The value given.
-        value: f64,
-    },
-    /// A radius or step that must be positive.
-    #[error("{name} must be greater than 0, got {value}")]
-    NotPositive {
-        /// What was given (e.g. `"turn radius"`).
-        name: &'static str,
-        /// The value given.
-        value: f64,
-    },
-    /// A sampling step so small it would give an unreasonable number of poses.
-    #[error("sampling a path of length {length} every {step} would give more than {max} poses")]
-    TooManySamples {
-        /// The step asked for.
-        step: f64,
-        /// The path's length.
-        length: f64,
-        /// The most poses allowed.
-        max: usize,
-    },
-}
-
-/// A scenario file that cannot be planned: not JSON of the scenario format, or values out of
-/// range. The message always names the field, as a path like `vehicles[0].turn_radius`.
-#[derive(Clone, Debug, Error, PartialEq)]
-pub enum ScenarioError {
-    /// Not valid JSON, or not the shape of the scenario format (unknown or missing field, wrong
-    /// type, a number too large for f64 such as `1e999`).
-    #[error("{path}: {message}")]
-    Parse {
-        /// Where in the document (`.` for the top level).
-        path: String,
-        /// What is wrong, from the JSON parser (includes line and column).
-        message: String,
-    },
-    /// Well-formed, but a value is out of range (e.g. a negative radius) or an id is repeated.
-    #[error("{field}: {reason}")]
-    Invalid {
-        /// The field, e.g. `obstacles[1].radius`.
-        field: String,
-        /// What is wrong with it.
-        reason: String,
-    },
-}
+use crate::geom::GeomError;
 
 /// Why obstacle avoidance has no plan for a vehicle (see [`crate::avoid`]). Obstacles are named
 /// by their index in the obstacle list (`#3`); [`AvoidError::describe`] names them by id.
@@ -261,94 +206,6 @@ impl AvoidError {
             }
         }
     }
-}
-
-/// Where a shared scene came from, to say so in [`ShareError`]'s messages.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ShareInput {
-    /// A scene link (the URL fragment made by [`crate::share::encode`]).
-    Link,
-    /// An imported scenario file.
-    File,
-}
-
-impl ShareInput {
-    /// What its size is counted in, for the messages.
-    pub const fn unit(self) -> &'static str {
-        match self {
-            ShareInput::Link => "characters",
-            ShareInput::File => "bytes",
-        }
-    }
-}
-
-impl std::fmt::Display for ShareInput {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            ShareInput::Link => "link",
-            ShareInput::File => "file",
-        })
-    }
-}
-
-/// A scene link or an imported file that does not give a scenario (see [`crate::share`]).
-#[derive(Clone, Debug, Error, PartialEq)]
-pub enum ShareError {
-    /// Longer than a scene of [`crate::share::MAX_SCENARIO_BYTES`] can be; refused before
-    /// decoding anything.
-    #[error("the {input} is {size} {unit}; the limit is {limit}", unit = .input.unit())]
-    TooLarge {
-        /// A link or a file.
-        input: ShareInput,
-        /// Its length (bytes; a valid link is ASCII, so also its characters).
-        size: usize,
-        /// The most allowed.
-        limit: usize,
-    },
-    /// The link does not start with a version this code reads ([`crate::share::LINK_VERSION_PREFIX`]).
-    #[error(
-        "the link does not start with a known version (expected \"v1.\"), it starts with {found:?}"
-    )]
-    UnknownVersion {
-        /// The start of the link up to its first `.` (at most 16 characters).
-        found: String,
-    },
-    /// After the version, the link is not unpadded base64url.
-    #[error("the link is damaged: not valid base64url ({reason})")]
-    NotBase64 {
-        /// What the decoder found, e.g. `Invalid symbol 61, offset 12.`
-        reason: String,
-    },
-    /// The decoded bytes are not UTF-8 text.
-    #[error(
-        "the link is damaged: its scene is not UTF-8 text (invalid byte at position {valid_up_to})"
-    )]
-    NotUtf8 {
-        /// How many bytes are valid text.
-        valid_up_to: usize,
-    },
-    /// The text is not a valid scenario; the message names the field.
-    #[error("the {input}'s scene is not valid: {error}")]
-    Scenario {
-        /// A link or a file.
-        input: ShareInput,
-        /// Why, naming the field (e.g. `vehicles[0].turn_radius: must be greater than 0, got -5`).
-        error: ScenarioError,
-    },
-}
-
-/// An example scene id that [`crate::presets::preset`] does not know.
-#[derive(Clone, Debug, Error, PartialEq, Eq)]
-pub enum PresetError {
-    /// No preset has this id.
-    #[error(
-        "unknown example scene {id:?}; the known ones are {}",
-        crate::presets::known_ids()
-    )]
-    Unknown {
-        /// The id asked for (at most 32 characters of it).
-        id: String,
-    },
 }
 
 /// [`AvoidError::Enclosed`]'s ring in words: of circles alone, or closed by the end's turns.
