@@ -101,7 +101,7 @@ const MAX_SIZE_PX: i64 = svg::MAX_SIZE_PX as i64;
 fn parse_scale(text: &str) -> Result<u32, String> {
     text.parse::<u32>()
         .ok()
-        .filter(|s| veer::raster::SCALES.contains(s))
+        .filter(|s| veer::render::raster::SCALES.contains(s))
         .ok_or_else(|| format!("the scale is 1, 2 or 4, not {text:?}"))
 }
 
@@ -189,8 +189,8 @@ fn run_svg(source: &str, options: &SvgOptions) -> Result<(), String> {
 
 fn run_png(source: &str, options: &SvgOptions, scale: u32) -> Result<(), String> {
     let (scenario, name) = read_scenario(source)?;
-    let image =
-        veer::raster::png_for(&scenario, options, scale).map_err(|e| format!("{name}: {e}"))?;
+    let image = veer::render::raster::png_for(&scenario, options, scale)
+        .map_err(|e| format!("{name}: {e}"))?;
     let mut out = io::stdout().lock();
     out.write_all(&image)
         .and_then(|()| out.flush())

@@ -937,13 +937,17 @@ fn the_construction_shows_avoidance_circles_rotation_tangent_points_and_notes() 
         };
         let length: f64 = rest.trim_end_matches(" m").parse().unwrap();
         assert!(
-            chosen.segments().iter().any(|seg| seg.letter().to_string() == letter
-                && (seg.length() - length).abs() <= 0.05
-                && match (seg, sweep) {
-                    (veer::path::Segment::Arc(a), Some(d)) => (a.sweep.to_degrees() - d).abs() <= 0.5,
-                    (veer::path::Segment::Line(_), None) => true,
-                    _ => false,
-                }),
+            chosen
+                .segments()
+                .iter()
+                .any(|seg| seg.letter().to_string() == letter
+                    && (seg.length() - length).abs() <= 0.05
+                    && match (seg, sweep) {
+                        (veer::path::Segment::Arc(a), Some(d)) =>
+                            (a.sweep.to_degrees() - d).abs() <= 0.5,
+                        (veer::path::Segment::Line(_), None) => true,
+                        _ => false,
+                    }),
             "{text}"
         );
         assert!(

@@ -1,7 +1,7 @@
 // Explain: the construction of the first UAV's path, one step at a time: the direct Dubins path,
 // where (or, in time, when) it meets the first obstacle, the left candidate built segment by
 // segment, the right one, the choice, and the shorter path still that is flown. The steps are
-// written in Rust from the plan's own structure (`src/explain.rs`, in the extras wasm: each
+// written in Rust from the plan's own structure (`crates/picture/src/explain.rs`, in the extras wasm: each
 // arc knows what it is, each number is the plan's); here each step sets what the canvas shows
 // (layers, how many segments of each candidate, the obstacle ringed, the view of the step's
 // geometry, the time shown) and its caption and formula. Leaving Explain puts the layers and

@@ -1,5 +1,5 @@
 // The legend (issue 14): what each symbol on the canvas is, drawn in the theme's own colours
-// (`themeColors` of the extras wasm, from src/theme.rs: none are written here), so that a
+// (`themeColors` of the extras wasm, from crates/picture/src/theme.rs: none are written here), so that a
 // lecture's audience can read the picture.
 
 const SVG = 'http://www.w3.org/2000/svg';

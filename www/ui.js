@@ -17,9 +17,9 @@ import { attachTimeline } from './timeline.js';
 import { followLink, keepLabelsInside, labelShift, observeSize, openLink, placeFault, resultOf } from './view.js';
 
 const STORAGE_KEY = 'veer.scenario.v1';
-// What the clearance column is in a scene in time (src/summary.rs: the direct path measured by
+// What the clearance column is in a scene in time (crates/picture/src/summary.rs: the direct path measured by
 // the app against every safety circle where it is at t = 0; the candidates as planned in time,
-// src/avoid/dynamic.rs, `Traffic::least_clearance`).
+// crates/core/src/avoid/dynamic.rs, `Traffic::least_clearance`).
 const CLEARANCE_IN_TIME = " In time, the direct path's is to the circles where they start (as if at rest); the left and right paths' is as flown, to each circle where it is at that moment (and to the UAVs planned before, less the separation).";
 const MAX_FILE_BYTES = 1_000_000;
 

@@ -97,7 +97,7 @@ export function resultOf(p, taken) {
   return { many, reasons, errors, fault, vehicles };
 }
 
-/** Keeps the labels the app writes into `overlay` (src/web/labels.rs: each span placed by an
+/** Keeps the labels the app writes into `overlay` (crates/app/src/labels.rs: each span placed by an
  * inline `transform: translate(x, y)`, a grid label starting 3 px right of its line, above it
  * on the left edge) inside it: a label that would be cut off at an edge (the right-most line's
  * at the right, the top line's at the top) is shifted in by the CSS `translate` property, which

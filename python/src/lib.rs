@@ -11,12 +11,12 @@ use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyByteArray, PyType};
 
-use veer::dubins::{self, Word};
-use veer::geom::GeomError;
-use veer::geom::Pose;
-use veer::scenario::Scenario;
-use veer::scenario::ScenarioError;
-use veer::svg::{self, SvgOptions};
+use veer_core::dubins::{self, Word};
+use veer_core::geom::GeomError;
+use veer_core::geom::Pose;
+use veer_formats::scenario::Scenario;
+use veer_formats::scenario::ScenarioError;
+use veer_picture::svg::{self, SvgOptions};
 
 /// `veer.ScenarioError`, defined in Python (`veer/_errors.py`) so that it is an ordinary class
 /// with `message` and `field` attributes; imported once, on the first error.
@@ -44,10 +44,10 @@ fn value_error(prefix: &str, e: &GeomError) -> PyErr {
 }
 
 /// Parses, validates and plans the scenario JSON `scenario`: the plan JSON `veer plan` prints,
-/// without its final newline (`veer::plan::plan_json`, the CLI's own call).
+/// without its final newline (`veer_formats::plan::plan_json`, the CLI's own call).
 #[pyfunction]
 fn plan_json(py: Python<'_>, scenario: String) -> PyResult<String> {
-    py.detach(|| veer::plan::plan_json(&scenario))
+    py.detach(|| veer_formats::plan::plan_json(&scenario))
         .map_err(|e| scenario_error(py, &e))
 }
 
@@ -187,13 +187,13 @@ fn index(mut i: usize, shape: &[usize]) -> String {
     format!("[{}]: ", parts.join(", "))
 }
 
-/// Poses every `step` metres along the PATH or CANDIDATE JSON `path` (`veer::plan::read_path`,
-/// `veer::path::Path::sample`: both ends included) as native `f64` triples `x, y, heading`
+/// Poses every `step` metres along the PATH or CANDIDATE JSON `path` (`veer_formats::plan::read_path`,
+/// `veer_core::path::Path::sample`: both ends included) as native `f64` triples `x, y, heading`
 /// (heading in degrees counter-clockwise from +x, in [0, 360), as in the JSON).
 #[pyfunction]
 fn sample<'py>(py: Python<'py>, path: String, step: f64) -> PyResult<Bound<'py, PyByteArray>> {
     let path = py
-        .detach(|| veer::plan::read_path(&path))
+        .detach(|| veer_formats::plan::read_path(&path))
         .map_err(|e| scenario_error(py, &e))?;
     let poses = py
         .detach(|| path.sample(step))

@@ -37,12 +37,8 @@ macro_rules! reference {
     ($name:literal) => {{
         #[cfg(target_arch = "wasm32")]
         let r = Some(
-            include_bytes!(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/tests/reference/",
-                $name,
-                ".png"
-            ))
+            // Beside this file (it is also compiled as part of crates/app/tests).
+            include_bytes!(concat!("../reference/", $name, ".png"))
             .as_slice(),
         );
         #[cfg(not(target_arch = "wasm32"))]

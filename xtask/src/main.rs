@@ -25,7 +25,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Task {
-    /// Install everything the build and tests need (wasm32 target, wasm-bindgen-cli, Chromium, lavapipe, npm packages).
+    /// Install everything the build and tests need (wasm32 target, wasm-bindgen-cli, Chromium, lavapipe, npm packages, rustfmt and clippy).
     Setup,
     /// Build the web app (release; WebGPU-only and WebGPU + WebGL2 variants) into www/pkg/ and
     /// print their sizes against the budgets.
@@ -40,7 +40,7 @@ enum Task {
         #[arg(long, default_value = "127.0.0.1")]
         host: String,
     },
-    /// Run every test: native, the Python package, wasm in Node, wasm in Chromium, end-to-end.
+    /// Run every test: lints, native, the Python package, wasm in Node, wasm in Chromium, end-to-end.
     Test,
     /// Run the Python package's suite alone (`python/tests`), as `cargo xtask test` does.
     #[command(hide = true)]
@@ -73,7 +73,8 @@ fn setup_all() -> util::Result {
     setup::wasm_bindgen_cli()?;
     setup::chromium()?;
     setup::vulkan_driver()?;
-    setup::npm_packages()
+    setup::npm_packages()?;
+    setup::lint_tools()
 }
 
 /// Builds both wasm variants into www/pkg/ and prints their sizes (what the app needs, not the

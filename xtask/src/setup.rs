@@ -116,6 +116,20 @@ fn rustup_rust_src() -> bool {
     util::run(Command::new("rustup").args(["component", "add", "rust-src"])).is_ok()
 }
 
+/// rustfmt and clippy, the lint gate's tools: rustup's components where missing. Fails where
+/// neither is there nor can be added (the gate then cannot run).
+pub fn lint_tools() -> Result {
+    for (tool, component) in [("fmt", "rustfmt"), ("clippy", "clippy")] {
+        let present = util::output(util::cargo().args([tool, "--version"])).is_some();
+        if present {
+            println!("xtask: ✓ cargo {tool}");
+            continue;
+        }
+        util::run(Command::new("rustup").args(["component", "add", component]))?;
+    }
+    Ok(())
+}
+
 fn debian_toolchain() -> Result<WasmToolchain> {
     if !Path::new("/usr/lib/rustlib/src/rust/library/std").is_dir() || !debian_has_wasm_target() {
         apt_install(&["rustc-web", "rust-web-src"])?;

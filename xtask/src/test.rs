@@ -95,9 +95,32 @@ fn run_suite(name: &'static str, cmd: &mut Command) -> Suite {
     }
 }
 
-/// Test files compiled for wasm32, by name prefix: `wasm_*` run in Node, `browser_*` in Chromium.
-fn wasm_tests(prefix: &str) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(util::root().join("tests"))
+/// Where the tests compiled for wasm32 are: `tests/wasm_*.rs` (the library, in Node), and the
+/// app crate's `browser_*.rs` (in Chromium, with both graphics backends).
+struct WasmTests {
+    package: &'static str,
+    dir: &'static str,
+    prefix: &'static str,
+    features: &'static str,
+}
+
+const NODE_TESTS: WasmTests = WasmTests {
+    package: "veer",
+    dir: "tests",
+    prefix: "wasm_",
+    features: "",
+};
+
+const BROWSER_TESTS: WasmTests = WasmTests {
+    package: "veer-app",
+    dir: "crates/app/tests",
+    prefix: "browser_",
+    features: "webgpu,webgl",
+};
+
+/// Test files of `dir` by name prefix.
+fn wasm_tests(dir: &str, prefix: &str) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(util::root().join(dir))
         .into_iter()
         .flatten()
         .filter_map(|e| e.ok()?.file_name().into_string().ok())
@@ -108,10 +131,11 @@ fn wasm_tests(prefix: &str) -> Vec<String> {
     names
 }
 
-fn wasm_suite(name: &'static str, toolchain: &WasmToolchain, prefix: &str, browser: bool) -> Suite {
-    let tests = wasm_tests(prefix);
+fn wasm_suite(name: &'static str, toolchain: &WasmToolchain, which: &WasmTests) -> Suite {
+    let browser = which.prefix == BROWSER_TESTS.prefix;
+    let tests = wasm_tests(which.dir, which.prefix);
     if tests.is_empty() {
-        eprintln!("xtask: no tests/{prefix}*.rs files");
+        eprintln!("xtask: no {}/{}*.rs files", which.dir, which.prefix);
         return Suite {
             name,
             passed: 0,
@@ -120,7 +144,11 @@ fn wasm_suite(name: &'static str, toolchain: &WasmToolchain, prefix: &str, brows
         };
     }
     let mut cmd = toolchain.cargo("test");
-    cmd.current_dir(util::root()).args(["--package", "veer"]);
+    cmd.current_dir(util::root())
+        .args(["--package", which.package]);
+    if !which.features.is_empty() {
+        cmd.args(["--features", which.features]);
+    }
     for t in &tests {
         cmd.args(["--test", t]);
     }
@@ -133,6 +161,42 @@ fn wasm_suite(name: &'static str, toolchain: &WasmToolchain, prefix: &str, brows
         );
     }
     run_suite(name, &mut cmd)
+}
+
+/// The lint gate: `cargo fmt --check` and `cargo clippy` with warnings as errors, over the whole
+/// workspace (every target). Each command counts as one test.
+fn lint_suite() -> Suite {
+    const NAME: &str = "lints (rustfmt, clippy)";
+    println!("\nxtask: ===== {NAME} =====");
+    let root = util::root();
+    let mut fmt = util::cargo();
+    fmt.current_dir(&root).args(["fmt", "--all", "--check"]);
+    let mut clippy = util::cargo();
+    clippy.current_dir(&root).args([
+        "clippy",
+        "--workspace",
+        "--all-targets",
+        "--quiet",
+        "--",
+        "-D",
+        "warnings",
+    ]);
+    let (mut passed, mut failed) = (0, 0);
+    for cmd in [&mut fmt, &mut clippy] {
+        match util::run(cmd) {
+            Ok(()) => passed += 1,
+            Err(e) => {
+                eprintln!("xtask: {e}");
+                failed += 1;
+            }
+        }
+    }
+    Suite {
+        name: NAME,
+        passed,
+        failed,
+        ok: true,
+    }
 }
 
 /// The Python package (`python/`): its venv, `pip install ./python`, then pytest.
@@ -188,8 +252,10 @@ pub fn run() -> Result {
     setup::chromium()?;
     setup::vulkan_driver()?;
     setup::npm_packages()?;
+    setup::lint_tools()?;
 
-    let mut suites = vec![run_suite(
+    let mut suites = vec![lint_suite()];
+    suites.push(run_suite(
         "native (cargo test)",
         util::cargo()
             .current_dir(util::root())
@@ -202,10 +268,10 @@ pub fn run() -> Result {
                 "veer-python",
                 "--no-fail-fast",
             ]),
-    )];
+    ));
     suites.push(python_suite());
-    suites.push(wasm_suite("wasm in Node", &toolchain, "wasm_", false));
-    suites.push(wasm_suite("wasm in Chromium", &toolchain, "browser_", true));
+    suites.push(wasm_suite("wasm in Node", &toolchain, &NODE_TESTS));
+    suites.push(wasm_suite("wasm in Chromium", &toolchain, &BROWSER_TESTS));
 
     println!("\nxtask: ===== release builds (size budgets, then the end-to-end tests) =====");
     let site = util::root().join("www");

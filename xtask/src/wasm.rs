@@ -47,13 +47,13 @@ impl Variant {
         }
     }
 
-    /// The crate feature that selects it.
-    pub fn feature(self) -> &'static str {
+    /// The crate it is built from (its own `cdylib`), and the features it is built with.
+    pub fn package(self) -> (&'static str, &'static [&'static str]) {
         match self {
-            Variant::WebGl2Only => "webgl",
-            Variant::WebGpuOnly => "webgpu",
-            Variant::Figure => "figure",
-            Variant::Extras => "extras",
+            Variant::WebGl2Only => ("veer-app", &["webgl"]),
+            Variant::WebGpuOnly => ("veer-app", &["webgpu"]),
+            Variant::Figure => ("veer-figure", &[]),
+            Variant::Extras => ("veer-extras", &[]),
         }
     }
 
@@ -62,12 +62,15 @@ impl Variant {
     /// The extras plan in the planning worker, after the app's first frame: veer's own code at
     /// opt-level 3 (dependencies and std stay "z") plans 1.6–2.3× as fast in V8 (presets in
     /// time, `busy_traffic(10, 4)` and `(100, 10)`, measured side by side in Node) for 25 KB
-    /// more gzipped (139.6 against 114.6 KB).
+    /// more gzipped (139.6 against 114.6 KB). `veer-picture` (Explain's captions, the panel's
+    /// words: not on the planning path) stays "z": at 3, once it was a crate of its own, its
+    /// code was inlined into the exports for 4.8 KB more gzipped, and no plan got faster.
     pub fn cargo_config(self) -> &'static [&'static str] {
         match self {
             Variant::Extras => &[
                 "profile.release.opt-level=3",
                 "profile.release.package.\"*\".opt-level=\"z\"",
+                "profile.release.package.veer-picture.opt-level=\"z\"",
             ],
             _ => &[],
         }
@@ -83,7 +86,7 @@ impl Variant {
             // `veer plan` does, with the proofs of "no path" (`avoid::enclosure`, ~3 KB of it).
             Variant::Figure => 124_000,
             // Built for speed (see `cargo_config`), fetched by the planning worker after the
-            // first frame; Explain's captions (`src/explain.rs`, ~15 KB of it) live here, out
+            // first frame; Explain's captions (`crates/picture/src/explain.rs`, ~15 KB of it) live here, out
             // of the app's first download, as issue 14 asks; and, as in the figure, the proofs.
             Variant::Extras => 179_000,
         }
@@ -148,15 +151,20 @@ pub fn build(
     out: &Path,
 ) -> Result<PathBuf> {
     let mut cargo = toolchain.release_cargo();
+    let (package, features) = variant.package();
     cargo
         .current_dir(util::root())
-        .args(["--lib", "--package", "veer"]);
-    cargo.args(["--no-default-features", "--features", variant.feature()]);
+        .args(["--lib", "--package", package]);
+    if !features.is_empty() {
+        cargo.args(["--features", &features.join(",")]);
+    }
     for setting in variant.cargo_config() {
         cargo.args(["--config", setting]);
     }
     util::run(&mut cargo)?;
-    let wasm = toolchain.release_dir().join("veer.wasm");
+    let wasm = toolchain
+        .release_dir()
+        .join(format!("{}.wasm", package.replace('-', "_")));
 
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     util::run(

@@ -1,0 +1,868 @@
+//! The scene: a scenario and its plans turned into draw data, layer by layer (pure Rust, no GPU
+//! types, tested natively). The renderer draws [`Scene::frame`]; the page places
+//! [`Scene::labels`] as text.
+
+pub mod grid;
+
+use glam::DVec2;
+
+use crate::camera::Camera;
+use crate::draw::{DiscInstance, FrameData, Glyph, GlyphInstance, StrokeInstance, StrokeShape};
+use crate::edit;
+use crate::theme::{Srgba, Theme};
+pub use grid::GridLabel;
+use veer_core::avoid::{Chosen, Side, VehicleAvoidance};
+use veer_core::geom::{Pose, Turn, TurnCircle};
+use veer_core::path::{Arc, Path, Segment};
+use veer_formats::scenario::{Scenario, Vehicle};
+use veer_formats::timeline::ApproachMark;
+
+/// The layers of a scene, bottom to top. Every scene has all of them, in this order (some may
+/// be empty), so each is one layer of the frame.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Layer {
+    Grid,
+    Obstacles,
+    SafetyCircles,
+    /// Turn circles and segment joins (shown on request).
+    Construction,
+    /// The direct Dubins path: thin, grey, dashed where it is unsafe.
+    Direct,
+    /// The left and right avoidance trajectories.
+    Candidates,
+    /// The chosen path, wider.
+    Chosen,
+    /// Start and goal poses as aircraft glyphs.
+    Poses,
+    /// Hover and selection rings.
+    Highlights,
+}
+
+impl Layer {
+    pub const ALL: [Layer; 9] = [
+        Layer::Grid,
+        Layer::Obstacles,
+        Layer::SafetyCircles,
+        Layer::Construction,
+        Layer::Direct,
+        Layer::Candidates,
+        Layer::Chosen,
+        Layer::Poses,
+        Layer::Highlights,
+    ];
+}
+
+/// Something the user can point at (see [`crate::edit`]).
+pub use crate::edit::Target;
+
+/// Radius of a heading handle's knob, in CSS pixels.
+pub const HANDLE_KNOB_PX: f64 = 5.0;
+
+/// What to show.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    pub show_grid: bool,
+    pub show_direct: bool,
+    pub show_left: bool,
+    pub show_right: bool,
+    pub show_construction: bool,
+    /// The chosen path emphasised (off while the Explain steps build the candidates).
+    pub show_chosen: bool,
+    /// How many segments of the left and of the right candidate to draw (the Explain steps
+    /// build them segment by segment, of the first UAV: while some are held back, the other
+    /// UAVs' candidates are not drawn); `usize::MAX`: all.
+    pub reveal: [usize; 2],
+    /// An obstacle to ring (the Explain step that shows where the direct path hits).
+    pub emphasis: Option<usize>,
+    pub hover: Option<Target>,
+    pub selected: Option<Target>,
+    /// A point of a path to mark (the profile plot's cursor), world metres.
+    pub marker: Option<DVec2>,
+    /// The timeline's time (s): obstacles are drawn where they are then, and each UAV with a
+    /// speed where it is along its chosen path. `None`: the picture at time 0, without UAVs.
+    pub time: Option<f64>,
+    /// Physical pixels per CSS pixel: theme widths are CSS pixels.
+    pub pixel_ratio: f32,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Self {
+            show_grid: true,
+            show_direct: true,
+            show_left: true,
+            show_right: true,
+            show_construction: false,
+            show_chosen: true,
+            reveal: [usize::MAX; 2],
+            emphasis: None,
+            hover: None,
+            selected: None,
+            marker: None,
+            time: None,
+            pixel_ratio: 1.0,
+        }
+    }
+}
+
+/// Dash pattern of the right trajectory (CSS px): it differs from the left one in pattern as
+/// well as colour, for readers who cannot tell the colours apart.
+pub const RIGHT_DASH_PX: [f32; 2] = [10.0, 5.0];
+/// Dash pattern of the unsafe stretches of the direct path (CSS px).
+pub const UNSAFE_DASH_PX: [f32; 2] = [4.0, 4.0];
+
+/// A construction note: text centred on a screen point (physical pixels, y down).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Note {
+    pub screen: DVec2,
+    /// E.g. "L 78.5 m · 90°" (an arc) or "S 120.0 m".
+    pub text: String,
+}
+
+/// How far a note's centre sits from its segment, in CSS pixels (beside the stroke, not on
+/// it), plus [`NOTE_HALF_WIDTH_PX`] times the sideways part of the offset (a note is wider than
+/// tall, e.g. "L 78.5 m").
+pub const NOTE_OFFSET_PX: f64 = 14.0;
+/// About half a note's width, in CSS pixels.
+pub const NOTE_HALF_WIDTH_PX: f64 = 26.0;
+/// Segments shorter than this on screen (CSS pixels) get no note: it would not fit beside them.
+pub const NOTE_MIN_SEGMENT_PX: f64 = 44.0;
+
+/// A built scene; reuse it across frames ([`build`] clears it and keeps the buffers).
+#[derive(Clone, Debug, Default)]
+pub struct Scene {
+    pub frame: FrameData,
+    /// The frame's layers, bottom first: always [`Layer::ALL`].
+    pub layers: Vec<Layer>,
+    pub labels: Vec<GridLabel>,
+    /// The construction's notes: each segment of a chosen path, its letter and length.
+    pub notes: Vec<Note>,
+    /// Unsafe stretches of the current vehicle's direct path (scratch).
+    spans: Vec<(f64, f64)>,
+}
+
+impl Scene {
+    /// The instance ranges (discs, strokes, glyphs) of `layer`.
+    pub fn ranges(&self, layer: Layer) -> crate::draw::LayerRanges {
+        let i = self.layers.iter().position(|l| *l == layer).unwrap_or(0);
+        self.frame.layers().nth(i).unwrap_or([0..0, 0..0, 0..0])
+    }
+
+    /// The strokes of `layer`.
+    pub fn strokes(&self, layer: Layer) -> &[StrokeInstance] {
+        let [_, s, _] = self.ranges(layer);
+        &self.frame.strokes[s.start as usize..s.end as usize]
+    }
+
+    /// The discs of `layer`.
+    pub fn discs(&self, layer: Layer) -> &[DiscInstance] {
+        let [d, _, _] = self.ranges(layer);
+        &self.frame.discs[d.start as usize..d.end as usize]
+    }
+
+    /// The glyphs of `layer`.
+    pub fn glyphs(&self, layer: Layer) -> &[GlyphInstance] {
+        let [_, _, g] = self.ranges(layer);
+        &self.frame.glyphs[g.start as usize..g.end as usize]
+    }
+}
+
+/// A stroke style: colour, half width and dash pattern in physical pixels.
+#[derive(Clone, Copy, Debug)]
+struct Style {
+    color: Srgba,
+    half_width_px: f32,
+    dash_px: [f32; 2],
+}
+
+fn f32s(p: DVec2) -> [f32; 2] {
+    p.as_vec2().to_array()
+}
+
+/// Appends the part of `path` between arc lengths `from` and `to` as strokes.
+fn push_path(out: &mut Vec<StrokeInstance>, path: &Path, from: f64, to: f64, style: Style) {
+    let mut s0 = 0.0;
+    for seg in path.segments() {
+        let len = seg.length();
+        let (a, b) = (from.max(s0), to.min(s0 + len));
+        if b > a || (len == 0.0 && a == b && from <= s0 && s0 <= to) {
+            let (u0, u1) = (a - s0, b - s0);
+            let shape = match seg {
+                Segment::Line(l) => {
+                    let dir = if len > 0.0 {
+                        (l.end - l.start) / len
+                    } else {
+                        DVec2::ZERO
+                    };
+                    StrokeShape::Line {
+                        start: f32s(l.start + dir * u0),
+                        end: f32s(l.start + dir * u1),
+                    }
+                }
+                Segment::Arc(arc) => {
+                    let sign = arc.turn.sign();
+                    StrokeShape::Arc {
+                        center: f32s(arc.center),
+                        radius: arc.radius as f32,
+                        start_angle: (arc.start_angle + sign * u0 / arc.radius) as f32,
+                        sweep: (sign * (u1 - u0) / arc.radius) as f32,
+                    }
+                }
+            };
+            out.push(StrokeInstance {
+                shape,
+                half_width_px: style.half_width_px,
+                dash_px: style.dash_px[0],
+                gap_px: style.dash_px[1],
+                s0: a as f32,
+                color: style.color,
+            });
+        }
+        s0 += len;
+    }
+}
+
+fn line(a: DVec2, b: DVec2, style: Style) -> StrokeInstance {
+    StrokeInstance {
+        shape: StrokeShape::Line {
+            start: f32s(a),
+            end: f32s(b),
+        },
+        half_width_px: style.half_width_px,
+        dash_px: style.dash_px[0],
+        gap_px: style.dash_px[1],
+        s0: 0.0,
+        color: style.color,
+    }
+}
+
+fn full_circle(center: DVec2, radius: f64, style: Style) -> StrokeInstance {
+    StrokeInstance {
+        shape: StrokeShape::Arc {
+            center: f32s(center),
+            radius: radius as f32,
+            start_angle: 0.0,
+            sweep: std::f32::consts::TAU,
+        },
+        half_width_px: style.half_width_px,
+        dash_px: style.dash_px[0],
+        gap_px: style.dash_px[1],
+        s0: 0.0,
+        color: style.color,
+    }
+}
+
+/// Whether `options` show the candidate on `side`.
+fn shows(options: &Options, side: Side) -> bool {
+    match side {
+        Side::Left => options.show_left,
+        Side::Right => options.show_right,
+    }
+}
+
+/// The ends of an arrowhead's two barbs at `tip`: `back` (pointing away from the tip, its
+/// length the barbs') turned ±0.45 rad (26°).
+pub fn arrow_barbs(tip: DVec2, back: DVec2) -> [DVec2; 2] {
+    // cos and sin of 0.45 rad.
+    let (cos, sin) = (0.900_447_102_352_677, 0.434_965_534_111_230_2);
+    let barb =
+        |sin: f64| tip + DVec2::new(back.x * cos - back.y * sin, back.x * sin + back.y * cos);
+    [barb(sin), barb(-sin)]
+}
+
+/// Two strokes from `tip`: an arrowhead ([`arrow_barbs`]).
+fn arrow_head(out: &mut Vec<StrokeInstance>, tip: DVec2, back: DVec2, style: Style) {
+    let [a, b] = arrow_barbs(tip, back);
+    out.push(line(tip, a, style));
+    out.push(line(tip, b, style));
+}
+
+/// The turn circles of a vehicle's start and goal, both ways, each with whether `chosen` flies
+/// it (its first or last segment is an arc on it): what the construction shows, on the canvas
+/// and in the figure. Items: ("start" or "goal", the circle, flown).
+pub fn turn_circles(v: &Vehicle, chosen: Option<&Path>) -> [(&'static str, TurnCircle, bool); 4] {
+    let segs = chosen.map_or(&[][..], Path::segments);
+    let circle = |which, pose: Pose, end: Option<&Segment>, turn| {
+        let flown = matches!(end, Some(Segment::Arc(a)) if a.turn == turn);
+        (
+            which,
+            TurnCircle::of_pose(&pose, v.turn_radius, turn),
+            flown,
+        )
+    };
+    let (start, goal) = (v.start.to_pose(), v.goal.to_pose());
+    [
+        circle("start", start, segs.first(), Turn::Left),
+        circle("start", start, segs.first(), Turn::Right),
+        circle("goal", goal, segs.last(), Turn::Left),
+        circle("goal", goal, segs.last(), Turn::Right),
+    ]
+}
+
+/// The arcs of a candidate round avoidance circles: every arc but its first and last segment.
+pub fn avoidance_arcs(path: &Path) -> impl Iterator<Item = &Arc> {
+    let segs = path.segments();
+    let inner = segs.get(1..segs.len().saturating_sub(1)).unwrap_or(&[]);
+    inner.iter().filter_map(|seg| match seg {
+        Segment::Arc(a) => Some(a),
+        Segment::Line(_) => None,
+    })
+}
+
+/// The arrow showing the sense of rotation on avoidance arc `a`: its tip at the arc's middle,
+/// pointing along the flight, and its barbs' ends, 8 px long at `metres_per_px`.
+pub fn rotation_arrow(a: &Arc, metres_per_px: f64) -> (DVec2, [DVec2; 2]) {
+    let mid = a.pose_at(a.length() / 2.0);
+    let back = -mid.direction() * 8.0 * metres_per_px;
+    (mid.position, arrow_barbs(mid.position, back))
+}
+
+/// The note of `seg` at `metres_per_px`: where it goes (world), beside the segment's middle,
+/// outside an arc (away from its centre) or left of a line, clear of the stroke
+/// ([`NOTE_OFFSET_PX`], [`NOTE_HALF_WIDTH_PX`]), and its letter and length; `None` for a segment
+/// shorter on screen than [`NOTE_MIN_SEGMENT_PX`].
+pub fn segment_note(seg: &Segment, metres_per_px: f64) -> Option<(DVec2, String)> {
+    let len = seg.length();
+    if len < NOTE_MIN_SEGMENT_PX * metres_per_px {
+        return None;
+    }
+    let (mid, side) = match seg {
+        Segment::Arc(a) => {
+            let p = a.pose_at(len / 2.0).position;
+            (p, (p - a.center).normalize_or_zero())
+        }
+        Segment::Line(l) => (
+            (l.start + l.end) / 2.0,
+            (l.end - l.start).normalize_or_zero().perp(),
+        ),
+    };
+    let offset = NOTE_OFFSET_PX + NOTE_HALF_WIDTH_PX * side.x.abs();
+    // An arc's sweep α too, in whole degrees (issue 14: the number a lecture reads off).
+    let text = match seg {
+        Segment::Arc(a) => format!("{} {len:.1} m · {:.0}°", seg.letter(), a.sweep.to_degrees()),
+        Segment::Line(_) => format!("{} {len:.1} m", seg.letter()),
+    };
+    Some((mid + side * offset * metres_per_px, text))
+}
+
+/// Notes the first `first` segments of `path` ([`segment_note`]).
+fn note_segments(
+    out: &mut Vec<Note>,
+    path: &Path,
+    first: usize,
+    camera: &Camera,
+    pixel_ratio: f64,
+) {
+    let metres_per_px = pixel_ratio / camera.pixels_per_metre;
+    for seg in path.segments().iter().take(first) {
+        if let Some((at, text)) = segment_note(seg, metres_per_px) {
+            out.push(Note {
+                screen: camera.world_to_screen(at),
+                text,
+            });
+        }
+    }
+}
+
+/// Merges the (enter, exit) arc-length intervals of `avoidance`'s hits into `out`, sorted:
+/// where its direct path is inside safety circles (drawn dashed here and in the SVG figure).
+pub(crate) fn unsafe_spans(avoidance: &VehicleAvoidance, out: &mut Vec<(f64, f64)>) {
+    out.clear();
+    out.extend(avoidance.hits.iter().map(|h| (h.s_enter, h.s_exit)));
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut merged = 0;
+    for i in 0..out.len() {
+        if merged > 0 && out[i].0 <= out[merged - 1].1 {
+            out[merged - 1].1 = out[merged - 1].1.max(out[i].1);
+        } else {
+            out[merged] = out[i];
+            merged += 1;
+        }
+    }
+    out.truncate(merged);
+}
+
+/// Vehicle `i`'s path drawn as the chosen one, and which it is: the chosen path of `best[i]`
+/// where given, else of its plan (see [`build_with_best`]).
+pub fn shown_chosen<'a>(
+    best: &'a [Option<VehicleAvoidance>],
+    i: usize,
+    plan: &'a Option<VehicleAvoidance>,
+) -> Option<(Chosen, &'a Path)> {
+    let of = |p: &'a VehicleAvoidance| Some((*p.chosen.as_ref().ok()?, p.chosen_path()?));
+    best.get(i)
+        .and_then(Option::as_ref)
+        .and_then(of)
+        .or_else(|| plan.as_ref().and_then(of))
+}
+
+/// Vehicle `i`'s path from `best[i]` where it is shorter than its plan's chosen path (or its
+/// plan has none): the shortest path's turns past the book's, which the construction draws.
+pub fn shorter_chosen<'a>(
+    best: &'a [Option<VehicleAvoidance>],
+    i: usize,
+    plan: &'a Option<VehicleAvoidance>,
+) -> Option<&'a Path> {
+    let first = plan.as_ref().and_then(VehicleAvoidance::chosen_path);
+    let path = best.get(i)?.as_ref()?.chosen_path()?;
+    first
+        .is_none_or(|f| path.length() < f.length())
+        .then_some(path)
+}
+
+/// Builds the scene of `scenario` with one plan per vehicle (`None` where planning failed
+/// outright), seen through `camera`.
+pub fn build(
+    scene: &mut Scene,
+    scenario: &Scenario,
+    plans: &[Option<VehicleAvoidance>],
+    camera: &Camera,
+    theme: &Theme,
+    options: &Options,
+) {
+    build_with_best(scene, scenario, plans, &[], camera, theme, options);
+}
+
+/// [`build`], with vehicle `i`'s chosen path taken from `best[i]` where that is given (its plan
+/// as `veer plan` plans it, with the shortest paths, which the page gets after the first
+/// answer; see [`crate::summary::shorter_each`]): drawn as the chosen path, its turns in the
+/// construction, while `plans` keep their candidates (the book's construction).
+pub fn build_with_best(
+    scene: &mut Scene,
+    scenario: &Scenario,
+    plans: &[Option<VehicleAvoidance>],
+    best: &[Option<VehicleAvoidance>],
+    camera: &Camera,
+    theme: &Theme,
+    options: &Options,
+) {
+    let px = options.pixel_ratio;
+    let t = options.time.unwrap_or(0.0);
+    let frame = &mut scene.frame;
+    frame.clear();
+    scene.layers.clear();
+    scene.labels.clear();
+    scene.notes.clear();
+    frame.background = Some(theme.background);
+
+    // Grid.
+    scene.layers.push(Layer::Grid);
+    if options.show_grid {
+        let step = grid::spacing(
+            camera.pixels_per_metre,
+            grid::MIN_SPACING_PX * f64::from(px),
+        );
+        let (lo, hi) = camera.visible();
+        let style = Style {
+            color: theme.grid,
+            half_width_px: 0.5 * px,
+            dash_px: [0.0; 2],
+        };
+        for x in grid::lines(lo.x, hi.x, step) {
+            frame
+                .strokes
+                .push(line(DVec2::new(x, lo.y), DVec2::new(x, hi.y), style));
+        }
+        for y in grid::lines(lo.y, hi.y, step) {
+            frame
+                .strokes
+                .push(line(DVec2::new(lo.x, y), DVec2::new(hi.x, y), style));
+        }
+        grid::labels(camera, step, &mut scene.labels);
+    }
+
+    // Obstacles, then their safety circles (lighter, dashed rings).
+    frame.new_layer();
+    scene.layers.push(Layer::Obstacles);
+    for o in &scenario.obstacles {
+        frame.discs.push(DiscInstance {
+            center: f32s(o.center_at(t)),
+            radius: o.radius as f32,
+            stroke_px: 0.0,
+            fill: theme.obstacle_fill,
+            stroke: theme.obstacle_fill,
+        });
+    }
+    frame.new_layer();
+    scene.layers.push(Layer::SafetyCircles);
+    let ring = Style {
+        color: theme.safety_ring,
+        half_width_px: 0.5 * theme.safety_ring_px * px,
+        dash_px: [6.0 * px, 4.0 * px],
+    };
+    for o in &scenario.obstacles {
+        frame
+            .strokes
+            .push(full_circle(o.center_at(t), o.safety_radius(), ring));
+    }
+
+    // Construction: both turn circles of each start and goal pose (the ones the chosen path
+    // flies wider); for each candidate its avoidance circles (dashed), the sense it turns round
+    // each (an arrowhead on the arc), and its tangent points; the chosen path's segments noted.
+    frame.new_layer();
+    scene.layers.push(Layer::Construction);
+    if options.show_construction {
+        let thin = Style {
+            color: theme.construction,
+            half_width_px: 0.5 * px,
+            dash_px: [0.0; 2],
+        };
+        let used = Style {
+            half_width_px: 1.25 * px,
+            ..thin
+        };
+        for (i, (v, plan)) in scenario.vehicles.iter().zip(plans).enumerate() {
+            let chosen = shown_chosen(best, i, plan).map(|(_, p)| p);
+            for (_, c, flown) in &turn_circles(v, chosen) {
+                let style = if *flown { used } else { thin };
+                frame.strokes.push(full_circle(c.center, c.radius, style));
+            }
+        }
+        let dashed = Style {
+            dash_px: [5.0 * px, 4.0 * px],
+            ..thin
+        };
+        let dot = 3.0 * px / camera.pixels_per_metre as f32;
+        let metres_per_px = f64::from(px) / camera.pixels_per_metre;
+        for (i, plan) in plans.iter().enumerate() {
+            // Each candidate's avoidance circles, and (while the chosen path is shown) the
+            // shortest path's turns past its first arc: touching and free turns.
+            let candidates = plan.iter().flat_map(|p| &p.candidates).map(|c| &c.path);
+            let shorter = shorter_chosen(best, i, plan).filter(|_| options.show_chosen);
+            for path in candidates.chain(shorter) {
+                for a in avoidance_arcs(path) {
+                    frame.strokes.push(full_circle(a.center, a.radius, dashed));
+                    let (tip, [p, q]) = rotation_arrow(a, metres_per_px);
+                    frame.strokes.push(line(tip, p, used));
+                    frame.strokes.push(line(tip, q, used));
+                }
+                for seg in path.segments() {
+                    frame.discs.push(DiscInstance {
+                        center: f32s(seg.start()),
+                        radius: dot,
+                        stroke_px: 0.0,
+                        fill: theme.construction,
+                        stroke: theme.construction,
+                    });
+                }
+            }
+            // Notes on what is drawn: the chosen path, or (while the Explain steps hold the
+            // choice back) the candidates' segments shown so far.
+            if options.show_chosen {
+                if let Some((_, path)) = shown_chosen(best, i, plan) {
+                    note_segments(&mut scene.notes, path, usize::MAX, camera, f64::from(px));
+                }
+            } else if let Some(plan) = plan {
+                for c in plan.candidates.iter().filter(|c| shows(options, c.side)) {
+                    let n = options.reveal[usize::from(c.side == Side::Right)];
+                    note_segments(&mut scene.notes, &c.path, n, camera, f64::from(px));
+                }
+            }
+        }
+    }
+
+    let width = theme.path_half_width_px * px;
+    // Direct paths: solid where safe, dashed where they cut a safety circle.
+    frame.new_layer();
+    scene.layers.push(Layer::Direct);
+    if options.show_direct {
+        for plan in plans.iter().flatten() {
+            unsafe_spans(plan, &mut scene.spans);
+            let solid = Style {
+                color: theme.direct_path,
+                half_width_px: 0.75 * width,
+                dash_px: [0.0; 2],
+            };
+            let dashed = Style {
+                dash_px: UNSAFE_DASH_PX.map(|d| d * px),
+                ..solid
+            };
+            let mut s = 0.0;
+            for &(a, b) in &scene.spans {
+                push_path(&mut frame.strokes, &plan.direct, s, a, solid);
+                push_path(&mut frame.strokes, &plan.direct, a, b, dashed);
+                s = b;
+            }
+            push_path(&mut frame.strokes, &plan.direct, s, f64::INFINITY, solid);
+        }
+    }
+
+    // Left and right trajectories.
+    // Vehicle k's: its own colour after the first (left solid, right dashed).
+    let side_style = |k: usize, side: Side, scale: f32| match side {
+        Side::Left => Style {
+            color: theme.vehicle(k).unwrap_or(theme.left_path),
+            half_width_px: width * scale,
+            dash_px: [0.0; 2],
+        },
+        Side::Right => Style {
+            color: theme.vehicle(k).unwrap_or(theme.right_path),
+            half_width_px: width * scale,
+            dash_px: RIGHT_DASH_PX.map(|d| d * px),
+        },
+    };
+    frame.new_layer();
+    scene.layers.push(Layer::Candidates);
+    let revealing = options.reveal != [usize::MAX; 2];
+    for (k, plan) in plans.iter().enumerate() {
+        let Some(plan) = plan else { continue };
+        if revealing && k > 0 {
+            continue;
+        }
+        for c in &plan.candidates {
+            if shows(options, c.side) {
+                let segments = options.reveal[usize::from(c.side == Side::Right)];
+                let to = if segments >= c.path.segments().len() {
+                    f64::INFINITY
+                } else {
+                    c.path.segments()[..segments]
+                        .iter()
+                        .map(Segment::length)
+                        .sum()
+                };
+                if segments > 0 {
+                    push_path(
+                        &mut frame.strokes,
+                        &c.path,
+                        0.0,
+                        to,
+                        side_style(k, c.side, 1.0),
+                    );
+                }
+            }
+        }
+    }
+
+    // The chosen path, emphasised: wider, solid, in its side's colour (the direct path's ink
+    // when no detour is needed).
+    frame.new_layer();
+    scene.layers.push(Layer::Chosen);
+    for (i, plan) in plans.iter().enumerate().filter(|_| options.show_chosen) {
+        let chosen = shown_chosen(best, i, plan);
+        let Some((chosen, path)) = chosen else {
+            continue;
+        };
+        let style = match chosen {
+            Chosen::Direct => Style {
+                color: theme.vehicle(i).unwrap_or(theme.chosen_direct),
+                half_width_px: width * theme.chosen_scale,
+                dash_px: [0.0; 2],
+            },
+            Chosen::Left => side_style(i, Side::Left, theme.chosen_scale),
+            Chosen::Right => side_style(i, Side::Right, theme.chosen_scale),
+        };
+        let style = Style {
+            dash_px: [0.0; 2],
+            ..style
+        };
+        push_path(&mut frame.strokes, path, 0.0, f64::INFINITY, style);
+    }
+
+    // Poses, each with its heading handle: a thin stem ending in a knob to drag round.
+    frame.new_layer();
+    scene.layers.push(Layer::Poses);
+    let metres_per_css_px = f64::from(px) / camera.pixels_per_metre;
+    for (k, v) in scenario.vehicles.iter().enumerate() {
+        let own = theme.vehicle(k);
+        for (pose, glyph, color) in [
+            (
+                v.start.to_pose(),
+                Glyph::Aircraft,
+                own.unwrap_or(theme.start),
+            ),
+            (
+                v.goal.to_pose(),
+                Glyph::AircraftOutline,
+                own.unwrap_or(theme.goal),
+            ),
+        ] {
+            let knob = edit::heading_handle(pose, metres_per_css_px);
+            frame.strokes.push(line(
+                pose.position,
+                knob,
+                Style {
+                    color: color.with_alpha(160),
+                    half_width_px: 0.75 * px,
+                    dash_px: [0.0; 2],
+                },
+            ));
+            frame.discs.push(DiscInstance {
+                center: f32s(knob),
+                radius: (HANDLE_KNOB_PX * metres_per_css_px) as f32,
+                stroke_px: 1.5 * px,
+                fill: theme.background,
+                stroke: color,
+            });
+            frame.glyphs.push(GlyphInstance {
+                glyph,
+                center: f32s(pose.position),
+                heading: pose.heading as f32,
+                size_px: theme.pose_glyph_px * px,
+                color,
+            });
+        }
+        // A route's waypoints: rings, with a stem along a given heading (none in the page's
+        // wasm, which has no routes yet).
+        let r = f64::from(theme.pose_marker_px) * metres_per_css_px;
+        for w in v.waypoints() {
+            let at = DVec2::new(w.x, w.y);
+            if let Some(h) = w.heading {
+                let stem = Style {
+                    color: theme.goal,
+                    half_width_px: 0.75 * px,
+                    dash_px: [0.0; 2],
+                };
+                frame.strokes.push(line(
+                    at,
+                    at + 2.5 * r * DVec2::from_angle(h.to_radians()),
+                    stem,
+                ));
+            }
+            frame.discs.push(DiscInstance {
+                center: f32s(at),
+                radius: r as f32,
+                stroke_px: 1.5 * px,
+                fill: theme.background,
+                stroke: theme.goal,
+            });
+        }
+    }
+
+    // Moving obstacles' velocity arrows, to the knob that sets the velocity.
+    let arrow = Style {
+        color: theme.velocity,
+        half_width_px: 0.75 * px,
+        dash_px: [0.0; 2],
+    };
+    for o in scenario.obstacles.iter().filter(|o| o.is_moving()) {
+        let (from, tip) = (o.center_at(t), edit::velocity_handle(o, t));
+        frame.strokes.push(line(from, tip, arrow));
+        let back = (from - tip).normalize_or_zero() * 9.0 * metres_per_css_px;
+        arrow_head(&mut frame.strokes, tip, back, arrow);
+        frame.discs.push(DiscInstance {
+            center: f32s(tip),
+            radius: (HANDLE_KNOB_PX * metres_per_css_px) as f32,
+            stroke_px: 1.5 * px,
+            fill: theme.background,
+            stroke: theme.velocity,
+        });
+    }
+    // Each UAV with a speed where it is at the timeline's time (at the goal once arrived).
+    if let Some(t) = options.time {
+        for (k, (v, plan)) in scenario.vehicles.iter().zip(plans).enumerate() {
+            let path = plan.as_ref().and_then(|p| p.chosen_path());
+            if let (Some(path), Some(speed)) = (path, v.speed) {
+                let pose = path.pose_at((speed * t).clamp(0.0, path.length()));
+                frame.glyphs.push(GlyphInstance {
+                    glyph: Glyph::Aircraft,
+                    center: f32s(pose.position),
+                    heading: pose.heading as f32,
+                    size_px: theme.pose_glyph_px * px,
+                    color: theme.vehicle(k).unwrap_or(theme.uav),
+                });
+            }
+        }
+    }
+
+    // Highlights: a ring round what the pointer is over, a bolder one round the selection.
+    frame.new_layer();
+    scene.layers.push(Layer::Highlights);
+    let emphasis = options.emphasis.map(Target::Obstacle);
+    for (target, ring_px) in [
+        (options.hover, 2.0),
+        (options.selected, 3.0),
+        (emphasis, 3.0),
+    ] {
+        let Some(target) = target else { continue };
+        let pose_of = |i: usize, start: bool| {
+            scenario
+                .vehicles
+                .get(i)
+                .map(|v| if start { v.start } else { v.goal }.to_pose())
+        };
+        let glyph_r = f64::from(theme.pose_glyph_px * px) * 0.75 / camera.pixels_per_metre;
+        let knob_r = HANDLE_KNOB_PX * metres_per_css_px;
+        let (center, radius) = match target {
+            Target::Obstacle(i) | Target::ObstacleEdge(i) => match scenario.obstacles.get(i) {
+                Some(o) => (o.center_at(t), o.safety_radius()),
+                None => continue,
+            },
+            Target::Velocity(i) => match scenario.obstacles.get(i) {
+                Some(o) => (edit::velocity_handle(o, t), knob_r),
+                None => continue,
+            },
+            Target::Start(i) | Target::Goal(i) => {
+                match pose_of(i, matches!(target, Target::Start(_))) {
+                    Some(p) => (p.position, glyph_r),
+                    None => continue,
+                }
+            }
+            Target::StartHeading(i) | Target::GoalHeading(i) => {
+                match pose_of(i, matches!(target, Target::StartHeading(_))) {
+                    Some(p) => (edit::heading_handle(p, metres_per_css_px), knob_r),
+                    None => continue,
+                }
+            }
+        };
+        frame.discs.push(DiscInstance {
+            center: f32s(center),
+            radius: radius as f32 + 4.0 * px / camera.pixels_per_metre as f32,
+            stroke_px: ring_px * px,
+            fill: theme.highlight.with_alpha(0),
+            stroke: theme.highlight,
+        });
+    }
+    if let Some(p) = options.marker {
+        frame.discs.push(DiscInstance {
+            center: f32s(p),
+            radius: (HANDLE_KNOB_PX * metres_per_css_px) as f32,
+            stroke_px: 2.0 * px,
+            fill: theme.background,
+            stroke: theme.highlight,
+        });
+    }
+}
+
+/// Appends `marks` to a scene [`build`] made (into its top layer, the highlights): each the
+/// other object's predicted safety circle at the closest approach (a faint ghost), a dot where
+/// the UAV is then, and the line between them.
+pub fn mark_approaches(
+    scene: &mut Scene,
+    marks: &[ApproachMark],
+    camera: &Camera,
+    theme: &Theme,
+    options: &Options,
+) {
+    let px = options.pixel_ratio;
+    let dot = 3.5 * px / camera.pixels_per_metre as f32;
+    for m in marks {
+        let color = if m.caused_detour {
+            theme.highlight
+        } else {
+            theme.approach
+        };
+        let thin = Style {
+            color,
+            half_width_px: if m.caused_detour { 1.25 } else { 0.75 } * px,
+            dash_px: [3.0 * px, 3.0 * px],
+        };
+        scene.frame.strokes.push(full_circle(
+            m.other,
+            m.radius,
+            Style {
+                color: color.with_alpha(150),
+                ..thin
+            },
+        ));
+        scene.frame.strokes.push(line(m.uav, m.other, thin));
+        for p in [m.uav, m.other] {
+            scene.frame.discs.push(DiscInstance {
+                center: f32s(p),
+                radius: dot,
+                stroke_px: 0.0,
+                fill: color,
+                stroke: color,
+            });
+        }
+    }
+}
