@@ -15,11 +15,11 @@ use veer::scenario::Scenario;
 /// The chosen path's length of a vehicle's plan, if it has one.
 fn chosen_length(v: &VehiclePlan) -> Option<f64> {
     match v.chosen? {
-        veer::plan::Chosen::Direct => v.direct.as_ref().map(|d| d.length),
+        veer::avoid::Chosen::Direct => v.direct.as_ref().map(|d| d.length),
         side => v
             .candidates
             .iter()
-            .find(|c| veer::plan::Chosen::from(c.side) == side)
+            .find(|c| veer::avoid::Chosen::from(c.side) == side)
             .map(|c| c.length),
     }
 }

@@ -9,8 +9,9 @@
 use std::collections::HashSet;
 
 use glam::DVec2;
+use veer::avoid::{Chosen, Side};
 use veer::avoid::{Hit, VehicleAvoidance, MAX_OBSTACLES};
-use veer::plan::{plan, Chosen, Side, VehiclePlan};
+use veer::plan::{plan, VehiclePlan};
 use veer::presets::PresetError;
 use veer::presets::{busy_sky, preset, BUSY_COUNT, PRESETS};
 use veer::scenario::Scenario;

@@ -5,8 +5,9 @@ use glam::DVec2;
 use veer::avoid::{Chosen, VehicleAvoidance};
 use veer::camera::Camera;
 use veer::draw::{Glyph, StrokeInstance, StrokeShape};
+use veer::edit::Target;
 use veer::scenario::Scenario;
-use veer::scene::{self, Layer, Options, Scene, Target};
+use veer::scene::{self, Layer, Options, Scene};
 use veer::theme::Theme;
 
 const EXAMPLE: &str = include_str!("fixtures/scenario.json");

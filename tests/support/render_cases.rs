@@ -38,8 +38,7 @@ macro_rules! reference {
         #[cfg(target_arch = "wasm32")]
         let r = Some(
             // Beside this file (it is also compiled as part of crates/app/tests).
-            include_bytes!(concat!("../reference/", $name, ".png"))
-            .as_slice(),
+            include_bytes!(concat!("../reference/", $name, ".png")).as_slice(),
         );
         #[cfg(not(target_arch = "wasm32"))]
         let r = None;

@@ -163,10 +163,11 @@ fn wasm_suite(name: &'static str, toolchain: &WasmToolchain, which: &WasmTests) 
     run_suite(name, &mut cmd)
 }
 
-/// The lint gate: `cargo fmt --check` and `cargo clippy` with warnings as errors, over the whole
-/// workspace (every target). Each command counts as one test.
+/// The lint gate, over the whole workspace: `cargo fmt --check`, `cargo clippy` (every target)
+/// and `cargo doc` (the crates' documentation: missing docs in the core and the formats, broken
+/// links), warnings as errors. Each command counts as one test.
 fn lint_suite() -> Suite {
-    const NAME: &str = "lints (rustfmt, clippy)";
+    const NAME: &str = "lints (rustfmt, clippy, rustdoc)";
     println!("\nxtask: ===== {NAME} =====");
     let root = util::root();
     let mut fmt = util::cargo();
@@ -181,8 +182,13 @@ fn lint_suite() -> Suite {
         "-D",
         "warnings",
     ]);
+    let mut doc = util::cargo();
+    doc.current_dir(&root)
+        .args(["doc", "--workspace", "--no-deps", "--quiet"])
+        .args(["--exclude", "veer-python", "--exclude", "xtask"])
+        .env("RUSTDOCFLAGS", "-D warnings");
     let (mut passed, mut failed) = (0, 0);
-    for cmd in [&mut fmt, &mut clippy] {
+    for cmd in [&mut fmt, &mut clippy, &mut doc] {
         match util::run(cmd) {
             Ok(()) => passed += 1,
             Err(e) => {

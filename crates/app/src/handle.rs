@@ -51,12 +51,12 @@ impl App {
         s.notify = Some(true);
     }
 
-    /// What the panel shows, as JSON (see `www/ui.js` and [`super::report::Panel`]).
+    /// What the panel shows, as JSON (see `www/ui.js` and `report::Panel`).
     pub fn panel(&self) -> String {
         report::to_json(&report::panel(&self.state.borrow()))
     }
 
-    /// What the app drew, as JSON ([`super::report::Debug`]): end-to-end tests compare it to
+    /// What the app drew, as JSON (`report::Debug`): end-to-end tests compare it to
     /// the pixels and aim their pointer moves with it.
     #[wasm_bindgen(js_name = debugState)]
     pub fn debug_state(&self) -> String {

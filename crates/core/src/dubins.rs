@@ -7,7 +7,7 @@
 //! the frame of the start–goal line) and with the guards that make it robust where those are
 //! not:
 //!
-//! - a turn within [`angle::LOOP_EPS`] of 2π is no turn (no spurious full loop when re-planning
+//! - a turn within [`crate::geom::angle::LOOP_EPS`] of 2π is no turn (no spurious full loop when re-planning
 //!   from a point of a path: Dubins-Curves#15, pydubins PR #11);
 //! - circles that touch or coincide to within rounding are taken to touch or coincide exactly,
 //!   like OMPL's `DubinsStateSpace` clamping tiny negative discriminants to 0;
@@ -284,7 +284,7 @@ impl Dubins {
     }
 
     /// A lower bound of the shortest path's length, without computing it: the least of
-    /// [`Dubins::bounds`]' lower bounds (no `atan2`). A search's cheap estimate of a leg.
+    /// `Dubins::bounds`' lower bounds (no `atan2`). A search's cheap estimate of a leg.
     pub fn lower_bound(&self) -> f64 {
         let lb = self.bounds().lb;
         lb.into_iter().fold(f64::INFINITY, f64::min) * self.radius
@@ -293,7 +293,7 @@ impl Dubins {
     /// The shortest path; ties go to the earlier word in [`Word::ALL`].
     ///
     /// The same answer as the minimum over [`Dubins::all`], with as little trigonometry as
-    /// possible: [`Dubins::bounds`] brackets every word's length without `atan2`, and only the
+    /// possible: `Dubins::bounds` brackets every word's length without `atan2`, and only the
     /// words whose lower bound does not exceed the least upper bound are computed exactly
     /// (almost always just one: the shortest).
     pub fn shortest(&self) -> DubinsPath {

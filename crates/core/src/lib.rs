@@ -5,6 +5,7 @@
 //! UAVs; fleets in priority order, arrival together and routes through waypoints.
 //!
 //! No web, GPU or file-format types: [`glam`]'s `DVec2`, serde and thiserror only.
+#![warn(missing_docs)]
 
 /// The vector crate of every public type (`DVec2`), re-exported so that users name the same one.
 pub use glam;

@@ -3,7 +3,7 @@
 //! planning as `veer plan` does (in time for moving obstacles and several UAVs; the shortest
 //! paths, beyond the first answer the app draws, for a static scene) and the example scenes.
 //!
-//! [`plan`] plans once and returns the result twice: as numbers for the app to draw
+//! `plan` plans once and returns the result twice: as numbers for the app to draw
 //! ([`veer_formats::timeline::wire`]) and as the CLI's plan JSON for the panel, so the page shows
 //! exactly what `veer plan` prints.
 #![cfg(target_arch = "wasm32")]

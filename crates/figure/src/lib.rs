@@ -28,7 +28,7 @@ struct Options {
     construction: bool,
 }
 
-/// The SVG figure of `scenario` (the CLI's JSON), with `options` (see [`Options`]).
+/// The SVG figure of `scenario` (the CLI's JSON), with `options` (the `veer svg` flags as JSON: `view`, `size`, the layers).
 #[wasm_bindgen]
 pub fn svg(scenario: &str, options: &str) -> Result<String, JsError> {
     let o: Options =

@@ -10,8 +10,9 @@ use crate::scenario::ScenarioError;
 use veer_core::arrival::{ArrivalError, TeamVehicle};
 use veer_core::avoid::traffic::Who;
 use veer_core::avoid::AvoidError;
-use veer_core::avoid::{Candidate, Obstacles, Planner, VehicleAvoidance, MAX_OBSTACLES};
-pub use veer_core::avoid::{Chosen, Rotation, Side};
+use veer_core::avoid::{
+    Candidate, Chosen, Obstacles, Planner, Rotation, Side, VehicleAvoidance, MAX_OBSTACLES,
+};
 use veer_core::fleet::{self, Closest, FleetEntry};
 use veer_core::geom::Turn;
 use veer_core::geom::{Circle, Pose};

@@ -354,7 +354,7 @@ pub struct Shorter {
     pub sentence: String,
 }
 
-/// Where each vehicle's plan `best` (of static `scenario`, as [`plan`] plans it: the shortest
+/// Where each vehicle's plan `best` (of static `scenario`, as [`veer_formats::plan::plan`] plans it: the shortest
 /// paths) is shorter than its first answer ([`veer_formats::plan::static_plans`], which the page draws at once),
 /// and why ([`shorter`]); `None` for a vehicle where it is not, and for every
 /// vehicle of a scene in time ([`veer_formats::timeline::is_timed`]), whose first answer the page does

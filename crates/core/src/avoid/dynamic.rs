@@ -8,12 +8,12 @@
 //!    path's closest approach — is the pivot circle.
 //! 2. Candidates are the static constructions ([`super::single`]: five-segment paths, grown
 //!    turns, waypoints) round the static conflicts and round every ghost, and the best paths
-//!    of the tangent graph ([`super::graph`]) over static obstacles plus ghosts, whose every
+//!    of the tangent graph (`avoid::graph`) over static obstacles plus ghosts, whose every
 //!    arc and tangent is checked against the movers over the time it is flown. A candidate is
 //!    kept only if it is statically safe and its whole timed flight meets no mover.
 //! 3. Where a side has none, the movers that blocked paths are added as ghosts where they were
 //!    met and the search is repeated (at most [`ROUNDS`] rounds, [`MAX_GHOSTS`] ghosts).
-//! 4. Then, as the static planner does, touching and free turns ([`super::shortest`]) round the
+//! 4. Then, as the static planner does, touching and free turns (`avoid::shortest`) round the
 //!    static circles and the ghosts as frozen circles; a route a mover blocks is searched again
 //!    round that mover's ghost widened to hold it where it blocked (the least circle holding
 //!    both), so that a turn may touch where the mover is while the UAV passes.

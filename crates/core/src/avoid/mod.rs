@@ -10,7 +10,7 @@
 //! 2. if it hits any, builds candidates that pass the first obstacle hit on its **left**
 //!    (clockwise round it) and on its **right** (counter-clockwise): the book's five-segment
 //!    paths and arc remedies ([`single`]) and the shortest paths over the tangent graph of all
-//!    obstacles ([`graph`]); keeps the shortest safe one on each side ([`Candidate`]);
+//!    obstacles (`graph`); keeps the shortest safe one on each side ([`Candidate`]);
 //! 3. chooses the shorter of the two ([`Chosen`]), or says why there is none ([`AvoidError`]).
 //!
 //! The entry point is [`Planner::plan`] (buffers reused between calls, for re-planning on
@@ -28,9 +28,9 @@ pub mod collide;
 pub mod dynamic;
 pub mod enclosure;
 mod error;
-pub mod graph;
-pub mod index;
-pub mod shortest;
+pub(crate) mod graph;
+pub(crate) mod index;
+pub(crate) mod shortest;
 pub mod single;
 pub mod traffic;
 
@@ -495,7 +495,7 @@ pub fn winding(path: &Path, c: DVec2) -> f64 {
 }
 
 /// Which side of the obstacle centred at `pivot` a path with winding `delta` passes, given the
-/// direct path's winding `t_ref` outside that obstacle (see [`graph`]): left iff Δ − T < 0.
+/// direct path's winding `t_ref` outside that obstacle (see `graph`): left iff Δ − T < 0.
 pub fn side_of(delta: f64, t_ref: f64) -> Side {
     if delta - t_ref < 0.0 {
         Side::Left
@@ -710,7 +710,7 @@ impl Planner {
 
     /// Plans a vehicle from `start` to `goal` with turn radius `rho` round `obstacles`: the
     /// shortest path found on each side of the first conflict, over the book's constructions,
-    /// the tangent graph, and touching and free turns ([`shortest`]).
+    /// the tangent graph, and touching and free turns (`shortest`, the module of that search).
     ///
     /// `Err` only when the direct path itself cannot be computed (non-finite input, ρ ≤ 0,
     /// overflow); every other failure (start or goal inside a safety circle, no safe path) is
@@ -727,7 +727,7 @@ impl Planner {
 
     /// [`Planner::plan`]'s first answer: the book's constructions and the tangent graph only,
     /// without touching and free turns (the web app's replan on every pointer move; compiled
-    /// without [`shortest`], so that the app's wasm does not carry it).
+    /// without `shortest`, so that the app's wasm does not carry it).
     pub fn plan_first(
         &mut self,
         obstacles: &Obstacles,

@@ -45,8 +45,11 @@ pub fn tangent(from: &TurnCircle, to: &TurnCircle) -> Option<Tangent> {
 /// A tangent without its heading: where it leaves and reaches the circles, and its length.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Leg {
+    /// Where it leaves the first circle.
     pub start: DVec2,
+    /// Where it reaches the second.
     pub end: DVec2,
+    /// |end − start|.
     pub length: f64,
 }
 

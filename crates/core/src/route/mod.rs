@@ -6,7 +6,7 @@
 //!    length is the sum of its legs', and a leg depends only on the headings at its two ends,
 //!    so the best route over the sampled headings is exact (Bellman), in Σ Kᵢ·Kᵢ₊₁ Dubins legs.
 //! 2. Each free heading is then refined continuously, one at a time with the others held, by
-//!    Brent's method on the two legs it joins (coordinate descent, [`crate::minimize`]), in a
+//!    Brent's method on the two legs it joins (coordinate descent, `minimize`), in a
 //!    bracket that shrinks as the headings settle, so that the answer is not quantised by the
 //!    samples. Only improvements are kept.
 //!

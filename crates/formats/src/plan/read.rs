@@ -5,8 +5,9 @@
 use glam::DVec2;
 use serde::Deserialize;
 
-use super::{PathJson, Rotation, SegmentJson, Side};
+use super::{PathJson, SegmentJson};
 use crate::scenario::ScenarioError;
+use veer_core::avoid::{Rotation, Side};
 use veer_core::geom::{angle, Pose, Turn};
 use veer_core::path::{Arc, Line, Path, Segment};
 

@@ -24,11 +24,19 @@ pub fn encode_into(bytes: &[u8], out: &mut String) {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Invalid {
     /// A byte outside the alphabet, at this offset.
-    Symbol { byte: u8, offset: usize },
+    Symbol {
+        /// The byte.
+        byte: u8,
+        /// Its offset in the text.
+        offset: usize,
+    },
     /// A length of 4k + 1 characters (no whole byte in the last one).
     Length,
     /// The last character carries bits that no encoder writes (a non-canonical ending).
-    Trailing { offset: usize },
+    Trailing {
+        /// The offset of that character.
+        offset: usize,
+    },
 }
 
 impl std::fmt::Display for Invalid {

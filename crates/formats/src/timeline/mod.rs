@@ -53,6 +53,7 @@ pub struct Flight {
 pub struct Timeline {
     /// Each vehicle's avoidance, in input obstacle indices ([`fleet::FleetEntry::input_indexed`]).
     pub plans: Vec<Result<VehicleAvoidance, AvoidError>>,
+    /// Each vehicle's flight in time, in input order.
     pub flights: Vec<Flight>,
     /// The latest arrival (s): how long the timeline runs.
     pub duration: f64,

@@ -36,7 +36,9 @@ pub struct WireError;
 pub struct Decoded {
     /// Each vehicle's avoidance (without its `timed` part, which the app does not need).
     pub plans: Vec<Result<VehicleAvoidance, AvoidError>>,
+    /// The closest approaches to mark ([`super::Timeline::marks`]).
     pub marks: Vec<ApproachMark>,
+    /// How long the timeline runs (s): the latest arrival.
     pub duration: f64,
 }
 

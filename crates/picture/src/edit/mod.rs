@@ -1,5 +1,5 @@
 //! Editing a scenario by hand (pure Rust, no web types): what the pointer can grab
-//! ([`hit`]), dragging it ([`drag`]), the keyboard's and panel's edits ([`ops`]), and undo/redo
+//! ([`hit()`]), dragging it ([`drag`]), the keyboard's and panel's edits ([`ops`]), and undo/redo
 //! ([`history`]). The web layer only turns events into these calls.
 
 pub mod drag;

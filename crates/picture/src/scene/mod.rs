@@ -8,7 +8,7 @@ use glam::DVec2;
 
 use crate::camera::Camera;
 use crate::draw::{DiscInstance, FrameData, Glyph, GlyphInstance, StrokeInstance, StrokeShape};
-use crate::edit;
+use crate::edit::{self, Target};
 use crate::theme::{Srgba, Theme};
 pub use grid::GridLabel;
 use veer_core::avoid::{Chosen, Side, VehicleAvoidance};
@@ -51,9 +51,6 @@ impl Layer {
         Layer::Highlights,
     ];
 }
-
-/// Something the user can point at (see [`crate::edit`]).
-pub use crate::edit::Target;
 
 /// Radius of a heading handle's knob, in CSS pixels.
 pub const HANDLE_KNOB_PX: f64 = 5.0;
