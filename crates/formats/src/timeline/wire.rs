@@ -115,47 +115,106 @@ fn push_path(out: &mut Vec<f64>, path: &Path) {
 /// The names [`AvoidError::BadObstacle`] gives its field, by code.
 const BAD_FIELDS: [&str; 3] = ["x", "y", "safety radius"];
 
+/// The wire code of each kind of [`AvoidError`]: the one place they are numbered. [`Code::of`]
+/// matches every variant (a new one does not compile without a code), and [`Reader::error`]
+/// every code.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+enum Code {
+    StartInside = 1,
+    GoalInside = 2,
+    NoSafePath = 3,
+    SearchLimit = 4,
+    TimedStartInside = 5,
+    TimedNoSafePath = 6,
+    TooManyObstacles = 7,
+    BadObstacle = 8,
+    Geom = 9,
+    Enclosed = 10,
+    WaypointInside = 11,
+    Leg = 12,
+}
+
+impl Code {
+    /// Every code, in order.
+    const ALL: [Code; 12] = [
+        Code::StartInside,
+        Code::GoalInside,
+        Code::NoSafePath,
+        Code::SearchLimit,
+        Code::TimedStartInside,
+        Code::TimedNoSafePath,
+        Code::TooManyObstacles,
+        Code::BadObstacle,
+        Code::Geom,
+        Code::Enclosed,
+        Code::WaypointInside,
+        Code::Leg,
+    ];
+
+    /// The code of `e`'s kind.
+    fn of(e: &AvoidError) -> Code {
+        match e {
+            AvoidError::StartInside { .. } => Code::StartInside,
+            AvoidError::GoalInside { .. } => Code::GoalInside,
+            AvoidError::NoSafePath { .. } => Code::NoSafePath,
+            AvoidError::SearchLimit { .. } => Code::SearchLimit,
+            AvoidError::Timed(TimedError::StartInside { .. }) => Code::TimedStartInside,
+            AvoidError::Timed(TimedError::NoSafePath { .. }) => Code::TimedNoSafePath,
+            AvoidError::TooManyObstacles { .. } => Code::TooManyObstacles,
+            AvoidError::BadObstacle { .. } => Code::BadObstacle,
+            AvoidError::Geom(_) => Code::Geom,
+            AvoidError::Enclosed { .. } => Code::Enclosed,
+            #[cfg(feature = "route")]
+            AvoidError::WaypointInside { .. } => Code::WaypointInside,
+            #[cfg(feature = "route")]
+            AvoidError::Leg { .. } => Code::Leg,
+        }
+    }
+
+    /// The code written as `x`, if it is one.
+    fn read(x: f64) -> Option<Code> {
+        Code::ALL.into_iter().find(|&c| f64::from(c as u8) == x)
+    }
+}
+
 /// An error as four numbers: a code, an index and two values. Geometric errors cannot come from
 /// a valid scenario; one is carried as a non-finite value of the plan.
 fn push_error(out: &mut Vec<f64>, e: &AvoidError) {
-    let (code, index, a, b) = match e {
+    let code = f64::from(Code::of(e) as u8);
+    let (index, a, b) = match e {
         AvoidError::StartInside {
             obstacle,
             distance,
             safety_radius,
-        } => (1, *obstacle, *distance, *safety_radius),
+        } => (*obstacle, *distance, *safety_radius),
         AvoidError::GoalInside {
             obstacle,
             distance,
             safety_radius,
-        } => (2, *obstacle, *distance, *safety_radius),
-        AvoidError::NoSafePath { obstacle } => (3, *obstacle, 0.0, 0.0),
-        AvoidError::SearchLimit { obstacle, limit } => (4, *obstacle, *limit as f64, 0.0),
+        } => (*obstacle, *distance, *safety_radius),
+        AvoidError::NoSafePath { obstacle } => (*obstacle, 0.0, 0.0),
+        AvoidError::SearchLimit { obstacle, limit } => (*obstacle, *limit as f64, 0.0),
         AvoidError::Timed(TimedError::StartInside {
             mover,
             distance,
             radius,
-        }) => (5, *mover, *distance, *radius),
-        AvoidError::Timed(TimedError::NoSafePath { mover, time }) => (6, *mover, *time, 0.0),
-        AvoidError::TooManyObstacles { count, max } => (7, *count, *max as f64, 0.0),
+        }) => (*mover, *distance, *radius),
+        AvoidError::Timed(TimedError::NoSafePath { mover, time }) => (*mover, *time, 0.0),
+        AvoidError::TooManyObstacles { count, max } => (*count, *max as f64, 0.0),
         AvoidError::BadObstacle {
             index,
             field,
             value,
         } => {
-            let code = BAD_FIELDS.iter().position(|f| f == field).unwrap_or(2);
-            (8, *index, code as f64, *value)
+            let field = BAD_FIELDS.iter().position(|f| f == field).unwrap_or(2);
+            (*index, field as f64, *value)
         }
-        AvoidError::Geom(_) => (9, 0, f64::NAN, 0.0),
+        AvoidError::Geom(_) => (0, f64::NAN, 0.0),
         AvoidError::Enclosed { end, ring, turns } => {
             let at_goal = f64::from(u8::from(*end == "goal"));
-            out.extend([
-                10.0,
-                0.0,
-                at_goal,
-                f64::from(u8::from(*turns)),
-                ring.len() as f64,
-            ]);
+            out.extend([code, 0.0, at_goal, f64::from(u8::from(*turns))]);
+            out.push(ring.len() as f64);
             out.extend(ring.iter().map(|&i| i as f64));
             return;
         }
@@ -166,18 +225,18 @@ fn push_error(out: &mut Vec<f64>, e: &AvoidError) {
             distance,
             safety_radius,
         } => {
-            out.extend([11.0, *obstacle as f64, *distance, *safety_radius]);
+            out.extend([code, *obstacle as f64, *distance, *safety_radius]);
             out.push(*waypoint as f64);
             return;
         }
         #[cfg(feature = "route")]
         AvoidError::Leg { leg, error } => {
-            out.extend([12.0, *leg as f64, 0.0, 0.0]);
+            out.extend([code, *leg as f64, 0.0, 0.0]);
             push_error(out, error);
             return;
         }
     };
-    out.extend([f64::from(code), index as f64, a, b]);
+    out.extend([code, index as f64, a, b]);
 }
 
 /// Reads a list [`encode`] wrote.
@@ -331,44 +390,44 @@ impl Reader<'_> {
     fn error(&mut self) -> Option<AvoidError> {
         let [code, index, a, b] = self.take()?;
         let i = Self::index(index)?;
-        Some(match code {
-            1.0 => AvoidError::StartInside {
+        Some(match Code::read(code)? {
+            Code::StartInside => AvoidError::StartInside {
                 obstacle: i,
                 distance: a,
                 safety_radius: b,
             },
-            2.0 => AvoidError::GoalInside {
+            Code::GoalInside => AvoidError::GoalInside {
                 obstacle: i,
                 distance: a,
                 safety_radius: b,
             },
-            3.0 => AvoidError::NoSafePath { obstacle: i },
-            4.0 => AvoidError::SearchLimit {
+            Code::NoSafePath => AvoidError::NoSafePath { obstacle: i },
+            Code::SearchLimit => AvoidError::SearchLimit {
                 obstacle: i,
                 limit: Self::index(a)?,
             },
-            5.0 => AvoidError::Timed(TimedError::StartInside {
+            Code::TimedStartInside => AvoidError::Timed(TimedError::StartInside {
                 mover: i,
                 distance: a,
                 radius: b,
             }),
-            6.0 => AvoidError::Timed(TimedError::NoSafePath { mover: i, time: a }),
-            7.0 => AvoidError::TooManyObstacles {
+            Code::TimedNoSafePath => AvoidError::Timed(TimedError::NoSafePath { mover: i, time: a }),
+            Code::TooManyObstacles => AvoidError::TooManyObstacles {
                 count: i,
                 max: Self::index(a)?,
             },
-            8.0 => AvoidError::BadObstacle {
+            Code::BadObstacle => AvoidError::BadObstacle {
                 index: i,
                 field: BAD_FIELDS.get(Self::index(a)?)?,
                 value: b,
             },
-            10.0 => AvoidError::Enclosed {
+            Code::Enclosed => AvoidError::Enclosed {
                 end: if a != 0.0 { "goal" } else { "start" },
                 ring: self.indices()?,
                 turns: b != 0.0,
             },
             #[cfg(feature = "route")]
-            11.0 => AvoidError::WaypointInside {
+            Code::WaypointInside => AvoidError::WaypointInside {
                 obstacle: i,
                 distance: a,
                 safety_radius: b,
@@ -376,16 +435,131 @@ impl Reader<'_> {
             },
             // One level: a leg's error is never a leg's (and the list cannot nest deeply).
             #[cfg(feature = "route")]
-            12.0 if self.list.get(self.at) != Some(&12.0) => AvoidError::Leg {
+            Code::Leg if self.list.get(self.at) != Some(&code) => AvoidError::Leg {
                 leg: i,
                 error: Box::new(self.error()?),
             },
-            9.0 => AvoidError::Geom(GeomError::NonFinite {
+            Code::Geom => AvoidError::Geom(GeomError::NonFinite {
                 name: "plan",
                 part: "value",
                 value: a,
             }),
-            _ => return None,
+            #[cfg(not(feature = "route"))]
+            Code::WaypointInside | Code::Leg => return None,
+            #[cfg(feature = "route")]
+            Code::Leg => return None,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// One error of each kind, as the planner reports them.
+    fn samples() -> Vec<AvoidError> {
+        let mut v = vec![
+            AvoidError::StartInside {
+                obstacle: 2,
+                distance: 3.5,
+                safety_radius: 10.0,
+            },
+            AvoidError::GoalInside {
+                obstacle: 0,
+                distance: 0.25,
+                safety_radius: 7.0,
+            },
+            AvoidError::NoSafePath { obstacle: 4 },
+            AvoidError::SearchLimit {
+                obstacle: 1,
+                limit: 5000,
+            },
+            AvoidError::Timed(TimedError::StartInside {
+                mover: 3,
+                distance: 1.5,
+                radius: 40.0,
+            }),
+            AvoidError::Timed(TimedError::NoSafePath {
+                mover: 1,
+                time: 12.5,
+            }),
+            AvoidError::TooManyObstacles {
+                count: 3000,
+                max: 2000,
+            },
+            AvoidError::BadObstacle {
+                index: 5,
+                field: "safety radius",
+                value: -1.0,
+            },
+            AvoidError::Geom(GeomError::NonFinite {
+                name: "plan",
+                part: "value",
+                value: f64::INFINITY,
+            }),
+            AvoidError::Enclosed {
+                end: "goal",
+                ring: vec![3, 1, 4],
+                turns: true,
+            },
+        ];
+        #[cfg(feature = "route")]
+        v.extend([
+            AvoidError::WaypointInside {
+                waypoint: 2,
+                obstacle: 6,
+                distance: 4.0,
+                safety_radius: 9.0,
+            },
+            AvoidError::Leg {
+                leg: 1,
+                error: Box::new(AvoidError::NoSafePath { obstacle: 0 }),
+            },
+        ]);
+        v
+    }
+
+    #[test]
+    fn every_code_is_read_back_as_itself_and_numbered_once() {
+        for (k, c) in Code::ALL.into_iter().enumerate() {
+            assert_eq!(c as u8, k as u8 + 1, "codes run 1, 2, … in ALL's order");
+            assert_eq!(Code::read(f64::from(c as u8)), Some(c));
+        }
+        assert_eq!(Code::read(0.0), None);
+        assert_eq!(Code::read(13.0), None);
+        assert_eq!(Code::read(1.5), None);
+    }
+
+    #[test]
+    fn every_kind_of_error_round_trips() {
+        let samples = samples();
+        let mut seen: Vec<Code> = samples.iter().map(Code::of).collect();
+        seen.dedup();
+        #[cfg(feature = "route")]
+        assert_eq!(seen, Code::ALL, "a sample of every code");
+        for e in &samples {
+            let mut list = Vec::new();
+            push_error(&mut list, e);
+            let mut r = Reader {
+                list: &list,
+                at: 0,
+            };
+            let back = r.error();
+            if let AvoidError::Geom(_) = e {
+                // Carried as a non-finite value of the plan, not in its own words.
+                assert!(matches!(back, Some(AvoidError::Geom(_))), "{back:?}");
+            } else {
+                assert_eq!(back.as_ref(), Some(e), "{list:?}");
+            }
+            assert_eq!(r.at, list.len(), "{e:?} read whole");
+            // Cut short anywhere, it is refused.
+            for n in 0..list.len() {
+                let mut r = Reader {
+                    list: &list[..n],
+                    at: 0,
+                };
+                assert_eq!(r.error(), None, "{e:?} cut to {n}");
+            }
+        }
     }
 }
