@@ -188,6 +188,26 @@ impl Segment {
         }
     }
 
+    /// The part between lengths `u0` and `u1` along it (0 ≤ u0 ≤ u1 ≤ its length), cut exactly:
+    /// a line's ends moved along it, an arc's start angle and sweep (its centre and radius
+    /// kept). The segment itself, bit for bit, when that is all of it.
+    pub fn part(&self, u0: f64, u1: f64) -> Segment {
+        if u0 <= 0.0 && u1 >= self.length() {
+            return *self;
+        }
+        match self {
+            Segment::Line(l) => Segment::Line(Line {
+                start: l.point_at(u0),
+                end: l.point_at(u1),
+            }),
+            Segment::Arc(a) => Segment::Arc(Arc {
+                start_angle: a.start_angle + a.turn.sign() * u0 / a.radius,
+                sweep: (u1 - u0) / a.radius,
+                ..*a
+            }),
+        }
+    }
+
     /// The pose after length `u` along the segment; `heading_in` is the heading on arrival,
     /// used by a zero-length line, which has no heading of its own.
     pub fn pose_at(&self, u: f64, heading_in: f64) -> Pose {
@@ -224,6 +244,38 @@ impl Path {
     /// A path from `start` through `segments`.
     pub fn new(start: Pose, segments: Vec<Segment>) -> Self {
         Self { start, segments }
+    }
+
+    /// The pieces of the path between arc lengths `from` and `to`, in flight order, each with
+    /// the arc lengths at which it starts and ends: every segment that overlaps (from, to), cut
+    /// to it ([`Segment::part`]), and every zero-length segment within [from, to].
+    pub fn pieces(&self, from: f64, to: f64) -> impl Iterator<Item = (f64, f64, Segment)> + '_ {
+        let mut s0 = 0.0;
+        self.segments.iter().filter_map(move |seg| {
+            let len = seg.length();
+            let at = s0;
+            s0 += len;
+            let (a, b) = (from.max(at), to.min(at + len));
+            let within = b > a || (len == 0.0 && a == b && from <= at && at <= to);
+            within.then(|| (a, b, seg.part(a - at, b - at)))
+        })
+    }
+
+    /// The part of the path between arc lengths `from` and `to`, as a path: its pieces of
+    /// positive length ([`Path::pieces`]), from the pose at `from` (the start itself where
+    /// `from` ≤ 0).
+    pub fn part(&self, from: f64, to: f64) -> Path {
+        let segments = self
+            .pieces(from, to)
+            .filter(|&(a, b, _)| b > a)
+            .map(|(_, _, seg)| seg)
+            .collect();
+        let start = if from <= 0.0 {
+            self.start
+        } else {
+            self.pose_at(from)
+        };
+        Path::new(start, segments)
     }
 
     /// The start pose.

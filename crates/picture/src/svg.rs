@@ -364,41 +364,6 @@ pub fn path_data(path: &Path) -> Option<String> {
     Some(out)
 }
 
-/// The part of `path` from arc length `from` to `to`, as a path (segments cut exactly: arcs
-/// keep their centre and radius).
-pub fn sub_path(path: &Path, from: f64, to: f64) -> Path {
-    let mut segments = Vec::new();
-    let mut s0 = 0.0;
-    for seg in path.segments() {
-        let len = seg.length();
-        let (a, b) = (from.max(s0), to.min(s0 + len));
-        if b > a {
-            segments.push(cut(seg, a - s0, b - s0));
-        }
-        s0 += len;
-    }
-    Path::new(path.pose_at(from), segments)
-}
-
-/// `seg` from length `u0` to `u1` along it (the segment itself, bit for bit, when that is all
-/// of it).
-fn cut(seg: &Segment, u0: f64, u1: f64) -> Segment {
-    if u0 <= 0.0 && u1 >= seg.length() {
-        return *seg;
-    }
-    match seg {
-        Segment::Line(l) => Segment::Line(veer_core::path::Line {
-            start: l.point_at(u0),
-            end: l.point_at(u1),
-        }),
-        Segment::Arc(a) => Segment::Arc(Arc {
-            start_angle: a.start_angle + a.turn.sign() * u0 / a.radius,
-            sweep: (u1 - u0) / a.radius,
-            ..*a
-        }),
-    }
-}
-
 /// The direct path cut into stretches, each with whether it is unsafe, in flight order.
 fn direct_stretches(plan: &VehicleAvoidance) -> Vec<(Path, bool)> {
     let mut out = Vec::new();
@@ -406,11 +371,11 @@ fn direct_stretches(plan: &VehicleAvoidance) -> Vec<(Path, bool)> {
     let mut spans = Vec::new();
     crate::scene::unsafe_spans(plan, &mut spans);
     for (a, b) in spans {
-        out.push((sub_path(&plan.direct, s, a), false));
-        out.push((sub_path(&plan.direct, a, b), true));
+        out.push((plan.direct.part(s, a), false));
+        out.push((plan.direct.part(a, b), true));
         s = b;
     }
-    out.push((sub_path(&plan.direct, s, f64::INFINITY), false));
+    out.push((plan.direct.part(s, f64::INFINITY), false));
     out
 }
 

@@ -39,7 +39,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::dubins::Dubins;
 use crate::geom::{Circle, Pose, Turn};
-use crate::path::{Arc, Line, Path, Segment};
+use crate::path::{Path, Segment};
 pub use error::{AvoidError, TimedError};
 use index::Grid;
 
@@ -439,21 +439,6 @@ fn sort_hits(hits: &mut [Hit], by_obstacle: bool) {
     });
 }
 
-/// The part of `seg` between arc lengths `a` and `b` (0 ≤ a ≤ b ≤ its length).
-fn sub_segment(seg: &Segment, a: f64, b: f64) -> Segment {
-    match seg {
-        Segment::Line(l) => Segment::Line(Line {
-            start: l.point_at(a),
-            end: l.point_at(b),
-        }),
-        Segment::Arc(arc) => Segment::Arc(Arc {
-            start_angle: arc.start_angle + arc.turn.sign() * a / arc.radius,
-            sweep: (b - a) / arc.radius,
-            ..*arc
-        }),
-    }
-}
-
 /// The arc-length spans of `path` strictly inside `c` (in flight order).
 pub(crate) fn path_spans(path: &Path, c: &Circle) -> Vec<(f64, f64)> {
     let mut out = Vec::new();
@@ -474,12 +459,7 @@ pub fn winding_between(path: &Path, s0: f64, s1: f64, c: DVec2) -> f64 {
         let len = seg.length();
         let (a, b) = ((s0 - at).max(0.0), (s1 - at).min(len));
         if a < b {
-            let piece = if a == 0.0 && b == len {
-                *seg
-            } else {
-                sub_segment(seg, a, b)
-            };
-            total += collide::segment_winding(&piece, c);
+            total += collide::segment_winding(&seg.part(a, b), c);
         }
         at += len;
     }

@@ -411,7 +411,9 @@ impl Reader<'_> {
                 distance: a,
                 radius: b,
             }),
-            Code::TimedNoSafePath => AvoidError::Timed(TimedError::NoSafePath { mover: i, time: a }),
+            Code::TimedNoSafePath => {
+                AvoidError::Timed(TimedError::NoSafePath { mover: i, time: a })
+            }
             Code::TooManyObstacles => AvoidError::TooManyObstacles {
                 count: i,
                 max: Self::index(a)?,
@@ -540,10 +542,7 @@ mod tests {
         for e in &samples {
             let mut list = Vec::new();
             push_error(&mut list, e);
-            let mut r = Reader {
-                list: &list,
-                at: 0,
-            };
+            let mut r = Reader { list: &list, at: 0 };
             let back = r.error();
             if let AvoidError::Geom(_) = e {
                 // Carried as a non-finite value of the plan, not in its own words.

@@ -178,44 +178,27 @@ fn f32s(p: DVec2) -> [f32; 2] {
 
 /// Appends the part of `path` between arc lengths `from` and `to` as strokes.
 fn push_path(out: &mut Vec<StrokeInstance>, path: &Path, from: f64, to: f64, style: Style) {
-    let mut s0 = 0.0;
-    for seg in path.segments() {
-        let len = seg.length();
-        let (a, b) = (from.max(s0), to.min(s0 + len));
-        if b > a || (len == 0.0 && a == b && from <= s0 && s0 <= to) {
-            let (u0, u1) = (a - s0, b - s0);
-            let shape = match seg {
-                Segment::Line(l) => {
-                    let dir = if len > 0.0 {
-                        (l.end - l.start) / len
-                    } else {
-                        DVec2::ZERO
-                    };
-                    StrokeShape::Line {
-                        start: f32s(l.start + dir * u0),
-                        end: f32s(l.start + dir * u1),
-                    }
-                }
-                Segment::Arc(arc) => {
-                    let sign = arc.turn.sign();
-                    StrokeShape::Arc {
-                        center: f32s(arc.center),
-                        radius: arc.radius as f32,
-                        start_angle: (arc.start_angle + sign * u0 / arc.radius) as f32,
-                        sweep: (sign * (u1 - u0) / arc.radius) as f32,
-                    }
-                }
-            };
-            out.push(StrokeInstance {
-                shape,
-                half_width_px: style.half_width_px,
-                dash_px: style.dash_px[0],
-                gap_px: style.dash_px[1],
-                s0: a as f32,
-                color: style.color,
-            });
-        }
-        s0 += len;
+    for (s, _, piece) in path.pieces(from, to) {
+        let shape = match piece {
+            Segment::Line(l) => StrokeShape::Line {
+                start: f32s(l.start),
+                end: f32s(l.end),
+            },
+            Segment::Arc(arc) => StrokeShape::Arc {
+                center: f32s(arc.center),
+                radius: arc.radius as f32,
+                start_angle: arc.start_angle as f32,
+                sweep: (arc.turn.sign() * arc.sweep) as f32,
+            },
+        };
+        out.push(StrokeInstance {
+            shape,
+            half_width_px: style.half_width_px,
+            dash_px: style.dash_px[0],
+            gap_px: style.dash_px[1],
+            s0: s as f32,
+            color: style.color,
+        });
     }
 }
 
