@@ -681,3 +681,33 @@ fn while_explain_builds_the_first_uavs_candidates_the_others_are_not_drawn() {
         "only the first UAV's first left segment"
     );
 }
+
+#[test]
+fn the_fitted_box_holds_every_point_of_every_path_drawn() {
+    // What the app's "fit" and the figures' default view fit: every preset, its candidates'
+    // arcs round the obstacles included (they bulge past their end points).
+    for p in veer::presets::PRESETS {
+        let s = veer::presets::preset(p.id, 1).unwrap();
+        let first = plans(&s);
+        let best = veer::plan::best_plans(&s).unwrap();
+        let (lo, hi) = scene::bounds(&s, &first, &best);
+        let paths =
+            first.iter().chain(&best).flatten().flat_map(|a| {
+                std::iter::once(&a.direct).chain(a.candidates.iter().map(|c| &c.path))
+            });
+        for path in paths {
+            for pose in path.sample(0.5).unwrap() {
+                let q = pose.position;
+                assert!(
+                    q.cmpge(lo - 1e-9).all() && q.cmple(hi + 1e-9).all(),
+                    "{}: {q} outside {lo}..{hi}",
+                    p.id
+                );
+            }
+        }
+        for o in &s.obstacles {
+            let r = DVec2::splat(o.safety_radius());
+            assert!((o.center() - r).cmpge(lo).all() && (o.center() + r).cmple(hi).all());
+        }
+    }
+}

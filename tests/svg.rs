@@ -16,7 +16,7 @@ use veer::geom::{Pose, Turn, TurnCircle};
 use veer::path::{Arc, Line, Path, Segment};
 use veer::presets;
 use veer::scenario::Scenario;
-use veer::scene::Layer;
+use veer::scene::{self, Layer};
 use veer::svg::{self, SvgOptions, ViewBox};
 
 const EXAMPLE: &str = include_str!("fixtures/scenario.json");
@@ -1093,7 +1093,7 @@ fn the_default_view_fits_the_scene_inside_a_margin() {
         let text = svg::figure(&scenario, &plans, &options);
         let doc = parse(&text);
         let [w, h] = options.size_px.map(f64::from);
-        let (lo, hi) = svg::scene_bounds(&scenario, &plans, &[]);
+        let (lo, hi) = scene::bounds(&scenario, &plans, &[]);
         let m = svg::FIT_MARGIN_PX;
         for corner in [lo, hi, DVec2::new(lo.x, hi.y), DVec2::new(hi.x, lo.y)] {
             let p = to_screen(&doc, corner);

@@ -487,32 +487,10 @@ impl AppState {
         self.dirty = true;
     }
 
-    /// Aims the camera at everything: poses, obstacles' safety circles and the planned paths.
+    /// Aims the camera at everything: poses, obstacles' safety circles and the planned paths
+    /// (`scene::bounds`, as the figures fit them).
     pub fn fit(&mut self) {
-        let mut lo = DVec2::splat(f64::INFINITY);
-        let mut hi = DVec2::splat(f64::NEG_INFINITY);
-        let mut add = |p: DVec2, r: f64| {
-            lo = lo.min(p - DVec2::splat(r));
-            hi = hi.max(p + DVec2::splat(r));
-        };
-        for v in &self.scenario.vehicles {
-            add(v.start.to_pose().position, v.turn_radius);
-            add(v.goal.to_pose().position, v.turn_radius);
-        }
-        for o in &self.scenario.obstacles {
-            add(o.center(), o.safety_radius());
-        }
-        for plan in self.plans.iter().flatten() {
-            for c in &plan.candidates {
-                for seg in c.path.segments() {
-                    add(seg.start(), 0.0);
-                    add(seg.end(), 0.0);
-                }
-            }
-        }
-        if !(lo.is_finite() && hi.is_finite()) {
-            (lo, hi) = (DVec2::splat(-100.0), DVec2::splat(100.0));
-        }
+        let (lo, hi) = scene::bounds(&self.scenario, &self.plans, best_slice(&self.best));
         self.camera.resize(self.size.physical());
         self.camera
             .fit_to(lo, hi, FIT_MARGIN_CSS * self.size.pixel_ratio);

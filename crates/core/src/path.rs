@@ -188,6 +188,26 @@ impl Segment {
         }
     }
 
+    /// The corners (lo, hi) of its axis-aligned bounding box: the end points, and on an arc the
+    /// points of its circle at angles 0, π/2, π and 3π/2 that it passes (an arc bulges past its
+    /// end points).
+    pub fn bounds(&self) -> (DVec2, DVec2) {
+        let (mut lo, mut hi) = (self.start().min(self.end()), self.start().max(self.end()));
+        if let Segment::Arc(arc) = self {
+            let circle = Circle::new(arc.center, arc.radius);
+            for k in 0..4 {
+                let axis = f64::from(k) * FRAC_PI_2;
+                // Angle from the start to this axis point, in the direction of travel.
+                let along = ((axis - arc.start_angle) * arc.turn.sign()).rem_euclid(TAU);
+                if arc.sweep >= TAU || along <= arc.sweep {
+                    let p = circle.point_at(axis);
+                    (lo, hi) = (lo.min(p), hi.max(p));
+                }
+            }
+        }
+        (lo, hi)
+    }
+
     /// The part between lengths `u0` and `u1` along it (0 ≤ u0 ≤ u1 ≤ its length), cut exactly:
     /// a line's ends moved along it, an arc's start angle and sweep (its centre and radius
     /// kept). The segment itself, bit for bit, when that is all of it.

@@ -21,7 +21,7 @@
 //! canvas at the same size. The document states the result in words in `<title>` and `<desc>`
 //! for screen readers.
 
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{PI, TAU};
 use std::fmt::Write as _;
 
 use glam::DVec2;
@@ -169,72 +169,10 @@ pub fn camera(
             Camera::fit(v.lo.min(v.hi), v.lo.max(v.hi), size, 0.0)
         }
         _ => {
-            let (lo, hi) = scene_bounds(scenario, plans, best);
+            let (lo, hi) = scene::bounds(scenario, plans, best);
             Camera::fit(lo, hi, size, FIT_MARGIN_PX)
         }
     }
-}
-
-/// The box the figure fits by default: as the app's "fit", poses with a turn radius round them
-/// and safety circles; and, so that no path leaves the figure, every point of the direct paths
-/// and the candidates (arcs included, see [`arc_extremes`]), and the chosen paths of `best`.
-/// ±100 m when there is nothing (finite) to show.
-pub fn scene_bounds(
-    scenario: &Scenario,
-    plans: &[Option<VehicleAvoidance>],
-    best: &[Option<VehicleAvoidance>],
-) -> (DVec2, DVec2) {
-    let mut lo = DVec2::splat(f64::INFINITY);
-    let mut hi = DVec2::splat(f64::NEG_INFINITY);
-    let mut add = |p: DVec2, r: f64| {
-        if p.is_finite() && r.is_finite() {
-            lo = lo.min(p - DVec2::splat(r));
-            hi = hi.max(p + DVec2::splat(r));
-        }
-    };
-    for v in &scenario.vehicles {
-        add(v.start.to_pose().position, v.turn_radius);
-        add(v.goal.to_pose().position, v.turn_radius);
-    }
-    for o in &scenario.obstacles {
-        add(o.center(), o.safety_radius());
-    }
-    let best = best
-        .iter()
-        .flatten()
-        .filter_map(VehicleAvoidance::chosen_path);
-    let paths = plans
-        .iter()
-        .flatten()
-        .flat_map(|p| std::iter::once(&p.direct).chain(p.candidates.iter().map(|c| &c.path)))
-        .chain(best);
-    for seg in paths.flat_map(Path::segments) {
-        add(seg.start(), 0.0);
-        add(seg.end(), 0.0);
-        if let Segment::Arc(a) = seg {
-            arc_extremes(a).into_iter().for_each(|p| add(p, 0.0));
-        }
-    }
-    if lo.is_finite() && hi.is_finite() {
-        (lo, hi)
-    } else {
-        (DVec2::splat(-100.0), DVec2::splat(100.0))
-    }
-}
-
-/// The points of its circle at angles 0, π/2, π and 3π/2 that `arc` passes: with its end
-/// points, they bound it.
-pub fn arc_extremes(arc: &Arc) -> Vec<DVec2> {
-    let circle = Circle::new(arc.center, arc.radius);
-    (0..4)
-        .map(|k| f64::from(k) * FRAC_PI_2)
-        .filter(|&axis| {
-            // Angle from the start to this axis point, in the direction of travel.
-            let along = ((axis - arc.start_angle) * arc.turn.sign()).rem_euclid(TAU);
-            arc.sweep >= TAU || along <= arc.sweep
-        })
-        .map(|axis| circle.point_at(axis))
-        .collect()
 }
 
 /// The name of a layer as `data-layer` writes it.

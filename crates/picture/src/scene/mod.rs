@@ -176,6 +176,53 @@ fn f32s(p: DVec2) -> [f32; 2] {
     p.as_vec2().to_array()
 }
 
+/// The box a view of the scene fits (the app's "fit" and the figures' default view): the
+/// poses with a turn radius round them, the safety circles, and every point of the direct
+/// paths, the candidates and the chosen paths of `best` ([`Segment::bounds`]: arcs included),
+/// so that no path leaves the view. Non-finite values are left out; ±100 m when there is
+/// nothing (finite) to show.
+pub fn bounds(
+    scenario: &Scenario,
+    plans: &[Option<VehicleAvoidance>],
+    best: &[Option<VehicleAvoidance>],
+) -> (DVec2, DVec2) {
+    let mut lo = DVec2::splat(f64::INFINITY);
+    let mut hi = DVec2::splat(f64::NEG_INFINITY);
+    let mut add = |a: DVec2, b: DVec2| {
+        if a.is_finite() && b.is_finite() {
+            (lo, hi) = (lo.min(a), hi.max(b));
+        }
+    };
+    for v in &scenario.vehicles {
+        let r = DVec2::splat(v.turn_radius);
+        for p in [v.start.to_pose().position, v.goal.to_pose().position] {
+            add(p - r, p + r);
+        }
+    }
+    for o in &scenario.obstacles {
+        let r = DVec2::splat(o.safety_radius());
+        add(o.center() - r, o.center() + r);
+    }
+    let best = best
+        .iter()
+        .flatten()
+        .filter_map(VehicleAvoidance::chosen_path);
+    let paths = plans
+        .iter()
+        .flatten()
+        .flat_map(|p| std::iter::once(&p.direct).chain(p.candidates.iter().map(|c| &c.path)))
+        .chain(best);
+    for seg in paths.flat_map(Path::segments) {
+        let (a, b) = seg.bounds();
+        add(a, b);
+    }
+    if lo.is_finite() && hi.is_finite() {
+        (lo, hi)
+    } else {
+        (DVec2::splat(-100.0), DVec2::splat(100.0))
+    }
+}
+
 /// Appends the part of `path` between arc lengths `from` and `to` as strokes.
 fn push_path(out: &mut Vec<StrokeInstance>, path: &Path, from: f64, to: f64, style: Style) {
     for (s, _, piece) in path.pieces(from, to) {
