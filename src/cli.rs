@@ -83,10 +83,13 @@ struct FigureArgs {
 impl FigureArgs {
     fn options(&self) -> SvgOptions {
         SvgOptions {
-            show_direct: !self.no_direct,
-            show_left: !self.no_left,
-            show_right: !self.no_right,
-            show_construction: self.construction,
+            shown: veer::scene::Shown {
+                direct: !self.no_direct,
+                left: !self.no_left,
+                right: !self.no_right,
+                construction: self.construction,
+                ..veer::scene::Shown::default()
+            },
             size_px: [self.width, self.height],
             view: self.view,
             ..SvgOptions::default()

@@ -162,9 +162,12 @@ fn toggles_hide_what_they_name() {
     let s = Scenario::from_json(EXAMPLE).unwrap();
     let theme = Theme::default();
     let options = Options {
-        show_left: false,
-        show_direct: false,
-        show_grid: false,
+        shown: veer::scene::Shown {
+            left: false,
+            direct: false,
+            grid: false,
+            ..veer::scene::Shown::default()
+        },
         ..Options::default()
     };
     let scene = built(&s, &options);
@@ -178,7 +181,10 @@ fn toggles_hide_what_they_name() {
     let with = built(
         &s,
         &Options {
-            show_construction: true,
+            shown: veer::scene::Shown {
+                construction: true,
+                ..veer::scene::Shown::default()
+            },
             ..Options::default()
         },
     );
@@ -498,7 +504,10 @@ fn a_shorter_path_is_drawn_as_the_chosen_one_and_the_book_candidates_stay() {
     );
     let theme = Theme::default();
     let options = Options {
-        show_construction: true,
+        shown: veer::scene::Shown {
+            construction: true,
+            ..veer::scene::Shown::default()
+        },
         ..Options::default()
     };
     let (mut plain, mut with) = (Scene::default(), Scene::default());

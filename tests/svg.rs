@@ -735,7 +735,10 @@ fn layers_come_in_the_canvas_order_and_hold_their_elements() {
     let text = figure(
         &s,
         &SvgOptions {
-            show_construction: true,
+            shown: veer::scene::Shown {
+                construction: true,
+                ..veer::scene::Shown::default()
+            },
             ..SvgOptions::default()
         },
     );
@@ -783,7 +786,10 @@ fn hiding_a_layer_removes_its_elements() {
             .count()
     };
     let all = SvgOptions {
-        show_construction: true,
+        shown: veer::scene::Shown {
+            construction: true,
+            ..veer::scene::Shown::default()
+        },
         ..SvgOptions::default()
     };
     for (key, value) in [
@@ -798,21 +804,30 @@ fn hiding_a_layer_removes_its_elements() {
     for (options, value) in [
         (
             SvgOptions {
-                show_direct: false,
+                shown: veer::scene::Shown {
+                    direct: false,
+                    ..veer::scene::Shown::default()
+                },
                 ..all.clone()
             },
             "direct",
         ),
         (
             SvgOptions {
-                show_left: false,
+                shown: veer::scene::Shown {
+                    left: false,
+                    ..veer::scene::Shown::default()
+                },
                 ..all.clone()
             },
             "left",
         ),
         (
             SvgOptions {
-                show_right: false,
+                shown: veer::scene::Shown {
+                    right: false,
+                    ..veer::scene::Shown::default()
+                },
                 ..all.clone()
             },
             "right",
@@ -824,7 +839,10 @@ fn hiding_a_layer_removes_its_elements() {
     }
     assert_eq!(count(&SvgOptions::default(), "class", "turn-circle"), 0);
     let no_grid = SvgOptions {
-        show_grid: false,
+        shown: veer::scene::Shown {
+            grid: false,
+            ..veer::scene::Shown::default()
+        },
         ..all
     };
     assert_eq!(count(&no_grid, "class", "grid"), 0);
@@ -836,7 +854,10 @@ fn the_construction_shows_both_turn_circles_of_start_and_goal() {
     let text = figure(
         &s,
         &SvgOptions {
-            show_construction: true,
+            shown: veer::scene::Shown {
+                construction: true,
+                ..veer::scene::Shown::default()
+            },
             ..SvgOptions::default()
         },
     );
@@ -872,7 +893,10 @@ fn the_construction_shows_avoidance_circles_rotation_tangent_points_and_notes() 
     let text = figure(
         &s,
         &SvgOptions {
-            show_construction: true,
+            shown: veer::scene::Shown {
+                construction: true,
+                ..veer::scene::Shown::default()
+            },
             ..SvgOptions::default()
         },
     );
@@ -1302,10 +1326,13 @@ fn the_cli_writes_the_same_svg_as_figure_for() {
     assert_eq!(stdout(&veer(&["svg", EXAMPLE_PATH], "")), expected);
     assert_eq!(stdout(&veer(&["svg", "-"], EXAMPLE)), expected);
     let options = SvgOptions {
-        show_direct: false,
-        show_left: false,
-        show_right: false,
-        show_construction: true,
+        shown: veer::scene::Shown {
+            direct: false,
+            left: false,
+            right: false,
+            construction: true,
+            ..veer::scene::Shown::default()
+        },
         size_px: [300, 200],
         ..SvgOptions::default()
     };

@@ -84,10 +84,13 @@ fn figure(
         .transpose()
         .map_err(|e| PyValueError::new_err(format!("view: {e}")))?;
     let options = SvgOptions {
-        show_direct: direct,
-        show_left: left,
-        show_right: right,
-        show_construction: construction,
+        shown: veer_picture::scene::Shown {
+            direct,
+            left,
+            right,
+            construction,
+            ..veer_picture::scene::Shown::default()
+        },
         size_px,
         view,
         ..SvgOptions::default()

@@ -320,10 +320,10 @@ impl App {
         let mut s = self.state.borrow_mut();
         let o = &mut s.options;
         let flag = match name {
-            "direct" => &mut o.show_direct,
-            "left" => &mut o.show_left,
-            "right" => &mut o.show_right,
-            "construction" => &mut o.show_construction,
+            "direct" => &mut o.shown.direct,
+            "left" => &mut o.shown.left,
+            "right" => &mut o.shown.right,
+            "construction" => &mut o.shown.construction,
             "chosen" => &mut o.show_chosen,
             other => return Err(JsError::new(&format!("unknown layer {other:?}"))),
         };

@@ -138,10 +138,10 @@ pub fn panel(s: &AppState) -> Panel<'_> {
         obstacles: s.scenario.obstacles.len(),
         default_margin: s.default_margin,
         layers: Layers {
-            direct: o.show_direct,
-            left: o.show_left,
-            right: o.show_right,
-            construction: o.show_construction,
+            direct: o.shown.direct,
+            left: o.shown.left,
+            right: o.shown.right,
+            construction: o.shown.construction,
             chosen: o.show_chosen,
         },
         vehicle: s.scenario.vehicles.first().map(|v| FirstVehicle {

@@ -39,10 +39,13 @@ pub fn svg(scenario: &str, options: &str) -> Result<String, JsError> {
     };
     let scenario = Scenario::from_json(scenario).map_err(|e| JsError::new(&e.to_string()))?;
     let options = SvgOptions {
-        show_direct: o.direct,
-        show_left: o.left,
-        show_right: o.right,
-        show_construction: o.construction,
+        shown: veer_picture::scene::Shown {
+            direct: o.direct,
+            left: o.left,
+            right: o.right,
+            construction: o.construction,
+            ..veer_picture::scene::Shown::default()
+        },
         view,
         size_px: o.size.map(|s| s.clamp(1, svg::MAX_SIZE_PX)),
         ..SvgOptions::default()

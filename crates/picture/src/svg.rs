@@ -82,12 +82,9 @@ pub fn view_box([x0, y0, x1, y1]: [f64; 4]) -> Result<ViewBox, String> {
 /// What a figure shows, and how large.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SvgOptions {
-    pub show_grid: bool,
-    pub show_direct: bool,
-    pub show_left: bool,
-    pub show_right: bool,
-    /// The start and goal turn circles and the chosen path's segment joins.
-    pub show_construction: bool,
+    /// Which layers are shown (the construction: the start and goal turn circles and the
+    /// chosen path's segment joins).
+    pub shown: scene::Shown,
     /// The world box to show, fitted inside the figure with its aspect kept (centred, no
     /// margin); `None` fits the whole scene with a [`FIT_MARGIN_PX`] margin.
     pub view: Option<ViewBox>,
@@ -99,11 +96,7 @@ pub struct SvgOptions {
 impl Default for SvgOptions {
     fn default() -> Self {
         Self {
-            show_grid: true,
-            show_direct: true,
-            show_left: true,
-            show_right: true,
-            show_construction: false,
+            shown: scene::Shown::default(),
             view: None,
             size_px: DEFAULT_SIZE_PX,
             theme: Theme::default(),
@@ -402,11 +395,11 @@ impl Figure<'_> {
     fn layer(&self, layer: Layer) -> Vec<String> {
         let o = self.options;
         match layer {
-            Layer::Grid if o.show_grid => self.grid(),
+            Layer::Grid if o.shown.grid => self.grid(),
             Layer::Obstacles => self.obstacles(),
             Layer::SafetyCircles => self.safety_circles(),
-            Layer::Construction if o.show_construction => self.construction(),
-            Layer::Direct if o.show_direct => self.direct(),
+            Layer::Construction if o.shown.construction => self.construction(),
+            Layer::Direct if o.shown.direct => self.direct(),
             Layer::Candidates => self.candidates(),
             Layer::Chosen => self.chosen(),
             Layer::Poses => self.poses(),
@@ -707,8 +700,8 @@ impl Figure<'_> {
         for (k, v, plan) in self.vehicle_plans() {
             for c in &plan.candidates {
                 let shown = match c.side {
-                    Side::Left => self.options.show_left,
-                    Side::Right => self.options.show_right,
+                    Side::Left => self.options.shown.left,
+                    Side::Right => self.options.shown.right,
                 };
                 if !shown {
                     continue;

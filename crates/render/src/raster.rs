@@ -58,10 +58,7 @@ pub fn png_for(
     camera.pixels_per_metre *= f64::from(scale);
     let mut scene = Scene::default();
     let view = Options {
-        show_direct: options.show_direct,
-        show_left: options.show_left,
-        show_right: options.show_right,
-        show_construction: options.show_construction,
+        shown: options.shown,
         pixel_ratio: scale as f32,
         ..Options::default()
     };

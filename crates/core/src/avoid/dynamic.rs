@@ -389,12 +389,8 @@ impl Planner {
             let clearance = obstacles.min_clearance(&c.path);
             c.min_clearance = traffic.least_clearance(&c.path, speed, tol, clearance);
         }
-        out.chosen = match out
-            .candidates
-            .iter()
-            .min_by(|a, b| a.path.length().total_cmp(&b.path.length()))
-        {
-            Some(c) => Ok(c.side.into()),
+        out.chosen = match super::shortest_side(&out.candidates) {
+            Some(side) => Ok(side),
             None => Err(match first {
                 Conflict::Obstacle(o) if limited => AvoidError::SearchLimit {
                     obstacle: o,

@@ -532,6 +532,15 @@ fn keep_best(
     }
 }
 
+/// The side of the shortest of `candidates` (the first of equals: left before right), which a
+/// plan chooses, static or in time.
+pub(crate) fn shortest_side(candidates: &[Candidate]) -> Option<Chosen> {
+    candidates
+        .iter()
+        .min_by(|a, b| a.path.length().total_cmp(&b.path.length()))
+        .map(|c| c.side.into())
+}
+
 /// Keeps `raw` as the best candidate of its side if it is the shortest so far.
 pub(crate) fn keep(best: &mut [Option<Candidate>; 2], raw: Raw, pivot: DVec2, t_ref: f64) {
     let side = side_of(winding(&raw.path, pivot), t_ref);
@@ -804,12 +813,8 @@ impl Planner {
         for c in &mut out.candidates {
             c.min_clearance = obstacles.min_clearance(&c.path);
         }
-        out.chosen = match out
-            .candidates
-            .iter()
-            .min_by(|a, b| a.path.length().total_cmp(&b.path.length()))
-        {
-            Some(c) => Ok(c.side.into()),
+        out.chosen = match shortest_side(&out.candidates) {
+            Some(side) => Ok(side),
             // Where a ring of overlapping circles separates the start from the goal, say so:
             // that is proven, not only not found (the first answer leaves it out, for size).
             None if SHORTEST => {

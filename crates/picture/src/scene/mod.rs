@@ -55,14 +55,40 @@ impl Layer {
 /// Radius of a heading handle's knob, in CSS pixels.
 pub const HANDLE_KNOB_PX: f64 = 5.0;
 
+/// Which of a picture's layers are shown: the page's toggles, and `veer svg`'s flags (the canvas
+/// and the figures take the same).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shown {
+    /// The grid and its labels.
+    pub grid: bool,
+    /// The direct path (dashed where unsafe).
+    pub direct: bool,
+    /// The left candidate.
+    pub left: bool,
+    /// The right candidate.
+    pub right: bool,
+    /// The construction: turn circles, avoidance circles and the segment notes.
+    pub construction: bool,
+}
+
+impl Default for Shown {
+    /// All but the construction.
+    fn default() -> Self {
+        Self {
+            grid: true,
+            direct: true,
+            left: true,
+            right: true,
+            construction: false,
+        }
+    }
+}
+
 /// What to show.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
-    pub show_grid: bool,
-    pub show_direct: bool,
-    pub show_left: bool,
-    pub show_right: bool,
-    pub show_construction: bool,
+    /// Which layers are shown (the page's toggles).
+    pub shown: Shown,
     /// The chosen path emphasised (off while the Explain steps build the candidates).
     pub show_chosen: bool,
     /// How many segments of the left and of the right candidate to draw (the Explain steps
@@ -85,11 +111,7 @@ pub struct Options {
 impl Default for Options {
     fn default() -> Self {
         Self {
-            show_grid: true,
-            show_direct: true,
-            show_left: true,
-            show_right: true,
-            show_construction: false,
+            shown: Shown::default(),
             show_chosen: true,
             reveal: [usize::MAX; 2],
             emphasis: None,
@@ -282,8 +304,8 @@ fn full_circle(center: DVec2, radius: f64, style: Style) -> StrokeInstance {
 /// Whether `options` show the candidate on `side`.
 fn shows(options: &Options, side: Side) -> bool {
     match side {
-        Side::Left => options.show_left,
-        Side::Right => options.show_right,
+        Side::Left => options.shown.left,
+        Side::Right => options.shown.right,
     }
 }
 
@@ -474,7 +496,7 @@ pub fn build_with_best(
 
     // Grid.
     scene.layers.push(Layer::Grid);
-    if options.show_grid {
+    if options.shown.grid {
         let step = grid::spacing(
             camera.pixels_per_metre,
             grid::MIN_SPACING_PX * f64::from(px),
@@ -528,7 +550,7 @@ pub fn build_with_best(
     // each (an arrowhead on the arc), and its tangent points; the chosen path's segments noted.
     frame.new_layer();
     scene.layers.push(Layer::Construction);
-    if options.show_construction {
+    if options.shown.construction {
         let thin = Style {
             color: theme.construction,
             half_width_px: 0.5 * px,
@@ -592,7 +614,7 @@ pub fn build_with_best(
     // Direct paths: solid where safe, dashed where they cut a safety circle.
     frame.new_layer();
     scene.layers.push(Layer::Direct);
-    if options.show_direct {
+    if options.shown.direct {
         for plan in plans.iter().flatten() {
             unsafe_spans(plan, &mut scene.spans);
             let solid = Style {
