@@ -22,6 +22,7 @@ use criterion::{criterion_group, Criterion};
 use glam::DVec2;
 use veer::avoid::{Obstacles, Planner};
 use veer::geom::{Circle, Pose};
+use veer::random::SplitMix64;
 
 const SIZES: [usize; 4] = [1, 10, 100, 1000];
 const SCENES: usize = 16;
@@ -33,16 +34,13 @@ struct Scene {
     circles: Vec<Circle>,
 }
 
-fn rng(seed: &mut u64) -> f64 {
-    *seed = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    let mut z = *seed;
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+/// Uniform in [0, 1).
+fn rng(g: &mut SplitMix64) -> f64 {
+    g.unit()
 }
 
 fn scenes(n: usize) -> Vec<Scene> {
-    let mut seed = 0xA401D ^ n as u64;
+    let mut seed = SplitMix64::new(0xA401D ^ n as u64);
     (0..SCENES)
         .map(|_| {
             let side = 400.0 * (n as f64).sqrt().max(2.0);

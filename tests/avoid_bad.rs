@@ -7,14 +7,12 @@ use glam::DVec2;
 use veer::avoid::{plan_vehicle, AvoidError, Chosen, Obstacles, MAX_OBSTACLES};
 use veer::geom::{Circle, Pose};
 use veer::plan::plan;
+use veer::random::SplitMix64;
 use veer::scenario::Scenario;
 
-fn rng(seed: &mut u64) -> f64 {
-    *seed = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    let mut z = *seed;
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+/// Uniform in [0, 1).
+fn rng(g: &mut SplitMix64) -> f64 {
+    g.unit()
 }
 
 #[test]
@@ -104,7 +102,7 @@ fn start_or_goal_inside_names_the_obstacle_and_others_still_plan() {
 /// refused with the limit in the message.
 #[test]
 fn a_hundred_thousand_obstacles_answer_without_hanging() {
-    let mut seed = 7;
+    let mut seed = SplitMix64::new(7);
     let circles: Vec<Circle> = (0..MAX_OBSTACLES)
         .map(|_| {
             Circle::new(

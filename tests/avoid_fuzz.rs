@@ -12,37 +12,22 @@ use std::time::{Duration, Instant};
 use veer::plan::plan;
 use veer::scenario::Scenario;
 
-struct Rng(u64);
+use veer::random::SplitMix64 as Rng;
 
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    /// A number as JSON text: mostly ordinary, sometimes extreme or degenerate.
-    fn num(&mut self, scale: f64) -> String {
-        match self.below(24) {
-            0 => "0".into(),
-            1 => "-0.0".into(),
-            2 => "1e308".into(),
-            3 => "-1e308".into(),
-            4 => "1e-308".into(),
-            5 => "5e-324".into(),
-            6 => "1e999".into(),
-            7 => format!("{}", -scale * self.unit()),
-            8 => format!("{}", self.below(4) as f64 * 90.0),
-            9 => format!("{}", 1e12 * (self.unit() - 0.5)),
-            _ => format!("{}", scale * (self.unit() - 0.5)),
-        }
+/// A number as JSON text: mostly ordinary, sometimes extreme or degenerate.
+fn num(r: &mut Rng, scale: f64) -> String {
+    match r.below(24) {
+        0 => "0".into(),
+        1 => "-0.0".into(),
+        2 => "1e308".into(),
+        3 => "-1e308".into(),
+        4 => "1e-308".into(),
+        5 => "5e-324".into(),
+        6 => "1e999".into(),
+        7 => format!("{}", -scale * r.unit()),
+        8 => format!("{}", r.below(4) as f64 * 90.0),
+        9 => format!("{}", 1e12 * (r.unit() - 0.5)),
+        _ => format!("{}", scale * (r.unit() - 0.5)),
     }
 }
 
@@ -55,14 +40,14 @@ fn scenario_text(r: &mut Rng) -> String {
         let pose = |r: &mut Rng| {
             format!(
                 r#"{{"x":{},"y":{},"heading":{}}}"#,
-                r.num(span),
-                r.num(span),
-                r.num(720.0)
+                num(r, span),
+                num(r, span),
+                num(r, 720.0)
             )
         };
         let (s, g) = (pose(r), pose(r));
         let rho = if r.below(4) == 0 {
-            r.num(span)
+            num(r, span)
         } else {
             format!("{}", 1.0 + 0.1 * span * r.unit())
         };
@@ -80,15 +65,15 @@ fn scenario_text(r: &mut Rng) -> String {
                 format!("{}", cy),
             )
         } else {
-            (r.num(span), r.num(span))
+            (num(r, span), num(r, span))
         };
         let radius = if r.below(8) == 0 {
-            r.num(span)
+            num(r, span)
         } else {
             format!("{}", 0.2 * span * r.unit() + 1e-3)
         };
         let margin = if r.below(8) == 0 {
-            r.num(span)
+            num(r, span)
         } else {
             format!("{}", 0.02 * span * r.unit())
         };
@@ -119,7 +104,7 @@ fn scenario_text(r: &mut Rng) -> String {
 }
 
 fn fuzz(duration: Duration, seed: u64) -> (u64, u64) {
-    let mut r = Rng(seed);
+    let mut r = Rng::new(seed);
     let t = Instant::now();
     let (mut runs, mut planned) = (0u64, 0u64);
     while t.elapsed() < duration {

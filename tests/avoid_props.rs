@@ -333,14 +333,8 @@ fn arc_winding_is_the_sampled_winding() {
     use veer::avoid::collide::segment_winding;
     use veer::geom::Turn;
     use veer::path::Arc;
-    let mut seed = 0x5EED_u64;
-    let mut unit = || {
-        seed = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = seed;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut seed = veer::random::SplitMix64::new(0x5EED);
+    let mut unit = || seed.unit();
     for k in 0..4000 {
         let center = DVec2::new(unit() * 200.0 - 100.0, unit() * 200.0 - 100.0);
         let radius = 1.0 + unit() * 80.0;

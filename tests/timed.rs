@@ -9,14 +9,12 @@ use std::f64::consts::TAU;
 use glam::DVec2;
 use veer::geom::{Pose, Turn};
 use veer::path::{Arc, Line, Segment};
+use veer::random::SplitMix64;
 use veer::timed::{closest, first_inside, Piece};
 
-fn rng(seed: &mut u64) -> f64 {
-    *seed = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    let mut z = *seed;
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+/// Uniform in [0, 1).
+fn rng(g: &mut SplitMix64) -> f64 {
+    g.unit()
 }
 
 /// The least distance of 10⁵ + 1 evenly spaced instants of the common interval.
@@ -70,7 +68,7 @@ fn pieces_that_do_not_overlap_in_time_have_no_approach() {
     assert!(first_inside(&a, &b, 1e9, 1e-9).is_none());
 }
 
-fn random_arc(seed: &mut u64) -> Segment {
+fn random_arc(seed: &mut SplitMix64) -> Segment {
     let start = Pose::from_xy(
         400.0 * rng(seed) - 200.0,
         400.0 * rng(seed) - 200.0,
@@ -91,7 +89,7 @@ fn random_arc(seed: &mut u64) -> Segment {
 
 #[test]
 fn arc_against_a_moving_point_agrees_with_a_dense_brute_force() {
-    let mut seed = 7;
+    let mut seed = SplitMix64::new(7);
     let tol = 1e-6;
     for case in 0..150 {
         let arc = random_arc(&mut seed);
@@ -135,7 +133,7 @@ fn arc_against_a_moving_point_agrees_with_a_dense_brute_force() {
 
 #[test]
 fn arc_against_an_arc_agrees_with_a_dense_brute_force() {
-    let mut seed = 11;
+    let mut seed = SplitMix64::new(11);
     let tol = 1e-6;
     for case in 0..100 {
         let a1 = Piece::of_segment(&random_arc(&mut seed), 0.0, 10.0 + 30.0 * rng(&mut seed));
@@ -184,8 +182,8 @@ fn closest_to_is_the_first_closest_pair_of_pieces() {
     use veer::avoid::traffic::closest_to;
     use veer::dubins::Dubins;
     use veer::timed::pieces;
-    let mut s = 11;
-    let pose = |s: &mut u64| Pose::from_xy(400.0 * rng(s), 400.0 * rng(s), TAU * rng(s));
+    let mut s = SplitMix64::new(11);
+    let pose = |s: &mut SplitMix64| Pose::from_xy(400.0 * rng(s), 400.0 * rng(s), TAU * rng(s));
     for _ in 0..300 {
         let path = Dubins::new(pose(&mut s), pose(&mut s), 20.0 + 40.0 * rng(&mut s))
             .unwrap()
@@ -217,10 +215,10 @@ fn closest_to_is_the_first_closest_pair_of_pieces() {
 #[test]
 fn co_rotating_arcs_agree_with_a_dense_brute_force() {
     use veer::timed::Motion;
-    let mut seed = 29;
+    let mut seed = SplitMix64::new(29);
     for case in 0..200 {
         let omega = (0.05 + 0.5 * rng(&mut seed)) * if case % 2 == 0 { 1.0 } else { -1.0 };
-        let piece = |seed: &mut u64, t0: f64| Piece {
+        let piece = |seed: &mut SplitMix64, t0: f64| Piece {
             motion: Motion::Circular {
                 center: DVec2::new(200.0 * rng(seed), 200.0 * rng(seed)),
                 radius: 20.0 + 80.0 * rng(seed),

@@ -6,32 +6,8 @@ use std::f64::consts::TAU;
 
 use veer::geom::Pose;
 
-/// SplitMix64 (Steele, Lea & Flood 2014): a tiny, seedable, dependency-free generator.
-pub struct Rng(u64);
-
-impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Rng(seed)
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [0, 1).
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-
-    /// Uniform in [lo, hi).
-    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.unit()
-    }
-}
+/// The tests' seeded generator (the presets' own).
+pub use veer::random::SplitMix64 as Rng;
 
 /// A random query: turn radius in [5, 50], start in a 400 m box, goal within 10ρ of it (so that
 /// all six words, CCC included, get their turn), headings uniform.

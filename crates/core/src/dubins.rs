@@ -908,13 +908,9 @@ pub fn word(
 mod tests {
     use super::*;
 
-    /// SplitMix64, uniform in [lo, hi).
-    fn uniform(state: &mut u64, lo: f64, hi: f64) -> f64 {
-        *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = *state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        lo + (hi - lo) * ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    /// Uniform in [lo, hi).
+    fn uniform(g: &mut crate::random::SplitMix64, lo: f64, hi: f64) -> f64 {
+        g.range(lo, hi)
     }
 
     #[test]
@@ -946,7 +942,7 @@ mod tests {
 
     #[test]
     fn sin_cos_is_within_an_ulp_of_std() {
-        let mut s = 1;
+        let mut s = crate::random::SplitMix64::new(1);
         let mut worst: f64 = 0.0;
         for i in 0..1_000_000 {
             let x = match i % 4 {
@@ -971,15 +967,16 @@ mod tests {
 
     #[test]
     fn atan2_is_within_an_ulp_of_std() {
-        let mut s = 3;
+        let mut s = crate::random::SplitMix64::new(3);
         let mut worst: f64 = 0.0;
         for i in 0..2_000_000 {
             let (x, y) = match i % 4 {
                 0 => (uniform(&mut s, -1.0, 1.0), uniform(&mut s, -1.0, 1.0)),
                 // Wide range of magnitudes and ratios.
                 1 => {
-                    let e = |s: &mut u64| 10f64.powf(uniform(s, -300.0, 299.0));
-                    let sign = |s: &mut u64| {
+                    let e =
+                        |s: &mut crate::random::SplitMix64| 10f64.powf(uniform(s, -300.0, 299.0));
+                    let sign = |s: &mut crate::random::SplitMix64| {
                         if uniform(s, 0.0, 1.0) < 0.5 {
                             -1.0
                         } else {
@@ -1035,7 +1032,7 @@ mod tests {
 
     #[test]
     fn bounds_bracket_every_word() {
-        let mut s = 7;
+        let mut s = crate::random::SplitMix64::new(7);
         for i in 0..200_000 {
             let rho = uniform(&mut s, 0.5, 50.0);
             let start = Pose::from_xy(

@@ -17,5 +17,6 @@ pub mod fleet;
 pub mod geom;
 pub(crate) mod minimize;
 pub mod path;
+pub mod random;
 pub mod route;
 pub mod timed;

@@ -8,6 +8,7 @@ use thiserror::Error;
 
 use crate::scenario::{Obstacle, Scenario, ScenarioPose, Vehicle, Velocity};
 use veer_core::avoid::MAX_OBSTACLES;
+use veer_core::random::SplitMix64;
 
 /// An example scene, as the app lists it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -204,7 +205,7 @@ pub fn known_ids() -> String {
 pub fn busy_sky(seed: u64, count: usize) -> Scenario {
     const WIDEN: f64 = 200.0;
     let (start, goal) = ((0.0, 0.0, 0.0), (2000.0, 1000.0, 0.0));
-    let mut rng = SplitMix64(seed);
+    let mut rng = SplitMix64::new(seed);
     let obstacles = (0..count.min(MAX_OBSTACLES))
         .map(|k| {
             let mut x = rng.range(start.0 - WIDEN, goal.0 + WIDEN).round();
@@ -279,7 +280,7 @@ pub fn busy_traffic(seed: u64, movers: usize, uavs: usize) -> Scenario {
             }
         })
         .collect();
-    let mut rng = SplitMix64(seed);
+    let mut rng = SplitMix64::new(seed);
     let mut obstacles = Vec::with_capacity(movers);
     while obstacles.len() < movers {
         let (x, y) = (rng.range(0.0, side).round(), rng.range(0.0, side).round());
@@ -311,28 +312,6 @@ pub fn busy_traffic(seed: u64, movers: usize, uavs: usize) -> Scenario {
         min_separation: Some(separation),
         arrive_together: false,
         arrival_time: None,
-    }
-}
-
-/// Steele, Lea & Flood's SplitMix64 ("Fast splittable pseudorandom number generators", OOPSLA
-/// 2014), as in `java.util.SplittableRandom`: a Weyl sequence (step 0x9E3779B97F4A7C15) hashed by
-/// two xor-shift-multiply rounds. Tiny and exact (u64 arithmetic only), so a seed gives the same
-/// numbers natively and in wasm; not for cryptography.
-struct SplitMix64(u64);
-
-impl SplitMix64 {
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in [lo, hi): the top 53 bits as a fraction (exact), scaled.
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        let unit = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * unit
     }
 }
 
@@ -392,36 +371,4 @@ pub enum PresetError {
         /// The id asked for (at most 32 characters of it).
         id: String,
     },
-}
-
-#[cfg(test)]
-mod tests {
-    use super::SplitMix64;
-
-    #[test]
-    fn splitmix64_gives_the_reference_sequence() {
-        // Seed 1234567, the sequence published with the algorithm's reference implementations
-        // (e.g. Rosetta Code, "Pseudo-random numbers/Splitmix64").
-        let mut g = SplitMix64(1_234_567);
-        let got: Vec<u64> = (0..5).map(|_| g.next_u64()).collect();
-        assert_eq!(
-            got,
-            [
-                6_457_827_717_110_365_317,
-                3_203_168_211_198_807_973,
-                9_817_491_932_198_370_423,
-                4_593_380_528_125_082_431,
-                16_408_922_859_458_223_821,
-            ]
-        );
-    }
-
-    #[test]
-    fn range_stays_in_range() {
-        let mut g = SplitMix64(0);
-        for _ in 0..10_000 {
-            let x = g.range(-200.0, 2200.0);
-            assert!((-200.0..2200.0).contains(&x));
-        }
-    }
 }
