@@ -486,16 +486,90 @@ pub fn build_with_best(
     options: &Options,
 ) {
     let px = options.pixel_ratio;
-    let t = options.time.unwrap_or(0.0);
-    let frame = &mut scene.frame;
-    frame.clear();
+    let cx = Ctx {
+        scenario,
+        plans,
+        best,
+        camera,
+        theme,
+        options,
+        px,
+        t: options.time.unwrap_or(0.0),
+        width: theme.path_half_width_px * px,
+        metres_per_css_px: f64::from(px) / camera.pixels_per_metre,
+    };
+    scene.frame.clear();
     scene.layers.clear();
     scene.labels.clear();
     scene.notes.clear();
-    frame.background = Some(theme.background);
+    scene.frame.background = Some(theme.background);
+    for (k, layer) in Layer::ALL.into_iter().enumerate() {
+        if k > 0 {
+            scene.frame.new_layer();
+        }
+        scene.layers.push(layer);
+        let draw = match layer {
+            Layer::Grid => grid_layer,
+            Layer::Obstacles => obstacles_layer,
+            Layer::SafetyCircles => safety_circles_layer,
+            Layer::Construction => construction_layer,
+            Layer::Direct => direct_layer,
+            Layer::Candidates => candidates_layer,
+            Layer::Chosen => chosen_layer,
+            Layer::Poses => poses_layer,
+            Layer::Highlights => highlights_layer,
+        };
+        draw(&cx, scene);
+    }
+}
 
-    // Grid.
-    scene.layers.push(Layer::Grid);
+/// What every layer of one [`build_with_best`] reads.
+#[derive(Clone, Copy)]
+struct Ctx<'a> {
+    scenario: &'a Scenario,
+    plans: &'a [Option<VehicleAvoidance>],
+    best: &'a [Option<VehicleAvoidance>],
+    camera: &'a Camera,
+    theme: &'a Theme,
+    options: &'a Options,
+    /// Physical pixels per CSS pixel.
+    px: f32,
+    /// The time shown (s).
+    t: f64,
+    /// A path's half width (physical pixels).
+    width: f32,
+    /// World metres per CSS pixel.
+    metres_per_css_px: f64,
+}
+
+/// Vehicle k's style for a path on `side`, `scale` times a path's width: its own colour after
+/// the first (left solid, right dashed).
+fn side_style(cx: &Ctx<'_>, k: usize, side: Side, scale: f32) -> Style {
+    let (theme, px) = (cx.theme, cx.px);
+    match side {
+        Side::Left => Style {
+            color: theme.vehicle(k).unwrap_or(theme.left_path),
+            half_width_px: cx.width * scale,
+            dash_px: [0.0; 2],
+        },
+        Side::Right => Style {
+            color: theme.vehicle(k).unwrap_or(theme.right_path),
+            half_width_px: cx.width * scale,
+            dash_px: RIGHT_DASH_PX.map(|d| d * px),
+        },
+    }
+}
+
+/// The grid lines (and their labels), every [`grid::spacing`] metres.
+fn grid_layer(cx: &Ctx<'_>, scene: &mut Scene) {
+    let Ctx {
+        camera,
+        theme,
+        options,
+        px,
+        ..
+    } = *cx;
+    let frame = &mut scene.frame;
     if options.shown.grid {
         let step = grid::spacing(
             camera.pixels_per_metre,
@@ -519,10 +593,14 @@ pub fn build_with_best(
         }
         grid::labels(camera, step, &mut scene.labels);
     }
+}
 
-    // Obstacles, then their safety circles (lighter, dashed rings).
-    frame.new_layer();
-    scene.layers.push(Layer::Obstacles);
+/// The obstacles, where they are at the time shown.
+fn obstacles_layer(cx: &Ctx<'_>, scene: &mut Scene) {
+    let Ctx {
+        scenario, theme, t, ..
+    } = *cx;
+    let frame = &mut scene.frame;
     for o in &scenario.obstacles {
         frame.discs.push(DiscInstance {
             center: f32s(o.center_at(t)),
@@ -532,8 +610,18 @@ pub fn build_with_best(
             stroke: theme.obstacle_fill,
         });
     }
-    frame.new_layer();
-    scene.layers.push(Layer::SafetyCircles);
+}
+
+/// Their safety circles (lighter, dashed rings).
+fn safety_circles_layer(cx: &Ctx<'_>, scene: &mut Scene) {
+    let Ctx {
+        scenario,
+        theme,
+        px,
+        t,
+        ..
+    } = *cx;
+    let frame = &mut scene.frame;
     let ring = Style {
         color: theme.safety_ring,
         half_width_px: 0.5 * theme.safety_ring_px * px,
@@ -544,12 +632,23 @@ pub fn build_with_best(
             .strokes
             .push(full_circle(o.center_at(t), o.safety_radius(), ring));
     }
+}
 
-    // Construction: both turn circles of each start and goal pose (the ones the chosen path
-    // flies wider); for each candidate its avoidance circles (dashed), the sense it turns round
-    // each (an arrowhead on the arc), and its tangent points; the chosen path's segments noted.
-    frame.new_layer();
-    scene.layers.push(Layer::Construction);
+/// Construction: both turn circles of each start and goal pose (the ones the chosen path
+/// flies wider); for each candidate its avoidance circles (dashed), the sense it turns round
+/// each (an arrowhead on the arc), and its tangent points; the chosen path's segments noted.
+fn construction_layer(cx: &Ctx<'_>, scene: &mut Scene) {
+    let Ctx {
+        scenario,
+        plans,
+        best,
+        camera,
+        theme,
+        options,
+        px,
+        ..
+    } = *cx;
+    let frame = &mut scene.frame;
     if options.shown.construction {
         let thin = Style {
             color: theme.construction,
@@ -609,11 +708,19 @@ pub fn build_with_best(
             }
         }
     }
+}
 
-    let width = theme.path_half_width_px * px;
-    // Direct paths: solid where safe, dashed where they cut a safety circle.
-    frame.new_layer();
-    scene.layers.push(Layer::Direct);
+/// Direct paths: solid where safe, dashed where they cut a safety circle.
+fn direct_layer(cx: &Ctx<'_>, scene: &mut Scene) {
+    let Ctx {
+        plans,
+        theme,
+        options,
+        px,
+        width,
+        ..
+    } = *cx;
+    let frame = &mut scene.frame;
     if options.shown.direct {
         for plan in plans.iter().flatten() {
             unsafe_spans(plan, &mut scene.spans);
@@ -635,23 +742,13 @@ pub fn build_with_best(
             push_path(&mut frame.strokes, &plan.direct, s, f64::INFINITY, solid);
         }
     }
+}
 
-    // Left and right trajectories.
-    // Vehicle k's: its own colour after the first (left solid, right dashed).
-    let side_style = |k: usize, side: Side, scale: f32| match side {
-        Side::Left => Style {
-            color: theme.vehicle(k).unwrap_or(theme.left_path),
-            half_width_px: width * scale,
-            dash_px: [0.0; 2],
-        },
-        Side::Right => Style {
-            color: theme.vehicle(k).unwrap_or(theme.right_path),
-            half_width_px: width * scale,
-            dash_px: RIGHT_DASH_PX.map(|d| d * px),
-        },
-    };
-    frame.new_layer();
-    scene.layers.push(Layer::Candidates);
+/// The left and right candidates; vehicle k's in its own colour after the first (left solid,
+/// right dashed).
+fn candidates_layer(cx: &Ctx<'_>, scene: &mut Scene) {
+    let Ctx { plans, options, .. } = *cx;
+    let frame = &mut scene.frame;
     let revealing = options.reveal != [usize::MAX; 2];
     for (k, plan) in plans.iter().enumerate() {
         let Some(plan) = plan else { continue };
@@ -675,17 +772,26 @@ pub fn build_with_best(
                         &c.path,
                         0.0,
                         to,
-                        side_style(k, c.side, 1.0),
+                        side_style(cx, k, c.side, 1.0),
                     );
                 }
             }
         }
     }
+}
 
-    // The chosen path, emphasised: wider, solid, in its side's colour (the direct path's ink
-    // when no detour is needed).
-    frame.new_layer();
-    scene.layers.push(Layer::Chosen);
+/// The chosen path, emphasised: wider, solid, in its side's colour (the direct path's ink
+/// when no detour is needed).
+fn chosen_layer(cx: &Ctx<'_>, scene: &mut Scene) {
+    let Ctx {
+        plans,
+        best,
+        theme,
+        options,
+        width,
+        ..
+    } = *cx;
+    let frame = &mut scene.frame;
     for (i, plan) in plans.iter().enumerate().filter(|_| options.show_chosen) {
         let chosen = shown_chosen(best, i, plan);
         let Some((chosen, path)) = chosen else {
@@ -697,8 +803,8 @@ pub fn build_with_best(
                 half_width_px: width * theme.chosen_scale,
                 dash_px: [0.0; 2],
             },
-            Chosen::Left => side_style(i, Side::Left, theme.chosen_scale),
-            Chosen::Right => side_style(i, Side::Right, theme.chosen_scale),
+            Chosen::Left => side_style(cx, i, Side::Left, theme.chosen_scale),
+            Chosen::Right => side_style(cx, i, Side::Right, theme.chosen_scale),
         };
         let style = Style {
             dash_px: [0.0; 2],
@@ -706,11 +812,23 @@ pub fn build_with_best(
         };
         push_path(&mut frame.strokes, path, 0.0, f64::INFINITY, style);
     }
+}
 
-    // Poses, each with its heading handle: a thin stem ending in a knob to drag round.
-    frame.new_layer();
-    scene.layers.push(Layer::Poses);
-    let metres_per_css_px = f64::from(px) / camera.pixels_per_metre;
+/// Poses, each with its heading handle: a thin stem ending in a knob to drag round; a route's
+/// waypoints; moving obstacles' velocity arrows, to the knob that sets the velocity; and at the
+/// timeline's time each UAV with a speed where it is.
+fn poses_layer(cx: &Ctx<'_>, scene: &mut Scene) {
+    let Ctx {
+        scenario,
+        plans,
+        theme,
+        options,
+        px,
+        t,
+        metres_per_css_px,
+        ..
+    } = *cx;
+    let frame = &mut scene.frame;
     for (k, v) in scenario.vehicles.iter().enumerate() {
         let own = theme.vehicle(k);
         for (pose, glyph, color) in [
@@ -812,10 +930,21 @@ pub fn build_with_best(
             }
         }
     }
+}
 
-    // Highlights: a ring round what the pointer is over, a bolder one round the selection.
-    frame.new_layer();
-    scene.layers.push(Layer::Highlights);
+/// Highlights: a ring round what the pointer is over, a bolder one round the selection.
+fn highlights_layer(cx: &Ctx<'_>, scene: &mut Scene) {
+    let Ctx {
+        scenario,
+        camera,
+        theme,
+        options,
+        px,
+        t,
+        metres_per_css_px,
+        ..
+    } = *cx;
+    let frame = &mut scene.frame;
     let emphasis = options.emphasis.map(Target::Obstacle);
     for (target, ring_px) in [
         (options.hover, 2.0),
