@@ -1023,7 +1023,7 @@ fn the_figure_uses_the_themes_colours_and_widths() {
         .split(' ')
         .map(|t| t.parse::<f64>().unwrap() * k)
         .collect();
-    let expected = veer::scene::RIGHT_DASH_PX.map(f64::from);
+    let expected = veer::theme::Theme::default().right_dash_px.map(f64::from);
     assert!((dash[0] - expected[0]).abs() < 1e-9 && (dash[1] - expected[1]).abs() < 1e-9);
     let direct = one("data-path", "direct");
     assert_eq!(

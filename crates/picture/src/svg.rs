@@ -27,7 +27,7 @@ use std::fmt::Write as _;
 use glam::DVec2;
 
 use crate::camera::Camera;
-use crate::scene::{self, grid, Layer, RIGHT_DASH_PX, UNSAFE_DASH_PX};
+use crate::scene::{self, grid, Layer};
 use crate::summary;
 use crate::theme::{Srgba, Theme};
 use veer_core::avoid::{Chosen, Side, VehicleAvoidance};
@@ -654,7 +654,7 @@ impl Figure<'_> {
             dash_px: None,
         };
         let dashed = Stroke {
-            dash_px: Some(UNSAFE_DASH_PX.map(f64::from)),
+            dash_px: Some(self.theme.unsafe_dash_px.map(f64::from)),
             ..solid
         };
         let mut out = Vec::new();
@@ -690,7 +690,7 @@ impl Figure<'_> {
             Side::Right => Stroke {
                 color: own.unwrap_or(self.theme.right_path),
                 width_px,
-                dash_px: Some(RIGHT_DASH_PX.map(f64::from)),
+                dash_px: Some(self.theme.right_dash_px.map(f64::from)),
             },
         }
     }

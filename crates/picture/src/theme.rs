@@ -87,6 +87,53 @@ pub struct Theme {
     pub uav: Srgba,
     /// Closest-approach marks and the predicted positions (ghosts) there.
     pub approach: Srgba,
+    /// Half width of the thin lines (the grid, the construction's circles), in CSS pixels.
+    pub thin_half_px: f32,
+    /// Half width of the construction the chosen path uses (its turn circles, the arrowheads of
+    /// the sense round each obstacle) and of a closest approach the detour is for, in CSS px.
+    pub bold_half_px: f32,
+    /// Half width of the heading stems, waypoint stems, velocity arrows and other closest
+    /// approaches, in CSS pixels.
+    pub stem_half_px: f32,
+    /// The direct path's width as a fraction of a path's (it is the reference, not the plan).
+    pub direct_scale: f32,
+    /// Dash patterns (dash, gap) in CSS pixels: the safety circles, the construction's
+    /// avoidance circles, the unsafe stretches of the direct path, the closest approaches, and
+    /// the right trajectory (which differs from the left in pattern as well as colour, for
+    /// readers who cannot tell the colours apart).
+    pub safety_dash_px: [f32; 2],
+    /// See [`Theme::safety_dash_px`].
+    pub construction_dash_px: [f32; 2],
+    /// See [`Theme::safety_dash_px`].
+    pub unsafe_dash_px: [f32; 2],
+    /// See [`Theme::safety_dash_px`].
+    pub approach_dash_px: [f32; 2],
+    /// See [`Theme::safety_dash_px`].
+    pub right_dash_px: [f32; 2],
+    /// Radius of a tangent point's dot and of a closest approach's, in CSS pixels.
+    pub tangent_dot_px: f32,
+    /// See [`Theme::tangent_dot_px`].
+    pub approach_dot_px: f32,
+    /// Ring width of a knob (heading, velocity, the profile's marker) and of a waypoint, in CSS
+    /// pixels.
+    pub knob_stroke_px: f32,
+    /// Length of a velocity arrow's barbs, in CSS pixels.
+    pub arrow_barb_px: f32,
+    /// A given waypoint heading's stem, in waypoint-marker radii.
+    pub waypoint_stem: f64,
+    /// Alpha of a heading stem and of a closest approach's ghost circle (of 255).
+    pub stem_alpha: u8,
+    /// See [`Theme::stem_alpha`].
+    pub ghost_alpha: u8,
+    /// Ring widths round what the pointer is over and round the selection (or the obstacle an
+    /// Explain step points at), and the profile marker's, in CSS pixels.
+    pub hover_ring_px: f32,
+    /// See [`Theme::hover_ring_px`].
+    pub selected_ring_px: f32,
+    /// See [`Theme::hover_ring_px`].
+    pub marker_ring_px: f32,
+    /// How far outside what it rings a highlight ring lies, in CSS pixels.
+    pub ring_gap_px: f32,
     /// The second, third, … UAV's own colour, in turn (issue 14: a fleet told apart): its
     /// poses, its icon in flight and its paths (left solid, right dashed). The first UAV keeps
     /// the colours above. Okabe & Ito's bluish green, reddish purple, sky blue and orange.
@@ -123,6 +170,26 @@ impl Default for Theme {
             velocity: Srgba::hex(0x7a3e9d),
             uav: Srgba::hex(0x202020),
             approach: Srgba::hex(0x7a3e9d),
+            thin_half_px: 0.5,
+            bold_half_px: 1.25,
+            stem_half_px: 0.75,
+            direct_scale: 0.75,
+            safety_dash_px: [6.0, 4.0],
+            construction_dash_px: [5.0, 4.0],
+            unsafe_dash_px: [4.0, 4.0],
+            approach_dash_px: [3.0, 3.0],
+            right_dash_px: [10.0, 5.0],
+            tangent_dot_px: 3.0,
+            approach_dot_px: 3.5,
+            knob_stroke_px: 1.5,
+            arrow_barb_px: 9.0,
+            waypoint_stem: 2.5,
+            stem_alpha: 160,
+            ghost_alpha: 150,
+            hover_ring_px: 2.0,
+            selected_ring_px: 3.0,
+            marker_ring_px: 2.0,
+            ring_gap_px: 4.0,
             fleet: [
                 Srgba::hex(0x009e73),
                 Srgba::hex(0xcc79a7),

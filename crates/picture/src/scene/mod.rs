@@ -124,12 +124,6 @@ impl Default for Options {
     }
 }
 
-/// Dash pattern of the right trajectory (CSS px): it differs from the left one in pattern as
-/// well as colour, for readers who cannot tell the colours apart.
-pub const RIGHT_DASH_PX: [f32; 2] = [10.0, 5.0];
-/// Dash pattern of the unsafe stretches of the direct path (CSS px).
-pub const UNSAFE_DASH_PX: [f32; 2] = [4.0, 4.0];
-
 /// A construction note: text centred on a screen point (physical pixels, y down).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Note {
@@ -555,7 +549,7 @@ fn side_style(cx: &Ctx<'_>, k: usize, side: Side, scale: f32) -> Style {
         Side::Right => Style {
             color: theme.vehicle(k).unwrap_or(theme.right_path),
             half_width_px: cx.width * scale,
-            dash_px: RIGHT_DASH_PX.map(|d| d * px),
+            dash_px: theme.right_dash_px.map(|d| d * px),
         },
     }
 }
@@ -578,7 +572,7 @@ fn grid_layer(cx: &Ctx<'_>, scene: &mut Scene) {
         let (lo, hi) = camera.visible();
         let style = Style {
             color: theme.grid,
-            half_width_px: 0.5 * px,
+            half_width_px: theme.thin_half_px * px,
             dash_px: [0.0; 2],
         };
         for x in grid::lines(lo.x, hi.x, step) {
@@ -625,7 +619,7 @@ fn safety_circles_layer(cx: &Ctx<'_>, scene: &mut Scene) {
     let ring = Style {
         color: theme.safety_ring,
         half_width_px: 0.5 * theme.safety_ring_px * px,
-        dash_px: [6.0 * px, 4.0 * px],
+        dash_px: theme.safety_dash_px.map(|d| d * px),
     };
     for o in &scenario.obstacles {
         frame
@@ -652,11 +646,11 @@ fn construction_layer(cx: &Ctx<'_>, scene: &mut Scene) {
     if options.shown.construction {
         let thin = Style {
             color: theme.construction,
-            half_width_px: 0.5 * px,
+            half_width_px: theme.thin_half_px * px,
             dash_px: [0.0; 2],
         };
         let used = Style {
-            half_width_px: 1.25 * px,
+            half_width_px: theme.bold_half_px * px,
             ..thin
         };
         for (i, (v, plan)) in scenario.vehicles.iter().zip(plans).enumerate() {
@@ -667,10 +661,10 @@ fn construction_layer(cx: &Ctx<'_>, scene: &mut Scene) {
             }
         }
         let dashed = Style {
-            dash_px: [5.0 * px, 4.0 * px],
+            dash_px: theme.construction_dash_px.map(|d| d * px),
             ..thin
         };
-        let dot = 3.0 * px / camera.pixels_per_metre as f32;
+        let dot = theme.tangent_dot_px * px / camera.pixels_per_metre as f32;
         let metres_per_px = f64::from(px) / camera.pixels_per_metre;
         for (i, plan) in plans.iter().enumerate() {
             // Each candidate's avoidance circles, and (while the chosen path is shown) the
@@ -726,11 +720,11 @@ fn direct_layer(cx: &Ctx<'_>, scene: &mut Scene) {
             unsafe_spans(plan, &mut scene.spans);
             let solid = Style {
                 color: theme.direct_path,
-                half_width_px: 0.75 * width,
+                half_width_px: theme.direct_scale * width,
                 dash_px: [0.0; 2],
             };
             let dashed = Style {
-                dash_px: UNSAFE_DASH_PX.map(|d| d * px),
+                dash_px: theme.unsafe_dash_px.map(|d| d * px),
                 ..solid
             };
             let mut s = 0.0;
@@ -848,15 +842,15 @@ fn poses_layer(cx: &Ctx<'_>, scene: &mut Scene) {
                 pose.position,
                 knob,
                 Style {
-                    color: color.with_alpha(160),
-                    half_width_px: 0.75 * px,
+                    color: color.with_alpha(theme.stem_alpha),
+                    half_width_px: theme.stem_half_px * px,
                     dash_px: [0.0; 2],
                 },
             ));
             frame.discs.push(DiscInstance {
                 center: f32s(knob),
                 radius: (HANDLE_KNOB_PX * metres_per_css_px) as f32,
-                stroke_px: 1.5 * px,
+                stroke_px: theme.knob_stroke_px * px,
                 fill: theme.background,
                 stroke: color,
             });
@@ -876,19 +870,19 @@ fn poses_layer(cx: &Ctx<'_>, scene: &mut Scene) {
             if let Some(h) = w.heading {
                 let stem = Style {
                     color: theme.goal,
-                    half_width_px: 0.75 * px,
+                    half_width_px: theme.stem_half_px * px,
                     dash_px: [0.0; 2],
                 };
                 frame.strokes.push(line(
                     at,
-                    at + 2.5 * r * DVec2::from_angle(h.to_radians()),
+                    at + theme.waypoint_stem * r * DVec2::from_angle(h.to_radians()),
                     stem,
                 ));
             }
             frame.discs.push(DiscInstance {
                 center: f32s(at),
                 radius: r as f32,
-                stroke_px: 1.5 * px,
+                stroke_px: theme.knob_stroke_px * px,
                 fill: theme.background,
                 stroke: theme.goal,
             });
@@ -898,18 +892,19 @@ fn poses_layer(cx: &Ctx<'_>, scene: &mut Scene) {
     // Moving obstacles' velocity arrows, to the knob that sets the velocity.
     let arrow = Style {
         color: theme.velocity,
-        half_width_px: 0.75 * px,
+        half_width_px: theme.stem_half_px * px,
         dash_px: [0.0; 2],
     };
     for o in scenario.obstacles.iter().filter(|o| o.is_moving()) {
         let (from, tip) = (o.center_at(t), edit::velocity_handle(o, t));
         frame.strokes.push(line(from, tip, arrow));
-        let back = (from - tip).normalize_or_zero() * 9.0 * metres_per_css_px;
+        let back =
+            (from - tip).normalize_or_zero() * f64::from(theme.arrow_barb_px) * metres_per_css_px;
         arrow_head(&mut frame.strokes, tip, back, arrow);
         frame.discs.push(DiscInstance {
             center: f32s(tip),
             radius: (HANDLE_KNOB_PX * metres_per_css_px) as f32,
-            stroke_px: 1.5 * px,
+            stroke_px: theme.knob_stroke_px * px,
             fill: theme.background,
             stroke: theme.velocity,
         });
@@ -947,9 +942,9 @@ fn highlights_layer(cx: &Ctx<'_>, scene: &mut Scene) {
     let frame = &mut scene.frame;
     let emphasis = options.emphasis.map(Target::Obstacle);
     for (target, ring_px) in [
-        (options.hover, 2.0),
-        (options.selected, 3.0),
-        (emphasis, 3.0),
+        (options.hover, theme.hover_ring_px),
+        (options.selected, theme.selected_ring_px),
+        (emphasis, theme.selected_ring_px),
     ] {
         let Some(target) = target else { continue };
         let pose_of = |i: usize, start: bool| {
@@ -984,7 +979,7 @@ fn highlights_layer(cx: &Ctx<'_>, scene: &mut Scene) {
         };
         frame.discs.push(DiscInstance {
             center: f32s(center),
-            radius: radius as f32 + 4.0 * px / camera.pixels_per_metre as f32,
+            radius: radius as f32 + theme.ring_gap_px * px / camera.pixels_per_metre as f32,
             stroke_px: ring_px * px,
             fill: theme.highlight.with_alpha(0),
             stroke: theme.highlight,
@@ -994,7 +989,7 @@ fn highlights_layer(cx: &Ctx<'_>, scene: &mut Scene) {
         frame.discs.push(DiscInstance {
             center: f32s(p),
             radius: (HANDLE_KNOB_PX * metres_per_css_px) as f32,
-            stroke_px: 2.0 * px,
+            stroke_px: theme.marker_ring_px * px,
             fill: theme.background,
             stroke: theme.highlight,
         });
@@ -1012,7 +1007,7 @@ pub fn mark_approaches(
     options: &Options,
 ) {
     let px = options.pixel_ratio;
-    let dot = 3.5 * px / camera.pixels_per_metre as f32;
+    let dot = theme.approach_dot_px * px / camera.pixels_per_metre as f32;
     for m in marks {
         let color = if m.caused_detour {
             theme.highlight
@@ -1021,14 +1016,18 @@ pub fn mark_approaches(
         };
         let thin = Style {
             color,
-            half_width_px: if m.caused_detour { 1.25 } else { 0.75 } * px,
-            dash_px: [3.0 * px, 3.0 * px],
+            half_width_px: if m.caused_detour {
+                theme.bold_half_px
+            } else {
+                theme.stem_half_px
+            } * px,
+            dash_px: theme.approach_dash_px.map(|d| d * px),
         };
         scene.frame.strokes.push(full_circle(
             m.other,
             m.radius,
             Style {
-                color: color.with_alpha(150),
+                color: color.with_alpha(theme.ghost_alpha),
                 ..thin
             },
         ));
