@@ -25,7 +25,7 @@ const MAX_FILE_BYTES = 1_000_000;
 
 export function attach(app) {
   const canvas = $('view');
-  const colors = JSON.parse(app.debugState()).colors;
+  const colors = JSON.parse(app.colors());
   const swatch = { direct: colors.direct, left: colors.left, right: colors.right };
   let fleet = null; // the second, third, … UAV's own colours, from the extras wasm
   // (The chosen path's line in the plot uses the same colours as the canvas.)

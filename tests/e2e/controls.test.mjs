@@ -89,6 +89,8 @@ test('the legend names every symbol, drawn in the canvas\'s colours', async () =
     return item;
   };
   const colors = JSON.parse(await page.evaluate(() => window.veer.debugState())).colors;
+  // The page reads the colours it draws with from App.colors(), not from the test hook.
+  assert.deepEqual(JSON.parse(await page.evaluate(() => window.veer.colors())), colors);
   assert.ok(find('left path').paint.includes(colors.left));
   assert.ok(find('right path').paint.includes(colors.right));
   assert.ok(find('direct Dubins path').paint.includes(colors.direct));

@@ -56,6 +56,12 @@ impl App {
         report::to_json(&report::panel(&self.state.borrow()))
     }
 
+    /// The theme's colours the page draws with itself, as JSON (`report::Colors`: `{left,
+    /// right, direct, chosen_direct, highlight, uav, velocity}`, CSS).
+    pub fn colors(&self) -> String {
+        report::to_json(&report::colors(&self.state.borrow().theme))
+    }
+
     /// What the app drew, as JSON (`report::Debug`): end-to-end tests compare it to
     /// the pixels and aim their pointer moves with it.
     #[wasm_bindgen(js_name = debugState)]

@@ -11,6 +11,7 @@ use veer_formats::scenario::Scenario;
 use veer_picture::edit::{self, Target};
 use veer_picture::scene::Layer;
 use veer_picture::summary;
+use veer_picture::theme::Theme;
 
 type Point = [f64; 2];
 
@@ -317,8 +318,10 @@ struct PoseReport<'a> {
     goal_handle: Point,
 }
 
+/// The theme's colours the page's own drawing and swatches use (the swatches of the panel, the
+/// profile plot's marker), as CSS.
 #[derive(Serialize)]
-struct Colors {
+pub struct Colors {
     left: String,
     right: String,
     direct: String,
@@ -421,15 +424,20 @@ pub fn debug(s: &AppState) -> Debug<'_> {
             .iter()
             .map(|p| p.as_ref().map_or(0, |p| p.candidates.len()))
             .collect(),
-        colors: Colors {
-            left: theme.left_path.css(),
-            right: theme.right_path.css(),
-            direct: theme.direct_path.css(),
-            chosen_direct: theme.chosen_direct.css(),
-            highlight: theme.highlight.css(),
-            uav: theme.uav.css(),
-            velocity: theme.velocity.css(),
-        },
+        colors: colors(theme),
+    }
+}
+
+/// [`Colors`] of `theme`.
+pub fn colors(theme: &Theme) -> Colors {
+    Colors {
+        left: theme.left_path.css(),
+        right: theme.right_path.css(),
+        direct: theme.direct_path.css(),
+        chosen_direct: theme.chosen_direct.css(),
+        highlight: theme.highlight.css(),
+        uav: theme.uav.css(),
+        velocity: theme.velocity.css(),
     }
 }
 
