@@ -33,6 +33,11 @@
 //! obstacles where they were met, given to the search as circles to fly round (nodes and
 //! tangent targets) but not as static blocks.
 
+mod edges;
+mod memo;
+mod recent;
+mod timed;
+
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashSet};
 use std::f64::consts::TAU;
@@ -46,6 +51,8 @@ use super::traffic::{TimedHit, Traffic};
 use super::Obstacles;
 use crate::geom::{angle, Circle, Pose, Turn, TurnCircle};
 use crate::path::{Arc, Line, Segment};
+use memo::Memo;
+use recent::Recent;
 
 /// Up to this many obstacles, every obstacle is a tangent target (the exact graph).
 pub const FULL_GRAPH_MAX: usize = 200;
@@ -139,132 +146,6 @@ struct Edge {
     tail: f64,
 }
 
-/// The most obstacles changed between two static searches for [`Memo`] to replay the first
-/// one's tries (a drag moves one).
-const MEMO_MAX_CHANGED: usize = 4;
-
-/// What blocked the tangents tried from each node in the latest static search over every
-/// obstacle, kept for the next one: the web app replans on every pointer move, and a drag
-/// changes one circle, while most tangents are blocked, each by a circle that stays. In a
-/// search of the same query (ρ, tolerance, start, goal and obstacle count, bit for bit), a
-/// tangent between two unchanged circles that an unchanged circle blocked is blocked again
-/// (it enters that circle, which the grid walk finds): the same answer as trying it afresh,
-/// without the walk. The others are tried afresh, so edges come out as before, in order.
-#[derive(Default)]
-struct Memo {
-    /// ρ, tolerance, start and goal as bits, and the circles: what the recorded tries were
-    /// made with.
-    head: [u64; 8],
-    circles: Vec<Circle>,
-    /// The obstacles changed since the previous search (the first `changes`), when
-    /// [`Memo::replay`].
-    changed: [u32; MEMO_MAX_CHANGED],
-    changes: usize,
-    /// The previous search's tries may be replayed.
-    replay: bool,
-    /// The running search records its tries.
-    recording: bool,
-    /// The previous search's record: each node id's range of tries at entries 2·id and
-    /// 2·id + 1 (NONE: not built), then each try's blocker ([`NONE`]: none).
-    old: Vec<u32>,
-    /// The running search's.
-    new: Vec<u32>,
-}
-
-/// A circle's centre and radius as bits (a change of sign of a zero is a change).
-fn bits(c: &Circle) -> [u64; 3] {
-    [
-        c.center.x.to_bits(),
-        c.center.y.to_bits(),
-        c.radius.to_bits(),
-    ]
-}
-
-impl Memo {
-    /// Starts a search: what it may replay and whether it records (`cacheable`: a static
-    /// search with every obstacle a target and none a ghost).
-    fn begin(&mut self, q: &Query, cacheable: bool) {
-        std::mem::swap(&mut self.old, &mut self.new);
-        let (s, g) = (q.start, q.goal);
-        let head = [
-            q.rho.to_bits(),
-            q.tol.to_bits(),
-            s.position.x.to_bits(),
-            s.position.y.to_bits(),
-            s.heading.to_bits(),
-            g.position.x.to_bits(),
-            g.position.y.to_bits(),
-            g.heading.to_bits(),
-        ];
-        let circles = q.obstacles.circles();
-        let mut replay = self.recording && self.head == head && self.circles.len() == circles.len();
-        self.head = head;
-        self.changes = 0;
-        for (i, (was, now)) in self.circles.iter().zip(circles).enumerate() {
-            if replay && bits(was) != bits(now) {
-                replay = self.changes < MEMO_MAX_CHANGED;
-                if replay {
-                    self.changed[self.changes] = i as u32;
-                    self.changes += 1;
-                }
-            }
-        }
-        self.replay = replay;
-        self.circles.clear();
-        self.circles.extend_from_slice(circles);
-        self.recording = cacheable;
-        self.new.clear();
-        if cacheable {
-            self.new.resize(2 * (2 * circles.len() + 4), NONE);
-        }
-    }
-
-    /// Indices in `old` of the previous search's tries from node `id` (of obstacle
-    /// `obstacle`), if they may be replayed.
-    fn recorded(&self, id: u32, obstacle: u32) -> std::ops::Range<usize> {
-        let k = 2 * id as usize;
-        match self.old.get(k..k + 2) {
-            Some(&[a, b]) if self.replay && a != NONE && !self.has_changed(obstacle) => {
-                a as usize..b as usize
-            }
-            _ => 0..0,
-        }
-    }
-
-    /// Whether a replayed try to obstacle `to` that `blocker` blocked is still blocked.
-    fn stands(&self, blocker: u32, to: u32) -> bool {
-        blocker != NONE && !self.has_changed(blocker) && !self.has_changed(to)
-    }
-
-    /// Whether obstacle `i` changed since the previous search (a plain loop: the few entries do
-    /// not need `<[u32]>::contains`'s chunked search, 1 KB of wasm).
-    #[allow(clippy::manual_contains)]
-    fn has_changed(&self, i: u32) -> bool {
-        self.changed[..self.changes].iter().any(|&m| m == i)
-    }
-
-    /// Records the blocker of a try of the running search.
-    fn record(&mut self, blocker: u32) {
-        if self.recording {
-            self.new.push(blocker);
-        }
-    }
-
-    /// The index the next recorded try gets.
-    fn next(&self) -> u32 {
-        self.new.len() as u32
-    }
-
-    /// Closes the tries of node `id`, recorded from index `first` on.
-    fn close(&mut self, id: u32, first: u32) {
-        if self.recording {
-            let k = 2 * id as usize;
-            self.new[k] = first;
-            self.new[k + 1] = self.next();
-        }
-    }
-}
-
 #[derive(Clone, Copy, Debug)]
 struct Label {
     node: u32,
@@ -300,49 +181,6 @@ impl Ord for Item {
     fn cmp(&self, o: &Self) -> Ordering {
         // Min-heap on f; ties to the later label (deeper), which finishes sooner.
         o.f.total_cmp(&self.f).then(self.label.cmp(&o.label))
-    }
-}
-
-/// The circles that blocked the latest tangents from one circle, latest first (NONE: empty):
-/// the first ones [`Scratch::line_blocker`] tries.
-#[derive(Clone, Copy)]
-struct Recent([u32; RECENT]);
-
-/// How many blockers [`Recent`] keeps.
-const RECENT: usize = 4;
-
-impl Default for Recent {
-    fn default() -> Self {
-        Recent([NONE; RECENT])
-    }
-}
-
-impl Recent {
-    /// Whether a listed circle passes `test` (tried latest first); the first that does moves to
-    /// the front.
-    fn any(&mut self, mut test: impl FnMut(u32) -> bool) -> bool {
-        for k in 0..RECENT {
-            let i = self.0[k];
-            if i != NONE && test(i) {
-                self.move_to_front(k, i);
-                return true;
-            }
-        }
-        false
-    }
-
-    /// Puts `i` (not yet listed) first, dropping the oldest.
-    fn push(&mut self, i: u32) {
-        self.move_to_front(RECENT - 1, i);
-    }
-
-    /// Shifts entries `0..k` one place back over entry `k` and puts `i` first (a plain loop:
-    /// `rotate_right` would bring the slice rotation code into the wasm).
-    fn move_to_front(&mut self, k: usize, i: u32) {
-        for j in (0..k).rev() {
-            self.0[j + 1] = self.0[j];
-        }
-        self.0[0] = i;
     }
 }
 
@@ -477,190 +315,6 @@ impl Scratch {
         k
     }
 
-    fn arc_free(&self, node: &Node, from_angle: f64, sweep: f64) -> bool {
-        if node.dead {
-            return false;
-        }
-        self.ranges[node.r0 as usize..node.r1 as usize]
-            .iter()
-            .all(|&(mid, half)| {
-                !collide::arc_meets_range(from_angle, sweep, node.circle.turn, mid, half)
-            })
-    }
-
-    /// Whether the segment from `a` along `d` (|d|² = `len2` > 0) comes strictly inside a
-    /// safety circle shrunk by the tolerance (`c`). The same test as
-    /// `collide::line_span(..).is_some()`, with no square root: the segment meets the open disc
-    /// iff its nearest point to the centre is strictly inside (then a stretch of positive length
-    /// is inside).
-    #[inline]
-    fn enters(a: DVec2, d: DVec2, len2: f64, c: &Shrunk) -> bool {
-        let m = c.center - a;
-        let t = (m.dot(d) / len2).clamp(0.0, 1.0);
-        (m - d * t).length_squared() < c.r2
-    }
-
-    /// Whether tangent a→b stays out of every safety circle (shrunk by the tolerance:
-    /// `shrunk`) but the two it joins (`skip`): [`NONE`] if so, else a circle it enters. Tries
-    /// the circles that blocked this node's latest tangents first (`recent`): most tangents are
-    /// blocked, mostly by the same few neighbours of the circle they leave, and one test is far
-    /// cheaper than setting up the grid walk. A circle that blocks is on the walk too, so the
-    /// answer is the walk's; a new blocker goes to the front.
-    fn line_blocker(
-        q: &Query,
-        shrunk: &[Shrunk],
-        a: DVec2,
-        b: DVec2,
-        skip: [u32; 2],
-        recent: &mut Recent,
-    ) -> u32 {
-        let d = b - a;
-        let len2 = d.length_squared();
-        if !(len2 > 0.0) {
-            return NONE;
-        }
-        let mut blocker = NONE;
-        if recent.any(|i| {
-            blocker = i;
-            i != skip[1] && Self::enters(a, d, len2, &shrunk[i as usize])
-        }) {
-            return blocker;
-        }
-        blocker = NONE;
-        q.obstacles.grid().any_on_segment(a, b, |i| {
-            if i == skip[0] || i == skip[1] || (i as usize) >= q.ghosts_from {
-                return false;
-            }
-            let hit = Self::enters(a, d, len2, &shrunk[i as usize]);
-            if hit {
-                blocker = i;
-            }
-            hit
-        });
-        if blocker != NONE {
-            recent.push(blocker);
-        }
-        blocker
-    }
-
-    /// Tries the tangent from `from` to obstacle `i` flown `turn`: the circle that blocks it,
-    /// or [`NONE`] (then it is pushed to `edges`, if it exists).
-    fn try_tangent(
-        q: &Query,
-        shrunk: &[Shrunk],
-        from: &Node,
-        (i, turn): (u32, Turn),
-        recent: &mut Recent,
-        edges: &mut Vec<Edge>,
-    ) -> u32 {
-        let circle = single::avoidance_circle(&q.obstacles.circles()[i as usize], q.rho, turn);
-        let Some(t) = crate::geom::leg(&from.circle, &circle) else {
-            return NONE;
-        };
-        let blocker = Self::line_blocker(q, shrunk, t.start, t.end, [from.obstacle, i], recent);
-        if blocker == NONE {
-            edges.push(Edge {
-                to: Self::obstacle_node(i as usize, turn),
-                leave: from.circle.circle().angle_of(t.start),
-                start: t.start,
-                end: t.end,
-                length: t.length,
-                tail: f64::NAN,
-            });
-        }
-        blocker
-    }
-
-    /// Builds the out-edges of node record `k` (node id `id`); returns the work done.
-    fn build_edges(&mut self, q: &Query, k: usize, id: u32) -> usize {
-        let n = q.obstacles.len();
-        let from = self.nodes[k];
-        let mut work = 0;
-        // Targets: obstacles (all, or a window of the grid), then the goal circles.
-        self.ids.clear();
-        if q.full || n <= FULL_GRAPH_MAX {
-            self.ids.extend(0..n as u32);
-        } else {
-            let w = WINDOW_CELLS * q.obstacles.grid().cell_size() + from.circle.radius;
-            let ids = &mut self.ids;
-            q.obstacles
-                .grid()
-                .any_in_box(from.circle.center - w, from.circle.center + w, |i| {
-                    ids.push(i);
-                    false
-                });
-            self.ids.sort_unstable();
-            self.ids.dedup();
-        }
-        let e0 = self.edges.len() as u32;
-        let mut recent = Recent::default();
-        let targets = std::mem::take(&mut self.ids);
-        let mut old = self.memo.recorded(id, from.obstacle);
-        let first = self.memo.next();
-        for &i in &targets {
-            if i == from.obstacle {
-                continue;
-            }
-            // Not `for turn in [Right, Left]`: the size-optimised wasm calls the array
-            // iterator's `next` out of line, twice per tangent.
-            for k in 0..2u8 {
-                let turn = if k == 0 { Turn::Right } else { Turn::Left };
-                work += 1;
-                let was = old.next().map_or(NONE, |r| self.memo.old[r]);
-                let blocker = if self.memo.stands(was, i) {
-                    was
-                } else {
-                    let (shrunk, edges) = (&self.shrunk, &mut self.edges);
-                    Self::try_tangent(q, shrunk, &from, (i, turn), &mut recent, edges)
-                };
-                self.memo.record(blocker);
-            }
-        }
-        self.memo.close(id, first);
-        self.ids = targets;
-        let goal_angle_of = |c: &TurnCircle| c.angle_for_heading(q.goal.heading);
-        for g in 0..2u32 {
-            work += 1;
-            let id = 2 * n as u32 + 2 + g;
-            let gk = self.node(q, id);
-            let goal_node = self.nodes[gk];
-            let Some(t) = crate::geom::leg(&from.circle, &goal_node.circle) else {
-                continue;
-            };
-            if Self::line_blocker(
-                q,
-                &self.shrunk,
-                t.start,
-                t.end,
-                [from.obstacle, NONE],
-                &mut recent,
-            ) != NONE
-            {
-                continue;
-            }
-            let entry = goal_node.circle.circle().angle_of(t.end);
-            let sweep = angle::turn_2pi(
-                goal_node.circle.turn.sign() * (goal_angle_of(&goal_node.circle) - entry),
-            );
-            if !self.arc_free(&goal_node, entry, sweep) {
-                continue;
-            }
-            self.edges.push(Edge {
-                to: id,
-                leave: from.circle.circle().angle_of(t.start),
-                start: t.start,
-                end: t.end,
-                length: t.length,
-                tail: sweep,
-            });
-        }
-        let node = &mut self.nodes[k];
-        node.e0 = e0;
-        node.e1 = self.edges.len() as u32;
-        node.built = true;
-        work
-    }
-
     fn push(&mut self, label: Label, h: f64) {
         let idx = self.labels.len() as u32;
         self.labels.push(label);
@@ -696,69 +350,6 @@ impl Scratch {
             );
         }
         d
-    }
-
-    /// In a timed search: whether the pieces flown to reach label `idx` (the arc on the
-    /// parent's circle, the tangent, and a terminal's final arc) keep clear of every mover at
-    /// the times they are flown; the first mover met otherwise.
-    fn timed_clear(&self, q: &Query, t: &Timed, idx: usize) -> Result<(), TimedHit> {
-        let l = self.labels[idx];
-        if l.parent == NONE {
-            return Ok(());
-        }
-        let p = self.labels[l.parent as usize];
-        let e = self.edges[l.edge as usize];
-        let pc = self.nodes[self.slot[p.node as usize] as usize].circle;
-        let sweep = angle::turn_2pi(pc.turn.sign() * (e.leave - p.entry_angle));
-        let mut pieces = [None; 3];
-        if sweep > 0.0 {
-            pieces[0] = Some(Segment::Arc(Arc {
-                center: pc.center,
-                radius: pc.radius,
-                turn: pc.turn,
-                start_angle: p.entry_angle,
-                sweep,
-            }));
-        }
-        pieces[1] = Some(Segment::Line(Line {
-            start: e.start,
-            end: e.end,
-        }));
-        if l.terminal && e.tail > 0.0 {
-            let gc = self.nodes[self.slot[l.node as usize] as usize].circle;
-            pieces[2] = Some(Segment::Arc(Arc {
-                center: gc.center,
-                radius: gc.radius,
-                turn: gc.turn,
-                start_angle: l.entry_angle,
-                sweep: e.tail,
-            }));
-        }
-        let mut s = p.g;
-        for seg in pieces.iter().flatten() {
-            t.traffic.segment_clear(seg, s / t.speed, t.speed, q.tol)?;
-            s += seg.length();
-        }
-        Ok(())
-    }
-
-    /// [`Scratch::timed_clear`] for a timed search (always true for a static one), recording
-    /// the mover of a dropped label.
-    fn timed_ok(&self, q: &Query, idx: usize, found: &mut Found) -> bool {
-        let Some(t) = &q.timed else {
-            return true;
-        };
-        match self.timed_clear(q, t, idx) {
-            Ok(()) => true,
-            Err(hit) => {
-                if found.rejected.len() < MAX_REJECTED
-                    && !found.rejected.iter().any(|r| r.mover == hit.mover)
-                {
-                    found.rejected.push(hit);
-                }
-                false
-            }
-        }
     }
 
     fn path_of(&self, mut idx: usize) -> (Vec<TurnCircle>, Vec<usize>) {
