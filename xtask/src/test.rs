@@ -102,6 +102,8 @@ struct WasmTests {
     dir: &'static str,
     prefix: &'static str,
     features: &'static str,
+    /// Run in Chromium (else in Node).
+    browser: bool,
 }
 
 const NODE_TESTS: WasmTests = WasmTests {
@@ -109,6 +111,7 @@ const NODE_TESTS: WasmTests = WasmTests {
     dir: "tests",
     prefix: "wasm_",
     features: "",
+    browser: false,
 };
 
 const BROWSER_TESTS: WasmTests = WasmTests {
@@ -116,6 +119,7 @@ const BROWSER_TESTS: WasmTests = WasmTests {
     dir: "crates/app/tests",
     prefix: "browser_",
     features: "webgpu,webgl",
+    browser: true,
 };
 
 /// Test files of `dir` by name prefix.
@@ -132,7 +136,6 @@ fn wasm_tests(dir: &str, prefix: &str) -> Vec<String> {
 }
 
 fn wasm_suite(name: &'static str, toolchain: &WasmToolchain, which: &WasmTests) -> Suite {
-    let browser = which.prefix == BROWSER_TESTS.prefix;
     let tests = wasm_tests(which.dir, which.prefix);
     if tests.is_empty() {
         eprintln!("xtask: no {}/{}*.rs files", which.dir, which.prefix);
@@ -154,7 +157,7 @@ fn wasm_suite(name: &'static str, toolchain: &WasmToolchain, which: &WasmTests) 
     }
     // Software WebGPU/WebGL (SwiftShader) is slow to start; the default is 20 s per test.
     cmd.env("WASM_BINDGEN_TEST_TIMEOUT", "120");
-    if browser {
+    if which.browser {
         cmd.env("CHROMEDRIVER", setup::CHROMEDRIVER).env(
             "WASM_BINDGEN_TEST_WEBDRIVER_JSON",
             util::root().join("webdriver.json"),

@@ -192,7 +192,8 @@ impl Segment {
     /// points of its circle at angles 0, π/2, π and 3π/2 that it passes (an arc bulges past its
     /// end points).
     pub fn bounds(&self) -> (DVec2, DVec2) {
-        let (mut lo, mut hi) = (self.start().min(self.end()), self.start().max(self.end()));
+        let (a, b) = (self.start(), self.end());
+        let (mut lo, mut hi) = (a.min(b), a.max(b));
         if let Segment::Arc(arc) = self {
             let circle = Circle::new(arc.center, arc.radius);
             for k in 0..4 {
