@@ -9,6 +9,7 @@ use crate::draw::View;
 
 /// Zoom limits, pixels per metre: from 1 px per 10 km to 10,000 px per metre.
 pub const MIN_ZOOM: f64 = 1e-4;
+/// See [`MIN_ZOOM`].
 pub const MAX_ZOOM: f64 = 1e4;
 
 /// A 2-D camera over a viewport.

@@ -7,7 +7,9 @@ use crate::theme::Srgba;
 /// physical pixels a metre spans. World y points up, as in the scenario format.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct View {
+    /// The world point at the viewport's centre (metres).
     pub center: [f32; 2],
+    /// Physical pixels per metre.
     pub pixels_per_metre: f32,
     /// Viewport size in physical pixels.
     pub viewport_px: [u32; 2],
@@ -16,26 +18,38 @@ pub struct View {
 /// One disc: centre and radius in metres, ring width in physical pixels (0 for none).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DiscInstance {
+    /// Centre (metres).
     pub center: [f32; 2],
+    /// Radius (metres).
     pub radius: f32,
+    /// Width of its ring (physical pixels), inside the radius; 0 for none.
     pub stroke_px: f32,
+    /// Colour inside the ring.
     pub fill: Srgba,
+    /// Colour of the ring.
     pub stroke: Srgba,
 }
 
 /// The centre line of a stroke, in metres.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum StrokeShape {
+    /// A straight line.
     Line {
+        /// Where it starts.
         start: [f32; 2],
+        /// Where it ends.
         end: [f32; 2],
     },
     /// From `start_angle` through `sweep` radians (positive: counter-clockwise); |sweep| ≥ 2π
     /// is the whole circle.
     Arc {
+        /// The circle's centre.
         center: [f32; 2],
+        /// The circle's radius.
         radius: f32,
+        /// Polar angle of the start (radians from +x).
         start_angle: f32,
+        /// Angle swept (radians, signed).
         sweep: f32,
     },
 }
@@ -102,12 +116,17 @@ impl StrokeShape {
 /// (metres) at the segment's start, so dashes run on across joins.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StrokeInstance {
+    /// Its centre line.
     pub shape: StrokeShape,
+    /// Half its width (physical pixels).
     pub half_width_px: f32,
     /// Dash and gap lengths (pixels); 0 for a solid stroke.
     pub dash_px: f32,
+    /// See [`StrokeInstance::dash_px`].
     pub gap_px: f32,
+    /// The path length (metres) at the start of the shape, where its dashes take up.
     pub s0: f32,
+    /// Its colour.
     pub color: Srgba,
 }
 
@@ -124,12 +143,15 @@ pub enum Glyph {
 /// reads the same at any zoom.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GlyphInstance {
+    /// Which glyph.
     pub glyph: Glyph,
+    /// Where it is centred (metres).
     pub center: [f32; 2],
     /// Radians counter-clockwise from +x.
     pub heading: f32,
     /// Length from nose to tail, in pixels.
     pub size_px: f32,
+    /// Its colour.
     pub color: Srgba,
 }
 
@@ -140,9 +162,13 @@ pub struct GlyphInstance {
 /// [`clear`]: FrameData::clear
 #[derive(Clone, Debug, Default)]
 pub struct FrameData {
+    /// The colour the frame is cleared to (`None`: left as it is).
     pub background: Option<Srgba>,
+    /// Every disc, layer by layer.
     pub discs: Vec<DiscInstance>,
+    /// Every stroke, layer by layer.
     pub strokes: Vec<StrokeInstance>,
+    /// Every glyph, layer by layer.
     pub glyphs: Vec<GlyphInstance>,
     /// Start indices (discs, strokes, glyphs) of each layer after the first.
     layer_starts: Vec<[u32; 3]>,

@@ -23,10 +23,15 @@ use veer_formats::timeline::Timeline;
 /// Which of the page's layers a step shows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub struct Layers {
+    /// The direct path.
     pub direct: bool,
+    /// The left candidate.
     pub left: bool,
+    /// The right candidate.
     pub right: bool,
+    /// The construction (turn and avoidance circles, tangent points).
     pub construction: bool,
+    /// The chosen path, emphasised.
     pub chosen: bool,
 }
 
@@ -39,13 +44,24 @@ pub enum About {
     /// The direct Dubins path (or route).
     Direct,
     /// Where the direct path first meets obstacle `obstacle` (input index).
-    Meets { obstacle: usize },
+    Meets {
+        /// The obstacle.
+        obstacle: usize,
+    },
     /// The direct path is safe, or there is no plan.
     Outcome,
     /// Segment `index` (from 0) of the candidate on `side`.
-    Segment { side: &'static str, index: usize },
+    Segment {
+        /// `"left"` or `"right"`.
+        side: &'static str,
+        /// The segment.
+        index: usize,
+    },
     /// There is no safe candidate on `side`.
-    NoSide { side: &'static str },
+    NoSide {
+        /// `"left"` or `"right"`.
+        side: &'static str,
+    },
     /// Which candidate is flown.
     Choice,
     /// The shortest path, where it is shorter than the candidates.
@@ -55,10 +71,13 @@ pub enum About {
 /// One step of Explain.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Step {
+    /// Its heading, a few words.
     pub title: String,
+    /// What it says, with the numbers of the plan.
     pub caption: String,
     /// The formula involved, with this step's numbers filled in.
     pub formula: String,
+    /// The layers it shows.
     pub layers: Layers,
     /// How many segments of the left and of the right candidate are drawn (−1: all).
     pub reveal: [i32; 2],
@@ -77,13 +96,16 @@ pub struct Step {
     /// Circles of the step to draw on the picture, `[x, y, radius]` world metres: an arc's own
     /// circle (a grown turn circle, which the construction layer does not draw, among them).
     pub circles: Vec<[f64; 3]>,
+    /// What it is about.
     pub about: About,
 }
 
 /// A labelled point of a step's geometry.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Mark {
+    /// Where it is (world metres).
     pub x: f64,
+    /// See [`Mark::x`].
     pub y: f64,
     /// E.g. `"c₁"`, `"T₂"`, `"o1 at t = 15.0 s"`.
     pub label: String,

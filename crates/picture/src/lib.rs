@@ -2,6 +2,7 @@
 //! data a renderer takes ([`draw`]), the page's picture of a scenario ([`scene`]), SVG figures
 //! ([`svg`]), editing by pointer and keys ([`edit`]), and the words of the panel ([`summary`])
 //! and of Explain ([`explain`]), written from the plan's structure.
+#![warn(missing_docs)]
 
 pub mod camera;
 pub mod draw;

@@ -26,13 +26,16 @@ pub struct PathSummary {
 /// What went wrong, and the world point it is about (a pose or an obstacle).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fault {
+    /// What went wrong, naming what it is about.
     pub message: String,
+    /// Where (world metres).
     pub at: DVec2,
 }
 
 /// A vehicle's result.
 #[derive(Clone, Debug, PartialEq)]
 pub struct VehicleSummary {
+    /// The vehicle's id.
     pub id: String,
     /// `"direct"`, `"left"`, `"right"`, or `None` when there is no plan.
     pub chosen: Option<&'static str>,
@@ -40,6 +43,7 @@ pub struct VehicleSummary {
     pub reason: String,
     /// Direct first, then the candidates.
     pub paths: Vec<PathSummary>,
+    /// Why there is no plan, where there is none.
     pub fault: Option<Fault>,
 }
 

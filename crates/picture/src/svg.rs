@@ -53,7 +53,9 @@ pub const AIRCRAFT_OUTLINE: [[f64; 2]; 4] = [[0.5, 0.0], [-0.5, 0.4], [-0.25, 0.
 /// The world rectangle a figure shows (metres): lower-left and upper-right corners.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ViewBox {
+    /// The lower-left corner.
     pub lo: DVec2,
+    /// The upper-right corner.
     pub hi: DVec2,
 }
 
@@ -90,6 +92,7 @@ pub struct SvgOptions {
     pub view: Option<ViewBox>,
     /// Output size in px (each at least 1).
     pub size_px: [u32; 2],
+    /// The colours and widths it is drawn in.
     pub theme: Theme,
 }
 

@@ -53,12 +53,17 @@ impl Srgba {
 /// The look of a veer picture.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Theme {
+    /// What the picture is drawn on.
     pub background: Srgba,
+    /// An obstacle's disc.
     pub obstacle_fill: Srgba,
+    /// An obstacle's safety circle.
     pub safety_ring: Srgba,
     /// Width of the safety-circle ring, in CSS pixels.
     pub safety_ring_px: f32,
+    /// The start pose.
     pub start: Srgba,
+    /// The goal pose (and a route's waypoints).
     pub goal: Srgba,
     /// Radius of a pose marker, in CSS pixels.
     pub pose_marker_px: f32,
@@ -66,16 +71,19 @@ pub struct Theme {
     /// Okabe & Ito's blue and vermillion: distinguishable with every common colour-vision
     /// deficiency; the two also differ in line pattern.
     pub left_path: Srgba,
+    /// See [`Theme::left_path`].
     pub right_path: Srgba,
     /// The direct Dubins path, ignoring obstacles.
     pub direct_path: Srgba,
     /// Half width of path strokes, in CSS pixels; the chosen path is drawn `chosen_scale` wider.
     pub path_half_width_px: f32,
+    /// See [`Theme::path_half_width_px`].
     pub chosen_scale: f32,
     /// The chosen path when it is the direct one (no detour needed).
     pub chosen_direct: Srgba,
     /// Length of a pose glyph, nose to tail, in CSS pixels.
     pub pose_glyph_px: f32,
+    /// The grid lines.
     pub grid: Srgba,
     /// Turn circles and tangent points.
     pub construction: Srgba,

@@ -21,8 +21,11 @@ use veer_formats::timeline::ApproachMark;
 /// be empty), so each is one layer of the frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Layer {
+    /// The grid lines.
     Grid,
+    /// The obstacles, filled.
     Obstacles,
+    /// Their safety circles, dashed rings.
     SafetyCircles,
     /// Turn circles and segment joins (shown on request).
     Construction,
@@ -39,6 +42,7 @@ pub enum Layer {
 }
 
 impl Layer {
+    /// Every layer, bottom first.
     pub const ALL: [Layer; 9] = [
         Layer::Grid,
         Layer::Obstacles,
@@ -97,7 +101,9 @@ pub struct Options {
     pub reveal: [usize; 2],
     /// An obstacle to ring (the Explain step that shows where the direct path hits).
     pub emphasis: Option<usize>,
+    /// What the pointer is over (a thin ring).
     pub hover: Option<Target>,
+    /// What is selected (a bolder ring).
     pub selected: Option<Target>,
     /// A point of a path to mark (the profile plot's cursor), world metres.
     pub marker: Option<DVec2>,
@@ -127,6 +133,7 @@ impl Default for Options {
 /// A construction note: text centred on a screen point (physical pixels, y down).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Note {
+    /// Where its centre is (physical pixels, y down).
     pub screen: DVec2,
     /// E.g. "L 78.5 m · 90°" (an arc) or "S 120.0 m".
     pub text: String,
@@ -144,9 +151,11 @@ pub const NOTE_MIN_SEGMENT_PX: f64 = 44.0;
 /// A built scene; reuse it across frames ([`build`] clears it and keeps the buffers).
 #[derive(Clone, Debug, Default)]
 pub struct Scene {
+    /// What the renderer draws.
     pub frame: FrameData,
     /// The frame's layers, bottom first: always [`Layer::ALL`].
     pub layers: Vec<Layer>,
+    /// The grid lines' labels (page text, not drawn by the renderer).
     pub labels: Vec<GridLabel>,
     /// The construction's notes: each segment of a chosen path, its letter and length.
     pub notes: Vec<Note>,
