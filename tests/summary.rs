@@ -171,3 +171,40 @@ fn a_whole_loop_flown_is_said() {
         looped.reason
     );
 }
+
+/// The profile plot's data: each segment's length and signed curvature, whose heading change
+/// (curvature × length) adds up from the start heading to the goal's, and whose lengths add up
+/// to the path's.
+#[test]
+fn a_profile_integrates_to_the_paths_length_and_end_heading() {
+    let s = example();
+    let obstacles = veer::plan::static_obstacles(&s).unwrap();
+    let plan = veer::plan::static_plans(&s, &obstacles).remove(0).unwrap();
+    let mut paths = vec![&plan.direct];
+    paths.extend(plan.candidates.iter().map(|c| &c.path));
+    assert!(paths.len() >= 2, "the example has candidates");
+    for path in paths {
+        let p = summary::profile(path);
+        assert_eq!(p.pieces.len(), path.segments().len());
+        assert_eq!(p.start_heading, path.start().heading.to_degrees());
+        let length: f64 = p.pieces.iter().map(|q| q.length).sum();
+        assert!((length - path.length()).abs() < 1e-9 * path.length());
+        let turned: f64 = p.pieces.iter().map(|q| q.curvature * q.length).sum();
+        let end = path.start().heading + turned;
+        let want = path.end_pose().heading;
+        let off = (end - want).rem_euclid(std::f64::consts::TAU);
+        assert!(
+            off.min(std::f64::consts::TAU - off) < 1e-9,
+            "ends at {end}, not {want}"
+        );
+        for (q, seg) in p.pieces.iter().zip(path.segments()) {
+            match seg {
+                veer::path::Segment::Arc(a) => {
+                    assert_eq!(q.curvature.abs(), 1.0 / a.radius);
+                    assert_eq!(q.curvature > 0.0, a.turn == veer::geom::Turn::Left);
+                }
+                veer::path::Segment::Line(_) => assert_eq!(q.curvature, 0.0),
+            }
+        }
+    }
+}

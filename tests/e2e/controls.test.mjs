@@ -101,3 +101,30 @@ test('the legend names every symbol, drawn in the canvas\'s colours', async () =
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('a parameter or layer that is none of the typed ones is refused, the scene unchanged', async () => {
+  const { page, context, errors } = await start();
+  const before = await page.evaluate(() => window.veer.scenarioJson());
+  const layers = (await panel(page)).layers;
+  // (JavaScript is not checked at run time: the string enums' unknown value reaches Rust.)
+  const refused = await page.evaluate(() => {
+    const why = [];
+    for (const f of [() => window.veer.set('turning_radius', 60), () => window.veer.setLayer('candidates', false)]) {
+      try {
+        f();
+        why.push(null);
+      } catch (e) {
+        why.push(e.message);
+      }
+    }
+    return why;
+  });
+  assert.deepEqual(refused, ['unknown parameter', 'unknown layer']);
+  assert.equal(await page.evaluate(() => window.veer.scenarioJson()), before);
+  assert.deepEqual((await panel(page)).layers, layers);
+  // The typed ones work.
+  await page.evaluate(() => window.veer.setLayer('left', false));
+  assert.equal((await panel(page)).layers.left, false);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

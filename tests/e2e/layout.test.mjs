@@ -95,8 +95,8 @@ async function walkExplain(page, what, tap = false) {
       clip.height = Math.min(rect.bottom, canvas.y + canvas.height) - clip.y;
       // (A segment shorter on screen than a pose glyph may lie under it.)
       const p = await page.evaluate(() => JSON.parse(window.veer.panel()));
-      const seg = p.vehicles[0]?.profiles?.[step.about.side]?.[1]?.[step.about.index];
-      const onScreen = seg ? (seg[1] * (r - l)) / (x1 - x0) : 0;
+      const seg = p.vehicles[0]?.profiles?.[step.about.side]?.pieces?.[step.about.index];
+      const onScreen = seg ? (seg.length * (r - l)) / (x1 - x0) : 0;
       if (step.about.kind === 'segment' && onScreen > 40) {
         const png = PNG.sync.read(await page.screenshot({ clip }));
         const colors = JSON.parse(await page.evaluate(() => window.veer.debugState())).colors;

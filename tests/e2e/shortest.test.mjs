@@ -51,7 +51,7 @@ test('a static scene shows the shortest path once planned, with veer plan\'s num
 
   // The canvas: the chosen path drawn is the shortest one, in its side's colour, and its label
   // says so; the book's candidates are still drawn.
-  const profiled = shorter.profile[1].reduce((a, [, length]) => a + length, 0);
+  const profiled = shorter.profile.pieces.reduce((a, { length }) => a + length, 0);
   assert.ok(Math.abs(profiled - flown.length) < 1e-6, `the plot's shortest path is ${profiled} m`);
   const probe = state.probes.find((p) => p.name === 'chosen');
   const png = await canvasPixels(page);

@@ -24,6 +24,42 @@ fn err(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
 }
 
+/// A number the panel sets (`App.set`); in TypeScript the union of these strings.
+#[wasm_bindgen]
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Param {
+    /// The selected vehicle's turn radius (the first vehicle's when none is selected).
+    TurnRadius = "turn_radius",
+    /// The selected vehicle's cruise speed (the first vehicle's when none is selected).
+    Speed = "speed",
+    /// The selected obstacle's safety margin.
+    Margin = "margin",
+    /// The selected obstacle's radius.
+    Radius = "radius",
+    /// The selected obstacle's velocity, x.
+    VelocityX = "velocity_x",
+    /// The selected obstacle's velocity, y.
+    VelocityY = "velocity_y",
+    /// Every obstacle's safety margin, and new ones'.
+    AllMargins = "all_margins",
+}
+
+/// A layer the page shows or hides (`App.setLayer`); in TypeScript the union of these strings.
+#[wasm_bindgen]
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Layer {
+    /// The direct Dubins path.
+    Direct = "direct",
+    /// The left candidate.
+    Left = "left",
+    /// The right candidate.
+    Right = "right",
+    /// The construction: turn circles, avoidance arcs, notes.
+    Construction = "construction",
+    /// The chosen path's emphasis.
+    Chosen = "chosen",
+}
+
 /// Rotation per `[`/`]` press, and with Shift (degrees).
 const ROTATE_STEP_DEG: f64 = 5.0;
 /// Arrow-key step in CSS pixels at the current zoom (×10 with Shift).
@@ -275,11 +311,8 @@ impl App {
         s.add_obstacle_at(centre).map_err(err)
     }
 
-    /// Sets a number from the panel: `"turn_radius"` or `"speed"` of the selected vehicle (the
-    /// first when none), `"margin"`, `"radius"`, `"velocity_x"` or `"velocity_y"` of the
-    /// selected obstacle, `"all_margins"` for every obstacle and new ones. Refused values leave
-    /// the scene unchanged.
-    pub fn set(&self, param: &str, value: f64) -> Result<bool, JsError> {
+    /// Sets a number from the panel ([`Param`]). Refused values leave the scene unchanged.
+    pub fn set(&self, param: Param, value: f64) -> Result<bool, JsError> {
         let mut s = self.state.borrow_mut();
         let vehicle = match s.options.selected {
             Some(Target::Start(i) | Target::Goal(i)) => i,
@@ -291,14 +324,15 @@ impl App {
         };
         let need_obstacle = || JsError::new("select an obstacle first");
         let p = match param {
-            "turn_radius" => ops::Param::TurnRadius(vehicle),
-            "speed" => ops::Param::Speed(vehicle),
-            "margin" => ops::Param::Margin(obstacle.ok_or_else(need_obstacle)?),
-            "radius" => ops::Param::Radius(obstacle.ok_or_else(need_obstacle)?),
-            "velocity_x" => ops::Param::VelocityX(obstacle.ok_or_else(need_obstacle)?),
-            "velocity_y" => ops::Param::VelocityY(obstacle.ok_or_else(need_obstacle)?),
-            "all_margins" => ops::Param::AllMargins,
-            other => return Err(JsError::new(&format!("unknown parameter {other:?}"))),
+            Param::TurnRadius => ops::Param::TurnRadius(vehicle),
+            Param::Speed => ops::Param::Speed(vehicle),
+            Param::Margin => ops::Param::Margin(obstacle.ok_or_else(need_obstacle)?),
+            Param::Radius => ops::Param::Radius(obstacle.ok_or_else(need_obstacle)?),
+            Param::VelocityX => ops::Param::VelocityX(obstacle.ok_or_else(need_obstacle)?),
+            Param::VelocityY => ops::Param::VelocityY(obstacle.ok_or_else(need_obstacle)?),
+            Param::AllMargins => ops::Param::AllMargins,
+            // A string that is none of them (JavaScript is not checked).
+            _ => return Err(JsError::new("unknown parameter")),
         };
         let mut error = None;
         let changed = s
@@ -319,19 +353,18 @@ impl App {
         Ok(changed)
     }
 
-    /// Shows or hides a layer: `"direct"`, `"left"`, `"right"`, `"construction"` or `"chosen"`
-    /// (the chosen path's emphasis).
+    /// Shows or hides a layer ([`Layer`]).
     #[wasm_bindgen(js_name = setLayer)]
-    pub fn set_layer(&self, name: &str, on: bool) -> Result<(), JsError> {
+    pub fn set_layer(&self, layer: Layer, on: bool) -> Result<(), JsError> {
         let mut s = self.state.borrow_mut();
         let o = &mut s.options;
-        let flag = match name {
-            "direct" => &mut o.shown.direct,
-            "left" => &mut o.shown.left,
-            "right" => &mut o.shown.right,
-            "construction" => &mut o.shown.construction,
-            "chosen" => &mut o.show_chosen,
-            other => return Err(JsError::new(&format!("unknown layer {other:?}"))),
+        let flag = match layer {
+            Layer::Direct => &mut o.shown.direct,
+            Layer::Left => &mut o.shown.left,
+            Layer::Right => &mut o.shown.right,
+            Layer::Construction => &mut o.shown.construction,
+            Layer::Chosen => &mut o.show_chosen,
+            _ => return Err(JsError::new("unknown layer")),
         };
         *flag = on;
         s.redraw();

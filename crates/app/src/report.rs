@@ -104,9 +104,7 @@ struct Fault {
     css: Point,
 }
 
-/// Each path's curvature profile for the plot: `[start heading (deg), [[σ, length, radius], …]]`
-/// with σ = +1 left, −1 right, 0 straight (radius 0): curvature σ/radius, heading growing by
-/// σ·length/radius along each segment.
+/// Each path's curvature profile for the plot ([`summary::Profile`]).
 #[derive(Serialize)]
 struct Profiles {
     direct: summary::Profile,
@@ -443,5 +441,5 @@ pub fn colors(theme: &Theme) -> Colors {
 
 /// `value` as JSON (plain data: it cannot fail).
 pub fn to_json(value: &impl Serialize) -> String {
-    serde_json::to_string(value).unwrap_or_default()
+    serde_json::to_string(value).expect("the panel and debug state serialise")
 }

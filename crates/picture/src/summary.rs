@@ -2,6 +2,7 @@
 //! which path is flown and why, each path's word, length and clearance, and where a failure is.
 
 use glam::DVec2;
+use serde::Serialize;
 
 use veer_core::avoid::AvoidError;
 use veer_core::avoid::{Chosen, Obstacles, Side, VehicleAvoidance};
@@ -252,22 +253,46 @@ pub fn marked_word(path: &Path, centres: &[DVec2]) -> String {
     out
 }
 
-/// A path's curvature profile, for the page's plot: `(start heading in degrees, [[σ, length,
-/// radius], …])` with σ = +1 left, −1 right, 0 straight (radius 0); curvature σ/radius, the
-/// heading growing by σ·length/radius along each segment.
-pub type Profile = (f64, Vec<[f64; 3]>);
+/// A path's curvature profile, for the page's plot: the start heading and, segment by
+/// segment, the length flown and the signed curvature (1/radius, positive turning left; 0 on a
+/// line), so that the heading grows by curvature · length along each.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Profile {
+    /// The heading at the start, degrees anticlockwise from +x.
+    pub start_heading: f64,
+    /// The segments in order.
+    pub pieces: Vec<ProfilePiece>,
+}
+
+/// One segment of a [`Profile`].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ProfilePiece {
+    /// Its arc length, metres.
+    pub length: f64,
+    /// Its signed curvature, 1/m: σ/ρ with σ = +1 left, −1 right; 0 on a line.
+    pub curvature: f64,
+}
 
 /// The [`Profile`] of `path`.
 pub fn profile(path: &Path) -> Profile {
-    let segs = path
+    let pieces = path
         .segments()
         .iter()
         .map(|seg| match seg {
-            Segment::Arc(a) => [a.turn.sign(), a.length(), a.radius],
-            Segment::Line(l) => [0.0, l.length(), 0.0],
+            Segment::Arc(a) => ProfilePiece {
+                length: a.length(),
+                curvature: a.turn.sign() / a.radius,
+            },
+            Segment::Line(l) => ProfilePiece {
+                length: l.length(),
+                curvature: 0.0,
+            },
         })
         .collect();
-    (path.start().heading.to_degrees(), segs)
+    Profile {
+        start_heading: path.start().heading.to_degrees(),
+        pieces,
+    }
 }
 
 /// What an arc of a path is, in the construction's terms (see [`turn_kind`]).
