@@ -6,7 +6,11 @@
 // browser really hands out an adapter (navigator.gpu alone is not enough). If the WebGPU build
 // still fails to start, the canvas is replaced (a canvas keeps its first context type) and the
 // WebGL2 build tries. A trap is shown in the page's #error.
-import { message } from './dom.js';
+import { $, message } from './dom.js';
+
+/** The running app; both builds' `App` has the same methods.
+ * @typedef {import('./pkg/webgpu/veer.js').App} App */
+/** @typedef {'webgpu' | 'webgl'} Build */
 
 async function hasWebGpuAdapter() {
   try {
@@ -22,31 +26,37 @@ const BUILDS = {
   webgl: { js: './pkg/webgl/veer.js', wasm: './pkg/webgl/veer_bg.wasm' },
 };
 
+/** Starts build `build` on the canvas (`backend`: the backend it is asked for, or its own).
+ * @param {Build} build
+ * @param {string} [backend]
+ * @returns {Promise<App>} */
 async function startBuild(build, backend) {
   const files = BUILDS[build];
+  /** @type {typeof import('./pkg/webgpu/veer.js')} */
   const veer = await import(files.js);
   await veer.default({ module_or_path: new URL(files.wasm, import.meta.url) });
-  return veer.start(document.getElementById('view'), backend);
+  return veer.start($('view', HTMLCanvasElement), backend);
 }
 
 function freshCanvas() {
-  const old = document.getElementById('view');
-  const canvas = old.cloneNode(false);
-  old.replaceWith(canvas);
+  const old = $('view', HTMLCanvasElement);
+  old.replaceWith(old.cloneNode(false));
 }
 
 /** Starts veer on the page's canvas (#view): `{ app, build }`, the running `App` and which
- * build it is ('webgpu' or 'webgl'). Rejects where neither starts. */
+ * build it is ('webgpu' or 'webgl'). Rejects where neither starts.
+ * @returns {Promise<{ app: App, build: Build }>} */
 export async function boot() {
   // The release wasm traps on a panic without a message (see .cargo/wasm-release.toml): a trap
   // in an event handler or a frame reaches the page as an uncaught WebAssembly.RuntimeError.
   window.addEventListener('error', (event) => {
     if (event.error instanceof WebAssembly.RuntimeError) {
-      const error = document.getElementById('error');
+      const error = $('error');
       error.textContent = `veer stopped because of an internal error (${event.error.message}); reload the page`;
       error.hidden = false;
     }
   });
+  /** @type {Build} */
   let build = (await hasWebGpuAdapter()) ? 'webgpu' : 'webgl';
   let app;
   try {

@@ -13,12 +13,15 @@ import { attachKeys } from './keys.js';
 import { createPlanner } from './planner.js';
 import { attachPlanned } from './planned.js';
 import { attachTimeline } from './timeline.js';
-import { followLink, keepLabelsInside, observeSize, openLink, placeFault, resultOf } from './view.js';
+import { followLink, keepLabelsInside, observeSize, openLink, panelOf, placeFault, resultOf, setView, showLayers } from './view.js';
+
+/** @typedef {ReturnType<typeof resultOf>} Result */
 
 const result = $('result');
 
 /** The chosen paths of `result` (view.js's `resultOf`) in one line, short enough for 400 CSS
- * px (the reasons and clearances are the line's title); a vehicle without a path: why not. */
+ * px (the reasons and clearances are the line's title); a vehicle without a path: why not.
+ * @param {Result} result */
 function oneLine({ many, vehicles, errors }) {
   const parts = vehicles.map((v) => {
     const path = v.paths.find((x) => x.chosen);
@@ -29,26 +32,34 @@ function oneLine({ many, vehicles, errors }) {
   return [...parts.filter(Boolean), ...errors].join(' · ') || 'Nothing to plan.';
 }
 
-/** The chosen paths' least clearances, in words. */
+/** The chosen paths' least clearances, in words.
+ * @param {Result} result */
 function clearances({ many, vehicles }) {
   return vehicles
-    .map((v) => [v.id, v.paths.find((x) => x.chosen)?.min_clearance])
-    .filter(([, c]) => c !== undefined && c !== null)
-    .map(([id, c]) => `${many ? `${id}: ` : ''}least clearance ${fmt(c)} m.`)
+    .flatMap((v) => {
+      const c = v.paths.find((x) => x.chosen)?.min_clearance;
+      return c === undefined || c === null ? [] : [`${many ? `${v.id}: ` : ''}least clearance ${fmt(c)} m.`];
+    })
     .join(' ');
 }
 
+/** The embed round the running app, as `options` (the link's query) ask.
+ * @param {import('./boot.js').App} app
+ * @param {import('./embedding.js').EmbedOptions} options */
 function attachEmbed(app, options) {
-  const canvas = $('view');
-  let note = null; // shown instead of the result until the next edit: a link that did not open
+  const canvas = $('view', HTMLCanvasElement);
+  /** @type {string | null} shown instead of the result until the next edit: a link that did not open */
+  let note = null;
   try {
     openLink(app);
   } catch (e) {
     note = message(e);
   }
-  for (const [layer, on] of Object.entries(options.layers ?? {})) app.setLayer(layer, on);
+  if (options.layers) showLayers(app, options.layers);
   // The view the link asks for (at least that rectangle), at every size of the frame.
-  const showView = () => options.view && app.setView(...options.view);
+  const showView = () => {
+    if (options.view) setView(app, options.view);
+  };
   showView();
   for (const p of options.problems) console.warn(`veer embed: ignored ${p}`);
 
@@ -67,7 +78,7 @@ function attachEmbed(app, options) {
   const planner = createPlanner();
   const planned = attachPlanned(app, planner, {
     onStatus: (text) => { status = text; },
-    onBusy: () => show(JSON.parse(app.panel())),
+    onBusy: () => show(panelOf(app)),
   });
   const timeline = attachTimeline(app, planned, { controls: options.timeline });
   const ids = attachIds(app, $('ids'));
@@ -80,6 +91,7 @@ function attachEmbed(app, options) {
   let explainDue = options.explain; // opened once the first plan has landed (its steps are final)
   let autoplayDue = options.autoplay;
 
+  /** @type {import('./view.js').Attempt} */
   function attempt(f) {
     try {
       f();
@@ -91,16 +103,18 @@ function attachEmbed(app, options) {
   }
 
   let changes = 0; // committed changes seen (the first: the scene opened)
+  /** @param {boolean} committed */
   function refresh(committed) {
-    const p = JSON.parse(app.panel());
+    const p = panelOf(app);
     planned.update(p, committed);
     if (committed && changes++ > 0) note = null;
-    if (committed) $('open-app').href = `./#${linkOf(app.scenarioJson())}`;
+    if (committed) $('open-app', HTMLAnchorElement).href = `./#${linkOf(app.scenarioJson())}`;
     show(p);
   }
 
   /** The result line, the fault, the timeline and Explain for panel state `p`; Explain opened
-   * and the timeline played once planned, where the query asks. */
+   * and the timeline played once planned, where the query asks.
+   * @param {import('./json').Panel} p */
   function show(p) {
     const taken = p.timeline ? null : planned.of(p.revision);
     const r = resultOf(p, taken);

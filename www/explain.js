@@ -8,10 +8,16 @@
 // the view back as they were.
 
 import { $, fmt, message } from './dom.js';
+import { panelOf, setView, showLayers } from './view.js';
+
+/** @typedef {import('./json').ExplainStep} Step */
+/** @typedef {import('./json').Layers} Layers */
 
 /** `explain(scenarioJson)`: a promise of the steps' JSON (the extras wasm's `explain`, in the
- * planning worker); `seek(t)`: shows time t on the timeline. */
-export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
+ * planning worker); `seek(t)`: shows time t on the timeline; `onClose()`: Explain was left.
+ * @param {import('./boot.js').App} app
+ * @param {{ explain: (scenario: string) => Promise<string>, onClose?: () => void, seek?: (t: number) => void }} options */
+export function attachExplain(app, { onClose, explain, seek = () => {} }) {
   const box = $('explain');
   // The direct step's table of all six Dubins words (each length, or none), after the formula.
   const words = document.createElement('table');
@@ -21,13 +27,16 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
   words.createTHead().insertRow().append(...['word', 'length'].map((t) => Object.assign(document.createElement('th'), { scope: 'col', textContent: t })));
   words.createTBody();
   $('explain-formula').after(words);
+  const back = $('explain-back', HTMLButtonElement);
+  const next = $('explain-next', HTMLButtonElement);
   // Over the canvas: the step's labelled points (c₁, T₁, …) and the word clicked in the table.
   const SVG = 'http://www.w3.org/2000/svg';
   const overlay = document.createElementNS(SVG, 'svg');
   overlay.id = 'explain-marks';
   overlay.setAttribute('aria-hidden', 'true');
   $('labels').after(overlay);
-  let drawnWord = null; // the word whose path is drawn over the canvas, if any
+  /** @type {string | null} the word whose path is drawn over the canvas, if any */
+  let drawnWord = null;
 
   /** Draws the current step's marks and the chosen word's path, where the view puts them. */
   function drawOverlay() {
@@ -66,11 +75,15 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
     overlay.replaceChildren(...items);
   }
   const open = $('explain-open');
+  /** @type {Step[]} */
   let steps = [];
   let index = 0;
-  let saved = null; // the layers and the view before Explain
-  let revision = null; // the scenario revision `steps` are of
-  let asked = null; // the revision of the steps asked for and not yet answered
+  /** @type {{ layers: Layers, view: number[] } | null} the layers and the view before Explain */
+  let saved = null;
+  /** @type {number | null} the scenario revision `steps` are of */
+  let revision = null;
+  /** @type {number | null} the revision of the steps asked for and not yet answered */
+  let asked = null;
   let waiting = 0; // steps asked for and not yet answered
 
   /** Shows the current step; `moved`: stepped to with Back/Next, so the view goes to its
@@ -85,28 +98,30 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
       $('explain-caption').textContent = '';
       $('explain-formula').textContent = '';
       showWords([]);
-      $('explain-back').disabled = true;
-      $('explain-next').disabled = true;
+      back.disabled = true;
+      next.disabled = true;
       return;
     }
-    for (const [layer, on] of Object.entries(s.layers)) app.setLayer(layer, on);
+    showLayers(app, s.layers);
     app.setReveal(s.reveal[0], s.reveal[1]);
     app.setEmphasis(s.emphasis);
     if (s.time !== null) seek(s.time);
-    if (moved) app.setView(...(s.focus ?? saved.view));
+    const view = s.focus ?? saved?.view;
+    if (moved && view) setView(app, view);
     $('explain-step').textContent = `Step ${index + 1} of ${steps.length}`;
     $('explain-title').textContent = s.title;
     // Steps of an older scene while the new ones are on their way: said, not passed off as
     // this scene's.
     $('explain-caption').textContent = current ? s.caption : `Updating for the changed scene… ${s.caption}`;
     $('explain-formula').textContent = s.formula;
-    showWords(s.words ?? []);
-    $('explain-back').disabled = index === 0;
-    $('explain-next').disabled = index === steps.length - 1;
+    showWords(s.words);
+    back.disabled = index === 0;
+    next.disabled = index === steps.length - 1;
     drawOverlay();
   }
 
-  /** The six words' table, or none. */
+  /** The six words' table, or none.
+   * @param {Step['words']} list */
   function showWords(list) {
     words.hidden = list.length === 0;
     words.tBodies[0].replaceChildren(...list.map((w) => {
@@ -138,7 +153,8 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
   }
 
   /** Asks for the steps of the scene shown, unless they are here or on their way; latest
-   * wins: one request at a time, the newest scene asked once it is answered. */
+   * wins: one request at a time, the newest scene asked once it is answered.
+   * @param {number | null} [at] the step to show once they land (none: the one shown) */
   function fetchSteps(at = null) {
     const now = app.revision();
     if (revision === now || asked === now || waiting > 0) return;
@@ -160,7 +176,8 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
         waiting -= 1;
         asked = null;
         if (box.hidden) return;
-        steps = [{ title: 'Nothing to explain', caption: `The scene could not be planned: ${message(e)}`, formula: '', layers: saved.layers, reveal: [-1, -1], emphasis: -1, time: null, focus: null }];
+        const layers = saved?.layers ?? panelOf(app).layers;
+        steps = [{ title: 'Nothing to explain', caption: `The scene could not be planned: ${message(e)}`, formula: '', layers, reveal: [-1, -1], emphasis: -1, time: null, focus: null, words: [], marks: [], circles: [] }];
         revision = now;
         index = 0;
         show();
@@ -170,10 +187,10 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
 
   /** Opens Explain at step `at` (from 0; past the last: the last). */
   function start(at = 0) {
-    const p = JSON.parse(app.panel());
+    const p = panelOf(app);
     // The view to come back to, as the app writes it (so that coming back draws the same).
-    saved = { layers: p.layers, view: app.viewBox().slice(0, 4) };
-    app.setView(...saved.view);
+    saved = { layers: p.layers, view: [...app.viewBox().slice(0, 4)] };
+    setView(app, saved.view);
     steps = [];
     revision = null;
     index = 0;
@@ -191,12 +208,16 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
     open.setAttribute('aria-pressed', 'false');
     app.setReveal(-1, -1);
     app.setEmphasis(-1);
-    for (const [layer, on] of Object.entries(saved?.layers ?? {})) app.setLayer(layer, on);
-    if (saved?.view) app.setView(...saved.view);
+    if (saved) {
+      showLayers(app, saved.layers);
+      setView(app, saved.view);
+    }
     onClose?.();
     return true;
   }
 
+  /** Steps by `delta`; false outside Explain.
+   * @param {number} delta */
   function go(delta) {
     if (box.hidden) return false;
     if (steps.length) {
@@ -207,8 +228,8 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
   }
 
   open.addEventListener('click', () => (box.hidden ? start() : close()));
-  $('explain-back').addEventListener('click', () => go(-1));
-  $('explain-next').addEventListener('click', () => go(1));
+  back.addEventListener('click', () => go(-1));
+  next.addEventListener('click', () => go(1));
   $('explain-close').addEventListener('click', close);
 
   return {
@@ -223,12 +244,13 @@ export function attachExplain(app, { onClose, explain, seek = () => {} } = {}) {
       fetchSteps();
     },
     active: () => !box.hidden,
-    /** Opens Explain at step `at` (from 0), as the embed's `explain=N` does. */
+    /** Opens Explain at step `at` (from 0), as the embed's `explain=N` does.
+     * @param {number} at */
     open: (at) => start(at),
     go,
     close,
     /** The layers shown outside Explain (those it puts back when it closes). */
-    layersOutside: () => (box.hidden ? JSON.parse(app.panel()).layers : saved.layers),
+    layersOutside: () => (box.hidden || !saved ? panelOf(app).layers : saved.layers),
     /** For tests: whether the steps shown are the scene's; the current step's index and the
      * number of steps. */
     ready: () => !box.hidden && revision === app.revision() && steps.length > 0,

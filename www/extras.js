@@ -5,12 +5,16 @@
 
 const FILES = { js: './pkg/extras/veer.js', wasm: './pkg/extras/veer_bg.wasm' };
 
+/** @typedef {import('./calls.js').Extras} Extras */
+
+/** @type {Promise<Extras> | null} */
 let loading = null;
 
-/** The extras module (fetched and started on the first call). */
+/** The extras module (fetched and started on the first call).
+ * @returns {Promise<Extras>} */
 export function extras() {
   if (!loading) {
-    loading = import(FILES.js).then(async (m) => {
+    loading = import(FILES.js).then(async (/** @type {Extras} */ m) => {
       await m.default({ module_or_path: new URL(FILES.wasm, import.meta.url) });
       return m;
     });

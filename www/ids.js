@@ -7,11 +7,18 @@
 /** How far a UAV's id is centred from its icon's centre (CSS px): clear of its glyph. */
 export const UAV_OFFSET_PX = 30;
 
-/** `overlay`: the element over the canvas that holds the ids (`#ids`). */
+/** @typedef {import('./json').Scenario} Scenario */
+
+/** `overlay`: the element over the canvas that holds the ids (`#ids`).
+ * @param {import('./boot.js').App} app
+ * @param {HTMLElement} overlay */
 export function attachIds(app, overlay) {
-  let scene = null; // { revision, obstacles, vehicles } of the scenario shown
+  /** @type {{ revision: number, obstacles: Scenario['obstacles'], vehicles: Scenario['vehicles'] } | null} the scenario shown */
+  let scene = null;
+  /** @type {HTMLSpanElement[]} */
   const spans = [];
 
+  /** @param {number} i */
   function span(i) {
     while (spans.length <= i) {
       const s = document.createElement('span');
@@ -24,27 +31,38 @@ export function attachIds(app, overlay) {
 
   /** The scene's objects, read again only where needed: the whole scenario after a completed
    * edit or a change of count; during a drag the one object moving, from the panel's selection
-   * (reading a 200-obstacle scenario takes about 0.6 ms, too much for every frame). */
+   * (reading a 200-obstacle scenario takes about 0.6 ms, too much for every frame).
+   * @param {import('./json').Panel} p
+   * @param {boolean} committed
+   * @returns {NonNullable<typeof scene>} */
   function follow(p, committed) {
-    if (scene?.revision === p.revision) return;
+    if (scene?.revision === p.revision) return scene;
     const sel = p.selected;
     const counts = scene && scene.obstacles.length === p.obstacles && scene.vehicles.length === p.vehicles.length;
-    if (!committed && counts && sel) {
+    if (scene && !committed && counts && sel) {
       if (sel.kind === 'obstacle') {
         const o = scene.obstacles[sel.index];
-        Object.assign(o, { x: sel.x, y: sel.y, radius: sel.radius, margin: sel.margin, velocity: { x: sel.velocity[0], y: sel.velocity[1] } });
-      } else if (sel.kind === 'start') scene.vehicles[sel.index].start = { x: sel.x, y: sel.y };
+        const [vx, vy] = sel.velocity ?? [0, 0];
+        Object.assign(o, { x: sel.x, y: sel.y, radius: sel.radius, margin: sel.margin, velocity: { x: vx, y: vy } });
+      } else if (sel.kind === 'start') {
+        const start = scene.vehicles[sel.index].start;
+        scene.vehicles[sel.index].start = { ...start, x: sel.x, y: sel.y, heading: sel.heading ?? start.heading };
+      }
       scene.revision = p.revision;
-      return;
+      return scene;
     }
+    /** @type {Scenario} */
     const s = JSON.parse(app.scenarioJson());
     scene = { revision: p.revision, obstacles: s.obstacles, vehicles: s.vehicles };
+    return scene;
   }
 
   /** Places the ids for panel state `p` (after every change, pan and zoom included;
-   * `committed`: an edit completed, not a drag). */
+   * `committed`: an edit completed, not a drag).
+   * @param {import('./json').Panel} p
+   * @param {boolean} [committed] */
   function update(p, committed = true) {
-    follow(p, committed);
+    const scene = follow(p, committed);
     const t = p.timeline?.time ?? 0;
     const placed = [];
     for (const o of scene.obstacles) {

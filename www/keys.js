@@ -4,7 +4,11 @@
 // ←/→ step Explain, Space plays the timeline, `?` the list of keys where the page has one.
 // preventDefault only for the keys handled.
 
-/** Is the key going to a form control (which keeps its own keys)? */
+/** Each arrow key's step, in world directions (y up). */
+const ARROWS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+
+/** Is the key going to a form control (which keeps its own keys)?
+ * @param {EventTarget | null} target */
 function typing(target) {
   return target instanceof HTMLElement &&
     (target.isContentEditable || ['INPUT', 'SELECT', 'TEXTAREA'].includes(target.tagName));
@@ -12,7 +16,12 @@ function typing(target) {
 
 /** `explain`, `timeline`: explain.js's and timeline.js's; `attempt(f)`: runs an edit, showing
  * its refusal; `editable`: whether the keys edit; `help()`: shows the keys (none: `?` is not
- * taken). */
+ * taken).
+ * @param {import('./boot.js').App} app
+ * @param {HTMLCanvasElement} canvas
+ * @param {{ explain: ReturnType<typeof import('./explain.js').attachExplain>,
+ *   timeline: ReturnType<typeof import('./timeline.js').attachTimeline>,
+ *   attempt: import('./view.js').Attempt, editable?: boolean, help?: (() => void) | null }} options */
 export function attachKeys(app, canvas, { explain, timeline, attempt, editable = true, help = null }) {
   // A press on the canvas gives it the keys; scrolling it into view would move what is under
   // the pointer, so it does not scroll.
@@ -39,8 +48,8 @@ export function attachKeys(app, canvas, { explain, timeline, attempt, editable =
       tabLeaves = false;
     } else if ((key === 'ArrowLeft' || key === 'ArrowRight') && explain.active() && !edits) {
       explain.go(key === 'ArrowLeft' ? -1 : 1);
-    } else if (key.startsWith('Arrow') && edits) {
-      const [dx, dy] = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] }[key];
+    } else if (Object.hasOwn(ARROWS, key) && edits) {
+      const [dx, dy] = ARROWS[/** @type {keyof typeof ARROWS} */ (key)];
       attempt(() => app.nudge(dx, dy, e.shiftKey));
     } else if ('[]{}'.includes(key) && edits) {
       const steps = (key === '[' || key === '{' ? 1 : -1) * (e.shiftKey ? 3 : 1);

@@ -4,7 +4,11 @@
 
 const SVG = 'http://www.w3.org/2000/svg';
 
-/** An element of the swatch's SVG. */
+/** @typedef {import('./json').ThemeColors} ThemeColors */
+
+/** An element of the swatch's SVG.
+ * @param {string} name
+ * @param {Record<string, string | number>} attrs */
 function el(name, attrs) {
   const e = document.createElementNS(SVG, name);
   for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, String(v));
@@ -14,7 +18,8 @@ function el(name, attrs) {
 /** A small aircraft (arrowhead) pointing right, as the canvas's pose glyphs. */
 const AIRCRAFT = 'M 26 9 L 12 3 L 15 9 L 12 15 Z';
 
-/** Each entry: its name in words and how to draw its swatch (a 32 × 18 box) from colours `c`. */
+/** Each entry: its name in words and how to draw its swatch (a 32 × 18 box) from colours `c`.
+ * @type {[string, (c: ThemeColors) => SVGElement[]][]} */
 const ENTRIES = [
   ['start pose (drag it; drag its knob to turn it)', (c) => [
     el('line', { x1: 2, y1: 9, x2: 20, y2: 9, stroke: c.start, 'stroke-width': 1.5 }),
@@ -45,7 +50,9 @@ const ENTRIES = [
   ['other UAVs: each its own colour', (c) => c.fleet.map((f, i) => el('rect', { x: 2 + 7 * i, y: 5, width: 6, height: 8, fill: f }))],
 ];
 
-/** Fills list `ul` with the legend in `colors` (the extras' `themeColors`, parsed). */
+/** Fills list `ul` with the legend in `colors` (the extras' `themeColors`, parsed).
+ * @param {HTMLElement} ul
+ * @param {ThemeColors} colors */
 export function showLegend(ul, colors) {
   ul.replaceChildren(...ENTRIES.map(([words, draw]) => {
     const li = document.createElement('li');

@@ -1,11 +1,11 @@
 // The app's page (index.html): starts veer (boot.js) and attaches the panel (ui.js); shows the
 // backend or the error.
 import { boot } from './boot.js';
-import { message } from './dom.js';
+import { $, message } from './dom.js';
 import { attach } from './ui.js';
 
-const status = document.getElementById('status');
-const error = document.getElementById('error');
+const status = $('status');
+const error = $('error');
 
 async function main() {
   const { app, build } = await boot();

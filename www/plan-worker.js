@@ -12,17 +12,20 @@
 //      { id, error, trap }  no answer: the extras' message; `trap` for a trap in the wasm (the
 //                           page then starts a fresh worker).
 
-import { CALLS } from './calls.js';
+import { answer } from './calls.js';
 import { extras } from './extras.js';
+
+/** This worker's own scope. */
+const scope = /** @type {DedicatedWorkerGlobalScope} */ (/** @type {unknown} */ (self));
 
 const started = extras();
 
 started.then(
-  () => self.postMessage({ ready: true }),
-  (e) => self.postMessage({ fatal: e instanceof Error ? e.message : String(e) }),
+  () => scope.postMessage({ ready: true }),
+  (e) => scope.postMessage({ fatal: e instanceof Error ? e.message : String(e) }),
 );
 
-self.onmessage = async ({ data: { id, call, args } }) => {
+scope.onmessage = async (/** @type {MessageEvent<{ id: number, call: string, args: unknown[] }>} */ { data: { id, call, args } }) => {
   let m;
   try {
     m = await started;
@@ -30,9 +33,9 @@ self.onmessage = async ({ data: { id, call, args } }) => {
     return; // already said ({ fatal })
   }
   try {
-    const [value, transfer] = CALLS[call](m, ...args);
-    self.postMessage({ id, value }, transfer);
+    const [value, transfer] = answer(m, call, args);
+    scope.postMessage({ id, value }, transfer);
   } catch (e) {
-    self.postMessage({ id, error: e instanceof Error ? e.message : String(e), trap: e instanceof WebAssembly.RuntimeError });
+    scope.postMessage({ id, error: e instanceof Error ? e.message : String(e), trap: e instanceof WebAssembly.RuntimeError });
   }
 };

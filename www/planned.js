@@ -11,23 +11,37 @@
 
 import { message } from './dom.js';
 
+/** @typedef {import('./boot.js').App} App */
+/** @typedef {import('./json').Panel} Panel */
+
+/** A plan the app took: its scenario revision, the plan JSON, the shorter paths per vehicle
+ * (a static scene's), and its planning time (ms).
+ * @typedef {{ revision: number, plan: import('./json').Plan, shorter: (import('./json').Shorter | null)[], ms: number }} Taken */
+
 /** How long a drag must rest before a static scene's shortest path is planned (ms). */
 const REST_MS = 150;
 
 /** `planner`: where the extras run (planner.js); `onStatus(text)`: a message for the panel
- * ('' clears it); `onBusy()`: planning started or ended (the panel's "replanning…"). */
+ * ('' clears it); `onBusy()`: planning started or ended (the panel's "replanning…").
+ * @param {App} app
+ * @param {ReturnType<typeof import('./planner.js').createPlanner>} planner
+ * @param {{ onStatus?: (text: string) => void, onBusy?: () => void }} [events] */
 export function attachPlanned(app, planner, { onStatus, onBusy } = {}) {
-  let latest = null; // { revision, plan, shorter, ms } of the last plan the app took
-  let timer = 0;
+  /** @type {Taken | null} the last plan the app took */
+  let latest = null;
+  /** @type {ReturnType<typeof setTimeout> | undefined} */
+  let timer;
   let resting = false; // waiting for the pointer to rest
 
-  /** Whether the panel state `p` shows a plan the extras wasm has not planned yet. */
+  /** Whether the panel state `p` shows a plan the extras wasm has not planned yet.
+   * @param {Panel} p */
   function needs(p) {
     if (latest?.revision === p.revision) return false;
     if (p.timeline) return p.timeline.planned_revision !== p.revision;
     return p.vehicles.some((v) => v && v.chosen !== 'direct');
   }
 
+  /** @param {import('./calls.js').Planned} planned @param {number} revision */
   function take(planned, revision) {
     const taken = { revision, plan: JSON.parse(planned.json), shorter: JSON.parse(planned.shorter), ms: planned.ms };
     // Kept before the app is told: it redraws and refreshes the panel, which reads it.
@@ -36,7 +50,8 @@ export function attachPlanned(app, planner, { onStatus, onBusy } = {}) {
     if (!app.setPlanned(planned.wire, revision)) latest = before;
   }
 
-  let asked = null; // the revision of the plan last asked for
+  /** @type {number | null} the revision of the plan last asked for */
+  let asked = null;
 
   function plan() {
     resting = false;
@@ -64,7 +79,9 @@ export function attachPlanned(app, planner, { onStatus, onBusy } = {}) {
   }
 
   return {
-    /** After every change (panel state `p`; `committed`: an edit completed, not a drag). */
+    /** After every change (panel state `p`; `committed`: an edit completed, not a drag).
+     * @param {Panel} p
+     * @param {boolean} committed */
     update(p, committed) {
       clearTimeout(timer);
       resting = false;
@@ -87,7 +104,9 @@ export function attachPlanned(app, planner, { onStatus, onBusy } = {}) {
     replanning: () => resting || planner.busy(),
     /** Why planning runs on the main thread, or null while the worker plans. */
     onMainThread: () => planner.onMainThread(),
-    /** The last plan taken, if it is of revision `revision`. */
+    /** The last plan taken, if it is of revision `revision`.
+     * @param {number | null | undefined} revision
+     * @returns {Taken | null} */
     of(revision) {
       return latest?.revision === revision ? latest : null;
     },

@@ -8,20 +8,38 @@
 // the worker's wasm fails the call it was answering (the error has `trap` set); a fresh worker
 // then takes the calls still unanswered and those that follow.
 
-import { CALLS } from './calls.js';
+import { answer } from './calls.js';
 import { message } from './dom.js';
 import { extras } from './extras.js';
 
+/** @typedef {import('./calls.js').Call} Call */
+/** @typedef {import('./calls.js').Planned} Planned */
+
+/** An error of a call; `trap`: a trap in the wasm (the worker was restarted).
+ * @typedef {Error & { trap?: boolean }} CallError */
+
+/** A call sent and not yet answered.
+ * @typedef {{ call: Call, args: unknown[], resolve: (value: any) => void, reject: (e: CallError) => void }} Sent */
+
+/** What the worker says (plan-worker.js).
+ * @typedef {{ ready?: true, fatal?: string, id?: number, value?: unknown, error?: string, trap?: boolean }} Reply */
+
 const WORKER = './plan-worker.js';
 
+/** Where the extras run, and the calls to them. */
 export function createPlanner() {
+  /** @type {Worker | null} */
   let worker = null;
   let ready = false;
-  let onMain = null; // why the extras run on the main thread, once they do
+  /** @type {string | null} why the extras run on the main thread, once they do */
+  let onMain = null;
   let nextId = 1;
-  const sent = new Map(); // id → { call, args, resolve, reject }, sent and not yet answered
-  let planSent = null; // the id of the plan sent, if its answer is due
-  let planWaiting = null; // { args, resolve, reject }: the newest plan, not sent yet
+  /** @type {Map<number, Sent>} sent and not yet answered */
+  const sent = new Map();
+  /** @type {number | null} the id of the plan sent, if its answer is due */
+  let planSent = null;
+  /** @type {{ args: unknown[], resolve: (p: Planned | null) => void, reject: (e: CallError) => void } | null} the newest plan, not sent yet */
+  let planWaiting = null;
 
   function startWorker() {
     ready = false;
@@ -41,12 +59,13 @@ export function createPlanner() {
         return;
       }
       // It crashed: the plan it was answering fails (sent again, it might crash it again).
-      const c = sent.get(planSent);
+      const c = planSent === null ? undefined : sent.get(planSent);
       restart(c);
       c?.reject(Object.assign(new Error(`the planning worker stopped (${why})`), { trap: true }));
     };
   }
 
+  /** @param {Call} call @param {unknown[]} args @param {Sent['resolve']} resolve @param {Sent['reject']} reject */
   function send(call, args, resolve, reject) {
     const id = nextId++;
     sent.set(id, { call, args, resolve, reject });
@@ -54,10 +73,10 @@ export function createPlanner() {
     if (onMain !== null) {
       // On the main thread, asynchronously as from the worker.
       extras()
-        .then((m) => CALLS[call](m, ...args)[0])
+        .then((m) => answer(m, call, args)[0])
         .then((value) => received({ id, value }), (e) => received({ id, error: message(e), trap: e instanceof WebAssembly.RuntimeError }));
     } else {
-      worker.postMessage({ id, call, args });
+      worker?.postMessage({ id, call, args });
     }
   }
 
@@ -69,7 +88,8 @@ export function createPlanner() {
     return calls;
   }
 
-  /** The extras move to the main thread for good; what was sent is sent there. */
+  /** The extras move to the main thread for good; what was sent is sent there.
+   * @param {string} why */
   function toMain(why) {
     worker?.terminate();
     worker = null;
@@ -79,7 +99,8 @@ export function createPlanner() {
   }
 
   /** The worker failed: a fresh worker takes the calls not answered but `failed` (the caller
-   * fails that one). */
+   * fails that one).
+   * @param {Sent | undefined} failed */
   function restart(failed) {
     worker?.terminate();
     const calls = unanswered();
@@ -88,6 +109,7 @@ export function createPlanner() {
     pump();
   }
 
+  /** @param {Reply} data */
   function received(data) {
     if (data.ready) {
       ready = true;
@@ -97,9 +119,11 @@ export function createPlanner() {
       toMain(`the planning worker could not start (${data.fatal})`);
       return;
     }
+    if (data.id === undefined) return;
     const c = sent.get(data.id);
     if (!c) return;
     if (data.error !== undefined) {
+      /** @type {CallError} */
       const error = new Error(data.error);
       error.trap = Boolean(data.trap);
       if (error.trap && onMain === null) restart(c);
@@ -112,6 +136,7 @@ export function createPlanner() {
     pump();
   }
 
+  /** @param {number} id */
   function forget(id) {
     sent.delete(id);
     if (planSent === id) planSent = null;
@@ -129,7 +154,9 @@ export function createPlanner() {
 
   return {
     /** Plans `scenario` (JSON) as `veer plan` does: a promise of `{ wire, json, shorter, ms }`
-     * (`ms`: the planning time itself), or of null if a newer plan took its place first. */
+     * (`ms`: the planning time itself), or of null if a newer plan took its place first.
+     * @param {string} scenario
+     * @returns {Promise<Planned | null>} */
     plan(scenario) {
       return new Promise((resolve, reject) => {
         planWaiting?.resolve(null);
@@ -138,7 +165,10 @@ export function createPlanner() {
       });
     },
     /** Another of the extras' calls (`presets`, `preset`, `busySky`, `busyTraffic`): a promise
-     * of its answer. */
+     * of its answer (each of them a string).
+     * @param {Exclude<Call, 'plan'>} name
+     * @param {...(string | number)} args
+     * @returns {Promise<string>} */
     call(name, ...args) {
       return new Promise((resolve, reject) => send(name, args, resolve, reject));
     },

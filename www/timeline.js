@@ -5,33 +5,45 @@
 // The app draws; this file only keeps the time. Playing respects prefers-reduced-motion: the
 // time then moves in steps of a second, once a second, instead of smoothly.
 
-import { $, fmt, setRows } from './dom.js';
+import { $, fmt, maybe, setRows } from './dom.js';
+
+/** @typedef {import('./json').Panel} Panel */
+/** @typedef {import('./json').Plan} Plan */
+/** @typedef {import('./json').Scenario} Scenario */
 
 /** `planned`: what the extras wasm planned (planned.js), whose plan JSON the panel lists;
  * `controls`: whether the bar is shown (the embed's `timeline=0` hides it). The panel's "In
- * time" section is the app's only: a page without one (the embed) has the bar alone. */
+ * time" section is the app's only: a page without one (the embed) has the bar alone.
+ * @param {import('./boot.js').App} app
+ * @param {ReturnType<typeof import('./planned.js').attachPlanned>} planned
+ * @param {{ controls?: boolean }} [options] */
 export function attachTimeline(app, planned, { controls = true } = {}) {
   const bar = $('timeline');
-  const section = $('in-time');
+  const section = maybe('in-time');
   const play = $('play');
-  const slider = $('time');
+  const slider = $('time', HTMLInputElement);
   const clock = $('clock');
-  const speed = $('play-speed');
+  const speed = $('play-speed', HTMLSelectElement);
   const reduced = window.matchMedia?.('(prefers-reduced-motion: reduce)');
 
-  let plan = null; // the plan JSON (as `veer plan` prints it) of the revision shown
-  let shown = null; // { revision, plan, scenario } the panel's list is of
+  /** @type {Plan | null} the plan JSON (as `veer plan` prints it) of the revision shown */
+  let plan = null;
+  /** @type {{ revision: number, plan: Plan | null, scenario: Scenario } | null} what the panel's list is of */
+  let shown = null;
   let playing = false;
-  let last = null; // the previous animation frame's time stamp (ms)
+  /** @type {number | null} the previous animation frame's time stamp (ms) */
+  let last = null;
   let stepDue = 0; // reduced motion: when the next step is due (ms)
   let duration = 0;
   let time = 0;
 
+  /** @param {number} t */
   function setTime(t) {
     time = Math.min(Math.max(t, 0), duration);
     app.setTime(time);
   }
 
+  /** @param {boolean} on */
   function setPlaying(on) {
     playing = on && duration > 0;
     play.textContent = playing ? 'Pause' : 'Play';
@@ -43,6 +55,7 @@ export function attachTimeline(app, planned, { controls = true } = {}) {
     }
   }
 
+  /** @param {number} now */
   function tick(now) {
     if (!playing) return;
     const rate = Number(speed.value) || 1;
@@ -70,14 +83,18 @@ export function attachTimeline(app, planned, { controls = true } = {}) {
     setTime(Number(slider.value));
   });
 
-  /** Distances now: each UAV to its nearest moving obstacle and its nearest other UAV. */
-  function separationRows(panel, scenario) {
-    const t = panel.timeline.time;
-    const uavs = panel.timeline.uavs;
+  /** Distances now: each UAV to its nearest moving obstacle and its nearest other UAV.
+   * @param {NonNullable<Panel['timeline']>} tl
+   * @param {Scenario} scenario */
+  function separationRows(tl, scenario) {
+    const t = tl.time;
+    const uavs = tl.uavs;
+    /** @type {HTMLTableRowElement[]} */
     const rows = [];
     scenario.vehicles.forEach((v, i) => {
       const at = uavs[i];
       if (!at) return;
+      /** @type {{ with: string, distance: number, keep: number }[]} */
       const candidates = [];
       for (const o of scenario.obstacles) {
         if (!o.velocity || (!o.velocity.x && !o.velocity.y)) continue;
@@ -85,6 +102,7 @@ export function attachTimeline(app, planned, { controls = true } = {}) {
         candidates.push({ with: o.id, distance: Math.hypot(at[0] - c[0], at[1] - c[1]), keep: o.radius + o.margin });
       }
       const separation = plan?.min_separation ?? 0;
+      /** @type {typeof candidates} */
       const others = [];
       scenario.vehicles.forEach((w, j) => {
         const b = uavs[j];
@@ -110,8 +128,10 @@ export function attachTimeline(app, planned, { controls = true } = {}) {
     return rows;
   }
 
-  /** The plan's closest approaches to `moving` obstacles (ids) and to UAVs, as list items. */
+  /** The plan's closest approaches to `moving` obstacles (ids) and to UAVs, as list items.
+   * @param {Set<string>} moving */
   function approachItems(moving) {
+    /** @type {HTMLLIElement[]} */
     const items = [];
     const order = new Map((plan?.vehicles ?? []).map((v, i) => [v.id, i]));
     for (const v of plan?.vehicles ?? []) {
@@ -125,7 +145,7 @@ export function attachTimeline(app, planned, { controls = true } = {}) {
         // The moving ones and the UAVs: static obstacles are passed where the path touches.
         const shownHere = a.kind === 'vehicle' || moving.has(a.with);
         // A pair of UAVs once, under the first of them.
-        const listed = a.kind === 'vehicle' && order.get(a.with) < order.get(v.id);
+        const listed = a.kind === 'vehicle' && (order.get(a.with) ?? 0) < (order.get(v.id) ?? 0);
         if (!shownHere || listed) continue;
         const li = document.createElement('li');
         const go = document.createElement('button');
@@ -152,7 +172,8 @@ export function attachTimeline(app, planned, { controls = true } = {}) {
     return items;
   }
 
-  /** Follows the panel (after every change). */
+  /** Follows the panel (after every change).
+   * @param {Panel} panel */
   function update(panel) {
     const tl = panel.timeline;
     bar.hidden = !tl || !controls;
@@ -172,12 +193,13 @@ export function attachTimeline(app, planned, { controls = true } = {}) {
     // The scene and the approach list change with the scene or its plan, not with the time:
     // while playing, only the distances now are redone.
     if (shown?.revision !== panel.revision || shown.plan !== plan) {
+      /** @type {Scenario} */
       const scenario = JSON.parse(app.scenarioJson());
       const moving = new Set(scenario.obstacles.filter((o) => o.velocity && (o.velocity.x || o.velocity.y)).map((o) => o.id));
       shown = { revision: panel.revision, plan, scenario };
       $('approaches').replaceChildren(...approachItems(moving));
     }
-    setRows($('separation').tBodies[0], separationRows(panel, shown.scenario));
+    setRows($('separation', HTMLTableElement).tBodies[0], separationRows(tl, shown.scenario));
   }
 
   return {
@@ -193,7 +215,8 @@ export function attachTimeline(app, planned, { controls = true } = {}) {
       if (!playing) setPlaying(true);
       return playing;
     },
-    /** Shows time `t` (s), paused (Explain's steps about time). */
+    /** Shows time `t` (s), paused (Explain's steps about time).
+     * @param {number} t */
     seek(t) {
       setPlaying(false);
       setTime(t);

@@ -3,10 +3,42 @@
 // kept inside it and the result in words.
 
 import { linkOf, message } from './dom.js';
+import { LAYERS } from './embedding.js';
+
+/** @typedef {import('./boot.js').App} App */
+/** @typedef {import('./json').Panel} Panel */
+/** @typedef {import('./json').PathRow} PathRow */
+/** @typedef {import('./json').Fault} Fault */
+/** @typedef {import('./planned.js').Taken} Taken */
+
+/** Runs an edit of the app, showing its refusal (each page's own).
+ * @typedef {(edit: () => unknown) => void} Attempt */
+
+/** The panel state `App.panel()` writes, parsed.
+ * @param {App} app
+ * @returns {Panel} */
+export function panelOf(app) {
+  return JSON.parse(app.panel());
+}
+
+/** Shows each layer as `layers` says (Explain's steps, a link's, the view put back).
+ * @param {App} app
+ * @param {import('./json').Layers} layers */
+export function showLayers(app, layers) {
+  for (const layer of LAYERS) app.setLayer(layer, layers[layer]);
+}
+
+/** Shows world rectangle `view` (`[x0, y0, x1, y1]`, metres) at least.
+ * @param {App} app
+ * @param {ArrayLike<number>} view */
+export function setView(app, view) {
+  app.setView(view[0], view[1], view[2], view[3]);
+}
 
 /** Opens the scene in the page's fragment (`#v1.…`), if there is one: true when it did, false
  * without a link; throws the reason where the link's scene cannot be opened (the app's scene
- * is then unchanged). */
+ * is then unchanged).
+ * @param {App} app */
 export function openLink(app) {
   if (location.hash.length <= 1) return false;
   try {
@@ -18,7 +50,9 @@ export function openLink(app) {
 }
 
 /** Opens a link's scene when the fragment changes to another scene than the one shown
- * (`attempt(f)`: runs the load, showing its refusal). */
+ * (`attempt(f)`: runs the load, showing its refusal).
+ * @param {App} app
+ * @param {Attempt} attempt */
 export function followLink(app, attempt) {
   window.addEventListener('hashchange', () => {
     if (location.hash.length > 1 && location.hash.slice(1) !== linkOf(app.scenarioJson())) {
@@ -28,7 +62,10 @@ export function followLink(app, attempt) {
 }
 
 /** The canvas's size from a ResizeObserver, in device pixels where the browser reports them;
- * `resized()` after each new size (the embed shows its view again). */
+ * `resized()` after each new size (the embed shows its view again).
+ * @param {App} app
+ * @param {HTMLCanvasElement} canvas
+ * @param {() => void} [resized] */
 export function observeSize(app, canvas, resized = () => {}) {
   if (typeof ResizeObserver !== 'function') return;
   const observer = new ResizeObserver((entries) => {
@@ -52,7 +89,10 @@ export function observeSize(app, canvas, resized = () => {}) {
 }
 
 /** Shows `fault` (`{ message, css }`, where the first path fails) in `el` next to that point of
- * `canvas`, or hides it for none. */
+ * `canvas`, or hides it for none.
+ * @param {HTMLElement} el
+ * @param {HTMLCanvasElement} canvas
+ * @param {Fault | null} fault */
 export function placeFault(el, canvas, fault) {
   if (!fault) {
     el.hidden = true;
@@ -68,12 +108,18 @@ export function placeFault(el, canvas, fault) {
 /** The result of panel state `p` in words: each vehicle's reason (`reasons`), the reasons where
  * none has a path (`errors`), the first fault to mark on the canvas, and each vehicle's paths
  * (`vehicles`: `{ id, paths }`, the chosen one marked). `taken`: the extras' plan of `p`'s
- * revision (planned.js), whose shortest paths, where shorter, are chosen instead. */
+ * revision (planned.js), whose shortest paths, where shorter, are chosen instead.
+ * @param {Panel} p
+ * @param {Taken | null} taken */
 export function resultOf(p, taken) {
   const many = p.vehicles.length > 1;
+  /** @type {string[]} */
   const reasons = [];
+  /** @type {string[]} */
   const errors = [];
+  /** @type {{ id: string, index: number, paths: PathRow[] }[]} */
   const vehicles = [];
+  /** @type {Fault | null} */
   let fault = null;
   for (const [i, v] of p.vehicles.entries()) {
     if (!v) continue;
@@ -102,10 +148,12 @@ export function resultOf(p, taken) {
  * on the left edge) inside it: a label that would be cut off at an edge (the right-most line's
  * at the right, the top line's at the top) is shifted in by the CSS `translate` property, which
  * adds to the app's transform without touching it. Run after the app writes them (a mutation
- * observer); widths measured once per text. */
+ * observer); widths measured once per text.
+ * @param {HTMLElement} overlay */
 export function keepLabelsInside(overlay) {
   if (typeof ResizeObserver !== 'function' || typeof MutationObserver !== 'function') return;
-  const widths = new Map(); // text → [width, height]
+  /** @type {Map<string, number[]>} text → [width, height] */
+  const widths = new Map();
   let size = [overlay.clientWidth, overlay.clientHeight];
   new ResizeObserver(() => {
     size = [overlay.clientWidth, overlay.clientHeight];
@@ -113,13 +161,13 @@ export function keepLabelsInside(overlay) {
   }).observe(overlay);
   function clamp() {
     const [w, h] = size;
-    for (const span of overlay.children) {
+    for (const span of labelSpans(overlay)) {
       const m = /translate\(([-\d.]+)px, ([-\d.]+)px\)/.exec(span.style.transform);
       if (!m || span.style.display === 'none' || span.classList.contains('note')) {
         if (span.dataset.clamp) setClamp(span, 0, 0);
         continue;
       }
-      const text = span.textContent;
+      const text = span.textContent ?? '';
       let box = widths.get(text);
       if (!box) {
         // (Measured without the shift: translate does not change offsetWidth.)
@@ -133,6 +181,7 @@ export function keepLabelsInside(overlay) {
       setClamp(span, Math.round(dx * 10) / 10, Math.round(dy * 10) / 10);
     }
   }
+  /** @param {HTMLElement} span @param {number} dx @param {number} dy */
   function setClamp(span, dx, dy) {
     const value = dx || dy ? `${dx} ${dy}` : '';
     if ((span.dataset.clamp ?? '') === value) return;
@@ -144,7 +193,16 @@ export function keepLabelsInside(overlay) {
 }
 
 /** The shift `keepLabelsInside` gave label `span`, `[dx, dy]` CSS pixels (the PNG export draws
- * the labels where they are shown). */
+ * the labels where they are shown).
+ * @param {HTMLElement} span
+ * @returns {number[]} */
 export function labelShift(span) {
   return span.dataset.clamp?.split(' ').map(Number) ?? [0, 0];
+}
+
+/** The labels (spans) the app writes into `overlay`.
+ * @param {HTMLElement} overlay
+ * @returns {HTMLElement[]} */
+export function labelSpans(overlay) {
+  return [...overlay.children].filter((c) => c instanceof HTMLElement);
 }

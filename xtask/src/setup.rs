@@ -218,7 +218,8 @@ pub fn vulkan_driver() -> Result {
 pub const CHROMIUM: &str = "/usr/bin/chromium";
 pub const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
 
-/// The npm dev-dependencies (playwright-core, pngjs, binaryen) from the committed lockfile.
+/// The npm dev-dependencies (playwright-core, pngjs, binaryen, typescript) from the committed
+/// lockfile.
 pub fn npm_packages() -> Result {
     let root = util::root();
     let lock = std::fs::read(root.join("package-lock.json"))

@@ -1,7 +1,7 @@
 //! `cargo xtask test`: every suite (native, the Python package, wasm in Node, wasm in Chromium,
 //! end-to-end), then one summary line. Exits non-zero if anything failed.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::setup::{self, WasmToolchain};
@@ -166,11 +166,12 @@ fn wasm_suite(name: &'static str, toolchain: &WasmToolchain, which: &WasmTests) 
     run_suite(name, &mut cmd)
 }
 
-/// The lint gate, over the whole workspace: `cargo fmt --check`, `cargo clippy` (every target)
-/// and `cargo doc` (the crates' documentation: missing docs in the core and the formats, broken
-/// links), warnings as errors. Each command counts as one test.
-fn lint_suite() -> Suite {
-    const NAME: &str = "lints (rustfmt, clippy, rustdoc)";
+/// The lint gate, over the whole workspace: `cargo fmt --check`, `cargo clippy` (every target,
+/// natively and for wasm32: the crates the page's wasm is built from, with both graphics
+/// backends) and `cargo doc` (the crates' documentation: missing docs in the core and the
+/// formats, broken links), warnings as errors. Each command counts as one test.
+fn lint_suite(toolchain: &WasmToolchain) -> Suite {
+    const NAME: &str = "lints (rustfmt, clippy native and wasm32, rustdoc)";
     println!("\nxtask: ===== {NAME} =====");
     let root = util::root();
     let mut fmt = util::cargo();
@@ -185,14 +186,61 @@ fn lint_suite() -> Suite {
         "-D",
         "warnings",
     ]);
+    let mut clippy_wasm = toolchain.cargo("clippy");
+    clippy_wasm.current_dir(&root);
+    for package in [
+        "veer-core",
+        "veer-formats",
+        "veer-picture",
+        "veer-render",
+        "veer-app",
+        "veer-figure",
+        "veer-extras",
+    ] {
+        clippy_wasm.args(["--package", package]);
+    }
+    clippy_wasm.args([
+        "--features",
+        "veer-app/webgpu,veer-app/webgl",
+        "--all-targets",
+        "--quiet",
+        "--",
+        "-D",
+        "warnings",
+    ]);
     let mut doc = util::cargo();
     doc.current_dir(&root)
         .args(["doc", "--workspace", "--no-deps", "--quiet"])
         .args(["--exclude", "veer-python", "--exclude", "xtask"])
         .env("RUSTDOCFLAGS", "-D warnings");
     let (mut passed, mut failed) = (0, 0);
-    for cmd in [&mut fmt, &mut clippy, &mut doc] {
+    for cmd in [&mut fmt, &mut clippy, &mut clippy_wasm, &mut doc] {
         match util::run(cmd) {
+            Ok(()) => passed += 1,
+            Err(e) => {
+                eprintln!("xtask: {e}");
+                failed += 1;
+            }
+        }
+    }
+    Suite {
+        name: NAME,
+        passed,
+        failed,
+        ok: true,
+    }
+}
+
+/// The page's scripts type-checked by TypeScript (`tsc --checkJs`, strict) against the `.d.ts`
+/// wasm-bindgen wrote into `site/pkg/` and `www/json.d.ts`: the page's own config and the
+/// planning worker's (its globals are a worker's). Each counts as one test.
+fn scripts_suite(site: &Path) -> Suite {
+    const NAME: &str = "page scripts (tsc --checkJs)";
+    println!("\nxtask: ===== {NAME} =====");
+    let tsc = util::root().join("node_modules/.bin/tsc");
+    let (mut passed, mut failed) = (0, 0);
+    for config in ["tsconfig.json", "tsconfig.worker.json"] {
+        match util::run(Command::new(&tsc).arg("-p").arg(site.join(config))) {
             Ok(()) => passed += 1,
             Err(e) => {
                 eprintln!("xtask: {e}");
@@ -263,7 +311,7 @@ pub fn run() -> Result {
     setup::npm_packages()?;
     setup::lint_tools()?;
 
-    let mut suites = vec![lint_suite()];
+    let mut suites = vec![lint_suite(&toolchain)];
     suites.push(run_suite(
         "native (cargo test)",
         util::cargo()
@@ -296,6 +344,7 @@ pub fn run() -> Result {
                 failed: over,
                 ok: true,
             });
+            suites.push(scripts_suite(&site));
             suites.push(e2e_suite(site, &[])?);
         }
         Err(e) => {

@@ -170,7 +170,7 @@ pub fn build(
     util::run(
         Command::new(wasm_bindgen)
             .arg(&wasm)
-            .args(["--target", "web", "--out-name", "veer", "--no-typescript"])
+            .args(["--target", "web", "--out-name", "veer"])
             // The name section is half the file; the producers section is noise.
             .args(["--remove-name-section", "--remove-producers-section"])
             .arg("--out-dir")
