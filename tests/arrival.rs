@@ -357,3 +357,34 @@ fn a_team_with_a_route_arrives_together_and_still_passes_its_waypoints() {
         assert!(p.distance(w.position) <= 1e-9, "{p} vs {}", w.position);
     }
 }
+
+/// `veer plan`'s refusal of a time earlier than possible keeps the planner's data: the vehicle
+/// and its earliest arrival as numbers, the ids by index, the field it is about; its message is
+/// what the CLI prints.
+#[test]
+fn plan_refuses_an_early_time_with_the_arrival_error_and_its_ids() {
+    let s = fixture("too_early");
+    let e = veer::plan::plan(&s).unwrap_err();
+    let veer::plan::PlanError::Arrival {
+        error:
+            ArrivalError::TooEarly {
+                vehicle,
+                earliest,
+                requested,
+                ..
+            },
+        vehicles,
+        ..
+    } = &e
+    else {
+        panic!("{e:?}");
+    };
+    assert_eq!(vehicles[*vehicle], "uav2");
+    assert_eq!((*requested, (*earliest * 1e6).round() / 1e6), (30.0, 40.0));
+    assert_eq!(e.field(), Some("arrival_time"));
+    assert!(
+        e.to_string()
+            .starts_with("arrival_time: vehicle uav2 cannot arrive by 30 s"),
+        "{e}"
+    );
+}

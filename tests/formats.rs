@@ -462,7 +462,9 @@ fn a_query_that_would_overflow_is_refused_by_field() {
     s.vehicles[0].goal.x = 1e308;
     s.vehicles[0].start.x = -1e308;
     match plan(&s) {
-        Err(ScenarioError::Invalid { field, .. }) => assert_eq!(field, "vehicles[0].start.x"),
+        Err(veer::plan::PlanError::Scenario(ScenarioError::Invalid { field, .. })) => {
+            assert_eq!(field, "vehicles[0].start.x")
+        }
         other => panic!("{other:?}"),
     }
 }

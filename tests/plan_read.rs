@@ -248,7 +248,7 @@ fn plan_json_is_the_plan_written() {
     assert_eq!(veer::plan::plan_json(text).unwrap(), plan.to_json());
     let e = veer::plan::plan_json(&text.replacen(r#""turn_radius":50"#, r#""turn_radius":-50"#, 1));
     assert!(
-        matches!(e, Err(ScenarioError::Invalid { field, .. }) if field == "vehicles[0].turn_radius")
+        matches!(e, Err(veer::plan::PlanError::Scenario(ScenarioError::Invalid { field, .. })) if field == "vehicles[0].turn_radius")
     );
 }
 

@@ -14,8 +14,8 @@ use pyo3::types::{PyByteArray, PyType};
 use veer_core::dubins::{self, Word};
 use veer_core::geom::GeomError;
 use veer_core::geom::Pose;
+use veer_formats::plan::PlanError;
 use veer_formats::scenario::Scenario;
-use veer_formats::scenario::ScenarioError;
 use veer_picture::svg::{self, SvgOptions};
 
 /// `veer.ScenarioError`, defined in Python (`veer/_errors.py`) so that it is an ordinary class
@@ -25,12 +25,8 @@ static SCENARIO_ERROR: PyOnceLock<Py<PyType>> = PyOnceLock::new();
 /// The Python exception for `e`: `veer.ScenarioError(message, field)`, `message` exactly what
 /// `veer plan` prints after the file's name, `field` the path of the field it names (`None` for
 /// the document as a whole, path `.`).
-fn scenario_error(py: Python<'_>, e: &ScenarioError) -> PyErr {
-    let field = match e {
-        ScenarioError::Parse { path, .. } if path == "." => None,
-        ScenarioError::Parse { path, .. } => Some(path.clone()),
-        ScenarioError::Invalid { field, .. } => Some(field.clone()),
-    };
+fn scenario_error(py: Python<'_>, e: &PlanError) -> PyErr {
+    let field = e.field().map(str::to_owned);
     match SCENARIO_ERROR.import(py, "veer._errors", "ScenarioError") {
         Ok(class) => PyErr::from_type(class.clone(), (e.to_string(), field)),
         Err(import_failed) => import_failed,
@@ -99,7 +95,7 @@ fn figure(
         let scenario = Scenario::from_json(&scenario)?;
         svg::figure_for(&scenario, &options)
     })
-    .map_err(|e| scenario_error(py, &e))
+    .map_err(|e| scenario_error(py, &e.into()))
 }
 
 /// The shortest Dubins path from `start` to `goal` (`(x, y, heading)`, headings in degrees) with
@@ -197,7 +193,7 @@ fn index(mut i: usize, shape: &[usize]) -> String {
 fn sample<'py>(py: Python<'py>, path: String, step: f64) -> PyResult<Bound<'py, PyByteArray>> {
     let path = py
         .detach(|| veer_formats::plan::read_path(&path))
-        .map_err(|e| scenario_error(py, &e))?;
+        .map_err(|e| scenario_error(py, &e.into()))?;
     let poses = py
         .detach(|| path.sample(step))
         .map_err(|e| value_error("", &e))?;

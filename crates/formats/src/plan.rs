@@ -420,7 +420,7 @@ pub fn best_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>, 
 /// round the obstacles at their positions at time 0. A vehicle that cannot be planned (start
 /// or goal inside a safety circle, no safe path, overflow) gets an `error` entry; the others
 /// are planned as usual. More than [`MAX_OBSTACLES`] obstacles are refused as a whole.
-pub fn plan(scenario: &Scenario) -> Result<Plan, ScenarioError> {
+pub fn plan(scenario: &Scenario) -> Result<Plan, PlanError> {
     scenario.validate()?;
     if scenario.obstacles.len() > MAX_OBSTACLES {
         return Err(ScenarioError::Invalid {
@@ -429,7 +429,8 @@ pub fn plan(scenario: &Scenario) -> Result<Plan, ScenarioError> {
                 "{} obstacles is more than the limit of {MAX_OBSTACLES} the planner accepts",
                 scenario.obstacles.len()
             ),
-        });
+        }
+        .into());
     }
     if scenario.together() {
         return plan_together(scenario);
@@ -437,14 +438,80 @@ pub fn plan(scenario: &Scenario) -> Result<Plan, ScenarioError> {
     // Validation has checked everything the planner checks.
     let fleet = scenario
         .plan_fleet()
-        .map_err(|e| obstacles_error(scenario, &e))?;
+        .map_err(|error| PlanError::Obstacles {
+            error,
+            obstacles: obstacle_ids(scenario),
+        })?;
     Ok(of_fleet(scenario, &fleet))
+}
+
+/// Why a scenario was not planned: it is not a valid scenario, or the planner refused it as a
+/// whole. The planner's errors are kept with the ids they name (their messages name obstacles
+/// and vehicles by id, as `veer plan` prints them).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PlanError {
+    /// Not a valid scenario: the field and what is wrong with it.
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// The planner refused the obstacles as a whole.
+    #[error("obstacles: {}", .error.describe(|i| id(.obstacles, i)))]
+    Obstacles {
+        /// The planner's error (obstacles by index).
+        error: AvoidError,
+        /// The obstacles' ids, by index.
+        obstacles: Vec<String>,
+    },
+    /// The team cannot arrive together (`arrive_together`), or not at the time asked
+    /// (`arrival_time`).
+    #[error("{}: {}", arrival_field(.error), .error.describe(|i| id(.vehicles, i), |j| id(.obstacles, j)))]
+    Arrival {
+        /// Why not (vehicles and obstacles by index).
+        error: ArrivalError,
+        /// The vehicles' ids, by index.
+        vehicles: Vec<String>,
+        /// The obstacles' ids, by index.
+        obstacles: Vec<String>,
+    },
+}
+
+impl PlanError {
+    /// The scenario's field the error is about (`obstacles`, `arrival_time`,
+    /// `vehicles[1].speed`, …), or `None` for a document that is not JSON or not a scenario.
+    pub fn field(&self) -> Option<&str> {
+        match self {
+            PlanError::Scenario(ScenarioError::Parse { path, .. }) => {
+                (path != ".").then_some(path.as_str())
+            }
+            PlanError::Scenario(ScenarioError::Invalid { field, .. }) => Some(field),
+            PlanError::Obstacles { .. } => Some("obstacles"),
+            PlanError::Arrival { error, .. } => Some(arrival_field(error)),
+        }
+    }
+}
+
+/// The field a team's refusal is about.
+fn arrival_field(e: &ArrivalError) -> &'static str {
+    match e {
+        ArrivalError::Avoid(_) => "obstacles",
+        ArrivalError::TooEarly { .. } => "arrival_time",
+        _ => "arrive_together",
+    }
+}
+
+/// `ids[i]`, or `#i` past their end (as [`Scenario::obstacle_name`]).
+fn id(ids: &[String], i: usize) -> String {
+    ids.get(i).cloned().unwrap_or_else(|| format!("#{i}"))
+}
+
+/// The ids of `scenario`'s obstacles, by index.
+fn obstacle_ids(scenario: &Scenario) -> Vec<String> {
+    scenario.obstacles.iter().map(|o| o.id.clone()).collect()
 }
 
 /// The scenario JSON `text` parsed, validated and planned ([`Scenario::from_json`], [`plan`]):
 /// the plan JSON `veer plan` prints (without its final newline) and the Python package returns,
 /// or the error naming the field.
-pub fn plan_json(text: &str) -> Result<String, ScenarioError> {
+pub fn plan_json(text: &str) -> Result<String, PlanError> {
     Ok(plan(&Scenario::from_json(text)?)?.to_json())
 }
 
@@ -475,7 +542,7 @@ pub fn of_fleet(scenario: &Scenario, fleet: &fleet::Fleet) -> Plan {
 /// approaches of the stretched flights. Refused as a whole where the team cannot arrive
 /// together: `arrival_time` where it is earlier than a vehicle can arrive, else
 /// `arrive_together`.
-fn plan_together(scenario: &Scenario) -> Result<Plan, ScenarioError> {
+fn plan_together(scenario: &Scenario) -> Result<Plan, PlanError> {
     let (obstacles, vehicles) = scenario.fleet_inputs();
     let team: Vec<TeamVehicle> = vehicles
         .iter()
@@ -493,19 +560,10 @@ fn plan_together(scenario: &Scenario) -> Result<Plan, ScenarioError> {
     let requested = scenario.arrival_time;
     let together =
         veer_core::arrival::plan_together(&obstacles, &team, scenario.separation(), requested)
-            .map_err(|e| {
-                let field = match e {
-                    ArrivalError::Avoid(_) => "obstacles",
-                    ArrivalError::TooEarly { .. } => "arrival_time",
-                    _ => "arrive_together",
-                };
-                ScenarioError::Invalid {
-                    field: field.into(),
-                    reason: e.describe(
-                        |i| scenario.vehicles[i].id.clone(),
-                        |j| scenario.obstacle_name(j),
-                    ),
-                }
+            .map_err(|error| PlanError::Arrival {
+                error,
+                vehicles: scenario.vehicles.iter().map(|v| v.id.clone()).collect(),
+                obstacles: obstacle_ids(scenario),
             })?;
     let mut plan = of_fleet(scenario, &together.fleet);
     for ((p, s), entry) in plan
@@ -712,8 +770,8 @@ fn kind_word(k: Kind) -> &'static str {
 impl Plan {
     /// The plan as JSON (pretty-printed).
     pub fn to_json(&self) -> String {
-        // Plain data with string keys; non-finite numbers cannot occur in a plan of a valid
-        // scenario, and serde_json writes them as null anyway.
-        serde_json::to_string_pretty(self).unwrap_or_default()
+        // Plain data with string keys, so serialising cannot fail (serde_json writes a
+        // non-finite number as null).
+        serde_json::to_string_pretty(self).expect("a plan serialises")
     }
 }

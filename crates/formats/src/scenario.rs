@@ -289,7 +289,7 @@ impl Scenario {
     /// The scenario as JSON (pretty-printed).
     pub fn to_json(&self) -> String {
         // Plain data with string keys: serialising cannot fail.
-        serde_json::to_string_pretty(self).unwrap_or_default()
+        serde_json::to_string_pretty(self).expect("a scenario serialises")
     }
 
     /// The minimum separation between UAVs (m): `min_separation` if given, else twice the

@@ -27,7 +27,7 @@ const MAX_QUOTED: usize = 16;
 /// needs no escaping in a URL; `decode(&encode(s)) == Ok(s)` for every valid scenario.
 pub fn encode(scenario: &Scenario) -> String {
     // Plain data with string keys: serialising cannot fail.
-    let json = serde_json::to_string(scenario).unwrap_or_default();
+    let json = serde_json::to_string(scenario).expect("a scenario serialises");
     let mut link = String::with_capacity(LINK_VERSION_PREFIX.len() + json.len().div_ceil(3) * 4);
     link.push_str(LINK_VERSION_PREFIX);
     base64url::encode_into(json.as_bytes(), &mut link);
