@@ -627,126 +627,44 @@ fn vehicle_plan(
     who_name: &dyn Fn(Who) -> (String, Kind),
     speed: Option<f64>,
 ) -> VehiclePlan {
-    let fixed = |i: usize| {
-        if e.timed {
-            ids[static_index[i]].to_owned()
-        } else {
-            ids[i].to_owned()
-        }
+    let names = Names {
+        e,
+        static_index,
+        ids,
+        who_name,
     };
-    let mover = |m: usize| who_name(e.movers[m]);
     let a = match &e.avoidance {
         Ok(a) => a,
-        Err(err) => {
-            return VehiclePlan {
-                id: id.to_owned(),
-                direct: None,
-                conflicts: Vec::new(),
-                candidates: Vec::new(),
-                chosen: None,
-                error: Some(err.describe_timed(fixed, |m| {
-                    let (n, k) = mover(m);
-                    format!("{} {n}", kind_word(k))
-                })),
-                timed: e.timed,
-                arrival_time: None,
-                first_conflict: None,
-                closest_approaches: Vec::new(),
-                separation: None,
-                residual_conflicts: Vec::new(),
-                stretch: None,
-                waypoints: Vec::new(),
-            }
-        }
+        Err(err) => return VehiclePlan::failed(id, e.timed, names.error(err)),
     };
-    let n_static = if e.timed {
-        static_index.len()
-    } else {
-        ids.len()
-    };
-    // Conflicts: static hits and moving obstacles met, by the time (or arc length) first met.
-    let mut firsts: Vec<(f64, String)> = Vec::new();
-    for &o in &a.conflicts {
-        let s = a
-            .hits
-            .iter()
-            .filter(|h| h.obstacle == o)
-            .map(|h| h.s_enter)
-            .fold(f64::INFINITY, f64::min);
-        let t = a.timed.as_ref().map_or(s, |t| s / t.speed);
-        firsts.push((t, fixed(o)));
-    }
-    if let Some(t) = &a.timed {
-        for h in &t.hits {
-            if let (name, Kind::Obstacle) = mover(h.mover) {
-                firsts.push((h.time, name));
-            }
-        }
-    }
-    firsts.sort_by(|x, y| x.0.total_cmp(&y.0));
-    let first_conflict = match &a.timed {
-        Some(t) => t.first.map(|c| {
-            let (with, kind) = match c {
-                veer_core::avoid::dynamic::Conflict::Obstacle(o) => (fixed(o), Kind::Obstacle),
-                veer_core::avoid::dynamic::Conflict::Mover(m) => mover(m),
-            };
-            ConflictJson {
-                with,
-                kind,
-                time: t.first_time,
-            }
-        }),
-        None => a.conflicts.first().map(|&o| ConflictJson {
-            with: fixed(o),
-            kind: Kind::Obstacle,
-            time: None,
-        }),
-    };
-    let around_name = |i: usize| {
-        if i < n_static {
-            fixed(i)
-        } else {
-            a.timed
-                .as_ref()
-                .and_then(|t| t.ghost_mover(i, n_static))
-                .map_or_else(String::new, |m| mover(m).0)
-        }
-    };
-    let approaches: Vec<ApproachJson> = e
-        .approaches
-        .iter()
-        .map(|c| approach_json(c, who_name))
-        .collect();
-    let separation = e
-        .approaches
-        .iter()
-        .filter(|c| matches!(c.who, Who::Vehicle(_)))
-        .map(|c| c.approach.distance)
-        .reduce(f64::min);
     VehiclePlan {
         id: id.to_owned(),
         direct: Some(PathJson::from(&a.direct)),
-        conflicts: firsts.into_iter().map(|(_, n)| n).collect(),
+        conflicts: conflicts_met(a, &names),
         candidates: a
             .candidates
             .iter()
-            .map(|c| CandidateJson::named(c, around_name))
+            .map(|c| CandidateJson::named(c, |i| names.around(a, i)))
             .collect(),
         chosen: a.chosen.as_ref().ok().copied(),
-        error: a.chosen.as_ref().err().map(|err| {
-            err.describe_timed(fixed, |m| {
-                let (n, k) = mover(m);
-                format!("{} {n}", kind_word(k))
-            })
-        }),
+        error: a.chosen.as_ref().err().map(|err| names.error(err)),
         timed: e.timed,
         arrival_time: match (e.timed, speed, a.chosen_path()) {
             (true, Some(s), Some(p)) => Some(p.length() / s),
             _ => None,
         },
-        first_conflict,
-        closest_approaches: approaches,
-        separation,
+        first_conflict: first_conflict(a, &names),
+        closest_approaches: e
+            .approaches
+            .iter()
+            .map(|c| approach_json(c, who_name))
+            .collect(),
+        separation: e
+            .approaches
+            .iter()
+            .filter(|c| matches!(c.who, Who::Vehicle(_)))
+            .map(|c| c.approach.distance)
+            .reduce(f64::min),
         residual_conflicts: e
             .residual
             .iter()
@@ -757,6 +675,137 @@ fn vehicle_plan(
             Some(_) => WaypointJson::list(&e.stops, speed.filter(|_| e.timed)),
             None => Vec::new(),
         },
+    }
+}
+
+impl VehiclePlan {
+    /// The plan of a vehicle with no direct path: only its id, whether it is timed and why.
+    fn failed(id: &str, timed: bool, error: String) -> Self {
+        VehiclePlan {
+            id: id.to_owned(),
+            direct: None,
+            conflicts: Vec::new(),
+            candidates: Vec::new(),
+            chosen: None,
+            error: Some(error),
+            timed,
+            arrival_time: None,
+            first_conflict: None,
+            closest_approaches: Vec::new(),
+            separation: None,
+            residual_conflicts: Vec::new(),
+            stretch: None,
+            waypoints: Vec::new(),
+        }
+    }
+}
+
+/// How a fleet entry's plan names what it meets: a static obstacle by its id (in a plan in
+/// time the planner's index is into the static obstacles alone), a mover (a moving obstacle or
+/// an earlier vehicle) by id and kind, a ghost by its mover.
+struct Names<'a> {
+    e: &'a FleetEntry,
+    static_index: &'a [usize],
+    ids: &'a [&'a str],
+    who_name: &'a dyn Fn(Who) -> (String, Kind),
+}
+
+impl Names<'_> {
+    /// Static obstacle `i` of the plan.
+    fn fixed(&self, i: usize) -> String {
+        if self.e.timed {
+            self.ids[self.static_index[i]].to_owned()
+        } else {
+            self.ids[i].to_owned()
+        }
+    }
+
+    /// Mover `m` of the plan.
+    fn mover(&self, m: usize) -> (String, Kind) {
+        (self.who_name)(self.e.movers[m])
+    }
+
+    /// The circles the plan's indices below this are static obstacles (above: ghosts).
+    fn static_count(&self) -> usize {
+        if self.e.timed {
+            self.static_index.len()
+        } else {
+            self.ids.len()
+        }
+    }
+
+    /// Circle `i` of a candidate's `around`: a static obstacle, or a ghost's mover.
+    fn around(&self, a: &VehicleAvoidance, i: usize) -> String {
+        let n = self.static_count();
+        if i < n {
+            self.fixed(i)
+        } else {
+            a.timed
+                .as_ref()
+                .and_then(|t| t.ghost_mover(i, n))
+                .map_or_else(String::new, |m| self.mover(m).0)
+        }
+    }
+
+    /// `err`'s message, naming what it is about.
+    fn error(&self, err: &AvoidError) -> String {
+        err.describe_timed(
+            |i| self.fixed(i),
+            |m| {
+                let (n, k) = self.mover(m);
+                format!("{} {n}", kind_word(k))
+            },
+        )
+    }
+}
+
+/// The obstacles the direct path meets, static hits and moving obstacles, in the order they are
+/// first met (by time in a plan in time, else by arc length).
+fn conflicts_met(a: &VehicleAvoidance, names: &Names) -> Vec<String> {
+    let mut firsts: Vec<(f64, String)> = Vec::new();
+    for &o in &a.conflicts {
+        let s = a
+            .hits
+            .iter()
+            .filter(|h| h.obstacle == o)
+            .map(|h| h.s_enter)
+            .fold(f64::INFINITY, f64::min);
+        let t = a.timed.as_ref().map_or(s, |t| s / t.speed);
+        firsts.push((t, names.fixed(o)));
+    }
+    if let Some(t) = &a.timed {
+        for h in &t.hits {
+            if let (name, Kind::Obstacle) = names.mover(h.mover) {
+                firsts.push((h.time, name));
+            }
+        }
+    }
+    firsts.sort_by(|x, y| x.0.total_cmp(&y.0));
+    firsts.into_iter().map(|(_, n)| n).collect()
+}
+
+/// The direct path's first conflict: in time, the planner's (static or moving, with when);
+/// else the first obstacle it hits.
+fn first_conflict(a: &VehicleAvoidance, names: &Names) -> Option<ConflictJson> {
+    match &a.timed {
+        Some(t) => t.first.map(|c| {
+            let (with, kind) = match c {
+                veer_core::avoid::dynamic::Conflict::Obstacle(o) => {
+                    (names.fixed(o), Kind::Obstacle)
+                }
+                veer_core::avoid::dynamic::Conflict::Mover(m) => names.mover(m),
+            };
+            ConflictJson {
+                with,
+                kind,
+                time: t.first_time,
+            }
+        }),
+        None => a.conflicts.first().map(|&o| ConflictJson {
+            with: names.fixed(o),
+            kind: Kind::Obstacle,
+            time: None,
+        }),
     }
 }
 

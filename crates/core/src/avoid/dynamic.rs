@@ -125,7 +125,6 @@ impl Planner {
     /// `Err` only when the direct path cannot be computed or `speed` is not a positive finite
     /// number; every other failure is in [`VehicleAvoidance::chosen`]. Candidates'
     /// `min_clearance` counts the movers too (distance at closest approach − radius).
-    #[allow(clippy::too_many_arguments)]
     pub fn plan_timed(
         &mut self,
         obstacles: &Obstacles,
@@ -135,124 +134,118 @@ impl Planner {
         rho: f64,
         speed: f64,
     ) -> Result<VehicleAvoidance, AvoidError> {
-        if !speed.is_finite() {
-            return Err(GeomError::NonFinite {
-                name: "speed",
-                part: "value",
-                value: speed,
-            }
-            .into());
-        }
-        if !(speed > 0.0) {
-            return Err(GeomError::NotPositive {
-                name: "speed",
-                value: speed,
-            }
-            .into());
-        }
+        check_speed(speed)?;
         let (mut out, tol) = if traffic.is_empty() {
             let out = self.plan(obstacles, start, goal, rho)?;
             (out, 0.0)
         } else {
             self.begin(obstacles, start, goal, rho)?
         };
-        let static_first = out.conflicts.first().copied();
-        let static_time = out.hits.first().map(|h| h.s_enter / speed);
         let mut timed = TimedAvoidance {
             speed,
             hits: Vec::new(),
-            first: static_first.map(Conflict::Obstacle),
-            first_time: static_time,
+            first: out.conflicts.first().copied().map(Conflict::Obstacle),
+            first_time: out.hits.first().map(|h| h.s_enter / speed),
             ghosts: Vec::new(),
             loiters: 0,
         };
-        if traffic.is_empty() {
-            out.timed = Some(timed);
-            return Ok(out);
-        }
-        timed.hits = traffic.path_hits(&out.direct, speed, tol);
-        // Errors of the static plan about the start or goal stand.
-        if out.chosen.is_err() {
-            out.timed = Some(timed);
-            return Ok(out);
-        }
-        for (m, mover) in traffic.movers().iter().enumerate() {
-            if let Some(p) = mover.position_at(0.0) {
-                let distance = (start.position - p).length();
-                if distance < mover.radius - tol {
-                    out.chosen = Err(TimedError::StartInside {
-                        mover: m,
-                        distance,
-                        radius: mover.radius,
-                    }
-                    .into());
-                    out.timed = Some(timed);
-                    return Ok(out);
-                }
+        if !traffic.is_empty() {
+            let f = Flight {
+                obstacles,
+                traffic,
+                start,
+                goal,
+                rho,
+                speed,
+                tol,
+            };
+            timed.hits = traffic.path_hits(&out.direct, speed, tol);
+            if let Some(first) = first_conflict(&mut out, &timed, &f) {
+                self.search_in_time(&mut out, &mut timed, first, &f);
             }
         }
-        let moving_first = timed.hits.first().copied();
-        let first = match (static_time, moving_first) {
-            (None, None) => {
-                out.chosen = Ok(Chosen::Direct);
-                out.timed = Some(timed);
-                return Ok(out);
-            }
-            (Some(ts), Some(h)) if h.time < ts => Conflict::Mover(h.mover),
-            (None, Some(h)) => Conflict::Mover(h.mover),
-            _ => Conflict::Obstacle(static_first.unwrap_or(0)),
-        };
-        timed.first = Some(first);
-        // The pivot circle: the static obstacle, or the mover's ghost at the closest approach.
-        let pivot_circle = match first {
-            Conflict::Obstacle(o) => obstacles.circles()[o],
-            Conflict::Mover(m) => {
-                let h = moving_first.unwrap_or(TimedHit {
-                    mover: m,
-                    time: 0.0,
-                });
-                timed.first_time = Some(h.time);
-                let at = traffic
-                    .closest(m, &out.direct, speed, tol)
-                    .map_or(traffic.movers()[m].position_at(h.time), |a| Some(a.other))
-                    .unwrap_or(start.position);
-                let circle = Circle::new(at, traffic.movers()[m].radius);
-                timed.ghosts.push(Ghost {
-                    mover: m,
-                    circle,
-                    time: h.time,
-                });
-                circle
-            }
-        };
-        let pivot = pivot_circle.center;
-        let t_ref = match first {
-            Conflict::Obstacle(o) => {
-                let sp = out.hits.iter().filter(|h| h.obstacle == o);
-                let enter = sp.clone().map(|h| h.s_enter).fold(f64::INFINITY, f64::min);
-                let exit = sp.map(|h| h.s_exit).fold(f64::NEG_INFINITY, f64::max);
-                winding_between(&out.direct, 0.0, enter, pivot)
-                    + winding_between(&out.direct, exit, f64::INFINITY, pivot)
-            }
-            Conflict::Mover(_) => {
-                let sp = super::path_spans(&out.direct, &pivot_circle);
-                match (sp.first(), sp.last()) {
-                    (Some(a), Some(b)) => {
-                        winding_between(&out.direct, 0.0, a.0, pivot)
-                            + winding_between(&out.direct, b.1, f64::INFINITY, pivot)
-                    }
-                    _ => winding(&out.direct, pivot),
-                }
-            }
-        };
+        out.timed = Some(timed);
+        Ok(out)
+    }
 
-        let n = obstacles.len();
+    /// Steps 2 to 5 of the module docs for the direct path `out` that meets `first` first:
+    /// the candidates found round it, `out.chosen` the shorter side, or why there is none.
+    fn search_in_time(
+        &mut self,
+        out: &mut VehicleAvoidance,
+        timed: &mut TimedAvoidance,
+        first: Conflict,
+        f: &Flight,
+    ) {
+        timed.first = Some(first);
+        let pivot_circle = pivot_circle(first, out, timed, f);
+        let pivot = pivot_circle.center;
+        let t_ref = reference_winding(first, out, &pivot_circle);
         let mut best: [Option<Candidate>; 2] = [None, None];
+        let limited = self.ghost_rounds(out, timed, f, (pivot, t_ref), &mut best);
+        // Touching and free turns ([`super::shortest`]) round the static circles and the ghosts
+        // as frozen circles, kept where the whole timed flight meets no mover.
+        let mut conflicts = out.conflicts.clone();
+        if let Conflict::Mover(_) = first {
+            // The pivot's ghost, ghosts[0].
+            conflicts.insert(0, f.obstacles.len());
+        }
+        self.shortest_in_time(
+            f.obstacles,
+            &mut timed.ghosts,
+            &conflicts,
+            f.traffic,
+            (f.start, f.goal, f.rho, f.speed, f.tol),
+            (pivot, t_ref),
+            &mut best,
+        );
+        if best.iter().all(Option::is_none) {
+            timed.loiters = delayed_arrival(&out.direct, f, (pivot, t_ref), &mut best);
+        }
+        out.candidates = best.into_iter().flatten().collect();
+        for c in &mut out.candidates {
+            let clearance = f.obstacles.min_clearance(&c.path);
+            c.min_clearance = f
+                .traffic
+                .least_clearance(&c.path, f.speed, f.tol, clearance);
+        }
+        out.chosen = match super::shortest_side(&out.candidates) {
+            Some(side) => Ok(side),
+            None => Err(match first {
+                Conflict::Obstacle(o) if limited => AvoidError::SearchLimit {
+                    obstacle: o,
+                    limit: graph::WORK_LIMIT,
+                },
+                Conflict::Obstacle(o) => AvoidError::NoSafePath { obstacle: o },
+                Conflict::Mover(m) => TimedError::NoSafePath {
+                    mover: m,
+                    time: timed.first_time.unwrap_or(0.0),
+                }
+                .into(),
+            }),
+        };
+    }
+
+    /// Steps 2 and 3 of the module docs: the book's constructions round the static conflicts
+    /// and every ghost, and the timed tangent graph over the static circles and the ghosts,
+    /// each path kept in `best` where it is statically safe and its timed flight meets no
+    /// mover; then, while a side has none, ghosts for the movers that blocked paths where they
+    /// were met, and again. Whether a search stopped at its work limit.
+    fn ghost_rounds(
+        &mut self,
+        out: &VehicleAvoidance,
+        timed: &mut TimedAvoidance,
+        f: &Flight,
+        (pivot, t_ref): (glam::DVec2, f64),
+        best: &mut [Option<Candidate>; 2],
+    ) -> bool {
+        let (obstacles, traffic) = (f.obstacles, f.traffic);
+        let n = obstacles.len();
         let mut limited = false;
         let mut raws = Vec::new();
         // Static single-obstacle constructions round the static conflicts.
         if !out.conflicts.is_empty() {
-            self.single_obstacle(&out, obstacles, start, goal, rho, tol, &mut raws);
+            self.single_obstacle(out, obstacles, f.start, f.goal, f.rho, f.tol, &mut raws);
         }
         let mut ghosts_tried = 0;
         for round in 0..ROUNDS {
@@ -264,8 +257,8 @@ impl Planner {
             let ghosted_ok = self.ghosted.set(&circles).is_ok();
             for (k, g) in timed.ghosts.iter().enumerate().skip(ghosts_tried) {
                 for side in Side::BOTH {
-                    let avoid = single::avoidance_circle(&g.circle, rho, side.turn());
-                    for path in single::five_segment(start, goal, rho, &avoid) {
+                    let avoid = single::avoidance_circle(&g.circle, f.rho, side.turn());
+                    for path in single::five_segment(f.start, f.goal, f.rho, &avoid) {
                         raws.push(Raw {
                             path,
                             around: vec![n + k],
@@ -289,20 +282,23 @@ impl Planner {
                     }
                     let found = self.graph.search(&graph::Query {
                         obstacles: &ghosted,
-                        start,
-                        goal,
-                        rho,
-                        tol,
+                        start: f.start,
+                        goal: f.goal,
+                        rho: f.rho,
+                        tol: f.tol,
                         pivot,
                         t_ref,
                         full,
                         ghosts_from: n,
-                        timed: Some(graph::Timed { traffic, speed }),
+                        timed: Some(graph::Timed {
+                            traffic,
+                            speed: f.speed,
+                        }),
                     });
                     limited |= found.limited;
                     blocked.extend(found.rejected.iter().copied());
                     for (cs, around) in [found.left, found.right].into_iter().flatten() {
-                        if let Some(path) = single::chain(start, goal, &cs) {
+                        if let Some(path) = single::chain(f.start, f.goal, &cs) {
                             raws.push(Raw { path, around });
                         }
                     }
@@ -310,102 +306,23 @@ impl Planner {
                 self.ghosted = ghosted;
             }
             for raw in raws.drain(..) {
-                if !obstacles.is_safe(&raw.path, tol) {
+                if !obstacles.is_safe(&raw.path, f.tol) {
                     continue;
                 }
-                if let Some(h) = traffic.path_first_hit(&raw.path, speed, tol) {
+                if let Some(h) = traffic.path_first_hit(&raw.path, f.speed, f.tol) {
                     blocked.push(h);
                     continue;
                 }
-                keep(&mut best, raw, pivot, t_ref);
+                keep(best, raw, pivot, t_ref);
             }
             if best.iter().all(Option::is_some) || round + 1 == ROUNDS {
                 break;
             }
-            // Ghosts for the movers that blocked paths, where they were met.
-            let before = timed.ghosts.len();
-            for h in blocked {
-                if timed.ghosts.len() >= MAX_GHOSTS || timed.ghosts.len() >= before + 4 {
-                    break;
-                }
-                let mover = &traffic.movers()[h.mover];
-                let Some(at) = mover.position_at(h.time) else {
-                    continue;
-                };
-                let near = timed.ghosts.iter().any(|g| {
-                    g.mover == h.mover && (g.circle.center - at).length() < 0.5 * mover.radius
-                });
-                if !near && mover.radius > 0.0 {
-                    timed.ghosts.push(Ghost {
-                        mover: h.mover,
-                        circle: Circle::new(at, mover.radius),
-                        time: h.time,
-                    });
-                }
-            }
-            if timed.ghosts.len() == before {
+            if !add_ghosts(timed, traffic, &blocked) {
                 break;
             }
         }
-        // Touching and free turns ([`super::shortest`]) round the static circles and the ghosts
-        // as frozen circles, kept where the whole timed flight meets no mover.
-        let mut conflicts = out.conflicts.clone();
-        if let Conflict::Mover(_) = first {
-            // The pivot's ghost, ghosts[0].
-            conflicts.insert(0, n);
-        }
-        self.shortest_in_time(
-            obstacles,
-            &mut timed.ghosts,
-            &conflicts,
-            traffic,
-            (start, goal, rho, speed, tol),
-            (pivot, t_ref),
-            &mut best,
-        );
-        // A delayed arrival: loiter at the start, then the direct path.
-        if best.iter().all(Option::is_none) {
-            'loops: for loops in 1..=MAX_LOITERS {
-                for turn in [Turn::Left, Turn::Right] {
-                    let path = loiter(start, rho, turn, loops, &out.direct);
-                    if obstacles.is_safe(&path, tol) && traffic.path_clear(&path, speed, tol) {
-                        timed.loiters = loops;
-                        keep(
-                            &mut best,
-                            Raw {
-                                path,
-                                around: Vec::new(),
-                            },
-                            pivot,
-                            t_ref,
-                        );
-                        break 'loops;
-                    }
-                }
-            }
-        }
-        out.candidates = best.into_iter().flatten().collect();
-        for c in &mut out.candidates {
-            let clearance = obstacles.min_clearance(&c.path);
-            c.min_clearance = traffic.least_clearance(&c.path, speed, tol, clearance);
-        }
-        out.chosen = match super::shortest_side(&out.candidates) {
-            Some(side) => Ok(side),
-            None => Err(match first {
-                Conflict::Obstacle(o) if limited => AvoidError::SearchLimit {
-                    obstacle: o,
-                    limit: graph::WORK_LIMIT,
-                },
-                Conflict::Obstacle(o) => AvoidError::NoSafePath { obstacle: o },
-                Conflict::Mover(m) => TimedError::NoSafePath {
-                    mover: m,
-                    time: timed.first_time.unwrap_or(0.0),
-                }
-                .into(),
-            }),
-        };
-        out.timed = Some(timed);
-        Ok(out)
+        limited
     }
 
     /// The shortest routes with touching and free turns round `obstacles` and the ghosts
@@ -506,6 +423,190 @@ impl Planner {
             }
         }
     }
+}
+
+/// A plan in time's query: what the vehicle flies round, where from and to, how.
+struct Flight<'a> {
+    obstacles: &'a Obstacles,
+    traffic: &'a Traffic,
+    start: Pose,
+    goal: Pose,
+    rho: f64,
+    speed: f64,
+    /// The tolerance of the safety tests (the start's or goal's overlap with a circle).
+    tol: f64,
+}
+
+/// `speed` as [`Planner::plan_timed`] takes it: finite and positive.
+fn check_speed(speed: f64) -> Result<(), AvoidError> {
+    if !speed.is_finite() {
+        return Err(GeomError::NonFinite {
+            name: "speed",
+            part: "value",
+            value: speed,
+        }
+        .into());
+    }
+    if !(speed > 0.0) {
+        return Err(GeomError::NotPositive {
+            name: "speed",
+            value: speed,
+        }
+        .into());
+    }
+    Ok(())
+}
+
+/// Step 1 of the module docs: the conflict of the direct path `out` met first in time, static
+/// or moving (`timed.hits`); `None` where there is nothing to search, `out.chosen` then saying
+/// why (the static plan's error about the start or goal, the start inside a mover's circle, or
+/// the direct path clear).
+fn first_conflict(
+    out: &mut VehicleAvoidance,
+    timed: &TimedAvoidance,
+    f: &Flight,
+) -> Option<Conflict> {
+    // Errors of the static plan about the start or goal stand.
+    if out.chosen.is_err() {
+        return None;
+    }
+    for (m, mover) in f.traffic.movers().iter().enumerate() {
+        if let Some(p) = mover.position_at(0.0) {
+            let distance = (f.start.position - p).length();
+            if distance < mover.radius - f.tol {
+                out.chosen = Err(TimedError::StartInside {
+                    mover: m,
+                    distance,
+                    radius: mover.radius,
+                }
+                .into());
+                return None;
+            }
+        }
+    }
+    let static_time = out.hits.first().map(|h| h.s_enter / f.speed);
+    match (static_time, timed.hits.first()) {
+        (None, None) => {
+            out.chosen = Ok(Chosen::Direct);
+            None
+        }
+        (Some(ts), Some(h)) if h.time < ts => Some(Conflict::Mover(h.mover)),
+        (None, Some(h)) => Some(Conflict::Mover(h.mover)),
+        _ => Some(Conflict::Obstacle(
+            out.conflicts.first().copied().unwrap_or(0),
+        )),
+    }
+}
+
+/// The circle whose left and right the candidates pass: the static obstacle's safety circle,
+/// or the mover's ghost where the direct path comes closest to it (pushed as `ghosts[0]`, and
+/// its time the first conflict's).
+fn pivot_circle(
+    first: Conflict,
+    out: &VehicleAvoidance,
+    timed: &mut TimedAvoidance,
+    f: &Flight,
+) -> Circle {
+    match first {
+        Conflict::Obstacle(o) => f.obstacles.circles()[o],
+        Conflict::Mover(m) => {
+            let h = timed.hits.first().copied().unwrap_or(TimedHit {
+                mover: m,
+                time: 0.0,
+            });
+            timed.first_time = Some(h.time);
+            let mover = &f.traffic.movers()[m];
+            let at = f
+                .traffic
+                .closest(m, &out.direct, f.speed, f.tol)
+                .map_or(mover.position_at(h.time), |a| Some(a.other))
+                .unwrap_or(f.start.position);
+            let circle = Circle::new(at, mover.radius);
+            timed.ghosts.push(Ghost {
+                mover: m,
+                circle,
+                time: h.time,
+            });
+            circle
+        }
+    }
+}
+
+/// The direct path's winding round the pivot outside where it is inside the pivot circle:
+/// the reference a candidate's side is told by ([`super::keep`]).
+fn reference_winding(first: Conflict, out: &VehicleAvoidance, pivot_circle: &Circle) -> f64 {
+    let pivot = pivot_circle.center;
+    match first {
+        Conflict::Obstacle(o) => {
+            let sp = out.hits.iter().filter(|h| h.obstacle == o);
+            let enter = sp.clone().map(|h| h.s_enter).fold(f64::INFINITY, f64::min);
+            let exit = sp.map(|h| h.s_exit).fold(f64::NEG_INFINITY, f64::max);
+            winding_between(&out.direct, 0.0, enter, pivot)
+                + winding_between(&out.direct, exit, f64::INFINITY, pivot)
+        }
+        Conflict::Mover(_) => {
+            let sp = super::path_spans(&out.direct, pivot_circle);
+            match (sp.first(), sp.last()) {
+                (Some(a), Some(b)) => {
+                    winding_between(&out.direct, 0.0, a.0, pivot)
+                        + winding_between(&out.direct, b.1, f64::INFINITY, pivot)
+                }
+                _ => winding(&out.direct, pivot),
+            }
+        }
+    }
+}
+
+/// Ghosts for the movers that `blocked` paths, where they were met (at most four more a round
+/// and [`MAX_GHOSTS`] in all, none near one of the same mover). Whether any was added.
+fn add_ghosts(timed: &mut TimedAvoidance, traffic: &Traffic, blocked: &[TimedHit]) -> bool {
+    let before = timed.ghosts.len();
+    for h in blocked {
+        if timed.ghosts.len() >= MAX_GHOSTS || timed.ghosts.len() >= before + 4 {
+            break;
+        }
+        let mover = &traffic.movers()[h.mover];
+        let Some(at) = mover.position_at(h.time) else {
+            continue;
+        };
+        let near = timed
+            .ghosts
+            .iter()
+            .any(|g| g.mover == h.mover && (g.circle.center - at).length() < 0.5 * mover.radius);
+        if !near && mover.radius > 0.0 {
+            timed.ghosts.push(Ghost {
+                mover: h.mover,
+                circle: Circle::new(at, mover.radius),
+                time: h.time,
+            });
+        }
+    }
+    timed.ghosts.len() > before
+}
+
+/// Step 5 of the module docs: one to [`MAX_LOITERS`] loiter circles at the start, then
+/// `direct`, the first statically safe and clear of the movers kept in `best`. The circles
+/// flown (0: none is).
+fn delayed_arrival(
+    direct: &Path,
+    f: &Flight,
+    (pivot, t_ref): (glam::DVec2, f64),
+    best: &mut [Option<Candidate>; 2],
+) -> usize {
+    for loops in 1..=MAX_LOITERS {
+        for turn in [Turn::Left, Turn::Right] {
+            let path = loiter(f.start, f.rho, turn, loops, direct);
+            if f.obstacles.is_safe(&path, f.tol) && f.traffic.path_clear(&path, f.speed, f.tol) {
+                let raw = Raw {
+                    path,
+                    around: Vec::new(),
+                };
+                keep(best, raw, pivot, t_ref);
+                return loops;
+            }
+        }
+    }
+    0
 }
 
 /// The least circle holding circles `a` and `b`.
