@@ -18,7 +18,7 @@ use super::canvas::CanvasSize;
 use super::gpu::Gpu;
 
 /// The scenario the page opens with: the formats' example, an obstacle across the direct path.
-pub const DEFAULT_SCENARIO: &str = include_str!("../../../tests/fixtures/scenario.json");
+pub(crate) const DEFAULT_SCENARIO: &str = include_str!("../../../tests/fixtures/scenario.json");
 
 /// Radius of an added obstacle, in CSS pixels at the current zoom.
 const NEW_OBSTACLE_PX: f64 = 24.0;
@@ -26,73 +26,73 @@ const NEW_OBSTACLE_PX: f64 = 24.0;
 /// Margin round the scene when the camera fits it, in CSS pixels.
 const FIT_MARGIN_CSS: f64 = 40.0;
 
-pub struct AppState {
-    pub gpu: Gpu,
-    pub renderer: Renderer,
-    pub theme: Theme,
-    pub scenario: Scenario,
+pub(crate) struct AppState {
+    pub(crate) gpu: Gpu,
+    renderer: Renderer,
+    pub(crate) theme: Theme,
+    pub(crate) scenario: Scenario,
     planner: Planner,
     circles: Vec<Circle>,
     obstacles: Obstacles,
-    pub plans: Vec<Option<VehicleAvoidance>>,
+    pub(crate) plans: Vec<Option<VehicleAvoidance>>,
     /// Why a vehicle has no plan (`plans[i]` is `None` exactly when this is `Some`).
-    pub plan_errors: Vec<Option<AvoidError>>,
-    pub scene: Scene,
-    pub options: scene::Options,
-    pub camera: Camera,
-    pub size: CanvasSize,
-    pub frames: u32,
-    pub labels: super::labels::Labels,
+    pub(crate) plan_errors: Vec<Option<AvoidError>>,
+    pub(crate) scene: Scene,
+    pub(crate) options: scene::Options,
+    pub(crate) camera: Camera,
+    pub(crate) size: CanvasSize,
+    pub(crate) frames: u32,
+    pub(crate) labels: super::labels::Labels,
     /// Something changed since the last frame.
-    pub dirty: bool,
+    pub(crate) dirty: bool,
     /// Undo/redo of scenario edits.
-    pub history: History,
+    pub(crate) history: History,
     /// The drag in progress and the scenario before it (one undo step per drag).
-    pub drag: Option<(Drag, Scenario)>,
+    pub(crate) drag: Option<(Drag, Scenario)>,
     /// Counts scenario changes; the page compares it to know when to refresh.
-    pub revision: u64,
+    pub(crate) revision: u64,
     /// The page is told at the next frame: `Some(true)` when an edit was completed (a new undo
     /// step, a load), `Some(false)` for a change in progress (a drag), or a view change.
-    pub notify: Option<bool>,
+    pub(crate) notify: Option<bool>,
     /// Milliseconds of the last replan and of recent replans and frames (benchmarks read these).
-    pub plan_ms: f64,
-    pub timings: Timings,
+    pub(crate) plan_ms: f64,
+    pub(crate) timings: Timings,
     /// Margin (metres) given to new obstacles; the panel's global margin sets it.
-    pub default_margin: f64,
+    pub(crate) default_margin: f64,
     /// The page's change handler (`App.onChange`).
-    pub on_change: Option<js_sys::Function>,
+    pub(crate) on_change: Option<js_sys::Function>,
     /// A drag changed the scenario since the last plan.
-    pub replan_pending: bool,
+    replan_pending: bool,
     /// The canvas size the page's ResizeObserver last reported.
-    pub observed_size: Option<CanvasSize>,
+    pub(crate) observed_size: Option<CanvasSize>,
     /// Arc length marked on the first vehicle's chosen path (the profile plot's cursor).
-    pub marker_s: Option<f64>,
+    pub(crate) marker_s: Option<f64>,
     /// The scene planned in time, when it has movers or several UAVs (see [`veer_formats::timeline`]).
-    pub timeline: Option<TimelineView>,
+    pub(crate) timeline: Option<TimelineView>,
     /// The timeline's time (s) the page asked for; shown clamped to the duration.
-    pub time: f64,
+    pub(crate) time: f64,
     /// A static scene's plan as `veer plan` plans it (its one vehicle's, with the shortest
     /// path) and the revision it is of, from the extras wasm ([`AppState::set_planned`]).
-    pub best: Option<(u64, Option<VehicleAvoidance>)>,
+    best: Option<(u64, Option<VehicleAvoidance>)>,
     /// The size and view to go back to after an export's scaled frame ([`AppState::render_scaled`]).
     scaled: Option<(CanvasSize, Camera)>,
 }
 
 /// A plan in time as the app shows it (from the timeline wasm).
-pub struct TimelineView {
-    pub plans: Vec<Result<VehicleAvoidance, AvoidError>>,
-    pub marks: Vec<veer_formats::timeline::ApproachMark>,
+pub(crate) struct TimelineView {
+    pub(crate) plans: Vec<Result<VehicleAvoidance, AvoidError>>,
+    pub(crate) marks: Vec<veer_formats::timeline::ApproachMark>,
     /// The latest arrival (s).
-    pub duration: f64,
+    pub(crate) duration: f64,
     /// The scenario revision it was planned for.
-    pub revision: u64,
+    pub(crate) revision: u64,
 }
 
 /// Recent replan and frame times (ms), bounded.
 #[derive(Default)]
-pub struct Timings {
-    pub replan_ms: Vec<f64>,
-    pub frame_ms: Vec<f64>,
+pub(crate) struct Timings {
+    pub(crate) replan_ms: Vec<f64>,
+    pub(crate) frame_ms: Vec<f64>,
 }
 
 impl Timings {
@@ -113,7 +113,7 @@ fn best_slice(best: &Option<(u64, Option<VehicleAvoidance>)>) -> &[Option<Vehicl
 }
 
 /// `performance.now()` in ms (0 where the page has no performance clock).
-pub fn now_ms() -> f64 {
+pub(crate) fn now_ms() -> f64 {
     web_sys::window()
         .and_then(|w| w.performance())
         .map_or(0.0, |p| p.now())
@@ -127,7 +127,7 @@ pub struct Probe {
 }
 
 impl AppState {
-    pub fn new(gpu: Gpu, size: CanvasSize) -> Result<Self, String> {
+    pub(crate) fn new(gpu: Gpu, size: CanvasSize) -> Result<Self, String> {
         let renderer = Renderer::new(&gpu.device, gpu.config.format);
         let scenario = Scenario::from_json(DEFAULT_SCENARIO).map_err(|e| e.to_string())?;
         let mut state = Self {
@@ -172,7 +172,7 @@ impl AppState {
     }
 
     /// Plans every vehicle again (after any edit), timing it.
-    pub fn replan(&mut self) -> Result<(), String> {
+    pub(crate) fn replan(&mut self) -> Result<(), String> {
         let t0 = now_ms();
         self.replan_pending = false;
         // Replanning follows every edit: the circle buffer is reused, as are the planner's.
@@ -223,7 +223,7 @@ impl AppState {
     /// a static scene keeps its first answer's candidates (the book's construction) and shows
     /// this plan's chosen path, the shortest. Returns false, changing nothing, for a stale
     /// revision.
-    pub fn set_planned(&mut self, wire: &[f64], revision: u64) -> Result<bool, String> {
+    pub(crate) fn set_planned(&mut self, wire: &[f64], revision: u64) -> Result<bool, String> {
         if revision != self.revision {
             return Ok(false);
         }
@@ -251,7 +251,7 @@ impl AppState {
 
     /// Something on show changed, not the scenario (a layer, the selection, the time): draw
     /// it at the next frame and tell the page then.
-    pub fn redraw(&mut self) {
+    pub(crate) fn redraw(&mut self) {
         self.dirty = true;
         self.notify.get_or_insert(false);
     }
@@ -279,13 +279,13 @@ impl AppState {
     }
 
     /// The obstacles as the planner sees them (for clearances).
-    pub fn obstacles(&self) -> &Obstacles {
+    pub(crate) fn obstacles(&self) -> &Obstacles {
         &self.obstacles
     }
 
     /// Replaces the scenario (an undo, a load, a preset) after validating it; the old one
     /// becomes an undo step when `record` is set. On error nothing changes.
-    pub fn set_scenario(&mut self, scenario: Scenario, record: bool) -> Result<(), String> {
+    pub(crate) fn set_scenario(&mut self, scenario: Scenario, record: bool) -> Result<(), String> {
         scenario.validate().map_err(|e| e.to_string())?;
         let before = std::mem::replace(&mut self.scenario, scenario);
         if let Err(e) = self.replan() {
@@ -303,7 +303,7 @@ impl AppState {
 
     /// Applies `edit` to the scenario as one undo step; replans when it changed something.
     /// Returns whether it did.
-    pub fn edit(&mut self, edit: impl FnOnce(&mut Scenario) -> bool) -> Result<bool, String> {
+    pub(crate) fn edit(&mut self, edit: impl FnOnce(&mut Scenario) -> bool) -> Result<bool, String> {
         let mut next = self.scenario.clone();
         if !edit(&mut next) {
             return Ok(false);
@@ -312,7 +312,7 @@ impl AppState {
     }
 
     /// Undo (`back`) or redo; returns whether there was a step.
-    pub fn step_history(&mut self, back: bool) -> Result<bool, String> {
+    pub(crate) fn step_history(&mut self, back: bool) -> Result<bool, String> {
         self.end_drag(false);
         let other = if back {
             self.history.undo(&self.scenario)
@@ -327,7 +327,7 @@ impl AppState {
 
     /// Adds an obstacle at world point `at` (rounded to the zoom's resolution), 24 CSS px in
     /// radius with the default margin, as one undo step, and selects it.
-    pub fn add_obstacle_at(&mut self, at: DVec2) -> Result<bool, String> {
+    pub(crate) fn add_obstacle_at(&mut self, at: DVec2) -> Result<bool, String> {
         let m = self.metres_per_css_px();
         let q = veer_picture::edit::quantum(m);
         let centre = DVec2::new(
@@ -348,13 +348,13 @@ impl AppState {
     }
 
     /// The time the scene is shown at (s): the timeline's, or 0 for a static scene.
-    pub fn shown_time(&self) -> f64 {
+    pub(crate) fn shown_time(&self) -> f64 {
         self.options.time.unwrap_or(0.0)
     }
 
     /// Where each UAV is at the time shown, along its chosen path at its speed (at the goal
     /// once arrived); `None` without a path or a speed, or for a static scene.
-    pub fn flying(&self) -> Vec<Option<DVec2>> {
+    pub(crate) fn flying(&self) -> Vec<Option<DVec2>> {
         let t = self.options.time;
         self.scenario
             .vehicles
@@ -369,7 +369,7 @@ impl AppState {
     }
 
     /// Shows the scene at time `t` (s, clamped to the timeline); ignored for a static scene.
-    pub fn set_time(&mut self, t: f64) {
+    pub(crate) fn set_time(&mut self, t: f64) {
         let Some(tl) = &self.timeline else { return };
         if !t.is_finite() {
             return;
@@ -382,7 +382,7 @@ impl AppState {
     }
 
     /// Starts dragging `target` grabbed at world point `at`.
-    pub fn begin_drag(&mut self, target: Target, at: DVec2) {
+    pub(crate) fn begin_drag(&mut self, target: Target, at: DVec2) {
         if let Some(drag) = Drag::begin_at(&self.scenario, target, at, self.shown_time()) {
             self.drag = Some((drag, self.scenario.clone()));
             self.options.selected = Some(target.object());
@@ -391,7 +391,7 @@ impl AppState {
     }
 
     /// Follows the pointer at world point `at` with the drag in progress; replans on a change.
-    pub fn drag_to(&mut self, at: DVec2) -> Result<(), String> {
+    pub(crate) fn drag_to(&mut self, at: DVec2) -> Result<(), String> {
         let m = self.metres_per_css_px();
         let Some((drag, _)) = &self.drag else {
             return Ok(());
@@ -412,7 +412,7 @@ impl AppState {
     }
 
     /// Replans if a drag moved something since the last frame (called before drawing).
-    pub fn replan_if_pending(&mut self) -> Result<(), String> {
+    pub(crate) fn replan_if_pending(&mut self) -> Result<(), String> {
         if self.replan_pending {
             self.replan()?;
         }
@@ -421,7 +421,7 @@ impl AppState {
 
     /// Ends the drag: keeps the result as one undo step, or (`keep` false, e.g. a cancelled
     /// pointer) restores the scene from before it.
-    pub fn end_drag(&mut self, keep: bool) {
+    pub(crate) fn end_drag(&mut self, keep: bool) {
         let Some((_, before)) = self.drag.take() else {
             return;
         };
@@ -437,7 +437,7 @@ impl AppState {
     }
 
     /// The first vehicle's chosen path (what the profile plot shows).
-    pub fn profiled_path(&self) -> Option<&veer_core::path::Path> {
+    pub(crate) fn profiled_path(&self) -> Option<&veer_core::path::Path> {
         self.flown(0).map(|(_, p)| p)
     }
 
@@ -448,7 +448,7 @@ impl AppState {
     }
 
     /// Marks arc length `s` of the profiled path (clamped), or nothing.
-    pub fn set_marker(&mut self, s: Option<f64>) {
+    pub(crate) fn set_marker(&mut self, s: Option<f64>) {
         let s = s.filter(|s| s.is_finite());
         let point = s.and_then(|s| self.profiled_path().map(|p| p.pose_at(s).position));
         let s = point.and(
@@ -462,7 +462,7 @@ impl AppState {
     }
 
     /// Marks the profiled path where the pointer (world `at`) is within `slop_px` of it.
-    pub fn hover_path(&mut self, at: DVec2, slop_px: f64) {
+    pub(crate) fn hover_path(&mut self, at: DVec2, slop_px: f64) {
         let reach = slop_px * self.metres_per_css_px();
         let s = self
             .profiled_path()
@@ -473,7 +473,7 @@ impl AppState {
     }
 
     /// Metres per CSS pixel at the current zoom.
-    pub fn metres_per_css_px(&self) -> f64 {
+    pub(crate) fn metres_per_css_px(&self) -> f64 {
         self.size.pixel_ratio / self.camera.pixels_per_metre
     }
 
@@ -489,7 +489,7 @@ impl AppState {
 
     /// Aims the camera at everything: poses, obstacles' safety circles and the planned paths
     /// (`scene::bounds`, as the figures fit them).
-    pub fn fit(&mut self) {
+    pub(crate) fn fit(&mut self) {
         let (lo, hi) = scene::bounds(&self.scenario, &self.plans, best_slice(&self.best));
         self.camera.resize(self.size.physical());
         self.camera
@@ -498,7 +498,7 @@ impl AppState {
     }
 
     /// Follows a new canvas size (keeps what is at the centre, and the zoom).
-    pub fn resize(&mut self, size: CanvasSize) {
+    pub(crate) fn resize(&mut self, size: CanvasSize) {
         let [w, h] = size.physical();
         self.size = size;
         self.gpu.resize(w, h);
@@ -509,7 +509,7 @@ impl AppState {
 
     /// Builds the scene and draws it to the canvas, timing the CPU side (scene build, buffer
     /// fill, encoding, submit).
-    pub fn render(&mut self) -> Result<(), String> {
+    pub(crate) fn render(&mut self) -> Result<(), String> {
         let t0 = now_ms();
         let result = self.render_frame();
         Timings::push(&mut self.timings.frame_ms, now_ms() - t0);
@@ -570,7 +570,7 @@ impl AppState {
     /// Draws the current view into the canvas at `scale` physical pixels per CSS pixel, for a
     /// PNG export the page reads from the canvas at once; [`AppState::end_scaled`] (or the next
     /// frame) goes back. Returns the size drawn, in pixels.
-    pub fn render_scaled(&mut self, scale: f64) -> Result<[u32; 2], String> {
+    pub(crate) fn render_scaled(&mut self, scale: f64) -> Result<[u32; 2], String> {
         if !(scale.is_finite() && (0.25..=8.0).contains(&scale)) {
             return Err(format!("an image scale is from 0.25 to 8, not {scale}"));
         }
@@ -597,7 +597,7 @@ impl AppState {
     }
 
     /// Back to the canvas's own size and view after [`AppState::render_scaled`].
-    pub fn end_scaled(&mut self) {
+    pub(crate) fn end_scaled(&mut self) {
         if let Some((size, camera)) = self.scaled.take() {
             self.size = size;
             let [w, h] = size.physical();
@@ -608,12 +608,12 @@ impl AppState {
     }
 
     /// CSS pixel (origin top-left of the canvas) of a world point.
-    pub fn world_to_css(&self, p: DVec2) -> DVec2 {
+    pub(crate) fn world_to_css(&self, p: DVec2) -> DVec2 {
         self.camera.world_to_screen(p) / self.size.pixel_ratio
     }
 
     /// Named points and the colours drawn there, from the current scene.
-    pub fn probes(&self) -> Vec<Probe> {
+    pub(crate) fn probes(&self) -> Vec<Probe> {
         let t = &self.theme;
         let mut probes = Vec::new();
         // A grid cell's centre near the top-left corner: only background there.
@@ -679,7 +679,7 @@ impl AppState {
     }
 
     /// The result in words, for the canvas's accessible label.
-    pub fn describe(&self) -> String {
+    pub(crate) fn describe(&self) -> String {
         let mut parts = Vec::new();
         for (i, (v, plan)) in self.scenario.vehicles.iter().zip(&self.plans).enumerate() {
             let error = plan
