@@ -303,7 +303,10 @@ impl AppState {
 
     /// Applies `edit` to the scenario as one undo step; replans when it changed something.
     /// Returns whether it did.
-    pub(crate) fn edit(&mut self, edit: impl FnOnce(&mut Scenario) -> bool) -> Result<bool, String> {
+    pub(crate) fn edit(
+        &mut self,
+        edit: impl FnOnce(&mut Scenario) -> bool,
+    ) -> Result<bool, String> {
         let mut next = self.scenario.clone();
         if !edit(&mut next) {
             return Ok(false);

@@ -3,8 +3,11 @@
 
 /// An open device with no surface.
 pub struct Headless {
+    /// The device.
     pub device: wgpu::Device,
+    /// Its queue.
     pub queue: wgpu::Queue,
+    /// Which adapter it is (lavapipe in CI).
     pub info: wgpu::AdapterInfo,
 }
 
@@ -15,7 +18,9 @@ pub enum HeadlessError {
         "no Vulkan adapter found ({0}); install Mesa's software driver with \
          `apt-get install mesa-vulkan-drivers` (cargo xtask setup does)"
     )]
+    /// No adapter of the backends asked for.
     Adapter(#[from] wgpu::RequestAdapterError),
+    /// The adapter refused the device.
     #[error("the graphics device could not be opened: {0}")]
     Device(#[from] wgpu::RequestDeviceError),
 }

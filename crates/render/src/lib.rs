@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! Drawing with wgpu, split as in rerun's re_renderer: a long-lived [`Renderer`] owns the
 //! pipelines and GPU buffers; the caller hands it a [`FrameData`] (what to draw) each frame.
 //!

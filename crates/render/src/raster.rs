@@ -18,16 +18,29 @@ pub const SCALES: [u32; 3] = [1, 2, 4];
 /// Why no image was made.
 #[derive(Debug, thiserror::Error)]
 pub enum RasterError {
+    /// The scenario is not valid.
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
+    /// A scale other than [`SCALES`].
     #[error("the scale must be 1, 2 or 4, not {0}")]
     Scale(u32),
+    /// The image is larger than the GPU's textures.
     #[error("{width} × {height} px is more than the GPU draws ({max} px a side); choose a smaller size or scale")]
-    TooLarge { width: u32, height: u32, max: u32 },
+    TooLarge {
+        /// The image's width, pixels.
+        width: u32,
+        /// Its height, pixels.
+        height: u32,
+        /// The GPU's largest texture side, pixels.
+        max: u32,
+    },
+    /// No headless GPU.
     #[error(transparent)]
     Gpu(#[from] HeadlessError),
+    /// The pixels could not be read back.
     #[error("reading the image back: {0}")]
     Readback(#[from] ReadbackError),
+    /// The PNG encoder failed.
     #[error("encoding the PNG: {0}")]
     Encode(#[from] png::EncodingError),
 }

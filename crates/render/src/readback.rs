@@ -8,9 +8,13 @@ use std::sync::{Arc, Mutex};
 
 /// An offscreen RGBA8 image that can be rendered into and read back.
 pub struct OffscreenTarget {
+    /// The texture drawn into.
     pub texture: wgpu::Texture,
+    /// Its view, the render pass's target.
     pub view: wgpu::TextureView,
+    /// Its width, pixels.
     pub width: u32,
+    /// Its height, pixels.
     pub height: u32,
 }
 
@@ -21,8 +25,10 @@ fn padded_row_bytes(width: u32) -> u32 {
 }
 
 impl OffscreenTarget {
+    /// The texture's format (8-bit RGBA, not sRGB-encoded: the shaders write display values).
     pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
+    /// A `width` × `height` target on `device`.
     pub fn new(device: &wgpu::Device, width: u32, height: u32) -> Self {
         let texture = device.create_texture(&wgpu::TextureDescriptor {
             label: Some("veer offscreen"),
@@ -123,8 +129,10 @@ impl OffscreenTarget {
 /// Why pixels could not be read back.
 #[derive(Debug, thiserror::Error)]
 pub enum ReadbackError {
+    /// The buffer could not be mapped.
     #[error("mapping the readback buffer failed (device lost?)")]
     MapFailed,
+    /// The mapped buffer could not be read (the browser's message).
     #[error("the mapped readback buffer could not be viewed: {0}")]
     MapRange(String),
 }
