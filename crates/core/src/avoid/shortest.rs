@@ -214,6 +214,41 @@ impl Item {
     }
 }
 
+/// Of the words of one leg tried so far, the shortest first and last arcs found unsafe (their
+/// parameters, radians at ρ), by turn: [left, right].
+#[derive(Default)]
+struct BlockedEnds {
+    first: [Option<f64>; 2],
+    last: [Option<f64>; 2],
+}
+
+impl BlockedEnds {
+    fn side(t: Turn) -> usize {
+        usize::from(t == Turn::Right)
+    }
+
+    /// `path`'s segment `unsafe_at` enters a safety circle.
+    fn note(&mut self, path: &DubinsPath, unsafe_at: usize) {
+        let (first, last) = path.word().ends();
+        let [t, _, q] = path.params();
+        let (slot, x) = match unsafe_at {
+            0 => (&mut self.first[Self::side(first)], t),
+            2 => (&mut self.last[Self::side(last)], q),
+            _ => return,
+        };
+        *slot = Some(slot.map_or(x, |y| y.min(x)));
+    }
+
+    /// Whether `path`'s first or last arc holds one found unsafe (it starts, or ends, on the
+    /// same circle at the same point, and is no shorter).
+    fn blocks(&self, path: &DubinsPath) -> bool {
+        let (first, last) = path.word().ends();
+        let [t, _, q] = path.params();
+        self.first[Self::side(first)].is_some_and(|x| t >= x)
+            || self.last[Self::side(last)].is_some_and(|x| q >= x)
+    }
+}
+
 /// The winding about `c` of some segments.
 fn winding_of(segments: &[Segment], c: DVec2) -> f64 {
     segments
@@ -306,14 +341,22 @@ impl Ctx<'_> {
         leg
     }
 
-    /// [`Ctx::leg_path`] with its segments (made once, to test its safety), computed.
+    /// [`Ctx::leg_path`] with its segments (made once, to test its safety), computed: the
+    /// shortest of the six words that is safe.
+    ///
+    /// Words are tried shortest first. One whose first arc is found unsafe blocks every longer
+    /// first arc on the same turn circle from `a` (it contains that arc), and one whose last
+    /// arc is unsafe every longer last arc into `b` on the same circle: those words are passed
+    /// over without being built.
     fn new_leg(&self, a: Pose, b: Pose) -> Option<Leg> {
         let dubins = Dubins::new(a, b, self.rho).ok()?;
         // Usually the shortest word is safe: found without computing the others.
         let shortest = dubins.shortest();
         let segments = shortest.segments();
-        if self.safe(&segments) {
-            return Some((shortest, segments));
+        let mut blocked = BlockedEnds::default();
+        match self.unsafe_segment(&segments) {
+            None => return Some((shortest, segments)),
+            Some(i) => blocked.note(&shortest, i),
         }
         let mut words = dubins.all();
         if let Some(i) = Word::ALL.iter().position(|&w| w == shortest.word()) {
@@ -331,18 +374,27 @@ impl Ctx<'_> {
             }
             let (i, _) = best?;
             let path = words[i].take()?;
+            if blocked.blocks(&path) {
+                continue;
+            }
             let segments = path.segments();
-            if self.safe(&segments) {
-                return Some((path, segments));
+            match self.unsafe_segment(&segments) {
+                None => return Some((path, segments)),
+                Some(i) => blocked.note(&path, i),
             }
         }
     }
 
     /// Whether the segments of positive length enter no safety circle (no tolerance).
     fn safe(&self, segments: &[Segment]) -> bool {
+        self.unsafe_segment(segments).is_none()
+    }
+
+    /// The first segment of positive length that enters a safety circle (no tolerance).
+    fn unsafe_segment(&self, segments: &[Segment]) -> Option<usize> {
         segments
             .iter()
-            .all(|s| !(s.length() > 0.0) || self.obstacles.segments_safe(&[*s], 0.0))
+            .position(|s| s.length() > 0.0 && !self.obstacles.segments_safe(&[*s], 0.0))
     }
 
     /// The poses a route passes through: start, each contact's entry and exit, goal.
