@@ -118,7 +118,7 @@ function attachEmbed(app, options) {
   function show(p) {
     const taken = p.timeline ? null : planned.of(p.revision);
     const r = resultOf(p, taken);
-    const line = note ?? [oneLine(r), status].filter(Boolean).join(' · ');
+    const line = note ?? [oneLine(r), r.together && 'each on its own clock (arriving together is not planned here)', status].filter(Boolean).join(' · ');
     // (Set only when it changes: a live region set anew is read anew, every frame of a timeline.)
     if (result.textContent !== line) result.textContent = line;
     result.title = [...r.reasons, clearances(r)].join(' ');

@@ -87,6 +87,8 @@ export interface Panel {
     uavs: (Point | null)[];
   } | null;
   description: string;
+  /** The scenario asks its vehicles to arrive together (`arrive_together`). */
+  arrive_together: boolean;
 }
 
 /** `App.colors()` (report.rs, `Colors`): CSS colours. */
@@ -135,6 +137,8 @@ export interface ScenarioPose {
 /** The scenario JSON as `App.scenarioJson()` writes it (docs/formats.md): the fields the page
  * reads. */
 export interface Scenario {
+  /** The vehicles must arrive together (absent: false). */
+  arrive_together?: boolean;
   obstacles: {
     id: string;
     x: number;

@@ -140,8 +140,15 @@ export function resultOf(p, taken) {
       : v.paths;
     vehicles.push({ id: v.id, index: i, paths });
   }
-  return { many, reasons, errors, fault, vehicles };
+  // The page does not plan a common arrival yet: said, so that the flights shown, each on its
+  // own clock, are not taken for it.
+  const together = p.arrive_together ? NOT_TOGETHER : null;
+  if (together) reasons.push(together);
+  return { many, reasons, errors, fault, vehicles, together };
 }
+
+/** What the page says of a scene that asks its UAVs to arrive together. */
+export const NOT_TOGETHER = 'This scene asks its UAVs to arrive together, which the page does not plan yet: each flies its own path at its cruise speed here; veer plan (the CLI) and the Python package plan the common arrival.';
 
 /** Keeps the labels the app writes into `overlay` (crates/app/src/labels.rs: each span placed by an
  * inline `transform: translate(x, y)`, a grid label starting 3 px right of its line, above it

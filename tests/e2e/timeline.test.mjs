@@ -3,6 +3,7 @@
 // `veer plan`, and dragging a velocity arrow replans.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { start, panel, scene, pageXY, nextFrame, canvasPixels, pixel, hex, cliPlan, plannedInTime as planned, loadPreset as preset } from './support.mjs';
 
 
@@ -96,5 +97,32 @@ test('two UAVs swapping places fly apart; Space plays, and reduced motion plays 
   state = await nextFrame(page);
   const [a, b] = state.uavs_css;
   assert.ok(Math.hypot(a[0] - b[0], a[1] - b[1]) > 0, 'two UAVs in flight');
+  await context.close();
+});
+
+test('a scene that asks its UAVs to arrive together says the page does not plan that yet', async () => {
+  const together = readFileSync(new URL('../fixtures/arrival/speed.json', import.meta.url), 'utf8');
+  const { page, context, errors } = await start();
+  await page.evaluate((json) => window.veer.loadScenario(json), together);
+  await planned(page);
+  assert.equal((await panel(page)).arrive_together, true);
+  assert.match(await page.locator('#reason').textContent(), /asks its UAVs to arrive together, which the page does not plan yet/);
+  // Each UAV flies on its own clock: the timeline shows their own arrivals, not a common T.
+  const shown = await page.evaluate(() => window.veerTimeline.plan());
+  const times = shown.vehicles.map((v) => v.arrival_time);
+  assert.ok(times[0] !== times[1], `own arrivals ${times}`);
+  assert.equal(shown.arrival, undefined, 'no common arrival claimed');
+  // The same scene without the request says nothing of it.
+  await page.evaluate((json) => window.veer.loadScenario(JSON.stringify({ ...JSON.parse(json), arrive_together: false })), together);
+  await planned(page);
+  assert.doesNotMatch(await page.locator('#reason').textContent(), /arrive together/);
+  // The embed's one line says it too.
+  const link = await page.evaluate((json) => window.veerLinkOf(json), together);
+  const embed = await start({ path: `embed.html#${link}` });
+  await embed.page.waitForFunction(() => /own clock/.test(document.getElementById('result').textContent), null, { timeout: 20_000 });
+  assert.match(await embed.page.locator('#result').getAttribute('title'), /does not plan yet/);
+  assert.deepEqual(errors, []);
+  assert.deepEqual(embed.errors, []);
+  await embed.context.close();
   await context.close();
 });

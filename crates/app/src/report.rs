@@ -32,6 +32,8 @@ pub struct Panel<'a> {
     vehicles: Vec<Option<VehicleReport>>,
     timeline: Option<Timeline>,
     description: String,
+    /// The scenario asks its vehicles to arrive together (`arrive_together`).
+    arrive_together: bool,
 }
 
 #[derive(Serialize)]
@@ -164,6 +166,7 @@ pub fn panel(s: &AppState) -> Panel<'_> {
             uavs: s.flying().iter().map(|p| p.map(|p| p.to_array())).collect(),
         }),
         description: s.describe(),
+        arrive_together: s.scenario.together(),
     }
 }
 
