@@ -64,13 +64,17 @@ impl Variant {
     /// time, `busy_traffic(10, 4)` and `(100, 10)`, measured side by side in Node) for 25 KB
     /// more gzipped (139.6 against 114.6 KB). `veer-picture` (Explain's captions, the panel's
     /// words: not on the planning path) stays "z": at 3, once it was a crate of its own, its
-    /// code was inlined into the exports for 4.8 KB more gzipped, and no plan got faster.
+    /// code was inlined into the exports for 4.8 KB more gzipped, and no plan got faster. The
+    /// extras crate itself (the exports' glue: reading the scenario, choosing how to plan it,
+    /// the JSON handed back) stays "z" too: with a team's arrival planned there, at 3 its
+    /// `planned` inlined the whole of it, 189.7 against 179.3 KB gzipped, no faster in Node.
     pub fn cargo_config(self) -> &'static [&'static str] {
         match self {
             Variant::Extras => &[
                 "profile.release.opt-level=3",
                 "profile.release.package.\"*\".opt-level=\"z\"",
                 "profile.release.package.veer-picture.opt-level=\"z\"",
+                "profile.release.package.veer-extras.opt-level=\"z\"",
             ],
             _ => &[],
         }
@@ -87,8 +91,9 @@ impl Variant {
             Variant::Figure => 124_000,
             // Built for speed (see `cargo_config`), fetched by the planning worker after the
             // first frame; Explain's captions (`crates/picture/src/explain.rs`, ~15 KB of it) live here, out
-            // of the app's first download, as issue 14 asks; and, as in the figure, the proofs.
-            Variant::Extras => 179_000,
+            // of the app's first download, as issue 14 asks; as in the figure, the proofs; and
+            // a team's arrival together (`veer_core::arrival`, ~6 KB of it, issue 17).
+            Variant::Extras => 185_000,
         }
     }
 }
