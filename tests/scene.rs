@@ -720,3 +720,60 @@ fn the_fitted_box_holds_every_point_of_every_path_drawn() {
         }
     }
 }
+
+/// A team arriving together is drawn flying its stretched paths: each UAV at the time shown
+/// where its stretched path puts it at its stretch's speed, and that path drawn as the chosen
+/// one (the loiter turns included), while the candidates stay the unstretched plan's.
+#[test]
+fn a_team_arriving_together_flies_its_stretched_paths() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/arrival/loiter.json"
+    ))
+    .unwrap();
+    let s = Scenario::from_json(&text).unwrap();
+    let together = veer::plan::together(&s).unwrap();
+    let tl = veer::timeline::Timeline::of_together(&s, &together);
+    let plans: Vec<Option<VehicleAvoidance>> = tl.plans.iter().map(|p| p.clone().ok()).collect();
+    let flown: Vec<_> = tl.flights.iter().map(|f| f.flown.clone()).collect();
+    let t = 0.4 * together.time;
+    let camera = Camera::fit(
+        DVec2::new(-500.0, -500.0),
+        DVec2::new(1500.0, 800.0),
+        [900, 600],
+        20.0,
+    );
+    let theme = Theme::default();
+    let options = Options {
+        time: Some(t),
+        ..Options::default()
+    };
+    let mut scene = Scene::default();
+    scene::build_flown(&mut scene, &s, &plans, &flown, &camera, &theme, &options);
+    let mut own = Scene::default();
+    scene::build(&mut own, &s, &plans, &camera, &theme, &options);
+    for (k, f) in flown.iter().enumerate() {
+        let f = f.as_ref().unwrap();
+        let want = f.path.pose_at(f.speed * t).position;
+        let at = scene
+            .glyphs(Layer::Poses)
+            .iter()
+            .filter(|g| g.glyph == Glyph::Aircraft)
+            .map(|g| DVec2::new(f64::from(g.center[0]), f64::from(g.center[1])))
+            .any(|c| (c - want).length() < 1e-3);
+        assert!(at, "UAV {k} drawn at {want} along its stretched path");
+    }
+    // The stretched paths are longer than the chosen ones: more of the chosen layer drawn.
+    let drawn = |sc: &Scene| sc.strokes(Layer::Chosen).iter().map(length).sum::<f64>();
+    assert!(
+        drawn(&scene) > drawn(&own) + 1.0,
+        "{} against {}",
+        drawn(&scene),
+        drawn(&own)
+    );
+    // The candidates are the unstretched plan's, as without the stretch.
+    assert_eq!(
+        scene.strokes(Layer::Candidates),
+        own.strokes(Layer::Candidates)
+    );
+}

@@ -167,7 +167,7 @@ fn a_damaged_list_is_refused() {
     longer.push(0.0);
     assert_eq!(wire::decode(&longer), Err(WireError));
     let mut other_version = list.clone();
-    other_version[0] = 2.0;
+    other_version[0] = wire::VERSION + 1.0;
     assert_eq!(wire::decode(&other_version), Err(WireError));
     let mut huge_count = list;
     huge_count[2] = 1e300;
@@ -187,4 +187,68 @@ proptest! {
         v.extend(&list);
         let _ = wire::decode(&v);
     }
+}
+
+fn arrival_fixture(name: &str) -> Scenario {
+    let path = format!(
+        "{}/tests/fixtures/arrival/{name}.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    Scenario::from_json(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// A team arriving together plays as `veer plan` plans it: each vehicle flies its stretched
+/// path at its stretch's speed and every one lands at T; the timeline runs to T; the wire
+/// gives those flights back exactly.
+#[test]
+fn a_team_arriving_together_flies_its_stretched_paths_and_lands_at_t() {
+    for name in ["speed", "radius", "loiter", "mover"] {
+        let s = arrival_fixture(name);
+        assert!(is_timed(&s), "{name}");
+        let together = veer::plan::together(&s).unwrap();
+        let tl = Timeline::of_together(&s, &together);
+        let t = together.time;
+        assert!(
+            (tl.duration - t).abs() < 1e-6,
+            "{name}: runs to {}, T = {t}",
+            tl.duration
+        );
+        for (k, (f, st)) in tl.flights.iter().zip(&together.stretches).enumerate() {
+            let flown = f.flown.as_ref().unwrap();
+            assert_eq!(
+                flown.path, st.path,
+                "{name}: vehicle {k} flies its stretched path"
+            );
+            assert_eq!(flown.speed, st.speed);
+            let arrival = flown.path.length() / flown.speed;
+            assert!(
+                (arrival - t).abs() < 1e-6,
+                "{name}: vehicle {k} lands at {arrival}, T = {t}"
+            );
+            assert_eq!(f.arrival, Some(arrival));
+        }
+        // The plan JSON the page shows is veer plan's.
+        assert_eq!(
+            veer::plan::of_together(&s, &together).to_json(),
+            veer::plan::plan(&s).unwrap().to_json(),
+            "{name}"
+        );
+        let marks = tl.marks(&s);
+        let d = wire::decode(&wire::encode(&tl, &marks)).unwrap();
+        let flown: Vec<_> = tl.flights.iter().map(|f| f.flown.clone()).collect();
+        assert_eq!(d.flown, flown, "{name}");
+        assert_eq!(d.plans, untimed(&tl.plans));
+        assert_eq!(d.duration, tl.duration);
+    }
+}
+
+/// A lone UAV asked to arrive at a time is a scene in time (its timeline runs to that time);
+/// without the request it is static.
+#[test]
+fn a_lone_uav_asked_to_arrive_at_a_time_is_timed() {
+    let mut s = arrival_fixture("speed");
+    s.vehicles.truncate(1);
+    assert!(is_timed(&s));
+    s.arrive_together = false;
+    assert!(!is_timed(&s));
 }

@@ -159,9 +159,21 @@ export interface Scenario {
 /** The plan JSON as `veer plan` prints it (docs/formats.md): the fields the page reads. */
 export interface Plan {
   min_separation?: number;
+  /** Where the vehicles arrive together: the common time T (s), the time asked for, and the
+   * vehicle whose earliest arrival sets T. */
+  arrival?: { time: number; requested: number | null; latest: string | null };
   vehicles: {
     id: string;
     error?: string;
+    arrival_time?: number | null;
+    /** How the path was made to last T (where the vehicles arrive together). */
+    stretch?: {
+      method: 'speed' | 'radius' | 'loiter' | 'waypoint';
+      unstretched_length: number;
+      speed: number;
+      radius: number | null;
+      turns: number | null;
+    };
     closest_approaches?: Approach[];
     residual_conflicts?: Approach[];
   }[];

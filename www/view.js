@@ -2,7 +2,7 @@
 // link opens, the canvas's backing-store size, the fault note at the canvas, the grid labels
 // kept inside it and the result in words.
 
-import { linkOf, message } from './dom.js';
+import { fmt, linkOf, message } from './dom.js';
 import { LAYERS } from './embedding.js';
 
 /** @typedef {import('./boot.js').App} App */
@@ -108,10 +108,13 @@ export function placeFault(el, canvas, fault) {
 /** The result of panel state `p` in words: each vehicle's reason (`reasons`), the reasons where
  * none has a path (`errors`), the first fault to mark on the canvas, and each vehicle's paths
  * (`vehicles`: `{ id, paths }`, the chosen one marked). `taken`: the extras' plan of `p`'s
- * revision (planned.js), whose shortest paths, where shorter, are chosen instead.
+ * revision (planned.js), whose shortest paths, where shorter, are chosen instead; `inTime`:
+ * the plan JSON of the plan in time shown, whose common arrival (a team arriving together) is
+ * said.
  * @param {Panel} p
- * @param {Taken | null} taken */
-export function resultOf(p, taken) {
+ * @param {Taken | null} taken
+ * @param {import('./json').Plan | null} [inTime] */
+export function resultOf(p, taken, inTime = null) {
   const many = p.vehicles.length > 1;
   /** @type {string[]} */
   const reasons = [];
@@ -140,15 +143,37 @@ export function resultOf(p, taken) {
       : v.paths;
     vehicles.push({ id: v.id, index: i, paths });
   }
-  // The page does not plan a common arrival yet: said, so that the flights shown, each on its
-  // own clock, are not taken for it.
-  const together = p.arrive_together ? NOT_TOGETHER : null;
+  const together = p.arrive_together && inTime ? arrivalSentence(inTime) : null;
   if (together) reasons.push(together);
   return { many, reasons, errors, fault, vehicles, together };
 }
 
-/** What the page says of a scene that asks its UAVs to arrive together. */
-export const NOT_TOGETHER = 'This scene asks its UAVs to arrive together, which the page does not plan yet: each flies its own path at its cruise speed here; veer plan (the CLI) and the Python package plan the common arrival.';
+/** How a team arriving together does it, from its plan JSON: the common time T, what sets it,
+ * and how each vehicle's path was made to last T; null without a common arrival.
+ * @param {import('./json').Plan} plan
+ * @returns {string | null} */
+export function arrivalSentence(plan) {
+  const a = plan.arrival;
+  if (!a) return null;
+  const why = a.requested !== null ? 'as asked' : a.latest ? `${a.latest}'s earliest arrival at its top speed` : 'the earliest all can';
+  const how = plan.vehicles.map((v) => {
+    const s = v.stretch;
+    if (!s) return `${v.id}: no path`;
+    const flown = s.speed * a.time;
+    const at = `${fmt(flown)} m (${fmt(s.unstretched_length)} m unstretched) at ${fmt(s.speed, 2)} m/s`;
+    switch (s.method) {
+      case 'radius':
+        return `${v.id}: a leg's turns grown to ${fmt(s.radius)} m radius, ${at}`;
+      case 'loiter':
+        return `${v.id}: ${s.turns} loiter turn${s.turns === 1 ? '' : 's'} of ${fmt(s.radius)} m radius, ${at}`;
+      case 'waypoint':
+        return `${v.id}: a detour round a waypoint, ${at}`;
+      default:
+        return `${v.id}: its path, ${at}`;
+    }
+  });
+  return `Arriving together at T = ${fmt(a.time, 2)} s (${why}): ${how.join('; ')}.`;
+}
 
 /** Keeps the labels the app writes into `overlay` (crates/app/src/labels.rs: each span placed by an
  * inline `transform: translate(x, y)`, a grid label starting 3 px right of its line, above it

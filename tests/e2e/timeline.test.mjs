@@ -100,27 +100,55 @@ test('two UAVs swapping places fly apart; Space plays, and reduced motion plays 
   await context.close();
 });
 
-test('a scene that asks its UAVs to arrive together says the page does not plan that yet', async () => {
+test('a team asked to arrive together is planned together: every UAV reaches its goal at the same shown time', async () => {
   const together = readFileSync(new URL('../fixtures/arrival/speed.json', import.meta.url), 'utf8');
+  const goals = JSON.parse(together).vehicles.map((v) => [v.goal.x, v.goal.y]);
   const { page, context, errors } = await start();
   await page.evaluate((json) => window.veer.loadScenario(json), together);
   await planned(page);
-  assert.equal((await panel(page)).arrive_together, true);
-  assert.match(await page.locator('#reason').textContent(), /asks its UAVs to arrive together, which the page does not plan yet/);
-  // Each UAV flies on its own clock: the timeline shows their own arrivals, not a common T.
+  const p = await panel(page);
+  assert.equal(p.arrive_together, true);
+  // The plan shown is veer plan's: a common T, each vehicle's stretch.
   const shown = await page.evaluate(() => window.veerTimeline.plan());
-  const times = shown.vehicles.map((v) => v.arrival_time);
-  assert.ok(times[0] !== times[1], `own arrivals ${times}`);
-  assert.equal(shown.arrival, undefined, 'no common arrival claimed');
-  // The same scene without the request says nothing of it.
+  const cli = await cliPlan(page);
+  assert.deepEqual(shown, cli, 'the page shows what veer plan prints');
+  const T = shown.arrival.time;
+  for (const v of shown.vehicles) assert.ok(Math.abs(v.arrival_time - T) < 1e-6, `${v.id} arrives at ${v.arrival_time}, T = ${T}`);
+  assert.ok(Math.abs(p.timeline.duration - T) < 1e-9, `the timeline runs to T: ${p.timeline.duration}`);
+  const reason = await page.locator('#reason').textContent();
+  assert.match(reason, new RegExp(`Arriving together at T = ${T.toFixed(2)} s`));
+  for (const v of shown.vehicles) assert.match(reason, new RegExp(`${v.id}: .* at ${v.stretch.speed.toFixed(2)} m/s`));
+  // Just before T no UAV is at its goal; at T every one is.
+  const at = async (t) => {
+    await page.evaluate((time) => window.veer.setTime(time), t);
+    await nextFrame(page);
+    return (await panel(page)).timeline.uavs;
+  };
+  const before = await at(0.98 * T);
+  before.forEach((u, i) => assert.ok(Math.hypot(u[0] - goals[i][0], u[1] - goals[i][1]) > 1, `uav ${i} is not there yet at 0.98 T: ${u}`));
+  const end = await at(T);
+  end.forEach((u, i) => assert.ok(Math.hypot(u[0] - goals[i][0], u[1] - goals[i][1]) < 1e-6, `uav ${i} at its goal at T: ${u}`));
+  // Explain ends with how the first UAV's path lasts T, shown at T.
+  await page.evaluate(() => window.veerExplain.open(99));
+  await page.waitForFunction(() => window.veerExplain.ready());
+  const last = await page.evaluate(() => window.veerExplain.where());
+  assert.equal(last.index, last.count - 1);
+  assert.equal(last.step.title, 'Arriving together');
+  assert.match(await page.locator('#explain-caption').textContent(), new RegExp(`T = ${T.toFixed(1)} s`));
+  assert.ok(Math.abs((await panel(page)).timeline.time - T) < 1e-9, 'the step shows the time T');
+  await page.evaluate(() => window.veerExplain.close());
+  // The same scene without the request: each on its own clock, no common arrival said.
   await page.evaluate((json) => window.veer.loadScenario(JSON.stringify({ ...JSON.parse(json), arrive_together: false })), together);
   await planned(page);
-  assert.doesNotMatch(await page.locator('#reason').textContent(), /arrive together/);
-  // The embed's one line says it too.
+  assert.doesNotMatch(await page.locator('#reason').textContent(), /Arriving together/);
+  const own = await page.evaluate(() => window.veerTimeline.plan());
+  assert.equal(own.arrival, undefined);
+  assert.notEqual(own.vehicles[0].arrival_time, own.vehicles[1].arrival_time);
+  // The embed's one line says the common time.
   const link = await page.evaluate((json) => window.veerLinkOf(json), together);
   const embed = await start({ path: `embed.html#${link}` });
-  await embed.page.waitForFunction(() => /own clock/.test(document.getElementById('result').textContent), null, { timeout: 20_000 });
-  assert.match(await embed.page.locator('#result').getAttribute('title'), /does not plan yet/);
+  await embed.page.waitForFunction(() => /together at T = /.test(document.getElementById('result').textContent), null, { timeout: 20_000 });
+  assert.match(await embed.page.locator('#result').textContent(), new RegExp(`together at T = ${T.toFixed(1)} s`));
   assert.deepEqual(errors, []);
   assert.deepEqual(embed.errors, []);
   await embed.context.close();

@@ -82,6 +82,8 @@ pub(crate) struct AppState {
 pub(crate) struct TimelineView {
     pub(crate) plans: Vec<Result<VehicleAvoidance, AvoidError>>,
     pub(crate) marks: Vec<veer_formats::timeline::ApproachMark>,
+    /// Each vehicle's stretched flight, where the team arrives together (empty otherwise).
+    pub(crate) flown: Vec<Option<veer_formats::timeline::Flown>>,
     /// The latest arrival (s).
     pub(crate) duration: f64,
     /// The scenario revision it was planned for.
@@ -233,9 +235,15 @@ impl AppState {
         }
         if veer_formats::timeline::is_timed(&self.scenario) {
             self.show_plans(&decoded.plans);
+            let flown = if decoded.flown.iter().any(Option::is_some) {
+                decoded.flown
+            } else {
+                Vec::new()
+            };
             self.timeline = Some(TimelineView {
                 plans: decoded.plans,
                 marks: decoded.marks,
+                flown,
                 duration: decoded.duration,
                 revision,
             });
@@ -363,9 +371,18 @@ impl AppState {
             .vehicles
             .iter()
             .zip(&self.plans)
-            .map(|(v, plan)| {
-                let path = plan.as_ref()?.chosen_path()?;
-                let s = (v.speed? * t?).clamp(0.0, path.length());
+            .enumerate()
+            .map(|(i, (v, plan))| {
+                // A team arriving together flies its stretched paths at their own speeds.
+                let flown = self
+                    .timeline
+                    .as_ref()
+                    .and_then(|tl| tl.flown.get(i)?.as_ref());
+                let (path, speed) = match flown {
+                    Some(f) => (&f.path, f.speed),
+                    None => (plan.as_ref()?.chosen_path()?, v.speed?),
+                };
+                let s = (speed * t?).clamp(0.0, path.length());
                 Some(path.pose_at(s).position)
             })
             .collect()
@@ -521,15 +538,26 @@ impl AppState {
 
     fn render_frame(&mut self) -> Result<(), String> {
         self.options.pixel_ratio = self.size.pixel_ratio as f32;
-        scene::build_with_best(
-            &mut self.scene,
-            &self.scenario,
-            &self.plans,
-            best_slice(&self.best),
-            &self.camera,
-            &self.theme,
-            &self.options,
-        );
+        match self.timeline.as_ref().filter(|tl| !tl.flown.is_empty()) {
+            Some(tl) => scene::build_flown(
+                &mut self.scene,
+                &self.scenario,
+                &self.plans,
+                &tl.flown,
+                &self.camera,
+                &self.theme,
+                &self.options,
+            ),
+            None => scene::build_with_best(
+                &mut self.scene,
+                &self.scenario,
+                &self.plans,
+                best_slice(&self.best),
+                &self.camera,
+                &self.theme,
+                &self.options,
+            ),
+        }
         if let Some(tl) = &self.timeline {
             scene::mark_approaches(
                 &mut self.scene,

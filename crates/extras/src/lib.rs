@@ -56,15 +56,24 @@ impl Planned {
 }
 
 /// `scenario` (the CLI's JSON) read and planned as `veer plan` plans it, reusing the last
-/// plan's vehicles ([`MEMO`]): what [`plan`] and [`explain`] both start from.
-fn planned(scenario: &str) -> Result<(Scenario, veer_core::fleet::Fleet, Timeline), JsError> {
+/// plan's vehicles ([`MEMO`]; a team arriving together is planned whole): what [`plan`] and
+/// [`explain`] both start from, with the plan JSON.
+fn planned(scenario: &str) -> Result<(Scenario, Timeline, veer_formats::plan::Plan), JsError> {
+    use veer_formats::plan;
     let scenario = Scenario::from_json(scenario).map_err(|e| JsError::new(&e.to_string()))?;
+    if scenario.together() {
+        let together = plan::together(&scenario).map_err(|e| JsError::new(&e.to_string()))?;
+        let timeline = Timeline::of_together(&scenario, &together);
+        let json = plan::of_together(&scenario, &together);
+        return Ok((scenario, timeline, json));
+    }
     // Kept between plans: an edit of one UAV replans it and those after it only.
     let fleet = MEMO
         .with_borrow_mut(|memo| scenario.plan_fleet_with(memo))
         .map_err(|e| JsError::new(&e.describe(|i| scenario.obstacle_name(i))))?;
     let timeline = Timeline::of_fleet(&scenario, &fleet);
-    Ok((scenario, fleet, timeline))
+    let json = plan::of_fleet(&scenario, &fleet);
+    Ok((scenario, timeline, json))
 }
 
 /// Plans `scenario` (the CLI's JSON) as `veer plan` does: in time where it has movers or
@@ -72,7 +81,7 @@ fn planned(scenario: &str) -> Result<(Scenario, veer_core::fleet::Fleet, Timelin
 /// first answer where they are shorter.
 #[wasm_bindgen]
 pub fn plan(scenario: &str) -> Result<Planned, JsError> {
-    let (scenario, fleet, timeline) = planned(scenario)?;
+    let (scenario, timeline, json) = planned(scenario)?;
     let marks = timeline.marks(&scenario);
     let shorter: Vec<serde_json::Value> = veer_picture::summary::shorter_each(
         &scenario,
@@ -96,7 +105,7 @@ pub fn plan(scenario: &str) -> Result<Planned, JsError> {
     .collect();
     Ok(Planned {
         wire: wire::encode(&timeline, &marks),
-        json: veer_formats::plan::of_fleet(&scenario, &fleet).to_json(),
+        json: json.to_json(),
         shorter: serde_json::Value::Array(shorter).to_string(),
     })
 }
@@ -108,7 +117,7 @@ pub fn plan(scenario: &str) -> Result<Planned, JsError> {
 /// reused).
 #[wasm_bindgen]
 pub fn explain(scenario: &str) -> Result<String, JsError> {
-    let (scenario, _, timeline) = planned(scenario)?;
+    let (scenario, timeline, _) = planned(scenario)?;
     serde_json::to_string(&veer_picture::explain::steps(&scenario, &timeline))
         .map_err(|e| JsError::new(&e.to_string()))
 }

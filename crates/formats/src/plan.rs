@@ -537,12 +537,10 @@ pub fn of_fleet(scenario: &Scenario, fleet: &fleet::Fleet) -> Plan {
     }
 }
 
-/// [`plan`] of a scenario whose vehicles arrive together ([`veer_core::arrival`]): the plan of
-/// their unstretched paths, each with its stretch, `arrival_time` = T and the closest
-/// approaches of the stretched flights. Refused as a whole where the team cannot arrive
-/// together: `arrival_time` where it is earlier than a vehicle can arrive, else
-/// `arrive_together`.
-fn plan_together(scenario: &Scenario) -> Result<Plan, PlanError> {
+/// The team of `scenario` (valid, [`Scenario::together`]) planned to arrive together
+/// ([`veer_core::arrival::plan_together`]): at its `arrival_time` where given, else as early as
+/// all can; refused naming the vehicle or the field ([`PlanError::Arrival`]).
+pub fn together(scenario: &Scenario) -> Result<veer_core::arrival::Together, PlanError> {
     let (obstacles, vehicles) = scenario.fleet_inputs();
     let team: Vec<TeamVehicle> = vehicles
         .iter()
@@ -557,14 +555,31 @@ fn plan_together(scenario: &Scenario) -> Result<Plan, PlanError> {
             }
         })
         .collect();
-    let requested = scenario.arrival_time;
-    let together =
-        veer_core::arrival::plan_together(&obstacles, &team, scenario.separation(), requested)
-            .map_err(|error| PlanError::Arrival {
-                error,
-                vehicles: scenario.vehicles.iter().map(|v| v.id.clone()).collect(),
-                obstacles: obstacle_ids(scenario),
-            })?;
+    veer_core::arrival::plan_together(
+        &obstacles,
+        &team,
+        scenario.separation(),
+        scenario.arrival_time,
+    )
+    .map_err(|error| PlanError::Arrival {
+        error,
+        vehicles: scenario.vehicles.iter().map(|v| v.id.clone()).collect(),
+        obstacles: obstacle_ids(scenario),
+    })
+}
+
+/// [`plan`] of a scenario whose vehicles arrive together ([`veer_core::arrival`]): the plan of
+/// their unstretched paths, each with its stretch, `arrival_time` = T and the closest
+/// approaches of the stretched flights. Refused as a whole where the team cannot arrive
+/// together: `arrival_time` where it is earlier than a vehicle can arrive, else
+/// `arrive_together`.
+fn plan_together(scenario: &Scenario) -> Result<Plan, PlanError> {
+    Ok(of_together(scenario, &together(scenario)?))
+}
+
+/// The plan JSON of a team planned to arrive together ([`together`]): the plan of their
+/// unstretched paths, each with its stretch, `arrival_time` = T, and the arrival.
+pub fn of_together(scenario: &Scenario, together: &veer_core::arrival::Together) -> Plan {
     let mut plan = of_fleet(scenario, &together.fleet);
     for ((p, s), entry) in plan
         .vehicles
@@ -601,7 +616,7 @@ fn plan_together(scenario: &Scenario) -> Result<Plan, PlanError> {
         requested: together.requested,
         latest: together.latest.map(|i| scenario.vehicles[i].id.clone()),
     });
-    Ok(plan)
+    plan
 }
 
 fn approach_json(c: &Closest, who_name: &dyn Fn(Who) -> (String, Kind)) -> ApproachJson {

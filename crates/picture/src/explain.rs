@@ -13,6 +13,7 @@ use glam::DVec2;
 use serde::Serialize;
 
 use crate::summary::{self, list, Shorter, TurnKind};
+use veer_core::arrival::Method;
 use veer_core::avoid::AvoidError;
 use veer_core::avoid::{dynamic, Candidate, Chosen, Obstacles, Side, VehicleAvoidance};
 use veer_core::geom::{Turn, TurnCircle};
@@ -66,6 +67,8 @@ pub enum About {
     Choice,
     /// The shortest path, where it is shorter than the candidates.
     Shorter,
+    /// How the path is lengthened to arrive with the team at T.
+    Together,
 }
 
 /// One step of Explain.
@@ -188,6 +191,8 @@ struct Ctx<'a> {
     ghosts: Vec<veer_core::geom::Circle>,
     loiters: usize,
     speed: Option<f64>,
+    /// The team arrives together: the path flown is this one lengthened (the last step).
+    together: bool,
 }
 
 impl Ctx<'_> {
@@ -700,6 +705,81 @@ fn in_words(path: &Path) -> (String, Vec<String>) {
 /// page draws) and `shorter` (where the shortest path is shorter); of a scene in time its plan
 /// in time (`timeline`).
 pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
+    let mut steps = construction_steps(scenario, timeline);
+    if let Some(step) = together_step(scenario, timeline) {
+        steps.push(step);
+    }
+    steps
+}
+
+/// The last step of a team arriving together: the common T and what set it, and how the first
+/// UAV's path was lengthened to last T, with the numbers of the plan (`timeline.together`).
+fn together_step(scenario: &Scenario, timeline: &Timeline) -> Option<Step> {
+    let together = timeline.together.as_ref()?;
+    let v = scenario.vehicles.first()?;
+    let s = together.stretches.first()?;
+    let t = together.time;
+    let id = |i: usize| scenario.vehicles.get(i).map_or("?", |v| v.id.as_str());
+    let why = match (together.requested, together.latest) {
+        (Some(_), _) => "the time asked for".to_owned(),
+        (None, Some(k)) => format!(
+            "{}'s earliest arrival at its top speed, the latest of the team's",
+            id(k)
+        ),
+        (None, None) => "the earliest all can".to_owned(),
+    };
+    let earliest = together.earliest.first().copied().unwrap_or(t);
+    let flown = s.path.length();
+    let how = match s.method {
+        Method::Speed => "it flies the same path slower".to_owned(),
+        Method::Radius => format!(
+            "it flies a leg with its turns grown from ρ = {} m to {} m (the length of a Dubins leg grows with its turn radius)",
+            m(v.turn_radius),
+            m(s.radius.unwrap_or(v.turn_radius))
+        ),
+        Method::Loiter => {
+            let k = s.turns.unwrap_or(0);
+            format!(
+                "it first flies {k} whole loiter turn{} of {} m radius ({} m each)",
+                if k == 1 { "" } else { "s" },
+                m(s.radius.unwrap_or(v.turn_radius)),
+                m(std::f64::consts::TAU * s.radius.unwrap_or(v.turn_radius))
+            )
+        }
+        Method::Waypoint => "it detours round a waypoint beside one of its lines".to_owned(),
+    };
+    Some(Step {
+        title: "Arriving together".into(),
+        caption: format!(
+            "The team arrives together at T = {} s: {why}. {}'s shortest safe path is {} m, which at its top speed it flies by t = {} s. To last T {how}: {} m, flown at {} m/s. Drawn wide is the path flown.",
+            m(t),
+            v.id,
+            m(s.unstretched_length),
+            m(earliest),
+            m(flown),
+            num(s.speed, 2)
+        ),
+        formula: format!("L = v·T: {} m = {} m/s × {} s", m(flown), num(s.speed, 2), m(t)),
+        layers: Layers {
+            direct: true,
+            left: true,
+            right: true,
+            construction: true,
+            chosen: true,
+        },
+        reveal: [-1, -1],
+        emphasis: -1,
+        time: Some(t),
+        focus: None,
+        words: Vec::new(),
+        marks: Vec::new(),
+        circles: Vec::new(),
+        about: About::Together,
+    })
+}
+
+/// The steps of the first UAV's construction (see [`steps`]), up to the path chosen.
+fn construction_steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
     let base = Layers {
         direct: true,
         left: false,
@@ -752,6 +832,7 @@ pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
         ghosts,
         loiters: t.map_or(0, |t| t.loiters),
         speed: if timed { v.speed } else { None },
+        together: timeline.together.is_some(),
     };
     let summary = summary::vehicle(
         scenario,
@@ -1183,6 +1264,10 @@ fn choice_step(ctx: &Ctx, plan: &VehicleAvoidance, shorter: bool) -> Step {
         _ => String::new(),
     };
     let arrival = match (plan.chosen_path(), ctx.speed) {
+        _ if ctx.together => {
+            " To arrive with the team it flies that path lengthened, drawn wide: the last step."
+                .to_owned()
+        }
         (Some(p), Some(speed)) => format!(" It arrives at t = {} s.", m(p.length() / speed)),
         _ => String::new(),
     };

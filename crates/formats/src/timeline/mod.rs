@@ -9,16 +9,21 @@ pub mod wire;
 use glam::DVec2;
 
 use crate::scenario::Scenario;
+use veer_core::arrival::Together;
 use veer_core::avoid::dynamic::Conflict;
 use veer_core::avoid::traffic::Who;
 use veer_core::avoid::AvoidError;
 use veer_core::avoid::VehicleAvoidance;
 use veer_core::fleet::{self, Closest};
+use veer_core::path::Path;
 
-/// Whether `scenario` needs planning in time: an obstacle moves, or several UAVs share the sky.
-/// A single UAV among static obstacles plans the same either way, and faster statically.
+/// Whether `scenario` needs planning in time: an obstacle moves, several UAVs share the sky, or
+/// the team is to arrive together (a lone UAV at a time asked for). A single UAV among static
+/// obstacles otherwise plans the same either way, and faster statically.
 pub fn is_timed(scenario: &Scenario) -> bool {
-    scenario.vehicles.len() > 1 || scenario.obstacles.iter().any(|o| o.is_moving())
+    scenario.vehicles.len() > 1
+        || scenario.obstacles.iter().any(|o| o.is_moving())
+        || scenario.together()
 }
 
 /// A closest approach to mark: where the UAV and the other object (obstacle or UAV) are at
@@ -46,6 +51,18 @@ pub struct Flight {
     pub approaches: Vec<Closest>,
     /// Other vehicles it comes closer to than the separation.
     pub residual: Vec<Closest>,
+    /// Where the team arrives together: the path flown (its chosen path stretched) and the
+    /// speed it is flown at, in place of the chosen path at the cruise speed.
+    pub flown: Option<Flown>,
+}
+
+/// A vehicle's stretched flight: the path and its speed, flown to arrive at the team's T.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Flown {
+    /// The path flown.
+    pub path: Path,
+    /// Its speed (m/s).
+    pub speed: f64,
 }
 
 /// A scene planned in time.
@@ -59,6 +76,8 @@ pub struct Timeline {
     pub duration: f64,
     /// The separation the UAVs keep (m).
     pub separation: f64,
+    /// Where the team arrives together: how it was planned (T, what set it, each stretch).
+    pub together: Option<Together>,
 }
 
 impl Timeline {
@@ -91,6 +110,7 @@ impl Timeline {
                 first,
                 approaches: e.approaches.clone(),
                 residual: e.residual.clone(),
+                flown: None,
             });
         }
         let duration = flights.iter().filter_map(|f| f.arrival).fold(0.0, f64::max);
@@ -99,7 +119,30 @@ impl Timeline {
             flights,
             duration,
             separation: scenario.separation(),
+            together: None,
         }
+    }
+
+    /// The timeline of a team arriving together, planned from `scenario`
+    /// ([`crate::plan::together`]): each vehicle's plan of its unstretched path, and its
+    /// stretched path flown at its stretch's speed, arriving at T; the closest approaches those
+    /// of the stretched flights.
+    pub fn of_together(scenario: &Scenario, together: &Together) -> Self {
+        let mut out = Self::of_fleet(scenario, &together.fleet);
+        for (f, s) in out.flights.iter_mut().zip(&together.stretches) {
+            f.arrival = Some(veer_core::timed::duration(&s.path, s.speed));
+            f.flown = Some(Flown {
+                path: s.path.clone(),
+                speed: s.speed,
+            });
+        }
+        out.duration = out
+            .flights
+            .iter()
+            .filter_map(|f| f.arrival)
+            .fold(0.0, f64::max);
+        out.together = Some(together.clone());
+        out
     }
 
     /// The closest approaches to mark: each vehicle's to every moving obstacle and every later

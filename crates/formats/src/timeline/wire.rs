@@ -4,7 +4,8 @@
 //! damaged list gives a [`WireError`], never a panic.
 //!
 //! Layout (version [`VERSION`]): `VERSION, duration, vehicles, vehicle…, marks, mark…`, where a
-//! vehicle is `0, error` or `1, avoidance`; an avoidance is `path, hits, (obstacle, s_enter,
+//! vehicle is `0, error` or `1, avoidance, flown` with `flown` `0`, or `1, speed, path` where
+//! the team arrives together (the stretched path flown at that speed); an avoidance is `path, hits, (obstacle, s_enter,
 //! s_exit)…, conflicts, obstacle…, candidates, (side, min_clearance, around, obstacle…, path)…,
 //! chosen` with `chosen` 0 direct, 1 left, 2 right or 3 followed by an error; a path is `x, y,
 //! heading, segments, segment…` with a segment `0, x0, y0, x1, y1` (line) or `1, cx, cy,
@@ -16,7 +17,7 @@ use glam::DVec2;
 use thiserror::Error;
 
 use super::ApproachMark;
-use super::Timeline;
+use super::{Flown, Timeline};
 use veer_core::avoid::{AvoidError, TimedError};
 use veer_core::avoid::{Candidate, Chosen, Hit, Side, VehicleAvoidance};
 use veer_core::geom::GeomError;
@@ -24,7 +25,7 @@ use veer_core::geom::{Pose, Turn};
 use veer_core::path::{Arc, Line, Path, Segment};
 
 /// The layout's version, its first number.
-pub const VERSION: f64 = 1.0;
+pub const VERSION: f64 = 2.0;
 
 /// A list that is not a timeline of this version (damaged, cut short, or of another version).
 #[derive(Clone, Copy, Debug, Error, PartialEq, Eq)]
@@ -36,6 +37,8 @@ pub struct WireError;
 pub struct Decoded {
     /// Each vehicle's avoidance (without its `timed` part, which the app does not need).
     pub plans: Vec<Result<VehicleAvoidance, AvoidError>>,
+    /// Each vehicle's stretched flight, where the team arrives together ([`Flown`]).
+    pub flown: Vec<Option<Flown>>,
     /// The closest approaches to mark ([`super::Timeline::marks`]).
     pub marks: Vec<ApproachMark>,
     /// How long the timeline runs (s): the latest arrival.
@@ -45,7 +48,7 @@ pub struct Decoded {
 /// `timeline` with `marks` (see [`Timeline::marks`]) as a list of numbers.
 pub fn encode(timeline: &Timeline, marks: &[ApproachMark]) -> Vec<f64> {
     let mut out = vec![VERSION, timeline.duration, timeline.plans.len() as f64];
-    for plan in &timeline.plans {
+    for (plan, flight) in timeline.plans.iter().zip(&timeline.flights) {
         match plan {
             Err(e) => {
                 out.push(0.0);
@@ -54,6 +57,13 @@ pub fn encode(timeline: &Timeline, marks: &[ApproachMark]) -> Vec<f64> {
             Ok(a) => {
                 out.push(1.0);
                 push_avoidance(&mut out, a);
+                match &flight.flown {
+                    None => out.push(0.0),
+                    Some(f) => {
+                        out.extend([1.0, f.speed]);
+                        push_path(&mut out, &f.path);
+                    }
+                }
             }
         }
     }
@@ -252,12 +262,29 @@ fn read(r: &mut Reader<'_>) -> Option<Decoded> {
     let duration = r.num().filter(|d| d.is_finite() && *d >= 0.0)?;
     let n = r.count()?;
     let mut plans = Vec::with_capacity(n);
+    let mut flown = Vec::with_capacity(n);
     for _ in 0..n {
-        plans.push(match r.num()? {
-            0.0 => Err(r.error()?),
-            1.0 => Ok(r.avoidance()?),
+        match r.num()? {
+            0.0 => {
+                plans.push(Err(r.error()?));
+                flown.push(None);
+            }
+            1.0 => {
+                plans.push(Ok(r.avoidance()?));
+                flown.push(match r.num()? {
+                    0.0 => None,
+                    1.0 => {
+                        let speed = r.num().filter(|v| v.is_finite() && *v > 0.0)?;
+                        Some(Flown {
+                            speed,
+                            path: r.path()?,
+                        })
+                    }
+                    _ => return None,
+                });
+            }
             _ => return None,
-        });
+        }
     }
     let n = r.count()?;
     let mut marks = Vec::with_capacity(n);
@@ -272,6 +299,7 @@ fn read(r: &mut Reader<'_>) -> Option<Decoded> {
     }
     Some(Decoded {
         plans,
+        flown,
         marks,
         duration,
     })

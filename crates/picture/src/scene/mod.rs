@@ -15,7 +15,7 @@ use veer_core::avoid::{Chosen, Side, VehicleAvoidance};
 use veer_core::geom::{Pose, Turn, TurnCircle};
 use veer_core::path::{Arc, Path, Segment};
 use veer_formats::scenario::{Scenario, Vehicle};
-use veer_formats::timeline::ApproachMark;
+use veer_formats::timeline::{ApproachMark, Flown};
 
 /// The layers of a scene, bottom to top. Every scene has all of them, in this order (some may
 /// be empty), so each is one layer of the frame.
@@ -448,6 +448,20 @@ pub fn shown_chosen<'a>(
         .or_else(|| plan.as_ref().and_then(of))
 }
 
+/// Vehicle `i`'s path drawn as the chosen one: the path it flies to arrive with the team
+/// (`options.flown`, on the side its plan chose) where it is stretched, else [`shown_chosen`].
+fn drawn_chosen<'a>(
+    cx: &Ctx<'a>,
+    i: usize,
+    plan: &'a Option<VehicleAvoidance>,
+) -> Option<(Chosen, &'a Path)> {
+    let (chosen, path) = shown_chosen(cx.best, i, plan)?;
+    match cx.flown.get(i) {
+        Some(Some(f)) => Some((chosen, &f.path)),
+        _ => Some((chosen, path)),
+    }
+}
+
 /// Vehicle `i`'s path from `best[i]` where it is shorter than its plan's chosen path (or its
 /// plan has none): the shortest path's turns past the book's, which the construction draws.
 pub fn shorter_chosen<'a>(
@@ -488,19 +502,33 @@ pub fn build_with_best(
     theme: &Theme,
     options: &Options,
 ) {
-    let px = options.pixel_ratio;
-    let cx = Ctx {
-        scenario,
-        plans,
-        best,
-        camera,
-        theme,
-        options,
-        px,
-        t: options.time.unwrap_or(0.0),
-        width: theme.path_half_width_px * px,
-        metres_per_css_px: f64::from(px) / camera.pixels_per_metre,
-    };
+    build_from(
+        scene,
+        &Ctx::new(scenario, plans, best, &[], camera, theme, options),
+    );
+}
+
+/// [`build`] of a team arriving together: vehicle `i`'s chosen path drawn as `flown[i]`, the
+/// path it flies stretched to arrive at the team's time, and the UAV along it at that speed,
+/// while `plans` keep their candidates and their unstretched choice.
+pub fn build_flown(
+    scene: &mut Scene,
+    scenario: &Scenario,
+    plans: &[Option<VehicleAvoidance>],
+    flown: &[Option<Flown>],
+    camera: &Camera,
+    theme: &Theme,
+    options: &Options,
+) {
+    build_from(
+        scene,
+        &Ctx::new(scenario, plans, &[], flown, camera, theme, options),
+    );
+}
+
+/// Every layer of the scene `cx` describes, in [`Layer::ALL`]'s order.
+fn build_from(scene: &mut Scene, cx: &Ctx<'_>) {
+    let theme = cx.theme;
     scene.frame.clear();
     scene.layers.clear();
     scene.labels.clear();
@@ -522,7 +550,7 @@ pub fn build_with_best(
             Layer::Poses => poses_layer,
             Layer::Highlights => highlights_layer,
         };
-        draw(&cx, scene);
+        draw(cx, scene);
     }
 }
 
@@ -532,6 +560,8 @@ struct Ctx<'a> {
     scenario: &'a Scenario,
     plans: &'a [Option<VehicleAvoidance>],
     best: &'a [Option<VehicleAvoidance>],
+    /// Each vehicle's stretched flight, where the team arrives together.
+    flown: &'a [Option<Flown>],
     camera: &'a Camera,
     theme: &'a Theme,
     options: &'a Options,
@@ -543,6 +573,34 @@ struct Ctx<'a> {
     width: f32,
     /// World metres per CSS pixel.
     metres_per_css_px: f64,
+}
+
+impl<'a> Ctx<'a> {
+    #[allow(clippy::too_many_arguments)] // one per input of the scene, as the builders take them
+    fn new(
+        scenario: &'a Scenario,
+        plans: &'a [Option<VehicleAvoidance>],
+        best: &'a [Option<VehicleAvoidance>],
+        flown: &'a [Option<Flown>],
+        camera: &'a Camera,
+        theme: &'a Theme,
+        options: &'a Options,
+    ) -> Self {
+        let px = options.pixel_ratio;
+        Self {
+            scenario,
+            plans,
+            best,
+            flown,
+            camera,
+            theme,
+            options,
+            px,
+            t: options.time.unwrap_or(0.0),
+            width: theme.path_half_width_px * px,
+            metres_per_css_px: f64::from(px) / camera.pixels_per_metre,
+        }
+    }
 }
 
 /// Vehicle k's style for a path on `side`, `scale` times a path's width: its own colour after
@@ -663,7 +721,7 @@ fn construction_layer(cx: &Ctx<'_>, scene: &mut Scene) {
             ..thin
         };
         for (i, (v, plan)) in scenario.vehicles.iter().zip(plans).enumerate() {
-            let chosen = shown_chosen(best, i, plan).map(|(_, p)| p);
+            let chosen = drawn_chosen(cx, i, plan).map(|(_, p)| p);
             for (_, c, flown) in &turn_circles(v, chosen) {
                 let style = if *flown { used } else { thin };
                 frame.strokes.push(full_circle(c.center, c.radius, style));
@@ -700,7 +758,7 @@ fn construction_layer(cx: &Ctx<'_>, scene: &mut Scene) {
             // Notes on what is drawn: the chosen path, or (while the Explain steps hold the
             // choice back) the candidates' segments shown so far.
             if options.show_chosen {
-                if let Some((_, path)) = shown_chosen(best, i, plan) {
+                if let Some((_, path)) = drawn_chosen(cx, i, plan) {
                     note_segments(&mut scene.notes, path, usize::MAX, camera, f64::from(px));
                 }
             } else if let Some(plan) = plan {
@@ -788,7 +846,6 @@ fn candidates_layer(cx: &Ctx<'_>, scene: &mut Scene) {
 fn chosen_layer(cx: &Ctx<'_>, scene: &mut Scene) {
     let Ctx {
         plans,
-        best,
         theme,
         options,
         width,
@@ -796,7 +853,7 @@ fn chosen_layer(cx: &Ctx<'_>, scene: &mut Scene) {
     } = *cx;
     let frame = &mut scene.frame;
     for (i, plan) in plans.iter().enumerate().filter(|_| options.show_chosen) {
-        let chosen = shown_chosen(best, i, plan);
+        let chosen = drawn_chosen(cx, i, plan);
         let Some((chosen, path)) = chosen else {
             continue;
         };
@@ -921,8 +978,11 @@ fn poses_layer(cx: &Ctx<'_>, scene: &mut Scene) {
     // Each UAV with a speed where it is at the timeline's time (at the goal once arrived).
     if let Some(t) = options.time {
         for (k, (v, plan)) in scenario.vehicles.iter().zip(plans).enumerate() {
-            let path = plan.as_ref().and_then(|p| p.chosen_path());
-            if let (Some(path), Some(speed)) = (path, v.speed) {
+            let (path, speed) = match cx.flown.get(k) {
+                Some(Some(f)) => (Some(&f.path), Some(f.speed)),
+                _ => (plan.as_ref().and_then(|p| p.chosen_path()), v.speed),
+            };
+            if let (Some(path), Some(speed)) = (path, speed) {
                 let pose = path.pose_at((speed * t).clamp(0.0, path.length()));
                 frame.glyphs.push(GlyphInstance {
                     glyph: Glyph::Aircraft,
