@@ -17,7 +17,7 @@ use veer::presets::{busy_sky, preset, BUSY_COUNT, PRESETS};
 use veer::scenario::Scenario;
 
 /// The scenes in time: moving obstacles or several UAVs.
-const TIMED: [&str; 4] = ["head-on", "crossing", "swap", "gap"];
+const TIMED: [&str; 5] = ["head-on", "crossing", "swap", "gap", "together"];
 
 const BOOK: [&str; 6] = [
     "straight",
@@ -74,6 +74,7 @@ fn the_list_has_every_preset_once_in_plain_words() {
             "crossing",
             "swap",
             "gap",
+            "together",
             "busy"
         ]
     );
@@ -124,7 +125,7 @@ fn an_unknown_preset_lists_the_known_ones() {
     assert_eq!(err, PresetError::Unknown { id: "loop".into() });
     assert_eq!(
         err.to_string(),
-        "unknown example scene \"loop\"; the known ones are straight, start-arc, final-arc, two, overlap, ring, head-on, crossing, swap, gap, busy"
+        "unknown example scene \"loop\"; the known ones are straight, start-arc, final-arc, two, overlap, ring, head-on, crossing, swap, gap, together, busy"
     );
     // A long id is quoted in part.
     let PresetError::Unknown { id } = preset(&"x".repeat(1000), 0).unwrap_err();
@@ -444,4 +445,32 @@ fn busy_traffic_has_the_movers_and_uavs_asked_for_clear_of_every_pose() {
     // Every UAV is planned in time, as the benchmark counts.
     let fleet = veer::presets::busy_traffic(1, 10, 4).plan_fleet().unwrap();
     assert!(fleet.vehicles.iter().all(|e| e.path().is_some()));
+}
+
+/// The cooperative example: three UAVs from different places, each with a speed range, asked
+/// to arrive together at goals in one area; `veer plan` plans them to land at one T.
+#[test]
+fn the_together_preset_lands_three_uavs_at_one_time() {
+    let s = preset("together", 0).unwrap();
+    assert!(s.arrive_together && s.arrival_time.is_none());
+    assert_eq!(s.vehicles.len(), 3);
+    let starts: Vec<_> = s.vehicles.iter().map(|v| (v.start.x, v.start.y)).collect();
+    assert!(starts.windows(2).all(|w| w[0] != w[1]), "from different places");
+    let plan = veer::plan::plan(&s).unwrap();
+    let t = plan.arrival.as_ref().unwrap().time;
+    for v in &plan.vehicles {
+        let arrival = v.arrival_time.unwrap();
+        assert!((arrival - t).abs() < 1e-6, "{} lands at {arrival}, T = {t}", v.id);
+        assert!(v.stretch.is_some(), "{}", v.id);
+    }
+    // Not every path is the one that sets T: some are lengthened.
+    let lengthened = plan
+        .vehicles
+        .iter()
+        .filter(|v| {
+            let st = v.stretch.as_ref().unwrap();
+            st.method != "speed" || st.speed < 20.0 - 1e-9 || st.speed > 20.0 + 1e-9
+        })
+        .count();
+    assert!(lengthened >= 1, "{lengthened}");
 }

@@ -91,6 +91,12 @@ export function attachControls(app, { attempt, showError, preset }) {
     const box = input(`show-${layer}`);
     box.addEventListener('change', () => app.setLayer(layer, box.checked));
   }
+  // Arrive together (issue 17), at the time typed or as early as all can.
+  const together = input('arrive-together');
+  const arrival = input('arrival-time');
+  const typedTime = () => (arrival.value.trim() === '' ? undefined : Number(arrival.value));
+  together.addEventListener('change', () => attempt(() => app.setArrival(together.checked, typedTime())));
+  arrival.addEventListener('change', () => attempt(() => app.setArrival(true, typedTime())));
   $('undo').addEventListener('click', () => attempt(() => app.undo()));
   $('redo').addEventListener('click', () => attempt(() => app.redo()));
   $('add').addEventListener('click', () => attempt(() => app.addObstacle()));
@@ -159,6 +165,11 @@ export function attachControls(app, { attempt, showError, preset }) {
     setInput(input('velocity-x'), obstacle?.velocity?.[0]);
     setInput(input('velocity-y'), obstacle?.velocity?.[1]);
     for (const layer of CHECKED) input(`show-${layer}`).checked = p.layers[layer];
+    const together = input('arrive-together');
+    together.checked = p.arrive_together;
+    const arrival = input('arrival-time');
+    arrival.disabled = !p.arrive_together;
+    setInput(arrival, p.arrival_time);
   }
 
   return { update };

@@ -89,6 +89,8 @@ export interface Panel {
   description: string;
   /** The scenario asks its vehicles to arrive together (`arrive_together`). */
   arrive_together: boolean;
+  /** The time asked for (`arrival_time`), or null: as early as all can. */
+  arrival_time: number | null;
 }
 
 /** `App.colors()` (report.rs, `Colors`): CSS colours. */

@@ -154,3 +154,56 @@ test('a team asked to arrive together is planned together: every UAV reaches its
   await embed.context.close();
   await context.close();
 });
+
+test('"Arrive together" on the three-UAV preset: toggled, timed and undone, each UAV lands at the T shown', async () => {
+  const { page, context, errors } = await start();
+  await preset(page, 'together');
+  const goals = (await scene(page)).vehicles.map((v) => [v.goal.x, v.goal.y]);
+  const box = page.locator('#arrive-together');
+  const time = page.locator('#arrival-time');
+  assert.ok(await box.isChecked(), 'the preset asks for it');
+  const home = async (t) => {
+    await page.evaluate((x) => window.veer.setTime(x), t);
+    await nextFrame(page);
+    const uavs = (await panel(page)).timeline.uavs;
+    return uavs.map((u, i) => Math.hypot(u[0] - goals[i][0], u[1] - goals[i][1]) < 1e-6);
+  };
+  const arrival = async () => (await page.evaluate(() => window.veerTimeline.plan())).arrival;
+  const T = (await arrival()).time;
+  assert.equal((await panel(page)).timeline.duration.toFixed(6), T.toFixed(6));
+  assert.deepEqual(await home(0.95 * T), [false, false, false]);
+  assert.deepEqual(await home(T), [true, true, true], 'every UAV at its goal at T');
+  assert.match(await page.locator('#clock').textContent(), new RegExp(`of ${T.toFixed(1)} s`));
+  // Off: each on its own clock, no common arrival.
+  await box.uncheck();
+  await planned(page);
+  assert.equal((await panel(page)).arrive_together, false);
+  assert.equal(await arrival(), undefined);
+  assert.ok(await time.isDisabled());
+  // On again, at a later time typed: every UAV lands then.
+  await box.check();
+  await planned(page);
+  await time.fill(String(Math.ceil(T) + 10));
+  await time.press('Enter');
+  await planned(page);
+  const later = await arrival();
+  assert.equal(later.time, Math.ceil(T) + 10);
+  assert.equal(later.requested, Math.ceil(T) + 10);
+  assert.deepEqual(await home(later.time), [true, true, true]);
+  // An earlier time than possible: the format takes it, the planner refuses it, naming the
+  // vehicle and its earliest arrival.
+  await time.fill('1');
+  await time.press('Enter');
+  await page.waitForFunction(() => /cannot arrive by 1 s/.test(document.getElementById('timeline-status').textContent), null, { timeout: 20_000 });
+  assert.match(await page.locator('#timeline-status').textContent(), /uav\d cannot arrive by 1 s.*at the earliest/);
+  // Undo twice: back to the later time, then to the preset's earliest T.
+  await page.click('#undo');
+  await planned(page);
+  assert.equal((await arrival()).time, Math.ceil(T) + 10);
+  await page.click('#undo');
+  await planned(page);
+  assert.equal((await panel(page)).arrival_time, null);
+  assert.ok(Math.abs((await arrival()).time - T) < 1e-9);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

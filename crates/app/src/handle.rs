@@ -353,6 +353,29 @@ impl App {
         Ok(changed)
     }
 
+    /// Asks the UAVs to arrive together (`together`), at `time` (s) where given (`undefined`
+    /// or NaN: as early as all can); off, each on its own clock. One undo step; refused (a UAV
+    /// without a speed, a time out of range) with the field named, the scene unchanged.
+    #[wasm_bindgen(js_name = setArrival)]
+    pub fn set_arrival(&self, together: bool, time: Option<f64>) -> Result<bool, JsError> {
+        let time = time.filter(|t| !t.is_nan());
+        let mut s = self.state.borrow_mut();
+        let mut error = None;
+        let changed = s
+            .edit(|sc| match ops::set_arrival(sc, together, time) {
+                Ok(changed) => changed,
+                Err(e) => {
+                    error = Some(e);
+                    false
+                }
+            })
+            .map_err(err)?;
+        match error {
+            Some(e) => Err(err(e)),
+            None => Ok(changed),
+        }
+    }
+
     /// Shows or hides a layer ([`Layer`]).
     #[wasm_bindgen(js_name = setLayer)]
     pub fn set_layer(&self, layer: Layer, on: bool) -> Result<(), JsError> {

@@ -34,6 +34,8 @@ pub struct Panel<'a> {
     description: String,
     /// The scenario asks its vehicles to arrive together (`arrive_together`).
     arrive_together: bool,
+    /// The time asked for (`arrival_time`), if any.
+    arrival_time: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -167,6 +169,7 @@ pub fn panel(s: &AppState) -> Panel<'_> {
         }),
         description: s.describe(),
         arrive_together: s.scenario.together(),
+        arrival_time: s.scenario.arrival_time,
     }
 }
 

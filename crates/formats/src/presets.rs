@@ -74,6 +74,11 @@ pub const PRESETS: &[Preset] = &[
         description: "Four UAVs cross through one gap between two obstacles, each keeping clear of those planned before it.",
     },
     Preset {
+        id: "together",
+        title: "Three UAVs arriving together",
+        description: "Three UAVs from different places reach one target area at the same time: each path but the longest is lengthened (flown slower, with wider turns or loiter turns) to last as long.",
+    },
+    Preset {
         id: "busy",
         title: "Busy sky",
         description: "Many random obstacles fill the sky; a new seed gives a new sky.",
@@ -179,6 +184,25 @@ pub fn preset(id: &str, seed: u64) -> Result<Scenario, PresetError> {
                 ],
                 &wall,
             )
+        }
+        // The book's coordinated arrival: three UAVs from the west, the north and the
+        // south-west to three goals 150 m apart on one line, round two obstacles, at 18–25 m/s:
+        // the nearest has to fly farther than its slowest speed allows.
+        "together" => {
+            let mut s = fleet(
+                &[
+                    ((0.0, 0.0, 0.0), (1500.0, 0.0, 0.0)),
+                    ((700.0, 700.0, -45.0), (1500.0, 150.0, 0.0)),
+                    ((200.0, -900.0, 60.0), (1500.0, -150.0, 0.0)),
+                ],
+                &[(800.0, 60.0, 60.0, 10.0), (900.0, -420.0, 50.0, 10.0)],
+            );
+            for v in &mut s.vehicles {
+                v.min_speed = Some(18.0);
+                v.max_speed = Some(25.0);
+            }
+            s.arrive_together = true;
+            s
         }
         "busy" => busy_sky(seed, BUSY_COUNT),
         _ => {

@@ -223,6 +223,25 @@ pub fn set(scenario: &mut Scenario, param: Param, value: f64) -> Result<bool, Sc
     Ok(*scenario != before)
 }
 
+/// Asks the vehicles to arrive together (`together`), at `time` (s) where given, else as early
+/// as all can; off, each is on its own clock again (and `time` is dropped). A request the
+/// format refuses (a vehicle without a speed, a time out of range) returns that error, naming
+/// the field, and leaves the scenario unchanged. Returns whether it changed.
+pub fn set_arrival(
+    scenario: &mut Scenario,
+    together: bool,
+    time: Option<f64>,
+) -> Result<bool, ScenarioError> {
+    let before = scenario.clone();
+    scenario.arrive_together = together;
+    scenario.arrival_time = time.filter(|_| together);
+    if let Err(e) = scenario.validate() {
+        *scenario = before;
+        return Err(e);
+    }
+    Ok(*scenario != before)
+}
+
 /// Keeps the edit if the scenario still validates (e.g. no overflow to infinity), else restores
 /// `before`. Returns whether the scenario changed.
 fn keep_if_valid(scenario: &mut Scenario, before: Scenario) -> bool {
