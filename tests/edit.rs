@@ -370,3 +370,43 @@ fn the_panel_sets_a_velocity_and_zero_makes_it_static() {
     assert_eq!(s, before);
     assert!(ops::set(&mut s, ops::Param::VelocityX(5), 1.0).is_err());
 }
+
+/// "Arrive together" from the panel: on, at a time or the earliest; off drops the time; a
+/// vehicle without a speed, or a time out of range, is refused naming the field, the scene
+/// unchanged.
+#[test]
+fn set_arrival_asks_for_a_common_arrival_or_refuses_naming_the_field() {
+    let mut s = example();
+    s.vehicles[0].speed = Some(20.0);
+    assert_eq!(ops::set_arrival(&mut s, true, None), Ok(true));
+    assert!(s.arrive_together && s.arrival_time.is_none());
+    assert_eq!(ops::set_arrival(&mut s, true, Some(90.0)), Ok(true));
+    assert_eq!(s.arrival_time, Some(90.0));
+    assert_eq!(
+        ops::set_arrival(&mut s, true, Some(90.0)),
+        Ok(false),
+        "no change"
+    );
+    let before = s.clone();
+    match ops::set_arrival(&mut s, true, Some(-1.0)) {
+        Err(veer::scenario::ScenarioError::Invalid { field, .. }) => {
+            assert_eq!(field, "arrival_time")
+        }
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(s, before);
+    assert_eq!(ops::set_arrival(&mut s, false, Some(90.0)), Ok(true));
+    assert!(
+        !s.arrive_together && s.arrival_time.is_none(),
+        "off drops the time"
+    );
+    s.vehicles[0].speed = None;
+    let before = s.clone();
+    match ops::set_arrival(&mut s, true, None) {
+        Err(veer::scenario::ScenarioError::Invalid { field, .. }) => {
+            assert_eq!(field, "vehicles[0].speed")
+        }
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(s, before);
+}

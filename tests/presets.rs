@@ -455,12 +455,19 @@ fn the_together_preset_lands_three_uavs_at_one_time() {
     assert!(s.arrive_together && s.arrival_time.is_none());
     assert_eq!(s.vehicles.len(), 3);
     let starts: Vec<_> = s.vehicles.iter().map(|v| (v.start.x, v.start.y)).collect();
-    assert!(starts.windows(2).all(|w| w[0] != w[1]), "from different places");
+    assert!(
+        starts.windows(2).all(|w| w[0] != w[1]),
+        "from different places"
+    );
     let plan = veer::plan::plan(&s).unwrap();
     let t = plan.arrival.as_ref().unwrap().time;
     for v in &plan.vehicles {
         let arrival = v.arrival_time.unwrap();
-        assert!((arrival - t).abs() < 1e-6, "{} lands at {arrival}, T = {t}", v.id);
+        assert!(
+            (arrival - t).abs() < 1e-6,
+            "{} lands at {arrival}, T = {t}",
+            v.id
+        );
         assert!(v.stretch.is_some(), "{}", v.id);
     }
     // Not every path is the one that sets T: some are lengthened.
