@@ -881,12 +881,13 @@ fn the_marks_are_the_points_the_captions_name_and_the_words_are_drawable() {
     assert!(tangents > 40, "{tangents} tangents");
 }
 
-/// A team arriving together ends with how the first UAV's path lasts T: titled so, at T on the
-/// timeline, every number of its caption and formula one of the plan's (T, what set it, the
-/// unstretched and flown lengths, the speed, ρ and the grown radius or loiter turns), and the
-/// choice before it no longer claims the cruise arrival.
+/// A team arriving together ends with how T is found and how each UAV's path lasts it: at T on
+/// the timeline, every number of each caption and formula one of the plan's (T, the earliest
+/// arrivals and top speeds, each unstretched and flown length and their difference, each speed,
+/// ρ and the grown radius or loiter turns), and the choice before them no longer claims the
+/// cruise arrival.
 #[test]
-fn a_team_arriving_together_is_explained_to_its_stretch() {
+fn a_team_arriving_together_is_explained_to_its_stretches() {
     for name in ["speed", "radius", "loiter", "mover"] {
         let path = format!(
             "{}/tests/fixtures/arrival/{name}.json",
@@ -896,30 +897,39 @@ fn a_team_arriving_together_is_explained_to_its_stretch() {
         let together = veer::plan::together(&s).unwrap();
         let tl = Timeline::of_together(&s, &together);
         let steps = explain::steps(&s, &tl);
-        let last = steps.last().unwrap();
-        assert_eq!(last.about, About::Together, "{name}");
-        assert_eq!(last.title, "Arriving together");
-        assert_eq!(last.time, Some(together.time));
-        assert!(last.layers.chosen);
-        let st = &together.stretches[0];
-        let rho = s.vehicles[0].turn_radius;
-        let mut facts = vec![
-            together.time,
-            together.earliest[0],
-            st.unstretched_length,
-            st.path.length(),
-            st.speed,
-            rho,
-        ];
-        facts.extend(st.radius);
-        facts.extend(st.radius.map(|r| std::f64::consts::TAU * r));
-        facts.extend(st.turns.map(|k| k as f64));
-        check_numbers(name, last, &last.caption, &facts);
-        check_numbers(name, last, &last.formula, &facts);
-        assert!(
-            (st.speed * together.time - st.path.length()).abs() < 1e-6,
-            "{name}: L = v·T"
-        );
+        let n = s.vehicles.len();
+        let last: Vec<&Step> = steps.iter().rev().take(n + 1).rev().collect();
+        assert_eq!(last[0].title, "Arriving together: the time T", "{name}");
+        for (k, v) in s.vehicles.iter().enumerate() {
+            assert_eq!(last[k + 1].title, format!("Arriving together: {}", v.id));
+        }
+        let mut facts = vec![together.time];
+        facts.extend(&together.earliest);
+        for (v, st) in s.vehicles.iter().zip(&together.stretches) {
+            facts.extend([
+                st.unstretched_length,
+                st.path.length(),
+                st.path.length() - st.unstretched_length,
+                st.speed,
+                v.turn_radius,
+            ]);
+            facts.extend(v.speeds().map(|(_, max)| max));
+            facts.extend(st.radius);
+            facts.extend(st.radius.map(|r| std::f64::consts::TAU * r));
+            facts.extend(st.turns.map(|k| k as f64));
+            assert!(
+                (st.speed * together.time - st.path.length()).abs() < 1e-6,
+                "{name}: L = v·T"
+            );
+        }
+        facts.extend(together.requested);
+        for step in &last {
+            assert_eq!(step.about, About::Together, "{name}");
+            assert_eq!(step.time, Some(together.time));
+            assert!(step.layers.chosen);
+            check_numbers(name, step, &step.caption, &facts);
+            check_numbers(name, step, &step.formula, &facts);
+        }
         for step in &steps {
             assert!(
                 !step.caption.contains("It arrives at t ="),

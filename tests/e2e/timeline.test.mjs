@@ -133,7 +133,7 @@ test('a team asked to arrive together is planned together: every UAV reaches its
   await page.waitForFunction(() => window.veerExplain.ready());
   const last = await page.evaluate(() => window.veerExplain.where());
   assert.equal(last.index, last.count - 1);
-  assert.equal(last.step.title, 'Arriving together');
+  assert.equal(last.step.title, `Arriving together: ${shown.vehicles.at(-1).id}`);
   assert.match(await page.locator('#explain-caption').textContent(), new RegExp(`T = ${T.toFixed(1)} s`));
   assert.ok(Math.abs((await panel(page)).timeline.time - T) < 1e-9, 'the step shows the time T');
   await page.evaluate(() => window.veerExplain.close());

@@ -706,67 +706,30 @@ fn in_words(path: &Path) -> (String, Vec<String>) {
 /// in time (`timeline`).
 pub fn steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
     let mut steps = construction_steps(scenario, timeline);
-    if let Some(step) = together_step(scenario, timeline) {
-        steps.push(step);
-    }
+    steps.extend(together_steps(scenario, timeline));
     steps
 }
 
-/// The last step of a team arriving together: the common T and what set it, and how the first
-/// UAV's path was lengthened to last T, with the numbers of the plan (`timeline.together`).
-fn together_step(scenario: &Scenario, timeline: &Timeline) -> Option<Step> {
-    let together = timeline.together.as_ref()?;
-    let v = scenario.vehicles.first()?;
-    let s = together.stretches.first()?;
+/// The last steps of a team arriving together: how T is found (each UAV's earliest arrival at
+/// its top speed; the latest, or the time asked for, sets T), then for each UAV how its path
+/// is lengthened to last T and by how much, with the numbers of the plan (`timeline.together`).
+fn together_steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
+    let Some(together) = timeline.together.as_ref() else {
+        return Vec::new();
+    };
     let t = together.time;
-    let id = |i: usize| scenario.vehicles.get(i).map_or("?", |v| v.id.as_str());
-    let why = match (together.requested, together.latest) {
-        (Some(_), _) => "the time asked for".to_owned(),
-        (None, Some(k)) => format!(
-            "{}'s earliest arrival at its top speed, the latest of the team's",
-            id(k)
-        ),
-        (None, None) => "the earliest all can".to_owned(),
+    let all = Layers {
+        direct: true,
+        left: true,
+        right: true,
+        construction: true,
+        chosen: true,
     };
-    let earliest = together.earliest.first().copied().unwrap_or(t);
-    let flown = s.path.length();
-    let how = match s.method {
-        Method::Speed => "it flies the same path slower".to_owned(),
-        Method::Radius => format!(
-            "it flies a leg with its turns grown from ρ = {} m to {} m (the length of a Dubins leg grows with its turn radius)",
-            m(v.turn_radius),
-            m(s.radius.unwrap_or(v.turn_radius))
-        ),
-        Method::Loiter => {
-            let k = s.turns.unwrap_or(0);
-            format!(
-                "it first flies {k} whole loiter turn{} of {} m radius ({} m each)",
-                if k == 1 { "" } else { "s" },
-                m(s.radius.unwrap_or(v.turn_radius)),
-                m(std::f64::consts::TAU * s.radius.unwrap_or(v.turn_radius))
-            )
-        }
-        Method::Waypoint => "it detours round a waypoint beside one of its lines".to_owned(),
-    };
-    Some(Step {
-        title: "Arriving together".into(),
-        caption: format!(
-            "The team arrives together at T = {} s: {why}. {}'s shortest safe path is {} m, which at its top speed it flies by t = {} s. To last T {how}: {} m, flown at {} m/s. Drawn wide is the path flown.",
-            m(t),
-            v.id,
-            m(s.unstretched_length),
-            m(earliest),
-            m(flown),
-            num(s.speed, 2)
-        ),
-        formula: format!("L = v·T: {} m = {} m/s × {} s", m(flown), num(s.speed, 2), m(t)),
-        layers: Layers {
-            direct: true,
-            left: true,
-            right: true,
-            construction: true,
-            chosen: true,
-        },
+    let step = |title: String, caption: String, formula: String| Step {
+        title,
+        caption,
+        formula,
+        layers: all,
         reveal: [-1, -1],
         emphasis: -1,
         time: Some(t),
@@ -775,7 +738,85 @@ fn together_step(scenario: &Scenario, timeline: &Timeline) -> Option<Step> {
         marks: Vec::new(),
         circles: Vec::new(),
         about: About::Together,
-    })
+    };
+    let team: Vec<&Vehicle> = scenario.vehicles.iter().collect();
+    let earliest: Vec<String> = team
+        .iter()
+        .zip(&together.stretches)
+        .zip(&together.earliest)
+        .map(|((v, s), &e)| {
+            let top = v.speeds().map_or(s.speed, |(_, max)| max);
+            format!(
+                "{} {} m at {} m/s by t = {} s",
+                v.id,
+                m(s.unstretched_length),
+                num(top, 2),
+                m(e)
+            )
+        })
+        .collect();
+    let (why, formula) = match (together.requested, together.latest) {
+        (Some(r), _) => (
+            format!(
+                "T is the time asked for, {} s, no earlier than any of them",
+                m(r)
+            ),
+            format!("T = {} s (asked for)", m(t)),
+        ),
+        (None, Some(k)) => (
+            format!(
+                "the latest, {}'s, sets T = {} s: the others must take as long",
+                team.get(k).map_or("?", |v| v.id.as_str()),
+                m(t)
+            ),
+            format!("T = max of the earliest arrivals = {} s", m(t)),
+        ),
+        (None, None) => (format!("T = {} s", m(t)), format!("T = {} s", m(t))),
+    };
+    let mut steps = vec![step(
+        "Arriving together: the time T".into(),
+        format!(
+            "Each UAV's shortest safe path, flown at its top speed, gives its earliest arrival: {}. {why}.",
+            list(earliest.into_iter())
+        ),
+        formula,
+    )];
+    for (v, s) in team.iter().zip(&together.stretches) {
+        let r = s.radius.unwrap_or(v.turn_radius);
+        let how = match s.method {
+            Method::Speed => "it flies the same path slower".to_owned(),
+            Method::Radius => format!(
+                "it flies a leg with its turns grown from ρ = {} m to {} m (the length of a Dubins leg grows with its turn radius)",
+                m(v.turn_radius),
+                m(r)
+            ),
+            Method::Loiter => {
+                let k = s.turns.unwrap_or(0);
+                format!(
+                    "it first flies {k} whole loiter turn{} of {} m radius ({} m each)",
+                    if k == 1 { "" } else { "s" },
+                    m(r),
+                    m(std::f64::consts::TAU * r)
+                )
+            }
+            Method::Waypoint => "it detours round a waypoint beside one of its lines".to_owned(),
+        };
+        let flown = s.path.length();
+        steps.push(step(
+            format!("Arriving together: {}", v.id),
+            format!(
+                "{}'s shortest safe path is {} m. To last T = {} s {how}: {} m, {} m longer, flown at {} m/s. Drawn wide is the path flown.",
+                v.id,
+                m(s.unstretched_length),
+                m(t),
+                m(flown),
+                m(flown - s.unstretched_length),
+                num(s.speed, 2)
+            ),
+            format!("L = v·T: {} m = {} m/s × {} s", m(flown), num(s.speed, 2), m(t)),
+        ));
+    }
+    steps
 }
 
 /// The steps of the first UAV's construction (see [`steps`]), up to the path chosen.
