@@ -776,4 +776,60 @@ fn a_team_arriving_together_flies_its_stretched_paths() {
         scene.strokes(Layer::Candidates),
         own.strokes(Layer::Candidates)
     );
+
+    // In the construction, what a stretch adds round its full circle in the highlight colour:
+    // here one loiter turn's circle, of the stretch's radius.
+    let (k, st) = together
+        .stretches
+        .iter()
+        .enumerate()
+        .find(|(_, st)| st.turns.is_some())
+        .expect("the loiter fixture loiters");
+    let unstretched = plans[k].as_ref().and_then(VehicleAvoidance::chosen_path);
+    let circles = scene::stretched_circles(&st.path, unstretched);
+    assert_eq!(circles.len(), 1, "{circles:?}");
+    assert!((circles[0].radius - st.radius.unwrap()).abs() < 1e-9);
+    let construction = Options {
+        shown: scene::Shown {
+            construction: true,
+            ..scene::Shown::default()
+        },
+        ..options
+    };
+    let highlighted = |sc: &Scene| {
+        sc.strokes(Layer::Construction)
+            .iter()
+            .filter(|s| s.color == theme.highlight)
+            .count()
+    };
+    let mut with = Scene::default();
+    scene::build_flown(
+        &mut with,
+        &s,
+        &plans,
+        &flown,
+        &camera,
+        &theme,
+        &construction,
+    );
+    let mut without = Scene::default();
+    scene::build(&mut without, &s, &plans, &camera, &theme, &construction);
+    assert_eq!(highlighted(&without), 0);
+    let stretched: usize = together
+        .stretches
+        .iter()
+        .zip(&plans)
+        .map(|(st, p)| {
+            scene::stretched_circles(&st.path, p.as_ref().and_then(VehicleAvoidance::chosen_path))
+                .len()
+        })
+        .sum();
+    assert!(stretched >= 1);
+    assert_eq!(
+        highlighted(&with),
+        stretched,
+        "one highlighted circle per stretched circle"
+    );
+    // A path flown as it is adds none.
+    assert!(scene::stretched_circles(unstretched.unwrap(), unstretched).is_empty());
 }

@@ -47,6 +47,9 @@ const ENTRIES = [
     el('circle', { cx: 11, cy: 9, r: 7, fill: 'none', stroke: c.approach, 'stroke-width': 1.5, 'stroke-dasharray': '2 2' }),
     el('circle', { cx: 23, cy: 9, r: 7, fill: 'none', stroke: c.highlight, 'stroke-width': 1.5, 'stroke-dasharray': '2 2' }),
   ]],
+  ['arriving together: what lengthens a path to last the common time T (a loiter turn, turns grown wider), with the construction', (c) => [
+    el('circle', { cx: 16, cy: 9, r: 7, fill: 'none', stroke: c.highlight, 'stroke-width': 1.5, 'stroke-dasharray': '4 2' }),
+  ]],
   ['other UAVs: each its own colour', (c) => c.fleet.map((f, i) => el('rect', { x: 2 + 7 * i, y: 5, width: 6, height: 8, fill: f }))],
 ];
 

@@ -97,6 +97,7 @@ test('the legend names every symbol, drawn in the canvas\'s colours', async () =
   assert.ok(find('UAV in flight').paint.includes(colors.uav));
   assert.ok(find('moving obstacle').paint.includes(colors.velocity));
   assert.ok(find('ghost circle').paint.includes(colors.highlight));
+  assert.ok(find('arriving together').paint.includes(colors.highlight));
   for (const words of ['start pose', 'goal pose', 'obstacle and its safety circle', 'path flown', 'other UAVs']) find(words);
   assert.deepEqual(errors, []);
   await context.close();

@@ -12,7 +12,7 @@ use crate::edit::{self, Target};
 use crate::theme::{Srgba, Theme};
 pub use grid::GridLabel;
 use veer_core::avoid::{Chosen, Side, VehicleAvoidance};
-use veer_core::geom::{Pose, Turn, TurnCircle};
+use veer_core::geom::{Circle, Pose, Turn, TurnCircle};
 use veer_core::path::{Arc, Path, Segment};
 use veer_formats::scenario::{Scenario, Vehicle};
 use veer_formats::timeline::{ApproachMark, Flown};
@@ -359,6 +359,32 @@ pub fn avoidance_arcs(path: &Path) -> impl Iterator<Item = &Arc> {
         Segment::Arc(a) => Some(a),
         Segment::Line(_) => None,
     })
+}
+
+/// The circles of the arcs a stretch adds to a path to make it last the team's T (a loiter
+/// turn's circle, a leg's turns at a grown radius): those of `flown`'s arcs that are on none of
+/// `unstretched`'s circles (to 10⁻⁶ m), each once.
+pub fn stretched_circles(flown: &Path, unstretched: Option<&Path>) -> Vec<Circle> {
+    let arcs = |p: &Path| -> Vec<Circle> {
+        p.segments()
+            .iter()
+            .filter_map(|seg| match seg {
+                Segment::Arc(a) if a.sweep > 0.0 => Some(Circle::new(a.center, a.radius)),
+                _ => None,
+            })
+            .collect()
+    };
+    let same = |a: &Circle, b: &Circle| {
+        (a.center - b.center).length() <= 1e-6 && (a.radius - b.radius).abs() <= 1e-6
+    };
+    let before = unstretched.map(arcs).unwrap_or_default();
+    let mut out: Vec<Circle> = Vec::new();
+    for c in arcs(flown) {
+        if !before.iter().any(|b| same(b, &c)) && !out.iter().any(|o| same(o, &c)) {
+            out.push(c);
+        }
+    }
+    out
 }
 
 /// The arrow showing the sense of rotation on avoidance arc `a`: its tip at the arc's middle,
@@ -753,6 +779,18 @@ fn construction_layer(cx: &Ctx<'_>, scene: &mut Scene) {
                         fill: theme.construction,
                         stroke: theme.construction,
                     });
+                }
+            }
+            // A team arriving together: what the stretch adds (a loiter turn, a leg's grown
+            // turns), round its full circles in the highlight colour.
+            if let Some(Some(f)) = cx.flown.get(i) {
+                let unstretched = plan.as_ref().and_then(VehicleAvoidance::chosen_path);
+                let stretch = Style {
+                    color: theme.highlight,
+                    ..dashed
+                };
+                for c in stretched_circles(&f.path, unstretched) {
+                    frame.strokes.push(full_circle(c.center, c.radius, stretch));
                 }
             }
             // Notes on what is drawn: the chosen path, or (while the Explain steps hold the
