@@ -213,8 +213,13 @@ fn lint_suite(toolchain: &WasmToolchain) -> Suite {
         .args(["doc", "--workspace", "--no-deps", "--quiet"])
         .args(["--exclude", "veer-python", "--exclude", "xtask"])
         .env("RUSTDOCFLAGS", "-D warnings");
+    checks(NAME, [&mut fmt, &mut clippy, &mut clippy_wasm, &mut doc])
+}
+
+/// A suite of commands that each count as one test: passed where it exits with 0.
+fn checks<'a>(name: &'static str, commands: impl IntoIterator<Item = &'a mut Command>) -> Suite {
     let (mut passed, mut failed) = (0, 0);
-    for cmd in [&mut fmt, &mut clippy, &mut clippy_wasm, &mut doc] {
+    for cmd in commands {
         match util::run(cmd) {
             Ok(()) => passed += 1,
             Err(e) => {
@@ -224,7 +229,7 @@ fn lint_suite(toolchain: &WasmToolchain) -> Suite {
         }
     }
     Suite {
-        name: NAME,
+        name,
         passed,
         failed,
         ok: true,
@@ -238,22 +243,12 @@ fn scripts_suite(site: &Path) -> Suite {
     const NAME: &str = "page scripts (tsc --checkJs)";
     println!("\nxtask: ===== {NAME} =====");
     let tsc = util::root().join("node_modules/.bin/tsc");
-    let (mut passed, mut failed) = (0, 0);
-    for config in ["tsconfig.json", "tsconfig.worker.json"] {
-        match util::run(Command::new(&tsc).arg("-p").arg(site.join(config))) {
-            Ok(()) => passed += 1,
-            Err(e) => {
-                eprintln!("xtask: {e}");
-                failed += 1;
-            }
-        }
-    }
-    Suite {
-        name: NAME,
-        passed,
-        failed,
-        ok: true,
-    }
+    let mut commands = ["tsconfig.json", "tsconfig.worker.json"].map(|config| {
+        let mut cmd = Command::new(&tsc);
+        cmd.arg("-p").arg(site.join(config));
+        cmd
+    });
+    checks(NAME, &mut commands)
 }
 
 /// The Python package (`python/`): its venv, `pip install ./python`, then pytest.

@@ -36,6 +36,17 @@ pub struct Layers {
     pub chosen: bool,
 }
 
+impl Layers {
+    /// Every layer shown.
+    pub const ALL: Layers = Layers {
+        direct: true,
+        left: true,
+        right: true,
+        construction: true,
+        chosen: true,
+    };
+}
+
 /// What a step is about: what `tests/explain.rs` checks its numbers against.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
@@ -718,18 +729,11 @@ fn together_steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
         return Vec::new();
     };
     let t = together.time;
-    let all = Layers {
-        direct: true,
-        left: true,
-        right: true,
-        construction: true,
-        chosen: true,
-    };
     let step = |title: String, caption: String, formula: String| Step {
         title,
         caption,
         formula,
-        layers: all,
+        layers: Layers::ALL,
         reveal: [-1, -1],
         emphasis: -1,
         time: Some(t),
@@ -1254,13 +1258,6 @@ fn meets_step(ctx: &Ctx, plan: &VehicleAvoidance, k: usize, base: Layers) -> Ste
 }
 
 fn choice_step(ctx: &Ctx, plan: &VehicleAvoidance, shorter: bool) -> Step {
-    let all = Layers {
-        direct: true,
-        left: true,
-        right: true,
-        construction: true,
-        chosen: true,
-    };
     let len = |s: Side| plan.candidate(s).map(|c| c.path.length());
     let (l, r) = (len(Side::Left), len(Side::Right));
     let caption = match (&plan.chosen, l, r) {
@@ -1321,7 +1318,7 @@ fn choice_step(ctx: &Ctx, plan: &VehicleAvoidance, shorter: bool) -> Step {
         title: "The choice".into(),
         caption: format!("{caption}{arrival}{more}"),
         formula: "the shorter safe candidate is flown".into(),
-        layers: all,
+        layers: Layers::ALL,
         reveal: [-1, -1],
         emphasis: -1,
         time: None,
@@ -1363,7 +1360,7 @@ fn shorter_step(ctx: &Ctx, s: &Shorter) -> Step {
         } else {
             "|c_turn − c_obstacle| = ρ − r".into()
         },
-        layers: Layers { direct: true, left: true, right: true, construction: true, chosen: true },
+        layers: Layers::ALL,
         reveal: [-1, -1],
         emphasis: -1,
         time: None,
