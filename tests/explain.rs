@@ -923,6 +923,21 @@ fn a_team_arriving_together_is_explained_to_its_stretches() {
             );
         }
         facts.extend(together.requested);
+        // The panel's sentence of it is written from the same plan, in the same words.
+        let sentence = veer::summary::arrival(&s, &together);
+        assert!(
+            sentence.starts_with("Arriving together at T = "),
+            "{sentence}"
+        );
+        check_numbers(name, last[0], &sentence, &facts);
+        for (v, st) in s.vehicles.iter().zip(&together.stretches) {
+            let how = veer::summary::stretch_how(st, v.turn_radius);
+            assert!(sentence.contains(&format!("{}: {how}", v.id)), "{sentence}");
+            assert!(
+                last.iter().any(|step| step.caption.contains(&how)),
+                "Explain says {how}"
+            );
+        }
         for step in &last {
             assert_eq!(step.about, About::Together, "{name}");
             assert_eq!(step.time, Some(together.time));

@@ -4,8 +4,8 @@
 
 /** @typedef {typeof import('./pkg/extras/veer.js')} Extras */
 
-/** A plan as the worker answers it.
- * @typedef {{ wire: Float64Array, json: string, shorter: string, ms: number }} Planned */
+/** A plan as the worker answers it (`arrival`: the sentence of a team arriving together).
+ * @typedef {{ wire: Float64Array, json: string, shorter: string, arrival: string | null, ms: number }} Planned */
 
 export const CALLS = {
   /** As `veer plan` plans: the app's numbers (a Float64Array), the plan JSON, the shorter
@@ -17,7 +17,7 @@ export const CALLS = {
     const t0 = performance.now();
     const planned = m.plan(scenario);
     const ms = performance.now() - t0;
-    const value = { wire: planned.wire, json: planned.json, shorter: planned.shorter, ms };
+    const value = { wire: planned.wire, json: planned.json, shorter: planned.shorter, arrival: planned.arrival ?? null, ms };
     planned.free();
     return [value, [value.wire.buffer]];
   },

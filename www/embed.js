@@ -117,9 +117,9 @@ function attachEmbed(app, options) {
    * @param {import('./json').Panel} p */
   function show(p) {
     const taken = p.timeline ? null : planned.of(p.revision);
-    const inTime = p.timeline ? planned.of(p.timeline.planned_revision)?.plan ?? null : null;
+    const inTime = p.timeline ? planned.of(p.timeline.planned_revision) : null;
     const r = resultOf(p, taken, inTime);
-    const arrival = r.together && inTime?.arrival ? `together at T = ${fmt(inTime.arrival.time, 1)} s` : null;
+    const arrival = r.together && inTime?.plan.arrival ? `together at T = ${fmt(inTime.plan.arrival.time, 1)} s` : null;
     const line = note ?? [oneLine(r), arrival, status].filter(Boolean).join(' · ');
     // (Set only when it changes: a live region set anew is read anew, every frame of a timeline.)
     if (result.textContent !== line) result.textContent = line;

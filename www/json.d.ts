@@ -167,15 +167,6 @@ export interface Plan {
   vehicles: {
     id: string;
     error?: string;
-    arrival_time?: number | null;
-    /** How the path was made to last T (where the vehicles arrive together). */
-    stretch?: {
-      method: 'speed' | 'radius' | 'loiter' | 'waypoint';
-      unstretched_length: number;
-      speed: number;
-      radius: number | null;
-      turns: number | null;
-    };
     closest_approaches?: Approach[];
     residual_conflicts?: Approach[];
   }[];

@@ -15,8 +15,8 @@ import { message } from './dom.js';
 /** @typedef {import('./json').Panel} Panel */
 
 /** A plan the app took: its scenario revision, the plan JSON, the shorter paths per vehicle
- * (a static scene's), and its planning time (ms).
- * @typedef {{ revision: number, plan: import('./json').Plan, shorter: (import('./json').Shorter | null)[], ms: number }} Taken */
+ * (a static scene's), the sentence of a team arriving together, and its planning time (ms).
+ * @typedef {{ revision: number, plan: import('./json').Plan, shorter: (import('./json').Shorter | null)[], arrival: string | null, ms: number }} Taken */
 
 /** How long a drag must rest before a static scene's shortest path is planned (ms). */
 const REST_MS = 150;
@@ -43,7 +43,7 @@ export function attachPlanned(app, planner, { onStatus, onBusy } = {}) {
 
   /** @param {import('./calls.js').Planned} planned @param {number} revision */
   function take(planned, revision) {
-    const taken = { revision, plan: JSON.parse(planned.json), shorter: JSON.parse(planned.shorter), ms: planned.ms };
+    const taken = { revision, plan: JSON.parse(planned.json), shorter: JSON.parse(planned.shorter), arrival: planned.arrival, ms: planned.ms };
     // Kept before the app is told: it redraws and refreshes the panel, which reads it.
     const before = latest;
     latest = taken;

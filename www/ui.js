@@ -160,7 +160,7 @@ export function attach(app) {
     planned.update(p, committed);
     // A static scene's shortest paths, where shorter than the first answer (drawn instead).
     const taken = p.timeline ? null : planned.of(p.revision);
-    const result = resultOf(p, taken, p.timeline ? planned.of(p.timeline.planned_revision)?.plan ?? null : null);
+    const result = resultOf(p, taken, p.timeline ? planned.of(p.timeline.planned_revision) : null);
     setStatus($('reason'), result.reasons.join(' '));
     setRows($('paths', HTMLTableElement).tBodies[0], pathRows(result));
     setStatus($('errors'), result.errors.join(' '));

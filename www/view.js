@@ -2,7 +2,7 @@
 // link opens, the canvas's backing-store size, the fault note at the canvas, the grid labels
 // kept inside it and the result in words.
 
-import { fmt, linkOf, message } from './dom.js';
+import { linkOf, message } from './dom.js';
 import { LAYERS } from './embedding.js';
 
 /** @typedef {import('./boot.js').App} App */
@@ -109,11 +109,10 @@ export function placeFault(el, canvas, fault) {
  * none has a path (`errors`), the first fault to mark on the canvas, and each vehicle's paths
  * (`vehicles`: `{ id, paths }`, the chosen one marked). `taken`: the extras' plan of `p`'s
  * revision (planned.js), whose shortest paths, where shorter, are chosen instead; `inTime`:
- * the plan JSON of the plan in time shown, whose common arrival (a team arriving together) is
- * said.
+ * the plan in time shown, whose common arrival (a team arriving together) is said.
  * @param {Panel} p
  * @param {Taken | null} taken
- * @param {import('./json').Plan | null} [inTime] */
+ * @param {Taken | null} [inTime] */
 export function resultOf(p, taken, inTime = null) {
   const many = p.vehicles.length > 1;
   /** @type {string[]} */
@@ -143,36 +142,9 @@ export function resultOf(p, taken, inTime = null) {
       : v.paths;
     vehicles.push({ id: v.id, index: i, paths });
   }
-  const together = p.arrive_together && inTime ? arrivalSentence(inTime) : null;
+  const together = p.arrive_together ? inTime?.arrival ?? null : null;
   if (together) reasons.push(together);
   return { many, reasons, errors, fault, vehicles, together };
-}
-
-/** How a team arriving together does it, from its plan JSON: the common time T, what sets it,
- * and how each vehicle's path was made to last T; null without a common arrival.
- * @param {import('./json').Plan} plan
- * @returns {string | null} */
-export function arrivalSentence(plan) {
-  const a = plan.arrival;
-  if (!a) return null;
-  const why = a.requested !== null ? 'as asked' : a.latest ? `${a.latest}'s earliest arrival at its top speed` : 'the earliest all can';
-  const how = plan.vehicles.map((v) => {
-    const s = v.stretch;
-    if (!s) return `${v.id}: no path`;
-    const flown = s.speed * a.time;
-    const at = `${fmt(flown)} m (${fmt(s.unstretched_length)} m unstretched) at ${fmt(s.speed, 2)} m/s`;
-    switch (s.method) {
-      case 'radius':
-        return `${v.id}: a leg's turns grown to ${fmt(s.radius)} m radius, ${at}`;
-      case 'loiter':
-        return `${v.id}: ${s.turns} loiter turn${s.turns === 1 ? '' : 's'} of ${fmt(s.radius)} m radius, ${at}`;
-      case 'waypoint':
-        return `${v.id}: a detour round a waypoint, ${at}`;
-      default:
-        return `${v.id}: its path, ${at}`;
-    }
-  });
-  return `Arriving together at T = ${fmt(a.time, 2)} s (${why}): ${how.join('; ')}.`;
 }
 
 /** Keeps the labels the app writes into `overlay` (crates/app/src/labels.rs: each span placed by an

@@ -29,6 +29,7 @@ pub struct Planned {
     wire: Vec<f64>,
     json: String,
     shorter: String,
+    arrival: Option<String>,
 }
 
 #[wasm_bindgen]
@@ -52,6 +53,13 @@ impl Planned {
     #[wasm_bindgen(getter)]
     pub fn shorter(&self) -> String {
         self.shorter.clone()
+    }
+
+    /// For a team arriving together, the panel's sentence of it ([`veer_picture::summary::arrival`]):
+    /// T, what set it, how each path lasts it; `undefined` otherwise.
+    #[wasm_bindgen(getter)]
+    pub fn arrival(&self) -> Option<String> {
+        self.arrival.clone()
     }
 }
 
@@ -107,6 +115,10 @@ pub fn plan(scenario: &str) -> Result<Planned, JsError> {
         wire: wire::encode(&timeline, &marks),
         json: json.to_json(),
         shorter: serde_json::Value::Array(shorter).to_string(),
+        arrival: timeline
+            .together
+            .as_ref()
+            .map(|t| veer_picture::summary::arrival(&scenario, t)),
     })
 }
 

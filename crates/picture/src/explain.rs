@@ -13,7 +13,6 @@ use glam::DVec2;
 use serde::Serialize;
 
 use crate::summary::{self, list, Shorter, TurnKind};
-use veer_core::arrival::Method;
 use veer_core::avoid::AvoidError;
 use veer_core::avoid::{dynamic, Candidate, Chosen, Obstacles, Side, VehicleAvoidance};
 use veer_core::geom::{Turn, TurnCircle};
@@ -786,25 +785,7 @@ fn together_steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
         formula,
     )];
     for (v, s) in team.iter().zip(&together.stretches) {
-        let r = s.radius.unwrap_or(v.turn_radius);
-        let how = match s.method {
-            Method::Speed => "it flies the same path slower".to_owned(),
-            Method::Radius => format!(
-                "it flies a leg with its turns grown from ρ = {} m to {} m (the length of a Dubins leg grows with its turn radius)",
-                m(v.turn_radius),
-                m(r)
-            ),
-            Method::Loiter => {
-                let k = s.turns.unwrap_or(0);
-                format!(
-                    "it first flies {k} whole loiter turn{} of {} m radius ({} m each)",
-                    if k == 1 { "" } else { "s" },
-                    m(r),
-                    m(std::f64::consts::TAU * r)
-                )
-            }
-            Method::Waypoint => "it detours round a waypoint beside one of its lines".to_owned(),
-        };
+        let how = summary::stretch_how(s, v.turn_radius);
         let flown = s.path.length();
         steps.push(step(
             format!("Arriving together: {}", v.id),

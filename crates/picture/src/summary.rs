@@ -4,6 +4,7 @@
 use glam::DVec2;
 use serde::Serialize;
 
+use veer_core::arrival::{Method, Stretch, Together};
 use veer_core::avoid::AvoidError;
 use veer_core::avoid::{Chosen, Obstacles, Side, VehicleAvoidance};
 use veer_core::path::{Path, Segment};
@@ -504,6 +505,61 @@ pub fn shorter(
 }
 
 /// "a", "a and b", "a, b and c" (the panel's and Explain's lists).
+/// How `stretch` lengthens a path of turn radius `rho` to last the team's T, as a clause ("it
+/// flies the same path slower", "it first flies 1 whole loiter turn of 50.0 m radius (314.2 m
+/// each)", …): the one wording of the panel's sentence ([`arrival`]) and of Explain's steps.
+pub fn stretch_how(stretch: &Stretch, rho: f64) -> String {
+    let r = stretch.radius.unwrap_or(rho);
+    match stretch.method {
+        Method::Speed => "it flies the same path slower".to_owned(),
+        Method::Radius => format!(
+            "it flies a leg with its turns grown from ρ = {rho:.1} m to {r:.1} m (the length of a Dubins leg grows with its turn radius)"
+        ),
+        Method::Loiter => {
+            let k = stretch.turns.unwrap_or(0);
+            format!(
+                "it first flies {k} whole loiter turn{} of {r:.1} m radius ({:.1} m each)",
+                if k == 1 { "" } else { "s" },
+                std::f64::consts::TAU * r
+            )
+        }
+        Method::Waypoint => "it detours round a waypoint beside one of its lines".to_owned(),
+    }
+}
+
+/// The panel's sentence of a team arriving together ([`Together`], planned from `scenario`):
+/// the common time T, what set it, and how each vehicle's path lasts it.
+pub fn arrival(scenario: &Scenario, together: &Together) -> String {
+    let why = match (together.requested, together.latest) {
+        (Some(_), _) => "as asked".to_owned(),
+        (None, Some(k)) => format!(
+            "{}'s earliest arrival at its top speed",
+            scenario.vehicles.get(k).map_or("?", |v| v.id.as_str())
+        ),
+        (None, None) => "the earliest all can".to_owned(),
+    };
+    let how: Vec<String> = scenario
+        .vehicles
+        .iter()
+        .zip(&together.stretches)
+        .map(|(v, s)| {
+            format!(
+                "{}: {}, {:.1} m ({:.1} m unstretched) at {:.2} m/s",
+                v.id,
+                stretch_how(s, v.turn_radius),
+                s.path.length(),
+                s.unstretched_length,
+                s.speed
+            )
+        })
+        .collect();
+    format!(
+        "Arriving together at T = {:.2} s ({why}): {}.",
+        together.time,
+        how.join("; ")
+    )
+}
+
 pub(crate) fn list(items: impl Iterator<Item = String>) -> String {
     let items: Vec<String> = items.collect();
     match items.split_last() {
