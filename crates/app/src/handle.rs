@@ -24,6 +24,28 @@ fn err(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
 }
 
+/// An edit of the scenario by `op` (one undo step where it changes it), or `op`'s refusal as
+/// the page's error, the scene unchanged. Whether it changed.
+fn edit_or_refuse<E: std::fmt::Display>(
+    s: &mut AppState,
+    op: impl FnOnce(&mut Scenario) -> Result<bool, E>,
+) -> Result<bool, JsError> {
+    let mut error = None;
+    let changed = s
+        .edit(|sc| match op(sc) {
+            Ok(changed) => changed,
+            Err(e) => {
+                error = Some(e);
+                false
+            }
+        })
+        .map_err(err)?;
+    match error {
+        Some(e) => Err(err(e)),
+        None => Ok(changed),
+    }
+}
+
 /// A number the panel sets (`App.set`); in TypeScript the union of these strings.
 #[wasm_bindgen]
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -334,19 +356,7 @@ impl App {
             // A string that is none of them (JavaScript is not checked).
             _ => return Err(JsError::new("unknown parameter")),
         };
-        let mut error = None;
-        let changed = s
-            .edit(|sc| match ops::set(sc, p, value) {
-                Ok(changed) => changed,
-                Err(e) => {
-                    error = Some(e);
-                    false
-                }
-            })
-            .map_err(err)?;
-        if let Some(e) = error {
-            return Err(err(e));
-        }
+        let changed = edit_or_refuse(&mut s, |sc| ops::set(sc, p, value))?;
         if p == ops::Param::AllMargins {
             s.default_margin = value;
         }
@@ -360,20 +370,7 @@ impl App {
     pub fn set_arrival(&self, together: bool, time: Option<f64>) -> Result<bool, JsError> {
         let time = time.filter(|t| !t.is_nan());
         let mut s = self.state.borrow_mut();
-        let mut error = None;
-        let changed = s
-            .edit(|sc| match ops::set_arrival(sc, together, time) {
-                Ok(changed) => changed,
-                Err(e) => {
-                    error = Some(e);
-                    false
-                }
-            })
-            .map_err(err)?;
-        match error {
-            Some(e) => Err(err(e)),
-            None => Ok(changed),
-        }
+        edit_or_refuse(&mut s, |sc| ops::set_arrival(sc, together, time))
     }
 
     /// Shows or hides a layer ([`Layer`]).

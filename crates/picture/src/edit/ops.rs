@@ -216,6 +216,12 @@ pub fn set(scenario: &mut Scenario, param: Param, value: f64) -> Result<bool, Sc
                 (x != 0.0 || y != 0.0).then_some(veer_formats::scenario::Velocity { x, y });
         }
     }
+    keep_or_refuse(scenario, before)
+}
+
+/// Keeps the edit if the scenario still validates, else restores `before` and returns the
+/// format's error (naming the field). Whether the scenario changed.
+fn keep_or_refuse(scenario: &mut Scenario, before: Scenario) -> Result<bool, ScenarioError> {
     if let Err(e) = scenario.validate() {
         *scenario = before;
         return Err(e);
@@ -235,19 +241,11 @@ pub fn set_arrival(
     let before = scenario.clone();
     scenario.arrive_together = together;
     scenario.arrival_time = time.filter(|_| together);
-    if let Err(e) = scenario.validate() {
-        *scenario = before;
-        return Err(e);
-    }
-    Ok(*scenario != before)
+    keep_or_refuse(scenario, before)
 }
 
 /// Keeps the edit if the scenario still validates (e.g. no overflow to infinity), else restores
 /// `before`. Returns whether the scenario changed.
 fn keep_if_valid(scenario: &mut Scenario, before: Scenario) -> bool {
-    if scenario.validate().is_err() {
-        *scenario = before;
-        return false;
-    }
-    *scenario != before
+    keep_or_refuse(scenario, before).unwrap_or(false)
 }
