@@ -26,6 +26,11 @@ pub fn is_timed(scenario: &Scenario) -> bool {
         || scenario.together()
 }
 
+/// How long a timeline of `flights` runs: the latest arrival (s), 0 without one.
+fn latest_arrival(flights: &[Flight]) -> f64 {
+    flights.iter().filter_map(|f| f.arrival).fold(0.0, f64::max)
+}
+
 /// A closest approach to mark: where the UAV and the other object (obstacle or UAV) are at
 /// that instant, and the other's safety radius (an obstacle's, or the separation).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -113,7 +118,7 @@ impl Timeline {
                 flown: None,
             });
         }
-        let duration = flights.iter().filter_map(|f| f.arrival).fold(0.0, f64::max);
+        let duration = latest_arrival(&flights);
         Self {
             plans,
             flights,
@@ -136,11 +141,7 @@ impl Timeline {
                 speed: s.speed,
             });
         }
-        out.duration = out
-            .flights
-            .iter()
-            .filter_map(|f| f.arrival)
-            .fold(0.0, f64::max);
+        out.duration = latest_arrival(&out.flights);
         out.together = Some(together.clone());
         out
     }
