@@ -297,13 +297,13 @@ fn a_moving_obstacle_is_hit_where_it_is_at_the_time_shown() {
     let t = 7.0;
     assert_eq!(o.center_at(t), o.center() + DVec2::new(21.0, -28.0));
     assert_eq!(
-        edit::hit_at(&s, o.center_at(t), M, 6.0, t),
+        edit::hit_at(&s, &[], o.center_at(t), M, 6.0, t),
         Some(Target::Obstacle(0))
     );
     // Its velocity arrow's tip is where it will be VELOCITY_ARROW_S later.
     let tip = edit::velocity_handle(o, t);
     assert_eq!(tip, o.center_at(t + edit::VELOCITY_ARROW_S));
-    assert_eq!(edit::hit_at(&s, tip, M, 6.0, t), Some(Target::Velocity(0)));
+    assert_eq!(edit::hit_at(&s, &[], tip, M, 6.0, t), Some(Target::Velocity(0)));
     assert_eq!(Target::Velocity(0).object(), Target::Obstacle(0));
     assert_eq!(Target::Velocity(0).kind(), "velocity");
     // A static obstacle has no arrow.
@@ -409,4 +409,137 @@ fn set_arrival_asks_for_a_common_arrival_or_refuses_naming_the_field() {
         other => panic!("{other:?}"),
     }
     assert_eq!(s, before);
+}
+
+fn route() -> Scenario {
+    Scenario::from_json(include_str!("fixtures/route/static.json")).unwrap()
+}
+
+/// The plans the page draws of `s` (a route: planned whole, as the extras plan it).
+fn drawn(s: &Scenario) -> Vec<Option<veer::avoid::VehicleAvoidance>> {
+    veer::plan::drawn_plans(s).unwrap()
+}
+
+#[test]
+fn a_waypoint_is_hit_and_dragged_and_its_knob_gives_it_a_heading() {
+    let mut s = route();
+    let plans = drawn(&s);
+    let w = DVec2::new(400.0, 300.0);
+    assert_eq!(
+        edit::hit_at(&s, &plans, w + DVec2::X * 3.0 * M, M, 6.0, 0.0),
+        Some(Target::Waypoint(0, 0))
+    );
+    // The free waypoint's knob lies along the heading its route passes it at.
+    let knob = edit::waypoint_handle(&s.vehicles[0], plans[0].as_ref(), 0, M).unwrap();
+    assert_eq!(
+        edit::hit_at(&s, &plans, knob, M, 6.0, 0.0),
+        Some(Target::WaypointHeading(0, 0))
+    );
+    // Without plans a free waypoint has no knob; a given heading always has one.
+    assert_ne!(edit::hit(&s, knob, M, 6.0), Some(Target::WaypointHeading(0, 0)));
+    let given = edit::heading_handle(veer::geom::Pose::from_degrees(800.0, -300.0, 0.0), M);
+    assert_eq!(edit::hit(&s, given, M, 6.0), Some(Target::WaypointHeading(0, 1)));
+
+    // Dragged by its ring: the grab offset is kept, the position rounded to the pointer.
+    let grab = w + DVec2::new(2.0, -1.0);
+    let drag = Drag::begin(&s, Target::Waypoint(0, 0), grab).unwrap();
+    assert!(drag.update(&mut s, grab + DVec2::new(50.26, -20.04), M));
+    assert_eq!((s.vehicles[0].waypoints[0].x, s.vehicles[0].waypoints[0].y), (450.3, 280.0));
+    assert_eq!(s.vehicles[0].waypoints[0].heading, None);
+
+    // Its knob dragged to due north of it: heading 90°, now given.
+    let at = DVec2::new(450.3, 280.0);
+    let drag = Drag::begin(&s, Target::WaypointHeading(0, 0), knob).unwrap();
+    assert!(drag.update(&mut s, at + DVec2::Y * 40.0, M));
+    assert_eq!(s.vehicles[0].waypoints[0].heading, Some(90.0));
+    s.validate().unwrap();
+}
+
+#[test]
+fn a_free_waypoints_heading_is_the_one_its_route_passes_it_at() {
+    let s = route();
+    let plans = drawn(&s);
+    let plan = veer::plan::plan(&s).unwrap();
+    let stops = &plan.vehicles[0].waypoints;
+    for (k, stop) in stops.iter().enumerate() {
+        let h = edit::waypoint_heading(&s.vehicles[0], plans[0].as_ref(), k).unwrap();
+        // As `veer plan` reports it, to the 0.1° the page rounds a heading to.
+        let diff = (h - stop.heading + 540.0).rem_euclid(360.0) - 180.0;
+        assert!(diff.abs() <= 0.05 + 1e-9, "waypoint {k}: {h} against {}", stop.heading);
+        assert_eq!(stop.given, s.vehicles[0].waypoints[k].heading.is_some());
+    }
+    // Without a plan only a given heading is known.
+    assert_eq!(edit::waypoint_heading(&s.vehicles[0], None, 0), None);
+    assert_eq!(edit::waypoint_heading(&s.vehicles[0], None, 1), Some(0.0));
+    assert_eq!(edit::waypoint_heading(&s.vehicles[0], None, 2), None);
+}
+
+#[test]
+fn waypoints_are_added_where_they_lengthen_the_route_least_moved_turned_and_deleted() {
+    let mut s = route();
+    // Near the line from the start (0, 0) to the first waypoint (400, 300): first in the route.
+    assert_eq!(ops::add_waypoint(&mut s, 0, Some(DVec2::new(200.0, 160.0))), Some(0));
+    let w = &s.vehicles[0].waypoints;
+    assert_eq!((w.len(), w[0].x, w[0].y, w[0].heading), (3, 200.0, 160.0, None));
+    // Near the goal (1200, 0): between the last waypoint and the goal.
+    assert_eq!(ops::add_waypoint(&mut s, 0, Some(DVec2::new(1000.0, -100.0))), Some(3));
+    // Without a place: halfway along the longest straight line, (400, 300)–(800, −300).
+    assert_eq!(ops::add_waypoint(&mut s, 0, None), Some(2));
+    let w = &s.vehicles[0].waypoints[2];
+    assert_eq!((w.x, w.y), (600.0, 0.0));
+    // No such vehicle, or nowhere.
+    assert_eq!(ops::add_waypoint(&mut s, 1, None), None);
+    assert_eq!(ops::add_waypoint(&mut s, 0, Some(DVec2::NAN)), None);
+    s.validate().unwrap();
+
+    // The keyboard: move it, give it a heading, turn it, free it, delete it.
+    let t = Target::Waypoint(0, 2);
+    assert!(ops::move_by(&mut s, t, DVec2::new(5.0, -5.0)));
+    assert_eq!((s.vehicles[0].waypoints[2].x, s.vehicles[0].waypoints[2].y), (605.0, -5.0));
+    assert!(!ops::rotate(&mut s, t, 5.0), "a free heading has nothing to turn");
+    assert!(ops::set_waypoint_heading(&mut s, 0, 2, Some(-30.04)));
+    assert_eq!(s.vehicles[0].waypoints[2].heading, Some(330.0));
+    assert!(ops::rotate(&mut s, Target::WaypointHeading(0, 2), 45.0));
+    assert_eq!(s.vehicles[0].waypoints[2].heading, Some(15.0));
+    assert!(!ops::set_waypoint_heading(&mut s, 0, 2, Some(f64::NAN)));
+    assert!(ops::set_waypoint_heading(&mut s, 0, 2, None));
+    assert!(!ops::set_waypoint_heading(&mut s, 0, 9, None));
+    assert_eq!(s.vehicles[0].waypoints[2].heading, None);
+    assert!(ops::delete(&mut s, Target::WaypointHeading(0, 2)));
+    assert_eq!(s.vehicles[0].waypoints.len(), 4);
+    assert!(!ops::delete(&mut s, Target::Waypoint(0, 4)));
+    assert!(!Target::Waypoint(0, 4).exists_in(&s));
+    assert!(Target::Waypoint(0, 3).exists_in(&s));
+}
+
+#[test]
+fn a_route_past_the_formats_limit_is_refused_naming_the_field() {
+    let mut s = route();
+    while s.vehicles[0].waypoints.len() < veer::scenario::MAX_WAYPOINTS {
+        ops::add_waypoint(&mut s, 0, None).unwrap();
+    }
+    s.validate().unwrap();
+    ops::add_waypoint(&mut s, 0, None).unwrap();
+    let e = s.validate().unwrap_err().to_string();
+    assert!(e.starts_with("vehicles[0].waypoints:"), "{e}");
+}
+
+#[test]
+fn tab_order_visits_a_routes_waypoints_between_its_start_and_goal() {
+    let s = route();
+    let mut order = Vec::new();
+    let mut at = None;
+    while let Some(t) = ops::cycle(&s, at, false) {
+        order.push(t);
+        at = Some(t);
+    }
+    use Target::*;
+    assert_eq!(
+        order,
+        [Start(0), Waypoint(0, 0), Waypoint(0, 1), Goal(0), Obstacle(0)]
+    );
+    assert_eq!(ops::cycle(&s, Some(WaypointHeading(0, 1)), true), Some(Waypoint(0, 0)));
+    assert_eq!(Target::WaypointHeading(0, 1).kind(), "waypoint-heading");
+    assert_eq!(Target::WaypointHeading(0, 1).index(), 0);
+    assert_eq!(Target::WaypointHeading(0, 1).waypoint(), Some(1));
 }

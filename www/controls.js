@@ -3,6 +3,7 @@
 // and, after every change, the values they show.
 
 import { $, fmt, message } from './dom.js';
+import { toggleWaypointHeading } from './view.js';
 
 /** @typedef {import('./json').Panel} Panel */
 /** @typedef {import('./pkg/webgpu/veer.js').Param} Param */
@@ -101,6 +102,8 @@ export function attachControls(app, { attempt, showError, preset }) {
   $('redo').addEventListener('click', () => attempt(() => app.redo()));
   $('add').addEventListener('click', () => attempt(() => app.addObstacle()));
   $('delete').addEventListener('click', () => attempt(() => app.deleteSelected()));
+  $('add-waypoint').addEventListener('click', () => attempt(() => app.addWaypoint()));
+  $('waypoint-heading').addEventListener('click', () => attempt(() => toggleWaypointHeading(app)));
   $('fit').addEventListener('click', () => app.fit());
   const presetSelect = $('preset', HTMLSelectElement);
   $('load-preset').addEventListener('click', async () => {
@@ -137,6 +140,17 @@ export function attachControls(app, { attempt, showError, preset }) {
     if (margin !== null) setSlide(input('all-margins-slide'), margin);
   }
 
+  /** The selection's legend: an obstacle's id, a pose's or waypoint's place and heading.
+   * @param {NonNullable<Panel['selected']>} sel */
+  function selectionName(sel) {
+    if (sel.kind === 'obstacle') return `Obstacle ${sel.id}`;
+    const at = `(${fmt(sel.x)}, ${fmt(sel.y)})`;
+    if (sel.kind !== 'waypoint') return `${sel.id} ${sel.kind} ${at} heading ${fmt(sel.heading)}°`;
+    const heading = sel.heading === undefined ? 'free (not planned yet)'
+      : sel.heading_free ? `${fmt(sel.heading)}°, chosen by veer` : `${fmt(sel.heading)}°, fixed`;
+    return `${sel.id} waypoint ${(sel.waypoint ?? 0) + 1} ${at} heading ${heading}`;
+  }
+
   /** The values the controls show for panel state `p` (after every change; `committed`: an
    * edit completed, not a drag).
    * @param {Panel} p
@@ -152,13 +166,13 @@ export function attachControls(app, { attempt, showError, preset }) {
     showMargins(p, committed);
     const sel = p.selected;
     const obstacle = sel?.kind === 'obstacle' ? sel : null;
+    const waypoint = sel?.kind === 'waypoint' ? sel : null;
     $('selection', HTMLFieldSetElement).disabled = !obstacle;
-    $('delete', HTMLButtonElement).disabled = !obstacle;
-    $('selection-legend').textContent = sel
-      ? obstacle
-        ? `Obstacle ${sel.id}`
-        : `${sel.id} ${sel.kind} (${fmt(sel.x)}, ${fmt(sel.y)}) heading ${fmt(sel.heading)}°`
-      : 'Nothing selected';
+    $('delete', HTMLButtonElement).disabled = !obstacle && !waypoint;
+    const fix = $('waypoint-heading', HTMLButtonElement);
+    fix.disabled = !waypoint || waypoint.heading === undefined;
+    fix.textContent = waypoint && !waypoint.heading_free ? 'Free heading' : 'Fix heading';
+    $('selection-legend').textContent = sel ? selectionName(sel) : 'Nothing selected';
     setInput(input('radius'), obstacle?.radius);
     setInput(input('margin'), obstacle?.margin);
     if (obstacle) setSlide(input('margin-slide'), obstacle.margin);

@@ -116,8 +116,8 @@ function attachEmbed(app, options) {
    * and the timeline played once planned, where the query asks.
    * @param {import('./json').Panel} p */
   function show(p) {
-    const taken = p.timeline ? null : planned.of(p.revision);
-    const inTime = p.timeline ? planned.of(p.timeline.planned_revision) : null;
+    const taken = p.whole ? null : planned.of(p.revision);
+    const inTime = p.whole ? planned.of(p.whole.planned_revision) : null;
     const r = resultOf(p, taken, inTime);
     const arrival = r.together && inTime?.plan.arrival ? `together at T = ${fmt(inTime.plan.arrival.time, 1)} s` : null;
     const line = note ?? [oneLine(r), arrival, status].filter(Boolean).join(' · ');

@@ -52,12 +52,18 @@ export interface Fault {
 
 /** The selected object's editable values (report.rs, `Selected`). */
 export interface Selected {
-  kind: 'obstacle' | 'start' | 'goal';
+  kind: 'obstacle' | 'start' | 'goal' | 'waypoint';
+  /** The obstacle's index, or the vehicle's (a pose's, a waypoint's). */
   index: number;
   id: string;
   x: number;
   y: number;
+  /** A waypoint's place in its vehicle's route. */
+  waypoint?: number;
+  /** A waypoint's: the one given, else the one its route passes it at (absent until planned). */
   heading?: number;
+  /** A waypoint's heading is chosen by veer (not given). */
+  heading_free?: boolean;
   radius?: number;
   margin?: number;
   velocity?: Point;
@@ -86,6 +92,9 @@ export interface Panel {
     planned_revision: number | null;
     uavs: (Point | null)[];
   } | null;
+  /** Present for a scene the extras plan whole (in time, or a route): the revision of the
+   * plan shown, null until the first lands. */
+  whole: { planned_revision: number | null } | null;
   description: string;
   /** The scenario asks its vehicles to arrive together (`arrive_together`). */
   arrive_together: boolean;

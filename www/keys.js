@@ -1,8 +1,11 @@
 // The keys, for both pages (the app, ui.js, and the embed, embed.js): on the canvas Tab walks
 // the objects, arrows move the selection, `[`/`]` turn a pose, `+`/`-` resize, Delete removes,
+// W adds a waypoint to the selected UAV's route, H fixes or frees a waypoint's heading,
 // Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y undo and redo (editing keys only where the page edits);
 // ←/→ step Explain, Space plays the timeline, `?` the list of keys where the page has one.
 // preventDefault only for the keys handled.
+
+import { toggleWaypointHeading } from './view.js';
 
 /** Each arrow key's step, in world directions (y up). */
 const ARROWS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
@@ -58,6 +61,10 @@ export function attachKeys(app, canvas, { explain, timeline, attempt, editable =
       attempt(() => app.resizeSelected(key === '+' || key === '='));
     } else if ((key === 'Delete' || key === 'Backspace') && edits) {
       attempt(() => app.deleteSelected());
+    } else if ((key === 'w' || key === 'W') && editable) {
+      attempt(() => app.addWaypoint());
+    } else if ((key === 'h' || key === 'H') && edits) {
+      attempt(() => toggleWaypointHeading(app));
     } else if (key === 'Escape') {
       // In Explain's box, Escape leaves Explain; on the canvas it lets Tab move on.
       if (e.target instanceof Element && e.target.closest('#explain') && explain.close()) return e.preventDefault();

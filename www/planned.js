@@ -1,9 +1,9 @@
 // What the extras wasm plans after a change, as `veer plan` plans it (planner.js: in a worker),
 // handed to the app with the scenario revision it is for (`App.setPlanned`; a result for an
 // older revision is dropped):
-// - a scene in time (moving obstacles, several UAVs): the app draws that plan and the timeline
-//   plays it; planned at every change, the last plan staying drawn ("replanning…" in the
-//   panel) until the new one lands;
+// - a scene planned whole (in time: moving obstacles, several UAVs; or a route through
+//   waypoints): the app draws that plan (and the timeline plays one in time); planned at every
+//   change, the last plan staying drawn ("replanning…" in the panel) until the new one lands;
 // - a static scene with a detour: the app has drawn its first answer (the book's construction
 //   and the tangent graph) at once; this plan's chosen path, where shorter, is drawn in its
 //   place and the panel says why (`shorter`). Planned at once after a completed edit, and
@@ -37,7 +37,7 @@ export function attachPlanned(app, planner, { onStatus, onBusy } = {}) {
    * @param {Panel} p */
   function needs(p) {
     if (latest?.revision === p.revision) return false;
-    if (p.timeline) return p.timeline.planned_revision !== p.revision;
+    if (p.whole) return p.whole.planned_revision !== p.revision;
     return p.vehicles.some((v) => v && v.chosen !== 'direct');
   }
 
@@ -89,7 +89,7 @@ export function attachPlanned(app, planner, { onStatus, onBusy } = {}) {
         planner.cancel();
         return;
       }
-      if (p.timeline || committed) plan();
+      if (p.whole || committed) plan();
       else {
         resting = true;
         timer = setTimeout(() => {

@@ -111,15 +111,15 @@ export function attach(app) {
    * its way (the plan shown stays drawn until it lands).
    * @param {Panel} p */
   function showPlanTime(p) {
-    const taken = p.timeline ? null : planned.of(p.revision);
+    const taken = p.whole ? null : planned.of(p.revision);
     // The app's own plan (a static scene's first answer) runs on the main thread: over a
     // frame's time the page stays responsive (drags plan once per frame) but lags: say so.
-    // Plans in time and the shortest paths run in the planning worker.
-    const ms = p.timeline ? planned.of(p.timeline.planned_revision)?.ms ?? null : p.plan_ms;
-    const slow = !p.timeline && ms !== null && ms > 16 ? ' (slower than a frame: dragging plans once per frame)' : '';
+    // Plans in time, routes and the shortest paths run in the planning worker.
+    const ms = p.whole ? planned.of(p.whole.planned_revision)?.ms ?? null : p.plan_ms;
+    const slow = !p.whole && ms !== null && ms > 16 ? ' (slower than a frame: dragging plans once per frame)' : '';
     const refined = taken ? `; the shortest paths in ${fmt(taken.ms, 2)} ms` : '';
     const due = planned.replanning() && ms !== null;
-    const again = !due ? '' : p.timeline ? ' · replanning…' : '; the shortest paths: planning…';
+    const again = !due ? '' : p.whole ? ' · replanning…' : '; the shortest paths: planning…';
     setStatus($('plan-time'), ms === null ? 'planning…' : `planned${p.timeline ? ' in time' : ''} in ${fmt(ms, 2)} ms${slow}${refined}${again}`);
   }
 
@@ -159,8 +159,8 @@ export function attach(app) {
     const p = panelOf(app);
     planned.update(p, committed);
     // A static scene's shortest paths, where shorter than the first answer (drawn instead).
-    const taken = p.timeline ? null : planned.of(p.revision);
-    const result = resultOf(p, taken, p.timeline ? planned.of(p.timeline.planned_revision) : null);
+    const taken = p.whole ? null : planned.of(p.revision);
+    const result = resultOf(p, taken, p.whole ? planned.of(p.whole.planned_revision) : null);
     setStatus($('reason'), result.reasons.join(' '));
     setRows($('paths', HTMLTableElement).tBodies[0], pathRows(result));
     setStatus($('errors'), result.errors.join(' '));
@@ -224,7 +224,7 @@ export function attach(app) {
   const touch = window.matchMedia?.('(pointer: coarse), (hover: none)');
   function showHint() {
     if (touch?.matches) {
-      hint.textContent = 'Drag obstacles, poses, heading knobs and velocity arrows; drag empty space to pan, pinch to zoom; double-tap empty space to add an obstacle.';
+      hint.textContent = 'Drag obstacles, poses, waypoints, heading knobs and velocity arrows; drag empty space to pan, pinch to zoom; double-tap empty space to add an obstacle.';
     } else {
       hint.replaceChildren(...mouseHint);
     }

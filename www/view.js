@@ -210,3 +210,13 @@ export function labelShift(span) {
 export function labelSpans(overlay) {
   return [...overlay.children].filter((c) => c instanceof HTMLElement);
 }
+
+/** Fixes the selected waypoint's heading where its route is flown (as the panel reports it),
+ * or frees a fixed one: the keyboard's and the button's way to what dragging its knob does.
+ * Whether it changed (not without a selected waypoint, nor for a free one not planned yet).
+ * @param {import('./boot.js').App} app */
+export function toggleWaypointHeading(app) {
+  const sel = panelOf(app).selected;
+  if (sel?.kind !== 'waypoint' || sel.heading === undefined) return false;
+  return app.setWaypointHeading(sel.heading_free ? sel.heading : undefined);
+}

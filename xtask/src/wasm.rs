@@ -92,8 +92,9 @@ impl Variant {
             // Built for speed (see `cargo_config`), fetched by the planning worker after the
             // first frame; Explain's captions (`crates/picture/src/explain.rs`, ~15 KB of it) live here, out
             // of the app's first download, as issue 14 asks; as in the figure, the proofs; and
-            // a team's arrival together (`veer_core::arrival`, ~6 KB of it, issue 17).
-            Variant::Extras => 185_000,
+            // a team's arrival together (`veer_core::arrival`, ~6 KB of it, issue 17), and
+            // routes through waypoints (`veer_core::route`, ~14 KB, since the page edits them).
+            Variant::Extras => 205_000,
         }
     }
 }

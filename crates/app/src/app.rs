@@ -67,8 +67,9 @@ pub(crate) struct AppState {
     pub(crate) observed_size: Option<CanvasSize>,
     /// Arc length marked on the first vehicle's chosen path (the profile plot's cursor).
     pub(crate) marker_s: Option<f64>,
-    /// The scene planned in time, when it has movers or several UAVs (see [`veer_formats::timeline`]).
-    pub(crate) timeline: Option<TimelineView>,
+    /// The plan of a scene planned whole (in time, or a route: [`veer_formats::plan::planned_whole`]),
+    /// from the extras wasm; the last one stays on show until the next lands.
+    whole: Option<Whole>,
     /// The timeline's time (s) the page asked for; shown clamped to the duration.
     pub(crate) time: f64,
     /// A static scene's plan as `veer plan` plans it (its one vehicle's, with the shortest
@@ -78,9 +79,9 @@ pub(crate) struct AppState {
     scaled: Option<(CanvasSize, Camera)>,
 }
 
-/// A plan in time as the app shows it (from the timeline wasm).
-pub(crate) struct TimelineView {
-    pub(crate) plans: Vec<Result<VehicleAvoidance, AvoidError>>,
+/// What the extras wasm planned of a scene planned whole, beyond each vehicle's plan (which
+/// `AppState::plans` holds): for a route without speeds, no marks, flights or duration.
+pub(crate) struct Whole {
     pub(crate) marks: Vec<veer_formats::timeline::ApproachMark>,
     /// Each vehicle's stretched flight, where the team arrives together (empty otherwise).
     pub(crate) flown: Vec<Option<veer_formats::timeline::Flown>>,
@@ -160,7 +161,7 @@ impl AppState {
             replan_pending: false,
             observed_size: None,
             marker_s: None,
-            timeline: None,
+            whole: None,
             time: 0.0,
             best: None,
             scaled: None,
@@ -184,33 +185,26 @@ impl AppState {
         self.obstacles
             .set(&self.circles)
             .map_err(|e| e.to_string())?;
-        self.plans.clear();
-        self.plan_errors.clear();
         self.best = None;
-        if veer_formats::timeline::is_timed(&self.scenario) {
-            // Planned in time by the page's timeline wasm, which hands the result to
-            // `set_planned`; until then the last plans in time stay on show.
-            let n = self.scenario.vehicles.len();
-            let stale = self.timeline.take();
-            match &stale {
-                Some(tl) if tl.plans.len() == n => self.show_plans(&tl.plans),
-                _ => {
-                    self.plans.resize(n, None);
-                    self.plan_errors.resize(n, None);
-                }
+        let n = self.scenario.vehicles.len();
+        if veer_formats::plan::planned_whole(&self.scenario) {
+            // Planned whole (in time, or a route) by the page's extras wasm, which hands the
+            // result to `set_planned`; until then the last plans it gave stay on show.
+            if self.whole.is_none() || self.plans.len() != n {
+                self.whole = None;
+                self.show_plans(std::iter::repeat_with(|| Err(None)).take(n));
             }
-            self.timeline = stale;
         } else {
-            self.timeline = None;
-            for v in &self.scenario.vehicles {
-                let plan = self.planner.plan_first(
-                    &self.obstacles,
-                    v.start.to_pose(),
-                    v.goal.to_pose(),
-                    v.turn_radius,
-                );
-                self.plan_errors.push(plan.as_ref().err().cloned());
-                self.plans.push(plan.ok());
+            self.whole = None;
+            self.plans.clear();
+            self.plan_errors.clear();
+            for i in 0..n {
+                let v = &self.scenario.vehicles[i];
+                let (start, goal) = (v.start.to_pose(), v.goal.to_pose());
+                let plan = self
+                    .planner
+                    .plan_first(&self.obstacles, start, goal, v.turn_radius);
+                self.push_plan(plan.map_err(Some));
             }
         }
         self.plan_ms = now_ms() - t0;
@@ -233,15 +227,14 @@ impl AppState {
         if decoded.plans.len() != self.scenario.vehicles.len() {
             return Err("the plan is for another scene".into());
         }
-        if veer_formats::timeline::is_timed(&self.scenario) {
-            self.show_plans(&decoded.plans);
+        if veer_formats::plan::planned_whole(&self.scenario) {
+            self.show_plans(decoded.plans.into_iter().map(|p| p.map_err(Some)));
             let flown = if decoded.flown.iter().any(Option::is_some) {
                 decoded.flown
             } else {
                 Vec::new()
             };
-            self.timeline = Some(TimelineView {
-                plans: decoded.plans,
+            self.whole = Some(Whole {
                 marks: decoded.marks,
                 flown,
                 duration: decoded.duration,
@@ -264,22 +257,44 @@ impl AppState {
         self.notify.get_or_insert(false);
     }
 
-    /// Shows `plans` (one per vehicle): each as a plan or as why there is none.
-    fn show_plans(&mut self, plans: &[Result<VehicleAvoidance, AvoidError>]) {
+    /// Shows `plans` (one per vehicle) in place of those on show: each a plan, or why there is
+    /// none (`None`: not planned yet).
+    fn show_plans(
+        &mut self,
+        plans: impl Iterator<Item = Result<VehicleAvoidance, Option<AvoidError>>>,
+    ) {
         self.plans.clear();
         self.plan_errors.clear();
         for plan in plans {
-            self.plans.push(plan.as_ref().ok().cloned());
-            self.plan_errors.push(plan.as_ref().err().cloned());
+            self.push_plan(plan);
         }
+    }
+
+    /// Appends one vehicle's plan, or why it has none (`None`: not planned yet).
+    fn push_plan(&mut self, plan: Result<VehicleAvoidance, Option<AvoidError>>) {
+        let (plan, error) = match plan {
+            Ok(a) => (Some(a), None),
+            Err(e) => (None, e),
+        };
+        self.plans.push(plan);
+        self.plan_errors.push(error);
+    }
+
+    /// The scenario revision of the plan shown of a scene planned whole.
+    pub(crate) fn whole_revision(&self) -> Option<u64> {
+        self.whole.as_ref().map(|w| w.revision)
+    }
+
+    /// The plan in time the timeline plays: a scene planned whole that is in time.
+    pub(crate) fn timeline(&self) -> Option<&Whole> {
+        self.whole
+            .as_ref()
+            .filter(|_| veer_formats::timeline::is_timed(&self.scenario))
     }
 
     /// Follows new plans: the timeline's time and the profile marker.
     fn after_plan(&mut self) {
-        self.options.time = self
-            .timeline
-            .as_ref()
-            .map(|tl| self.time.clamp(0.0, tl.duration));
+        self.options.time = self.timeline().map(|tl| self.time.clamp(0.0, tl.duration));
         if let Some(s) = self.marker_s {
             self.options.marker = self.profiled_path().map(|p| p.pose_at(s).position);
         }
@@ -358,6 +373,34 @@ impl AppState {
         Ok(changed)
     }
 
+    /// The vehicle the panel's numbers and a new waypoint are for: the selected one (its pose
+    /// or waypoint), else the first.
+    pub(crate) fn selected_vehicle(&self) -> usize {
+        match self.options.selected {
+            Some(t @ (Target::Start(_) | Target::Goal(_) | Target::Waypoint(..))) => t.index(),
+            _ => 0,
+        }
+    }
+
+    /// Adds a waypoint with a free heading to the selected vehicle's route, at world point
+    /// `at` (rounded to the zoom's resolution) where given, else halfway along its longest
+    /// straight line between stops ([`veer_picture::edit::ops::add_waypoint`]), as one undo
+    /// step, and selects it. A full route is refused with the format's error, naming the field.
+    pub(crate) fn add_waypoint_at(&mut self, at: Option<DVec2>) -> Result<bool, String> {
+        let q = veer_picture::edit::quantum(self.metres_per_css_px());
+        let at = at.map(|p| p.map(|c| veer_picture::edit::round_to(c, q)));
+        let i = self.selected_vehicle();
+        let mut added = None;
+        let changed = self.edit(|sc| {
+            added = veer_picture::edit::ops::add_waypoint(sc, i, at);
+            added.is_some()
+        })?;
+        if let Some(k) = added {
+            self.options.selected = Some(Target::Waypoint(i, k));
+        }
+        Ok(changed)
+    }
+
     /// The time the scene is shown at (s): the timeline's, or 0 for a static scene.
     pub(crate) fn shown_time(&self) -> f64 {
         self.options.time.unwrap_or(0.0)
@@ -375,8 +418,7 @@ impl AppState {
             .map(|(i, (v, plan))| {
                 // A team arriving together flies its stretched paths at their own speeds.
                 let flown = self
-                    .timeline
-                    .as_ref()
+                    .timeline()
                     .and_then(|tl| tl.flown.get(i)?.as_ref());
                 let (path, speed) = match flown {
                     Some(f) => (&f.path, f.speed),
@@ -390,7 +432,7 @@ impl AppState {
 
     /// Shows the scene at time `t` (s, clamped to the timeline); ignored for a static scene.
     pub(crate) fn set_time(&mut self, t: f64) {
-        let Some(tl) = &self.timeline else { return };
+        let Some(tl) = self.timeline() else { return };
         if !t.is_finite() {
             return;
         }
@@ -538,7 +580,7 @@ impl AppState {
 
     fn render_frame(&mut self) -> Result<(), String> {
         self.options.pixel_ratio = self.size.pixel_ratio as f32;
-        match self.timeline.as_ref().filter(|tl| !tl.flown.is_empty()) {
+        match self.whole.as_ref().filter(|tl| !tl.flown.is_empty()) {
             Some(tl) => scene::build_flown(
                 &mut self.scene,
                 &self.scenario,
@@ -558,7 +600,7 @@ impl AppState {
                 &self.options,
             ),
         }
-        if let Some(tl) = &self.timeline {
+        if let Some(tl) = &self.whole {
             scene::mark_approaches(
                 &mut self.scene,
                 &tl.marks,

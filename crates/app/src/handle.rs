@@ -311,7 +311,7 @@ impl App {
         s.edit(|sc| ops::resize(sc, t, factor)).map_err(err)
     }
 
-    /// Deletes the selected obstacle.
+    /// Deletes the selected obstacle or waypoint.
     #[wasm_bindgen(js_name = deleteSelected)]
     pub fn delete_selected(&self) -> Result<bool, JsError> {
         let mut s = self.state.borrow_mut();
@@ -333,13 +333,31 @@ impl App {
         s.add_obstacle_at(centre).map_err(err)
     }
 
+    /// Adds a waypoint with a free heading to the selected UAV's route (the first UAV's when
+    /// none is selected), halfway along its longest straight line between stops, and selects
+    /// it; a full route is refused, naming the field.
+    #[wasm_bindgen(js_name = addWaypoint)]
+    pub fn add_waypoint(&self) -> Result<bool, JsError> {
+        self.state.borrow_mut().add_waypoint_at(None).map_err(err)
+    }
+
+    /// Gives the selected waypoint `heading` (degrees, rounded to 0.1°), or frees it
+    /// (`undefined`: chosen to make the route shortest), as one undo step; whether it changed
+    /// (not without a selected waypoint).
+    #[wasm_bindgen(js_name = setWaypointHeading)]
+    pub fn set_waypoint_heading(&self, heading: Option<f64>) -> Result<bool, JsError> {
+        let mut s = self.state.borrow_mut();
+        let Some(Target::Waypoint(i, k)) = s.options.selected.map(Target::object) else {
+            return Ok(false);
+        };
+        s.edit(|sc| ops::set_waypoint_heading(sc, i, k, heading))
+            .map_err(err)
+    }
+
     /// Sets a number from the panel ([`Param`]). Refused values leave the scene unchanged.
     pub fn set(&self, param: Param, value: f64) -> Result<bool, JsError> {
         let mut s = self.state.borrow_mut();
-        let vehicle = match s.options.selected {
-            Some(Target::Start(i) | Target::Goal(i)) => i,
-            _ => 0,
-        };
+        let vehicle = s.selected_vehicle();
         let obstacle = match s.options.selected {
             Some(Target::Obstacle(i)) => Some(i),
             _ => None,

@@ -84,7 +84,9 @@ fn cursor(target: Option<Target>, dragging: bool) -> &'static str {
         None => "default",
         Some(_) if dragging => "grabbing",
         Some(Target::ObstacleEdge(_)) => "ew-resize",
-        Some(Target::StartHeading(_) | Target::GoalHeading(_)) => "crosshair",
+        Some(
+            Target::StartHeading(_) | Target::GoalHeading(_) | Target::WaypointHeading(..),
+        ) => "crosshair",
         Some(_) => "grab",
     }
 }
@@ -153,6 +155,7 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
         let m = st.metres_per_css_px();
         match edit::hit_at(
             &st.scenario,
+            &st.plans,
             world,
             m,
             slop_px(&e.pointer_type()),
@@ -173,7 +176,13 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
                 if double {
                     ptrs.last_tap = None;
                     ptrs.gesture = Gesture::Idle;
-                    report(st.add_obstacle_at(world).map(|_| ()));
+                    // Shift + double-click: a waypoint on the selected UAV's route.
+                    let added = if e.shift_key() {
+                        st.add_waypoint_at(Some(world))
+                    } else {
+                        st.add_obstacle_at(world)
+                    };
+                    report(added.map(|_| ()));
                 } else {
                     ptrs.gesture = Gesture::Pan;
                 }
@@ -194,6 +203,7 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
             let m = st.metres_per_css_px();
             let hover = edit::hit_at(
                 &st.scenario,
+                &st.plans,
                 world,
                 m,
                 slop_px(&e.pointer_type()),
@@ -254,8 +264,10 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
                     set_cursor(&c, cursor(st.options.hover, false));
                 }
                 Gesture::Pan if keep && !ptrs.moved => {
-                    // A tap on empty space: deselect, and remember it for a double tap.
-                    if st.options.selected.take().is_some() {
+                    // A tap on empty space: deselect (not with Shift, which keeps the UAV
+                    // a Shift + double-click adds a waypoint to), and remember it for a
+                    // double tap.
+                    if !e.shift_key() && st.options.selected.take().is_some() {
                         st.redraw();
                     }
                     ptrs.last_tap = Some((now_ms(), at));

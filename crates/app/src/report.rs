@@ -31,11 +31,20 @@ pub struct Panel<'a> {
     hover: Option<Hover>,
     vehicles: Vec<Option<VehicleReport>>,
     timeline: Option<Timeline>,
+    /// Present for a scene planned whole by the extras (in time, or a route).
+    whole: Option<WholeReport>,
     description: String,
     /// The scenario asks its vehicles to arrive together (`arrive_together`).
     arrive_together: bool,
     /// The time asked for (`arrival_time`), if any.
     arrival_time: Option<f64>,
+}
+
+/// A scene planned whole ([`veer_formats::plan::planned_whole`]): the revision of the plan shown
+/// (`None` until the first lands).
+#[derive(Serialize)]
+struct WholeReport {
+    planned_revision: Option<u64>,
 }
 
 #[derive(Serialize)]
@@ -54,7 +63,8 @@ struct FirstVehicle<'a> {
     speed: Option<f64>,
 }
 
-/// The selected object's editable values (an obstacle's or a pose's fields).
+/// The selected object's editable values (an obstacle's, a pose's or a waypoint's fields; a
+/// waypoint's `index` is its vehicle's, `waypoint` its place in the route).
 #[derive(Serialize)]
 struct Selected<'a> {
     kind: &'static str,
@@ -63,7 +73,12 @@ struct Selected<'a> {
     x: f64,
     y: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
+    waypoint: Option<usize>,
+    /// A waypoint's: the one given, else the one its route passes it at (`heading_free`).
+    #[serde(skip_serializing_if = "Option::is_none")]
     heading: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    heading_free: Option<bool>,
     #[serde(skip_serializing_if = "Option::is_none")]
     radius: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -152,7 +167,7 @@ pub fn panel(s: &AppState) -> Panel<'_> {
             turn_radius: v.turn_radius,
             speed: v.speed,
         }),
-        selected: o.selected.and_then(|t| selected(&s.scenario, t)),
+        selected: o.selected.and_then(|t| selected(&s.scenario, &s.plans, t)),
         marker_s: s.marker_s,
         hover: o.hover.map(|t| Hover {
             kind: t.kind(),
@@ -163,9 +178,12 @@ pub fn panel(s: &AppState) -> Panel<'_> {
             .collect(),
         timeline: veer_formats::timeline::is_timed(&s.scenario).then(|| Timeline {
             time: s.shown_time(),
-            duration: s.timeline.as_ref().map(|t| t.duration),
-            planned_revision: s.timeline.as_ref().map(|t| t.revision),
+            duration: s.timeline().map(|t| t.duration),
+            planned_revision: s.timeline().map(|t| t.revision),
             uavs: s.flying().iter().map(|p| p.map(|p| p.to_array())).collect(),
+        }),
+        whole: veer_formats::plan::planned_whole(&s.scenario).then(|| WholeReport {
+            planned_revision: s.whole_revision(),
         }),
         description: s.describe(),
         arrive_together: s.scenario.together(),
@@ -214,14 +232,20 @@ fn profiles(plan: &VehicleAvoidance) -> Profiles {
 }
 
 /// The selected object's editable values.
-fn selected(s: &Scenario, t: Target) -> Option<Selected<'_>> {
+fn selected<'a>(
+    s: &'a Scenario,
+    plans: &[Option<VehicleAvoidance>],
+    t: Target,
+) -> Option<Selected<'a>> {
     let none = Selected {
         kind: "",
         index: t.index(),
         id: "",
         x: 0.0,
         y: 0.0,
+        waypoint: None,
         heading: None,
+        heading_free: None,
         radius: None,
         margin: None,
         velocity: None,
@@ -258,6 +282,20 @@ fn selected(s: &Scenario, t: Target) -> Option<Selected<'_>> {
                 heading: Some(p.heading),
                 turn_radius: Some(v.turn_radius),
                 speed: Some(v.speed),
+                ..none
+            }
+        }
+        Target::Waypoint(i, k) => {
+            let v = s.vehicles.get(i)?;
+            let w = v.waypoints.get(k)?;
+            Selected {
+                kind: "waypoint",
+                id: &v.id,
+                x: w.x,
+                y: w.y,
+                waypoint: Some(k),
+                heading: veer_picture::edit::waypoint_heading(v, plans.get(i)?.as_ref(), k),
+                heading_free: Some(w.heading.is_none()),
                 ..none
             }
         }

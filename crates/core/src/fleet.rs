@@ -22,7 +22,6 @@ use crate::avoid::traffic::{closest_pieces, Traffic, Who};
 use crate::avoid::{collide, AvoidError, Obstacles, Planner, VehicleAvoidance};
 use crate::geom::{Circle, Pose};
 use crate::path::Path;
-#[cfg(feature = "route")]
 use crate::route;
 use crate::route::{Stop, Waypoint};
 use crate::timed::{self, Approach, Piece};
@@ -53,7 +52,6 @@ impl FleetVehicle {
         planner: &mut Planner,
         obstacles: &Obstacles,
     ) -> (Result<VehicleAvoidance, AvoidError>, Vec<Stop>) {
-        #[cfg(feature = "route")]
         if !self.waypoints.is_empty() {
             let (start, goal, rho) = (self.start, self.goal, self.rho);
             let w = &self.waypoints;
@@ -83,7 +81,6 @@ impl FleetVehicle {
         speed: f64,
     ) -> (Result<VehicleAvoidance, AvoidError>, Vec<Stop>) {
         let (start, goal, rho) = (self.start, self.goal, self.rho);
-        #[cfg(feature = "route")]
         if !self.waypoints.is_empty() {
             let w = &self.waypoints;
             return split(route::plan_in_time(
@@ -98,7 +95,6 @@ impl FleetVehicle {
 }
 
 /// A route's plan as the avoidance and the stops apart.
-#[cfg(feature = "route")]
 fn split(
     plan: Result<route::RoutePlan, AvoidError>,
 ) -> (Result<VehicleAvoidance, AvoidError>, Vec<Stop>) {
@@ -219,9 +215,7 @@ fn input_indexed_error(
         | AvoidError::GoalInside { obstacle: i, .. }
         | AvoidError::NoSafePath { obstacle: i }
         | AvoidError::SearchLimit { obstacle: i, .. } => *i = fixed(*i),
-        #[cfg(feature = "route")]
         AvoidError::WaypointInside { obstacle: i, .. } => *i = fixed(*i),
-        #[cfg(feature = "route")]
         AvoidError::Leg { error, .. } => {
             let inner = input_indexed_error(error, fixed, moving);
             **error = inner;
@@ -308,10 +302,7 @@ impl FleetMemo {
                 v.speed.unwrap_or(f64::NAN),
             ])
         };
-        // The routes' numbers, bit for bit (always empty in the wasm builds).
-        #[cfg(not(feature = "route"))]
-        let same_route = |_: &FleetVehicle, _: &FleetVehicle| true;
-        #[cfg(feature = "route")]
+        // The routes' numbers, bit for bit.
         let same_route = |a: &FleetVehicle, b: &FleetVehicle| {
             a.waypoints.len() == b.waypoints.len()
                 && a.waypoints.iter().zip(&b.waypoints).all(|(p, q)| {

@@ -354,7 +354,6 @@ fn each_vehicle(
         .iter()
         .map(|v| {
             let (start, goal) = (v.start.to_pose(), v.goal.to_pose());
-            #[cfg(feature = "route")]
             if !v.waypoints.is_empty() {
                 let (route, rho) = (v.route(), v.turn_radius);
                 return veer_core::route::plan_round(
@@ -384,13 +383,20 @@ pub fn static_plans(
     each_vehicle(scenario, obstacles, Planner::plan_first)
 }
 
+/// Whether the page plans `scenario` whole, off its main thread, and draws that plan alone: a
+/// scene in time ([`crate::timeline::is_timed`]) or a route through waypoints. Otherwise it
+/// draws the first answer at once ([`static_plans`]) and the shortest paths over it.
+pub fn planned_whole(scenario: &Scenario) -> bool {
+    crate::timeline::is_timed(scenario) || scenario.vehicles.iter().any(|v| !v.waypoints.is_empty())
+}
+
 /// Every vehicle of `scenario` as the page and the figures draw it, `None` where planning
 /// failed outright: of a static scene, the first answer ([`static_obstacles`],
-/// [`static_plans`]; [`best_plans`] gives the chosen paths drawn over it); of a scene in time
-/// ([`crate::timeline::is_timed`]), its plan in time, in input obstacle indices, as the page
-/// shows it once planned.
+/// [`static_plans`]; [`best_plans`] gives the chosen paths drawn over it); of a scene planned
+/// whole ([`planned_whole`]), its plan, in input obstacle indices, as the page shows it once
+/// planned.
 pub fn drawn_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>, ScenarioError> {
-    if crate::timeline::is_timed(scenario) {
+    if planned_whole(scenario) {
         let timeline =
             crate::timeline::Timeline::plan(scenario).map_err(|e| obstacles_error(scenario, &e))?;
         return Ok(timeline.plans.into_iter().map(Result::ok).collect());
@@ -405,9 +411,9 @@ pub fn drawn_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>,
 /// Every vehicle of static `scenario` as [`plan`] plans it (the shortest paths,
 /// [`Planner::plan`]; `None` where planning failed), which the figures draw as the chosen paths
 /// over [`drawn_plans`]' construction, as the page does once it has planned; empty for a scene
-/// in time ([`crate::timeline::is_timed`]), whose [`drawn_plans`] are already its plans.
+/// planned whole ([`planned_whole`]), whose [`drawn_plans`] are already its plans.
 pub fn best_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>, ScenarioError> {
-    if crate::timeline::is_timed(scenario) {
+    if planned_whole(scenario) {
         return Ok(Vec::new());
     }
     let obstacles = static_obstacles(scenario)?;

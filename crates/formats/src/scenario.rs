@@ -3,14 +3,18 @@
 //! checks the ranges the planner relies on.
 
 use std::collections::HashSet;
+use std::hash::BuildHasherDefault;
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use veer_core::avoid::AvoidError;
+use veer_core::avoid::{AvoidError, KeyHasher};
 use veer_core::fleet::{self, Fleet, FleetMemo, FleetObstacle, FleetVehicle};
 use veer_core::geom::{Circle, Pose};
+
+/// The ids seen so far, to refuse a repeated one.
+type Ids<'a> = HashSet<&'a str, BuildHasherDefault<KeyHasher>>;
 
 /// The largest |x| or |y| of any position (m): a scene up to 20 000 km across, where f64
 /// rounding (~10⁻⁹ m) stays far below the touching tolerance.
@@ -77,9 +81,7 @@ pub struct Vehicle {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_speed: Option<f64>,
     /// The points to pass between start and goal, in order ([`veer_core::route`]); optional,
-    /// absent or empty: a single leg. Feature `route`: the page cannot show routes yet, so
-    /// its wasm builds, without it, refuse the field by name and leave the route planner out.
-    #[cfg(feature = "route")]
+    /// absent or empty: a single leg.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub waypoints: Vec<ScenarioWaypoint>,
 }
@@ -100,17 +102,13 @@ impl Vehicle {
             speed: None,
             min_speed: None,
             max_speed: None,
-            #[cfg(feature = "route")]
             waypoints: Vec::new(),
         }
     }
 
-    /// The route's waypoints (empty for a single leg, and in the wasm builds).
+    /// The route's waypoints (empty for a single leg).
     pub fn waypoints(&self) -> &[ScenarioWaypoint] {
-        #[cfg(feature = "route")]
-        return &self.waypoints;
-        #[cfg(not(feature = "route"))]
-        return &[];
+        &self.waypoints
     }
 
     /// The route's waypoints in the library's units (headings in radians).
@@ -328,7 +326,7 @@ impl Scenario {
             }
             at_most(sep, MAX_RADIUS, "min_separation")?;
         }
-        let mut ids = HashSet::new();
+        let mut ids = Ids::default();
         for (i, v) in self.vehicles.iter().enumerate() {
             let at = |f: &str| format!("vehicles[{i}].{f}");
             check_id(&v.id, &mut ids, &at("id"))?;
@@ -401,7 +399,7 @@ impl Scenario {
                 ));
             }
         }
-        let mut ids = HashSet::new();
+        let mut ids = Ids::default();
         for (i, o) in self.obstacles.iter().enumerate() {
             let at = |f: &str| format!("obstacles[{i}].{f}");
             check_id(&o.id, &mut ids, &at("id"))?;
@@ -488,7 +486,7 @@ fn positive(value: f64, field: &str) -> Result<(), ScenarioError> {
 
 fn check_id<'a>(
     id: &'a str,
-    seen: &mut HashSet<&'a str>,
+    seen: &mut Ids<'a>,
     field: &str,
 ) -> Result<(), ScenarioError> {
     if id.is_empty() {

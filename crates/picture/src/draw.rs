@@ -77,9 +77,10 @@ impl StrokeShape {
                 if sweep.abs() >= tau {
                     return [cx - radius, cy - radius, cx + radius, cy + radius];
                 }
+                // In f64: the one sine and cosine the wasm already has (f32's would add its own).
                 let at = |a: f32| {
-                    let (sin, cos) = a.sin_cos();
-                    [cx + radius * cos, cy + radius * sin]
+                    let (sin, cos) = f64::from(a).sin_cos();
+                    [cx + radius * cos as f32, cy + radius * sin as f32]
                 };
                 let mut b = {
                     let (p, q) = (at(start_angle), at(start_angle + sweep));

@@ -832,7 +832,8 @@ fn construction_steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
     };
     let timed = veer_formats::timeline::is_timed(scenario);
     let obstacles = veer_formats::plan::static_obstacles(scenario).ok();
-    let (drawn, shorter): (Result<VehicleAvoidance, AvoidError>, Option<Shorter>) = if timed {
+    let whole = veer_formats::plan::planned_whole(scenario);
+    let (drawn, shorter): (Result<VehicleAvoidance, AvoidError>, Option<Shorter>) = if whole {
         let Some(p) = timeline.plans.first() else {
             return vec![nothing()];
         };

@@ -84,30 +84,21 @@ pub fn vehicle(
             chosen: chosen == Some(c.side.into()),
         });
     }
-    // A route's waypoints (feature `route`: none in the page's wasm, where the route wording is
-    // compiled out).
+    // A route's waypoints.
     let stops = v.waypoints().len();
     let (chosen_name, reason, fault) = match &plan.chosen {
         Ok(Chosen::Direct) => (
             "direct",
-            if stops > 0 {
-                let n = if stops == 1 {
-                    "1 waypoint".to_owned()
-                } else {
-                    format!("{stops} waypoints")
-                };
-                format!(
-                    "The direct route through {n} ({}, {:.1} m) clears every safety circle.",
-                    plan.direct.word(),
-                    plan.direct.length()
-                )
-            } else {
-                format!(
-                    "The direct Dubins path ({}, {:.1} m) clears every safety circle.",
-                    plan.direct.word(),
-                    plan.direct.length()
-                )
-            },
+            format!(
+                "The direct {} ({}, {:.1} m) clears every safety circle.",
+                match stops {
+                    0 => "Dubins path".to_owned(),
+                    1 => "route through 1 waypoint".to_owned(),
+                    n => format!("route through {n} waypoints"),
+                },
+                plan.direct.word(),
+                plan.direct.length()
+            ),
             None,
         ),
         Ok(side @ (Chosen::Left | Chosen::Right)) => {
@@ -213,10 +204,8 @@ fn failed_with_paths(
             obstacle_at(*obstacle)
         }
         AvoidError::BadObstacle { index, .. } => obstacle_at(*index),
-        #[cfg(feature = "route")]
         AvoidError::WaypointInside { obstacle, .. } => obstacle_at(*obstacle),
         AvoidError::TooManyObstacles { .. } | AvoidError::Timed(_) => None,
-        #[cfg(feature = "route")]
         AvoidError::Leg { .. } => None,
     };
     VehicleSummary {
@@ -387,14 +376,14 @@ pub struct Shorter {
 /// Where each vehicle's plan `best` (of static `scenario`, as [`veer_formats::plan::plan`] plans it: the shortest
 /// paths) is shorter than its first answer ([`veer_formats::plan::static_plans`], which the page draws at once),
 /// and why ([`shorter`]); `None` for a vehicle where it is not, and for every
-/// vehicle of a scene in time ([`veer_formats::timeline::is_timed`]), whose first answer the page does
-/// not draw. The page says this once its extras wasm has planned (`crates/extras`).
+/// vehicle of a scene planned whole ([`veer_formats::plan::planned_whole`]: in time, or a
+/// route), whose first answer the page does not draw. The page says this once its extras wasm has planned (`crates/extras`).
 pub fn shorter_each(
     scenario: &Scenario,
     best: &[Result<VehicleAvoidance, AvoidError>],
 ) -> Vec<Option<Shorter>> {
     let obstacles = veer_formats::plan::static_obstacles(scenario).ok();
-    let (Some(obstacles), false) = (obstacles, veer_formats::timeline::is_timed(scenario)) else {
+    let (Some(obstacles), false) = (obstacles, veer_formats::plan::planned_whole(scenario)) else {
         return vec![None; best.len()];
     };
     let first = veer_formats::plan::static_plans(scenario, &obstacles);

@@ -792,7 +792,7 @@ impl Figure<'_> {
                     escape(&v.id)
                 );
                 if let Some(h) = w.heading {
-                    let tip = at + 2.5 * r * DVec2::from_angle(h.to_radians());
+                    let tip = at + self.theme.waypoint_stem * r * DVec2::from_angle(h.to_radians());
                     if let (Some(a), Some(b)) = (point(at), point(tip)) {
                         out.push(format!("<path{attrs} d=\"M{a}L{b}\" fill=\"none\"{line}/>"));
                     }

@@ -127,7 +127,8 @@ pub struct Theme {
     pub knob_stroke_px: f32,
     /// Length of a velocity arrow's barbs, in CSS pixels.
     pub arrow_barb_px: f32,
-    /// A given waypoint heading's stem, in waypoint-marker radii.
+    /// A given waypoint heading's stem in the SVG figure, in waypoint-marker radii (the canvas
+    /// draws a knob to drag instead, as for poses).
     pub waypoint_stem: f64,
     /// Alpha of a heading stem and of a closest approach's ghost circle (of 255).
     pub stem_alpha: u8,

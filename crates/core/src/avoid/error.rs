@@ -76,7 +76,6 @@ pub enum AvoidError {
     Timed(TimedError),
     /// A waypoint of the route is strictly inside an obstacle's safety circle. (Routes are
     /// feature `route`, see [`crate::route`].)
-    #[cfg(feature = "route")]
     WaypointInside {
         /// Index of the waypoint in the vehicle's `waypoints`.
         waypoint: usize,
@@ -90,7 +89,6 @@ pub enum AvoidError {
     /// One leg of a route (from stop `leg` to stop `leg + 1`; stop 0 is the start, stop k the
     /// waypoint k − 1, the last the goal) has no path; `error` says why, its "start" and
     /// "goal" being the leg's.
-    #[cfg(feature = "route")]
     Leg {
         /// Index of the leg (0: from the start to the first waypoint).
         leg: usize,
@@ -254,7 +252,6 @@ impl AvoidError {
                 obstacle(*i)
             ),
             AvoidError::Timed(e) => e.write(f, names.mover),
-            #[cfg(feature = "route")]
             AvoidError::WaypointInside {
                 waypoint,
                 obstacle: i,
@@ -266,7 +263,6 @@ impl AvoidError {
                  from its centre, safety radius {safety_radius} m)",
                 obstacle(*i)
             ),
-            #[cfg(feature = "route")]
             AvoidError::Leg { leg, error } => {
                 write!(f, "leg {leg} of the route: ")?;
                 error.write(f, names)

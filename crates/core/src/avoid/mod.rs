@@ -41,6 +41,7 @@ use crate::dubins::Dubins;
 use crate::geom::{Circle, Pose, Turn};
 use crate::path::{Path, Segment};
 pub use error::{AvoidError, TimedError};
+pub use graph::KeyHasher;
 use index::Grid;
 
 /// The most obstacles the planner accepts (more are refused with

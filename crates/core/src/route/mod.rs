@@ -34,11 +34,8 @@ use crate::geom::Pose;
 use crate::minimize::brent;
 use crate::path::{Path, Segment};
 
-// Round obstacles and in time: feature `route`, which the page's wasm builds leave out, as the
-// page cannot show routes yet (see `veer_formats::scenario::Vehicle::waypoints`).
-#[cfg(feature = "route")]
+// Round obstacles and in time.
 mod avoided;
-#[cfg(feature = "route")]
 pub use avoided::{plan_in_time, plan_round, LegPlanner, RoutePlan};
 
 /// Headings sampled per free waypoint by the dynamic programme (every 10°). Refinement takes
@@ -124,7 +121,6 @@ pub fn stops_at(path: &Path, waypoints: &[Waypoint], at: &[usize]) -> Vec<Stop> 
     out
 }
 
-#[cfg(feature = "route")]
 impl From<RouteError> for crate::avoid::AvoidError {
     fn from(e: RouteError) -> Self {
         use crate::avoid::AvoidError;

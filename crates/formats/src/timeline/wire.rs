@@ -175,9 +175,7 @@ impl Code {
             AvoidError::BadObstacle { .. } => Code::BadObstacle,
             AvoidError::Geom(_) => Code::Geom,
             AvoidError::Enclosed { .. } => Code::Enclosed,
-            #[cfg(feature = "route")]
             AvoidError::WaypointInside { .. } => Code::WaypointInside,
-            #[cfg(feature = "route")]
             AvoidError::Leg { .. } => Code::Leg,
         }
     }
@@ -228,7 +226,6 @@ fn push_error(out: &mut Vec<f64>, e: &AvoidError) {
             out.extend(ring.iter().map(|&i| i as f64));
             return;
         }
-        #[cfg(feature = "route")]
         AvoidError::WaypointInside {
             waypoint,
             obstacle,
@@ -239,7 +236,6 @@ fn push_error(out: &mut Vec<f64>, e: &AvoidError) {
             out.push(*waypoint as f64);
             return;
         }
-        #[cfg(feature = "route")]
         AvoidError::Leg { leg, error } => {
             out.extend([code, *leg as f64, 0.0, 0.0]);
             push_error(out, error);
@@ -456,7 +452,6 @@ impl Reader<'_> {
                 ring: self.indices()?,
                 turns: b != 0.0,
             },
-            #[cfg(feature = "route")]
             Code::WaypointInside => AvoidError::WaypointInside {
                 obstacle: i,
                 distance: a,
@@ -464,7 +459,6 @@ impl Reader<'_> {
                 waypoint: Self::index(self.num()?)?,
             },
             // One level: a leg's error is never a leg's (and the list cannot nest deeply).
-            #[cfg(feature = "route")]
             Code::Leg if self.list.get(self.at) != Some(&code) => AvoidError::Leg {
                 leg: i,
                 error: Box::new(self.error()?),
@@ -474,9 +468,6 @@ impl Reader<'_> {
                 part: "value",
                 value: a,
             }),
-            #[cfg(not(feature = "route"))]
-            Code::WaypointInside | Code::Leg => return None,
-            #[cfg(feature = "route")]
             Code::Leg => return None,
         })
     }
@@ -533,7 +524,6 @@ mod tests {
                 turns: true,
             },
         ];
-        #[cfg(feature = "route")]
         v.extend([
             AvoidError::WaypointInside {
                 waypoint: 2,
@@ -565,7 +555,6 @@ mod tests {
         let samples = samples();
         let mut seen: Vec<Code> = samples.iter().map(Code::of).collect();
         seen.dedup();
-        #[cfg(feature = "route")]
         assert_eq!(seen, Code::ALL, "a sample of every code");
         for e in &samples {
             let mut list = Vec::new();

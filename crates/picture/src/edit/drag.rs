@@ -4,7 +4,7 @@
 use glam::DVec2;
 
 use super::{quantum, round_heading, round_to, Target, VELOCITY_ARROW_S};
-use veer_formats::scenario::{Scenario, Velocity};
+use veer_formats::scenario::{Scenario, ScenarioWaypoint, Velocity};
 
 /// A drag in progress.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -37,6 +37,13 @@ impl Drag {
             }
             Target::StartHeading(i) | Target::GoalHeading(i) => {
                 scenario.vehicles.get(i).map(|_| at)?
+            }
+            Target::Waypoint(i, k) => {
+                let w = scenario.vehicles.get(i)?.waypoints.get(k)?;
+                DVec2::new(w.x, w.y)
+            }
+            Target::WaypointHeading(i, k) => {
+                scenario.vehicles.get(i)?.waypoints.get(k).map(|_| at)?
             }
         };
         Some(Drag {
@@ -117,15 +124,47 @@ impl Drag {
                 } else {
                     &mut v.goal
                 };
-                let d = to - DVec2::new(pose.x, pose.y);
-                if d.length_squared() == 0.0 {
+                let Some(heading) = heading_to(DVec2::new(pose.x, pose.y), to) else {
                     return false;
-                }
-                let heading = round_heading(d.y.atan2(d.x).to_degrees());
+                };
                 let changed = pose.heading != heading;
                 pose.heading = heading;
                 changed
             }
+            Target::Waypoint(i, k) => {
+                let Some(w) = waypoint_mut(scenario, i, k) else {
+                    return false;
+                };
+                let changed = (w.x, w.y) != (x, y);
+                (w.x, w.y) = (x, y);
+                changed
+            }
+            Target::WaypointHeading(i, k) => {
+                let Some(w) = waypoint_mut(scenario, i, k) else {
+                    return false;
+                };
+                let Some(heading) = heading_to(DVec2::new(w.x, w.y), to) else {
+                    return false;
+                };
+                let changed = w.heading != Some(heading);
+                w.heading = Some(heading);
+                changed
+            }
         }
     }
+}
+
+/// The heading (degrees, rounded) from `from` towards `to`; `None` where they coincide.
+fn heading_to(from: DVec2, to: DVec2) -> Option<f64> {
+    let d = to - from;
+    (d.length_squared() != 0.0).then(|| round_heading(d.y.atan2(d.x).to_degrees()))
+}
+
+/// Waypoint `k` of vehicle `i`'s route, to edit.
+pub(crate) fn waypoint_mut(
+    scenario: &mut Scenario,
+    i: usize,
+    k: usize,
+) -> Option<&mut ScenarioWaypoint> {
+    scenario.vehicles.get_mut(i)?.waypoints.get_mut(k)
 }

@@ -3,9 +3,10 @@
 
 use glam::DVec2;
 
-use super::Target;
+use super::{waypoint_heading, Target};
+use veer_core::avoid::VehicleAvoidance;
 use veer_core::geom::Pose;
-use veer_formats::scenario::{Obstacle, Scenario};
+use veer_formats::scenario::{Obstacle, Scenario, Vehicle};
 
 /// Distance from a pose's centre to its heading handle, in CSS pixels (beyond the glyph).
 pub const HEADING_HANDLE_PX: f64 = 34.0;
@@ -15,6 +16,23 @@ pub const POSE_GRAB_PX: f64 = 11.0;
 /// Where the heading handle of `pose` is drawn and grabbed (world metres).
 pub fn heading_handle(pose: Pose, metres_per_css_px: f64) -> DVec2 {
     pose.position + pose.direction() * HEADING_HANDLE_PX * metres_per_css_px
+}
+
+/// Where waypoint `k` of `vehicle` has its heading knob (world metres), along the heading it
+/// is given or that its route `plan` passes it at ([`waypoint_heading`]); `None` for a free
+/// waypoint without a plan.
+pub fn waypoint_handle(
+    vehicle: &Vehicle,
+    plan: Option<&VehicleAvoidance>,
+    k: usize,
+    metres_per_css_px: f64,
+) -> Option<DVec2> {
+    let w = vehicle.waypoints.get(k)?;
+    let h = waypoint_heading(vehicle, plan, k)?;
+    Some(heading_handle(
+        Pose::from_degrees(w.x, w.y, h),
+        metres_per_css_px,
+    ))
 }
 
 /// Seconds of flight a velocity arrow spans: its tip is where the obstacle will be that much
@@ -27,17 +45,20 @@ pub fn velocity_handle(o: &Obstacle, t: f64) -> DVec2 {
     o.center_at(t + VELOCITY_ARROW_S)
 }
 
-/// The target at world point `p` in the scene at time 0; see [`hit_at`].
+/// The target at world point `p` in the scene at time 0, without plans (so no knob on a free
+/// waypoint); see [`hit_at`].
 pub fn hit(scenario: &Scenario, p: DVec2, metres_per_css_px: f64, slop_px: f64) -> Option<Target> {
-    hit_at(scenario, p, metres_per_css_px, slop_px, 0.0)
+    hit_at(scenario, &[], p, metres_per_css_px, slop_px, 0.0)
 }
 
 /// The target at world point `p` with the obstacles where they are at time `t` (s), or `None`
-/// for empty space. `slop_px` is the pointer's tolerance in CSS pixels (e.g. 6 for a mouse, 16
-/// for touch). Handles come first (heading knobs, velocity tips), then poses, then obstacle
-/// edges and bodies; among obstacles the top-most (last) wins.
+/// for empty space; `plans` (per vehicle, as drawn) place free waypoints' knobs
+/// ([`super::waypoint_heading`]). `slop_px` is the pointer's tolerance in CSS pixels (e.g. 6
+/// for a mouse, 16 for touch). Handles come first (heading knobs, velocity tips), then poses
+/// and waypoints, then obstacle edges and bodies; among obstacles the top-most (last) wins.
 pub fn hit_at(
     scenario: &Scenario,
+    plans: &[Option<VehicleAvoidance>],
     p: DVec2,
     metres_per_css_px: f64,
     slop_px: f64,
@@ -63,6 +84,12 @@ pub fn hit_at(
             slop,
             Target::GoalHeading(i),
         );
+        let plan = plans.get(i).and_then(Option::as_ref);
+        for k in 0..v.waypoints.len() {
+            if let Some(knob) = waypoint_handle(v, plan, k, m) {
+                best.consider(p.distance(knob), slop, Target::WaypointHeading(i, k));
+            }
+        }
     }
     if let Some(t) = best.target() {
         return Some(t);
@@ -79,6 +106,13 @@ pub fn hit_at(
             reach,
             Target::Goal(i),
         );
+        for (k, w) in v.waypoints.iter().enumerate() {
+            best.consider(
+                p.distance(DVec2::new(w.x, w.y)),
+                reach,
+                Target::Waypoint(i, k),
+            );
+        }
     }
     if let Some(t) = best.target() {
         return Some(t);

@@ -2,6 +2,11 @@
 //! ([`hit()`]), dragging it ([`drag`]), the keyboard's and panel's edits ([`ops`]), and undo/redo
 //! ([`history`]). The web layer only turns events into these calls.
 
+use glam::DVec2;
+
+use veer_core::avoid::VehicleAvoidance;
+use veer_formats::scenario::Vehicle;
+
 pub mod drag;
 pub mod history;
 pub mod hit;
@@ -9,7 +14,10 @@ pub mod ops;
 
 pub use drag::Drag;
 pub use history::History;
-pub use hit::{heading_handle, hit, hit_at, velocity_handle, HEADING_HANDLE_PX, VELOCITY_ARROW_S};
+pub use hit::{
+    heading_handle, hit, hit_at, velocity_handle, waypoint_handle, HEADING_HANDLE_PX,
+    VELOCITY_ARROW_S,
+};
 
 /// Something the user can grab or select.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -28,6 +36,10 @@ pub enum Target {
     GoalHeading(usize),
     /// The tip of a moving obstacle's velocity arrow: dragging sets its velocity.
     Velocity(usize),
+    /// Waypoint `.1` of vehicle `.0`'s route: dragging moves it.
+    Waypoint(usize, usize),
+    /// A waypoint's heading knob ([`waypoint_heading`]): dragging gives the waypoint that heading.
+    WaypointHeading(usize, usize),
 }
 
 impl Target {
@@ -38,6 +50,7 @@ impl Target {
             Target::ObstacleEdge(i) | Target::Velocity(i) => Target::Obstacle(i),
             Target::StartHeading(i) => Target::Start(i),
             Target::GoalHeading(i) => Target::Goal(i),
+            Target::WaypointHeading(i, k) => Target::Waypoint(i, k),
             t => t,
         }
     }
@@ -47,12 +60,16 @@ impl Target {
         match self.object() {
             Target::Obstacle(i) => i < scenario.obstacles.len(),
             Target::Start(i) | Target::Goal(i) => i < scenario.vehicles.len(),
+            Target::Waypoint(i, k) => scenario
+                .vehicles
+                .get(i)
+                .is_some_and(|v| k < v.waypoints.len()),
             _ => false,
         }
     }
 
     /// Machine-readable kind for the page: `"obstacle"`, `"edge"`, `"start"`, `"goal"`,
-    /// `"start-heading"`, `"goal-heading"`, `"velocity"`.
+    /// `"start-heading"`, `"goal-heading"`, `"velocity"`, `"waypoint"`, `"waypoint-heading"`.
     pub fn kind(self) -> &'static str {
         match self {
             Target::Obstacle(_) => "obstacle",
@@ -62,6 +79,8 @@ impl Target {
             Target::StartHeading(_) => "start-heading",
             Target::GoalHeading(_) => "goal-heading",
             Target::Velocity(_) => "velocity",
+            Target::Waypoint(..) => "waypoint",
+            Target::WaypointHeading(..) => "waypoint-heading",
         }
     }
 
@@ -74,9 +93,49 @@ impl Target {
             | Target::Goal(i)
             | Target::StartHeading(i)
             | Target::GoalHeading(i)
-            | Target::Velocity(i) => i,
+            | Target::Velocity(i)
+            | Target::Waypoint(i, _)
+            | Target::WaypointHeading(i, _) => i,
         }
     }
+
+    /// The index of its waypoint in the vehicle's route, for a waypoint or its knob.
+    pub fn waypoint(self) -> Option<usize> {
+        match self {
+            Target::Waypoint(_, k) | Target::WaypointHeading(_, k) => Some(k),
+            _ => None,
+        }
+    }
+}
+
+/// The heading (degrees) of waypoint `k` of `vehicle`, where its knob is drawn and grabbed:
+/// the one given, else the one its route `plan` passes it at (its chosen path's, else the
+/// direct route's, which passes every waypoint); `None` for a free waypoint without a plan.
+pub fn waypoint_heading(
+    vehicle: &Vehicle,
+    plan: Option<&VehicleAvoidance>,
+    k: usize,
+) -> Option<f64> {
+    let w = vehicle.waypoints.get(k)?;
+    if w.heading.is_some() {
+        return w.heading;
+    }
+    let plan = plan?;
+    let path = plan.chosen_path().unwrap_or(&plan.direct);
+    // A route passes its waypoints where one segment ends and the next begins: the end
+    // nearest the waypoint, and the heading there.
+    let at = DVec2::new(w.x, w.y);
+    let mut heading = path.start().heading;
+    let mut best = (f64::INFINITY, heading);
+    for seg in path.segments() {
+        let end = seg.pose_at(seg.length(), heading);
+        heading = end.heading;
+        let d = end.position.distance(at);
+        if d < best.0 {
+            best = (d, heading);
+        }
+    }
+    Some(round_heading(best.1.to_degrees()))
 }
 
 /// Powers of ten edits may round to, from a micrometre to a thousand kilometres (literals, so

@@ -3,9 +3,10 @@
 
 use glam::DVec2;
 
+use super::drag::waypoint_mut;
 use super::{round_heading, Target};
-use veer_formats::scenario::ScenarioError;
 use veer_formats::scenario::{Obstacle, Scenario};
+use veer_formats::scenario::{ScenarioError, ScenarioWaypoint};
 
 /// Moves `target`'s object by `delta` metres; returns whether it changed.
 pub fn move_by(scenario: &mut Scenario, target: Target, delta: DVec2) -> bool {
@@ -32,26 +33,97 @@ pub fn move_by(scenario: &mut Scenario, target: Target, delta: DVec2) -> bool {
                 v.goal.y += delta.y;
             }
         }
+        Target::Waypoint(i, k) => {
+            if let Some(w) = waypoint_mut(scenario, i, k) {
+                w.x += delta.x;
+                w.y += delta.y;
+            }
+        }
         _ => {}
     }
     keep_if_valid(scenario, before)
 }
 
-/// Rotates a pose (start or goal, or its heading handle) by `degrees` counter-clockwise.
+/// Rotates a pose (start or goal, or its heading handle), or a waypoint's given heading, by
+/// `degrees` counter-clockwise; a free waypoint has none to rotate ([`set_waypoint_heading`]).
 pub fn rotate(scenario: &mut Scenario, target: Target, degrees: f64) -> bool {
     if !degrees.is_finite() {
         return false;
     }
-    let pose = match target.object() {
-        Target::Start(i) => scenario.vehicles.get_mut(i).map(|v| &mut v.start),
-        Target::Goal(i) => scenario.vehicles.get_mut(i).map(|v| &mut v.goal),
+    let heading = match target.object() {
+        Target::Start(i) => scenario.vehicles.get_mut(i).map(|v| &mut v.start.heading),
+        Target::Goal(i) => scenario.vehicles.get_mut(i).map(|v| &mut v.goal.heading),
+        Target::Waypoint(i, k) => waypoint_mut(scenario, i, k).and_then(|w| w.heading.as_mut()),
         _ => None,
     };
-    let Some(pose) = pose else { return false };
-    let heading = round_heading(pose.heading + degrees);
-    let changed = heading != pose.heading;
-    pose.heading = heading;
+    let Some(heading) = heading else { return false };
+    let rotated = round_heading(*heading + degrees);
+    let changed = rotated != *heading;
+    *heading = rotated;
     changed
+}
+
+/// Gives waypoint `k` of vehicle `i` the heading `heading` (degrees, rounded to 0.1°), or
+/// frees it (`None`: chosen to make the route shortest). Returns whether it changed; a
+/// non-finite heading or a missing waypoint changes nothing.
+pub fn set_waypoint_heading(
+    scenario: &mut Scenario,
+    i: usize,
+    k: usize,
+    heading: Option<f64>,
+) -> bool {
+    if heading.is_some_and(|h| !h.is_finite()) {
+        return false;
+    }
+    let Some(w) = waypoint_mut(scenario, i, k) else {
+        return false;
+    };
+    let heading = heading.map(round_heading);
+    let changed = w.heading != heading;
+    w.heading = heading;
+    changed
+}
+
+/// Adds a waypoint with a free heading to vehicle `i`'s route, at `at` where given (inserted
+/// between the two stops, start, waypoints or goal, whose straight line it lengthens least),
+/// else halfway along the longest straight line between two stops. Returns its index in the
+/// route, `None` for a missing vehicle or a non-finite `at`. Like [`add_obstacle`], it leaves
+/// validation to the caller: a route past the format's limit of waypoints
+/// ([`Scenario::validate`] names the field).
+pub fn add_waypoint(scenario: &mut Scenario, i: usize, at: Option<DVec2>) -> Option<usize> {
+    if at.is_some_and(|p| !p.is_finite()) {
+        return None;
+    }
+    let v = scenario.vehicles.get_mut(i)?;
+    let n = v.waypoints.len();
+    // Stop j: the start, the waypoints, the goal (j = n + 1).
+    let stop = |j: usize| match j {
+        0 => DVec2::new(v.start.x, v.start.y),
+        j if j <= n => DVec2::new(v.waypoints[j - 1].x, v.waypoints[j - 1].y),
+        _ => DVec2::new(v.goal.x, v.goal.y),
+    };
+    // Leg j runs from stop j to stop j + 1; the new waypoint becomes waypoint j.
+    let (mut j, mut least) = (0, f64::INFINITY);
+    for leg in 0..=n {
+        let (a, b) = (stop(leg), stop(leg + 1));
+        let cost = match at {
+            Some(p) => p.distance(a) + p.distance(b) - a.distance(b),
+            None => -a.distance(b),
+        };
+        if cost < least {
+            (j, least) = (leg, cost);
+        }
+    }
+    let p = at.unwrap_or((stop(j) + stop(j + 1)) / 2.0);
+    v.waypoints.insert(
+        j,
+        ScenarioWaypoint {
+            x: p.x,
+            y: p.y,
+            heading: None,
+        },
+    );
+    Some(j)
 }
 
 /// Scales an obstacle's radius by `factor` (its margin for an edge target); a vehicle's turn
@@ -113,28 +185,33 @@ pub fn add_obstacle(scenario: &mut Scenario, at: DVec2, radius: f64, margin: f64
     Some(scenario.obstacles.len() - 1)
 }
 
-/// Removes the obstacle `target` belongs to; vehicles are not deleted. Returns whether it did.
+/// Removes the obstacle or waypoint `target` belongs to; vehicles are not deleted. Returns
+/// whether it did.
 pub fn delete(scenario: &mut Scenario, target: Target) -> bool {
     match target.object() {
         Target::Obstacle(i) if i < scenario.obstacles.len() => {
             scenario.obstacles.remove(i);
             true
         }
+        Target::Waypoint(i, k) if target.exists_in(scenario) => {
+            scenario.vehicles[i].waypoints.remove(k);
+            true
+        }
         _ => false,
     }
 }
 
-/// The next object after `current` in Tab order (each vehicle's start then goal, then the
-/// obstacles), or the previous one when `back`; `None` past either end, so that focus can
-/// leave the canvas.
+/// The next object after `current` in Tab order (each vehicle's start, its waypoints in route
+/// order, its goal; then the obstacles), or the previous one when `back`; `None` past either
+/// end, so that focus can leave the canvas.
 pub fn cycle(scenario: &Scenario, current: Option<Target>, back: bool) -> Option<Target> {
-    let order: Vec<Target> = scenario
-        .vehicles
-        .iter()
-        .enumerate()
-        .flat_map(|(i, _)| [Target::Start(i), Target::Goal(i)])
-        .chain((0..scenario.obstacles.len()).map(Target::Obstacle))
-        .collect();
+    let mut order = Vec::new();
+    for (i, v) in scenario.vehicles.iter().enumerate() {
+        order.push(Target::Start(i));
+        order.extend((0..v.waypoints.len()).map(|k| Target::Waypoint(i, k)));
+        order.push(Target::Goal(i));
+    }
+    order.extend((0..scenario.obstacles.len()).map(Target::Obstacle));
     let at = current.and_then(|c| order.iter().position(|&t| t == c.object()));
     match (at, back) {
         (None, false) => order.first().copied(),

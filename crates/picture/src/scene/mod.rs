@@ -912,6 +912,31 @@ fn chosen_layer(cx: &Ctx<'_>, scene: &mut Scene) {
     }
 }
 
+/// A heading handle: a thin stem from `from` (dashed by `dash_px`) ending in a knob at `knob`.
+fn heading_knob(
+    cx: &Ctx<'_>,
+    frame: &mut FrameData,
+    from: DVec2,
+    knob: DVec2,
+    color: Srgba,
+    dash_px: [f32; 2],
+) {
+    let (theme, px) = (cx.theme, cx.px);
+    let stem = Style {
+        color: color.with_alpha(theme.stem_alpha),
+        half_width_px: theme.stem_half_px * px,
+        dash_px,
+    };
+    frame.strokes.push(line(from, knob, stem));
+    frame.discs.push(DiscInstance {
+        center: f32s(knob),
+        radius: (HANDLE_KNOB_PX * cx.metres_per_css_px) as f32,
+        stroke_px: theme.knob_stroke_px * px,
+        fill: theme.background,
+        stroke: color,
+    });
+}
+
 /// Poses, each with its heading handle: a thin stem ending in a knob to drag round; a route's
 /// waypoints; moving obstacles' velocity arrows, to the knob that sets the velocity; and at the
 /// timeline's time each UAV with a speed where it is.
@@ -942,22 +967,7 @@ fn poses_layer(cx: &Ctx<'_>, scene: &mut Scene) {
             ),
         ] {
             let knob = edit::heading_handle(pose, metres_per_css_px);
-            frame.strokes.push(line(
-                pose.position,
-                knob,
-                Style {
-                    color: color.with_alpha(theme.stem_alpha),
-                    half_width_px: theme.stem_half_px * px,
-                    dash_px: [0.0; 2],
-                },
-            ));
-            frame.discs.push(DiscInstance {
-                center: f32s(knob),
-                radius: (HANDLE_KNOB_PX * metres_per_css_px) as f32,
-                stroke_px: theme.knob_stroke_px * px,
-                fill: theme.background,
-                stroke: color,
-            });
+            heading_knob(cx, frame, pose.position, knob, color, [0.0; 2]);
             frame.glyphs.push(GlyphInstance {
                 glyph,
                 center: f32s(pose.position),
@@ -966,29 +976,27 @@ fn poses_layer(cx: &Ctx<'_>, scene: &mut Scene) {
                 color,
             });
         }
-        // A route's waypoints: rings, with a stem along a given heading (none in the page's
-        // wasm, which has no routes yet).
+        // A route's waypoints: rings, each with its heading knob, on a stem where the heading
+        // is given, dashed where the route chose it (a free waypoint: the knob gives it one).
         let r = f64::from(theme.pose_marker_px) * metres_per_css_px;
-        for w in v.waypoints() {
+        let color = own.unwrap_or(theme.goal);
+        let plan = plans.get(k).and_then(Option::as_ref);
+        for (j, w) in v.waypoints.iter().enumerate() {
             let at = DVec2::new(w.x, w.y);
-            if let Some(h) = w.heading {
-                let stem = Style {
-                    color: theme.goal,
-                    half_width_px: theme.stem_half_px * px,
-                    dash_px: [0.0; 2],
+            if let Some(knob) = edit::waypoint_handle(v, plan, j, metres_per_css_px) {
+                let dash_px = if w.heading.is_some() {
+                    [0.0; 2]
+                } else {
+                    theme.construction_dash_px.map(|d| d * px)
                 };
-                frame.strokes.push(line(
-                    at,
-                    at + theme.waypoint_stem * r * DVec2::from_angle(h.to_radians()),
-                    stem,
-                ));
+                heading_knob(cx, frame, at, knob, color, dash_px);
             }
             frame.discs.push(DiscInstance {
                 center: f32s(at),
                 radius: r as f32,
                 stroke_px: theme.knob_stroke_px * px,
                 fill: theme.background,
-                stroke: theme.goal,
+                stroke: color,
             });
         }
     }
@@ -1038,6 +1046,7 @@ fn poses_layer(cx: &Ctx<'_>, scene: &mut Scene) {
 fn highlights_layer(cx: &Ctx<'_>, scene: &mut Scene) {
     let Ctx {
         scenario,
+        plans,
         camera,
         theme,
         options,
@@ -1062,6 +1071,7 @@ fn highlights_layer(cx: &Ctx<'_>, scene: &mut Scene) {
         };
         let glyph_r = f64::from(theme.pose_glyph_px * px) * 0.75 / camera.pixels_per_metre;
         let knob_r = HANDLE_KNOB_PX * metres_per_css_px;
+        let waypoint_r = f64::from(theme.pose_marker_px) * metres_per_css_px;
         let (center, radius) = match target {
             Target::Obstacle(i) | Target::ObstacleEdge(i) => match scenario.obstacles.get(i) {
                 Some(o) => (o.center_at(t), o.safety_radius()),
@@ -1080,6 +1090,23 @@ fn highlights_layer(cx: &Ctx<'_>, scene: &mut Scene) {
             Target::StartHeading(i) | Target::GoalHeading(i) => {
                 match pose_of(i, matches!(target, Target::StartHeading(_))) {
                     Some(p) => (edit::heading_handle(p, metres_per_css_px), knob_r),
+                    None => continue,
+                }
+            }
+            Target::Waypoint(i, k) => {
+                match scenario.vehicles.get(i).and_then(|v| v.waypoints.get(k)) {
+                    Some(w) => (DVec2::new(w.x, w.y), waypoint_r),
+                    None => continue,
+                }
+            }
+            Target::WaypointHeading(i, k) => {
+                let plan = plans.get(i).and_then(Option::as_ref);
+                let knob = scenario
+                    .vehicles
+                    .get(i)
+                    .and_then(|v| edit::waypoint_handle(v, plan, k, metres_per_css_px));
+                match knob {
+                    Some(at) => (at, knob_r),
                     None => continue,
                 }
             }

@@ -184,7 +184,9 @@ impl Ord for Item {
     }
 }
 
-/// A multiplicative hash for the u64 state keys (no dependency, no DoS concern here).
+/// A deterministic hash for keys no one picks to collide: a multiplicative mix for the
+/// planner's u64 state keys, FNV-1a for bytes (a scenario's ids, checked unique). Without
+/// std's `RandomState`, whose SipHash and seeding the page's wasm would otherwise carry.
 #[derive(Default, Clone, Copy)]
 pub struct KeyHasher(u64);
 
