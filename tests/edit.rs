@@ -483,29 +483,30 @@ fn waypoints_are_added_where_they_lengthen_the_route_least_moved_turned_and_dele
     assert_eq!((w.len(), w[0].x, w[0].y, w[0].heading), (3, 200.0, 160.0, None));
     // Near the goal (1200, 0): between the last waypoint and the goal.
     assert_eq!(ops::add_waypoint(&mut s, 0, Some(DVec2::new(1000.0, -100.0))), Some(3));
-    // Without a place: halfway along the longest straight line, (400, 300)–(800, −300).
-    assert_eq!(ops::add_waypoint(&mut s, 0, None), Some(2));
-    let w = &s.vehicles[0].waypoints[2];
-    assert_eq!((w.x, w.y), (600.0, 0.0));
+    // Without a place: halfway along the longest straight line whose middle is clear. That of
+    // (400, 300)–(800, −300), (600, 0), is inside o1; the next, (800, −300)–(1000, −100), is not.
+    assert_eq!(ops::add_waypoint(&mut s, 0, None), Some(3));
+    let w = &s.vehicles[0].waypoints[3];
+    assert_eq!((w.x, w.y), (900.0, -200.0));
     // No such vehicle, or nowhere.
     assert_eq!(ops::add_waypoint(&mut s, 1, None), None);
     assert_eq!(ops::add_waypoint(&mut s, 0, Some(DVec2::NAN)), None);
     s.validate().unwrap();
 
     // The keyboard: move it, give it a heading, turn it, free it, delete it.
-    let t = Target::Waypoint(0, 2);
+    let t = Target::Waypoint(0, 3);
     assert!(ops::move_by(&mut s, t, DVec2::new(5.0, -5.0)));
-    assert_eq!((s.vehicles[0].waypoints[2].x, s.vehicles[0].waypoints[2].y), (605.0, -5.0));
+    assert_eq!((s.vehicles[0].waypoints[3].x, s.vehicles[0].waypoints[3].y), (905.0, -205.0));
     assert!(!ops::rotate(&mut s, t, 5.0), "a free heading has nothing to turn");
-    assert!(ops::set_waypoint_heading(&mut s, 0, 2, Some(-30.04)));
-    assert_eq!(s.vehicles[0].waypoints[2].heading, Some(330.0));
-    assert!(ops::rotate(&mut s, Target::WaypointHeading(0, 2), 45.0));
-    assert_eq!(s.vehicles[0].waypoints[2].heading, Some(15.0));
-    assert!(!ops::set_waypoint_heading(&mut s, 0, 2, Some(f64::NAN)));
-    assert!(ops::set_waypoint_heading(&mut s, 0, 2, None));
+    assert!(ops::set_waypoint_heading(&mut s, 0, 3, Some(-30.04)));
+    assert_eq!(s.vehicles[0].waypoints[3].heading, Some(330.0));
+    assert!(ops::rotate(&mut s, Target::WaypointHeading(0, 3), 45.0));
+    assert_eq!(s.vehicles[0].waypoints[3].heading, Some(15.0));
+    assert!(!ops::set_waypoint_heading(&mut s, 0, 3, Some(f64::NAN)));
+    assert!(ops::set_waypoint_heading(&mut s, 0, 3, None));
     assert!(!ops::set_waypoint_heading(&mut s, 0, 9, None));
-    assert_eq!(s.vehicles[0].waypoints[2].heading, None);
-    assert!(ops::delete(&mut s, Target::WaypointHeading(0, 2)));
+    assert_eq!(s.vehicles[0].waypoints[3].heading, None);
+    assert!(ops::delete(&mut s, Target::WaypointHeading(0, 3)));
     assert_eq!(s.vehicles[0].waypoints.len(), 4);
     assert!(!ops::delete(&mut s, Target::Waypoint(0, 4)));
     assert!(!Target::Waypoint(0, 4).exists_in(&s));

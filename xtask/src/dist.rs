@@ -37,9 +37,9 @@ const ASSETS: &[(&str, &[&str])] = &[
     ("explain.js", &["dom.js", "view.js"]),
     ("ids.js", &[]),
     ("legend.js", &[]),
-    ("keys.js", &[]),
+    ("keys.js", &["view.js"]),
     ("profile.js", &[]),
-    ("controls.js", &["dom.js"]),
+    ("controls.js", &["dom.js", "view.js"]),
     (
         "files.js",
         &[
@@ -152,6 +152,23 @@ fn rewrite(
     Ok(text)
 }
 
+/// Refuses a module that still imports (`from './x.js'`) a page module by its plain name once
+/// rewritten: one its `ASSETS` entry does not name, which the site would fetch unhashed and
+/// fail to find. (JSDoc's `import('./x.js')` types are comments, not imports.)
+fn unlisted(file: &str, text: &str) -> Result<()> {
+    for (asset, _) in ASSETS.iter().filter(|(a, _)| a.ends_with(".js")) {
+        if ['\'', '"']
+            .iter()
+            .any(|q| text.contains(&format!("from {q}./{asset}{q}")))
+        {
+            return Err(format!(
+                "dist: {file} imports ./{asset}, which its entry in ASSETS does not name"
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Writes the site in `site` (built) to `out` (emptied first). Returns (original, hashed) names.
 pub fn write(site: &Path, out: &Path) -> Result<Vec<(String, String)>> {
     if out.exists() {
@@ -173,6 +190,9 @@ pub fn write(site: &Path, out: &Path) -> Result<Vec<(String, String)>> {
                 String::from_utf8(bytes).map_err(|_| format!("dist: {file} is not UTF-8"))?;
             rewrite(file, text, names, &renamed)?.into_bytes()
         };
+        if file.ends_with(".js") {
+            unlisted(file, &String::from_utf8_lossy(&bytes))?;
+        }
         let page = PAGES.iter().any(|(p, _)| *p == file);
         if page {
             pages.push((file, String::from_utf8_lossy(&bytes).into_owned()));
@@ -237,5 +257,13 @@ mod tests {
         assert!(rewrite("main.js", "'./other.js'".into(), &["other.js"], &renamed).is_err());
         // A name inside a longer one is not a reference.
         assert!(rewrite("main.js", "'./myui.js'".into(), &["ui.js"], &renamed).is_err());
+    }
+
+    #[test]
+    fn an_import_its_entry_does_not_name_is_refused() {
+        let e = unlisted("keys.js", "import { f } from './view.js';").unwrap_err();
+        assert!(e.contains("keys.js imports ./view.js"), "{e}");
+        assert!(unlisted("keys.js", "import { f } from './view.0123456789.js';").is_ok());
+        assert!(unlisted("extras.js", "/** @typedef {import('./calls.js').X} X */").is_ok());
     }
 }

@@ -448,7 +448,8 @@ impl AppState {
         if let Some(drag) = Drag::begin_at(&self.scenario, target, at, self.shown_time()) {
             self.drag = Some((drag, self.scenario.clone()));
             self.options.selected = Some(target.object());
-            self.dirty = true;
+            // The panel shows the selection: tell the page at the next frame.
+            self.redraw();
         }
     }
 

@@ -293,6 +293,10 @@ pub fn install(canvas: &HtmlCanvasElement, state: Rc<RefCell<AppState>>) -> Resu
             st.dirty = true;
             set_cursor(&c, "default");
         }
+        // The path's marker followed the pointer (`hover_path`): it leaves with it.
+        if st.drag.is_none() {
+            st.set_marker(None);
+        }
     });
     canvas.add_event_listener_with_callback("pointerleave", left.as_ref().unchecked_ref())?;
     left.forget();

@@ -86,7 +86,8 @@ pub fn set_waypoint_heading(
 
 /// Adds a waypoint with a free heading to vehicle `i`'s route, at `at` where given (inserted
 /// between the two stops, start, waypoints or goal, whose straight line it lengthens least),
-/// else halfway along the longest straight line between two stops. Returns its index in the
+/// else halfway along the longest straight line between two stops whose middle is clear of
+/// every safety circle (at time 0; the first line where none is). Returns its index in the
 /// route, `None` for a missing vehicle or a non-finite `at`. Like [`add_obstacle`], it leaves
 /// validation to the caller: a route past the format's limit of waypoints
 /// ([`Scenario::validate`] names the field).
@@ -94,6 +95,7 @@ pub fn add_waypoint(scenario: &mut Scenario, i: usize, at: Option<DVec2>) -> Opt
     if at.is_some_and(|p| !p.is_finite()) {
         return None;
     }
+    let scenario_obstacles = &scenario.obstacles;
     let v = scenario.vehicles.get_mut(i)?;
     let n = v.waypoints.len();
     // Stop j: the start, the waypoints, the goal (j = n + 1).
@@ -103,12 +105,18 @@ pub fn add_waypoint(scenario: &mut Scenario, i: usize, at: Option<DVec2>) -> Opt
         _ => DVec2::new(v.goal.x, v.goal.y),
     };
     // Leg j runs from stop j to stop j + 1; the new waypoint becomes waypoint j.
+    let clear = |p: DVec2| {
+        scenario_obstacles
+            .iter()
+            .all(|o| p.distance(o.center()) > o.safety_radius())
+    };
     let (mut j, mut least) = (0, f64::INFINITY);
     for leg in 0..=n {
         let (a, b) = (stop(leg), stop(leg + 1));
         let cost = match at {
             Some(p) => p.distance(a) + p.distance(b) - a.distance(b),
-            None => -a.distance(b),
+            None if clear((a + b) / 2.0) => -a.distance(b),
+            None => f64::MAX,
         };
         if cost < least {
             (j, least) = (leg, cost);
