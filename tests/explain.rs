@@ -77,10 +77,10 @@ fn named(s: &Scenario, text: &str) -> Vec<usize> {
         .collect()
 }
 
-/// The plan the page draws for vehicle 0: the first answer of a static scene, the plan in
-/// time otherwise.
+/// The plan the page draws for vehicle 0: the first answer of a static scene, the plan of a
+/// scene planned whole (in time, or a route) otherwise.
 fn drawn(s: &Scenario) -> Option<VehicleAvoidance> {
-    if is_timed(s) {
+    if veer::plan::planned_whole(s) {
         Timeline::plan(s).ok()?.plans.into_iter().next()?.ok()
     } else {
         let obstacles = veer::plan::static_obstacles(s).ok()?;
@@ -117,7 +117,9 @@ fn check_scene_steps(scene: &str, s: &Scenario) -> Vec<Step> {
         );
         match step.about {
             About::Direct => {
-                let mut facts = vec![rho, plan.direct.length()];
+                // A route's waypoints, counted.
+                let stops = s.vehicles[0].waypoints.len() as f64;
+                let mut facts = vec![rho, plan.direct.length(), stops];
                 for seg in plan.direct.segments() {
                     facts.extend(segment_facts(seg));
                 }

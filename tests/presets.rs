@@ -75,6 +75,7 @@ fn the_list_has_every_preset_once_in_plain_words() {
             "swap",
             "gap",
             "together",
+            "survey",
             "busy"
         ]
     );
@@ -125,7 +126,7 @@ fn an_unknown_preset_lists_the_known_ones() {
     assert_eq!(err, PresetError::Unknown { id: "loop".into() });
     assert_eq!(
         err.to_string(),
-        "unknown example scene \"loop\"; the known ones are straight, start-arc, final-arc, two, overlap, ring, head-on, crossing, swap, gap, together, busy"
+        "unknown example scene \"loop\"; the known ones are straight, start-arc, final-arc, two, overlap, ring, head-on, crossing, swap, gap, together, survey, busy"
     );
     // A long id is quoted in part.
     let PresetError::Unknown { id } = preset(&"x".repeat(1000), 0).unwrap_err();
@@ -135,7 +136,7 @@ fn an_unknown_preset_lists_the_known_ones() {
 
 #[test]
 fn the_book_and_timed_presets_ignore_the_seed() {
-    for id in BOOK.iter().chain(&TIMED) {
+    for id in BOOK.iter().chain(&TIMED).chain(&["survey"]) {
         assert_eq!(preset(id, 1).unwrap(), preset(id, 99).unwrap(), "{id}");
     }
 }
@@ -480,4 +481,46 @@ fn the_together_preset_lands_three_uavs_at_one_time() {
         })
         .count();
     assert!(lengthened >= 1, "{lengthened}");
+}
+
+#[test]
+fn survey_passes_six_waypoints_at_headings_chosen_shorter_than_pointing_at_the_next() {
+    let s = scene("survey");
+    let v = plan_of(&s);
+    assert_eq!(v.chosen, Some(Chosen::Right), "round o1 on its first line");
+    assert_eq!(v.waypoints.len(), 6);
+    let route = &s.vehicles[0].waypoints;
+    for (w, given) in v.waypoints.iter().zip(route) {
+        assert_eq!((w.x, w.y), (given.x, given.y), "passed exactly");
+        assert!(!w.given && given.heading.is_none(), "every heading free");
+    }
+    let flown = v
+        .candidates
+        .iter()
+        .find(|c| Some(Chosen::from(c.side)) == v.chosen)
+        .unwrap();
+    assert!(flown.min_clearance >= -1e-6, "{}", flown.min_clearance);
+    assert_eq!(flown.around, ["o1"]);
+    // Each heading given as the direction to the next stop: a longer route.
+    let mut pointed = s.clone();
+    let stops: Vec<DVec2> = route
+        .iter()
+        .map(|w| DVec2::new(w.x, w.y))
+        .chain([DVec2::new(1000.0, 850.0)])
+        .collect();
+    for (k, w) in pointed.vehicles[0].waypoints.iter_mut().enumerate() {
+        let d = stops[k + 1] - stops[k];
+        w.heading = Some(d.y.atan2(d.x).to_degrees());
+    }
+    let p = plan_of(&pointed);
+    let pointed_length = match p.chosen {
+        Some(Chosen::Direct) => p.direct.as_ref().unwrap().length,
+        _ => p
+            .candidates
+            .iter()
+            .find(|c| Some(Chosen::from(c.side)) == p.chosen)
+            .unwrap()
+            .length,
+    };
+    assert!(flown.length < pointed_length - 10.0, "{} against {pointed_length}", flown.length);
 }

@@ -80,7 +80,16 @@ function assertNear(a, b, at = 'plan') {
 async function assertPlannedAsTheCli(page) {
   const s = await scene(page);
   const cli = await cliPlan(page);
-  assertNear(await pagePlan(page), cli);
+  // Where along a touching turn the UAV is closest to the obstacle it touches is a flat
+  // minimum (the clearance is 0 all along it): the distances must agree, not the instant.
+  const steady = (/** @type {any} */ plan) => ({
+    ...plan,
+    vehicles: plan.vehicles.map((/** @type {any} */ v) => ({
+      ...v,
+      closest_approaches: v.closest_approaches?.map((/** @type {any} */ a) => ({ with: a.with, distance: a.distance, clearance: a.clearance })),
+    })),
+  });
+  assertNear(steady(await pagePlan(page)), steady(cli));
   const passed = cli.vehicles[0].waypoints;
   assert.equal(passed.length, s.vehicles[0].waypoints.length);
   for (const [k, w] of s.vehicles[0].waypoints.entries()) {
@@ -263,6 +272,32 @@ test('with the keyboard: Tab reaches waypoints, W adds one, arrows move it, H fi
   await planned(page);
   assert.equal(await page.evaluate(() => window.veer.scenarioJson()), first);
   assert.equal((await panel(page)).can_undo, true, 'the load is an undo step too');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the survey preset: six free waypoints planned round o1, each with its knob, and Explain starts from the route', async () => {
+  const { page, context, errors } = await start();
+  await page.selectOption('#preset', 'survey');
+  await page.click('#load-preset');
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await planned(page);
+  const s = await scene(page);
+  assert.equal(s.vehicles[0].waypoints.length, 6);
+  assert.ok(s.vehicles[0].waypoints.every((w) => w.heading === undefined), 'every heading free');
+  const cli = await assertPlannedAsTheCli(page);
+  assert.equal(cli.vehicles[0].chosen, 'right');
+  assert.deepEqual(cli.vehicles[0].candidates[0].around, ['o1']);
+  // Each waypoint's knob where `veer plan` says it is passed.
+  for (const [k, w] of cli.vehicles[0].waypoints.entries()) {
+    await page.mouse.move(...(await knobOf(page, w, w.heading)));
+    await nextFrame(page);
+    assert.deepEqual((await panel(page)).hover, { kind: 'waypoint-heading', index: 0 }, `waypoint ${k}'s knob`);
+  }
+  // Explain's first step is the direct route through the six waypoints.
+  await page.click('#explain-open');
+  await page.waitForFunction(() => window.veerExplain.ready());
+  await shows(page, '#explain-caption', /direct route through 6 waypoints/);
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -6,7 +6,7 @@ use std::f64::consts::TAU;
 
 use thiserror::Error;
 
-use crate::scenario::{Obstacle, Scenario, ScenarioPose, Vehicle, Velocity};
+use crate::scenario::{Obstacle, Scenario, ScenarioPose, ScenarioWaypoint, Vehicle, Velocity};
 use veer_core::avoid::MAX_OBSTACLES;
 use veer_core::random::SplitMix64;
 
@@ -77,6 +77,11 @@ pub const PRESETS: &[Preset] = &[
         id: "together",
         title: "Three UAVs arriving together",
         description: "Three UAVs from different places reach one target area at the same time: each path but the longest is lengthened (flown slower, with wider turns or loiter turns) to last as long.",
+    },
+    Preset {
+        id: "survey",
+        title: "A survey route through six waypoints",
+        description: "The UAV flies through six waypoints in order, round an obstacle on its first line; veer chooses the heading at each waypoint to make the whole route shortest.",
     },
     Preset {
         id: "busy",
@@ -202,6 +207,24 @@ pub fn preset(id: &str, seed: u64) -> Result<Scenario, PresetError> {
                 v.max_speed = Some(25.0);
             }
             s.arrive_together = true;
+            s
+        }
+        "survey" => {
+            let mut s = scene(
+                (0.0, 0.0, 0.0),
+                (1000.0, 850.0, 0.0),
+                &[(500.0, 170.0, 40.0, 10.0), (420.0, 700.0, 40.0, 10.0)],
+            );
+            s.vehicles[0].waypoints = [
+                (300.0, 150.0),
+                (700.0, 150.0),
+                (800.0, 400.0),
+                (500.0, 500.0),
+                (200.0, 650.0),
+                (600.0, 850.0),
+            ]
+            .map(|(x, y)| ScenarioWaypoint { x, y, heading: None })
+            .to_vec();
             s
         }
         "busy" => busy_sky(seed, BUSY_COUNT),
