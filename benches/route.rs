@@ -4,7 +4,8 @@
 //! no search) in the same run; and the same routes round obstacles (`route::plan_round`: a
 //! safety circle of radius 40 m beside the middle of every third leg of the free route).
 //!
-//! Scenes: 8 seeded routes, ρ = 30 m, waypoints 150–400 m apart along a wandering line.
+//! Scenes: 8 seeded routes (`presets::busy_route`, as the browser's benchmark plans them), ρ =
+//! 30 m, waypoints 150–400 m apart along a wandering line.
 //!
 //! Run: `CARGO_BUILD_JOBS=1 cargo bench --bench route`. After criterion's report it prints the
 //! time per route and the length saved against pointing at the next waypoint.
@@ -16,7 +17,6 @@
 //! the free route in the same run (3.15 ms then), 191.5 m longer over the 8 routes; the search
 //! prices each blocked leg by the planner's first answer, which dominates.
 
-use std::f64::consts::TAU;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
@@ -25,11 +25,12 @@ use glam::DVec2;
 use veer::avoid::{Obstacles, Planner};
 use veer::dubins;
 use veer::geom::{Circle, Pose};
+use veer::presets::{busy_route, ROUTE_RHO};
 use veer::route::{self, Waypoint};
 
 const WAYPOINTS: usize = 20;
 const ROUTES: u64 = 8;
-const RHO: f64 = 30.0;
+const RHO: f64 = ROUTE_RHO;
 
 struct Scene {
     start: Pose,
@@ -37,42 +38,16 @@ struct Scene {
     goal: Pose,
 }
 
-/// A deterministic value in [0, 1) from `seed` and `k` (a SplitMix64 step).
-fn unit(seed: u64, k: u64) -> f64 {
-    let mut z = seed
-        .wrapping_mul(0x9E37_79B9_7F4A_7C15)
-        .wrapping_add(k.wrapping_mul(0xBF58_476D_1CE4_E5B9));
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-}
-
+/// The scenes of the browser's benchmark too (`presets::busy_route`, seeds 1–8).
 fn scenes() -> Vec<Scene> {
     (1..=ROUTES)
         .map(|seed| {
-            let mut k = 0;
-            let mut r = || {
-                k += 1;
-                unit(seed, k)
-            };
-            let mut p = DVec2::ZERO;
-            let start = Pose::new(p, TAU * r());
-            let mut dir = TAU * r();
-            let mut waypoints = Vec::new();
-            for _ in 0..WAYPOINTS {
-                dir += 3.0 * r() - 1.5;
-                p += DVec2::from_angle(dir) * (150.0 + 250.0 * r());
-                waypoints.push(Waypoint {
-                    position: p,
-                    heading: None,
-                });
-            }
-            dir += 3.0 * r() - 1.5;
-            p += DVec2::from_angle(dir) * (150.0 + 250.0 * r());
+            let s = busy_route(seed, WAYPOINTS);
+            let v = &s.vehicles[0];
             Scene {
-                start,
-                waypoints,
-                goal: Pose::new(p, TAU * r()),
+                start: v.start.to_pose(),
+                waypoints: v.route(),
+                goal: v.goal.to_pose(),
             }
         })
         .collect()

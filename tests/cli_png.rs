@@ -105,3 +105,39 @@ fn bad_input_gets_a_clear_error_and_no_image() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+/// A team arriving together is drawn flying its stretched paths, as `veer svg` draws it: uav1's
+/// loiter turn (not on its unstretched, straight path) in the chosen path's colour.
+#[test]
+fn a_team_arriving_together_flies_its_stretched_paths() {
+    const LOITER: &str = "tests/fixtures/arrival/loiter.json";
+    let out = png(&[LOITER]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let (w, _, rgba) = decode(&out.stdout);
+    let s = Scenario::from_json(&std::fs::read_to_string(LOITER).unwrap()).unwrap();
+    let d = veer::plan::drawn(&s).unwrap();
+    let options = SvgOptions::default();
+    let camera = veer::svg::camera_flown(&s, &d.plans, &d.best, &d.flown, &options);
+    let flown = &d.flown[0].as_ref().expect("uav1 is stretched").path;
+    // A quarter of the way round its loiter circle: 2ρ'/√2 off the straight line y = 0.
+    let p = flown
+        .pose_at(0.25 * std::f64::consts::TAU * d.together.unwrap().stretches[0].radius.unwrap())
+        .position;
+    assert!(p.y.abs() > 50.0, "{p}");
+    let q = camera.world_to_screen(p);
+    let i = (q.y.round() as usize * w as usize + q.x.round() as usize) * 4;
+    let theme = Theme::default();
+    let want = theme.chosen_direct.0;
+    assert!(
+        rgba[i..i + 3]
+            .iter()
+            .zip(want)
+            .all(|(a, b)| a.abs_diff(b) <= 3),
+        "drew {:?} at {p} where the stretched path is, not {want:?}",
+        &rgba[i..i + 3]
+    );
+}

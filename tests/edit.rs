@@ -303,7 +303,10 @@ fn a_moving_obstacle_is_hit_where_it_is_at_the_time_shown() {
     // Its velocity arrow's tip is where it will be VELOCITY_ARROW_S later.
     let tip = edit::velocity_handle(o, t);
     assert_eq!(tip, o.center_at(t + edit::VELOCITY_ARROW_S));
-    assert_eq!(edit::hit_at(&s, &[], tip, M, 6.0, t), Some(Target::Velocity(0)));
+    assert_eq!(
+        edit::hit_at(&s, &[], tip, M, 6.0, t),
+        Some(Target::Velocity(0))
+    );
     assert_eq!(Target::Velocity(0).object(), Target::Obstacle(0));
     assert_eq!(Target::Velocity(0).kind(), "velocity");
     // A static obstacle has no arrow.
@@ -436,15 +439,24 @@ fn a_waypoint_is_hit_and_dragged_and_its_knob_gives_it_a_heading() {
         Some(Target::WaypointHeading(0, 0))
     );
     // Without plans a free waypoint has no knob; a given heading always has one.
-    assert_ne!(edit::hit(&s, knob, M, 6.0), Some(Target::WaypointHeading(0, 0)));
+    assert_ne!(
+        edit::hit(&s, knob, M, 6.0),
+        Some(Target::WaypointHeading(0, 0))
+    );
     let given = edit::heading_handle(veer::geom::Pose::from_degrees(800.0, -300.0, 0.0), M);
-    assert_eq!(edit::hit(&s, given, M, 6.0), Some(Target::WaypointHeading(0, 1)));
+    assert_eq!(
+        edit::hit(&s, given, M, 6.0),
+        Some(Target::WaypointHeading(0, 1))
+    );
 
     // Dragged by its ring: the grab offset is kept, the position rounded to the pointer.
     let grab = w + DVec2::new(2.0, -1.0);
     let drag = Drag::begin(&s, Target::Waypoint(0, 0), grab).unwrap();
     assert!(drag.update(&mut s, grab + DVec2::new(50.26, -20.04), M));
-    assert_eq!((s.vehicles[0].waypoints[0].x, s.vehicles[0].waypoints[0].y), (450.3, 280.0));
+    assert_eq!(
+        (s.vehicles[0].waypoints[0].x, s.vehicles[0].waypoints[0].y),
+        (450.3, 280.0)
+    );
     assert_eq!(s.vehicles[0].waypoints[0].heading, None);
 
     // Its knob dragged to due north of it: heading 90°, now given.
@@ -465,7 +477,11 @@ fn a_free_waypoints_heading_is_the_one_its_route_passes_it_at() {
         let h = edit::waypoint_heading(&s.vehicles[0], plans[0].as_ref(), k).unwrap();
         // As `veer plan` reports it, to the 0.1° the page rounds a heading to.
         let diff = (h - stop.heading + 540.0).rem_euclid(360.0) - 180.0;
-        assert!(diff.abs() <= 0.05 + 1e-9, "waypoint {k}: {h} against {}", stop.heading);
+        assert!(
+            diff.abs() <= 0.05 + 1e-9,
+            "waypoint {k}: {h} against {}",
+            stop.heading
+        );
         assert_eq!(stop.given, s.vehicles[0].waypoints[k].heading.is_some());
     }
     // Without a plan only a given heading is known.
@@ -478,11 +494,20 @@ fn a_free_waypoints_heading_is_the_one_its_route_passes_it_at() {
 fn waypoints_are_added_where_they_lengthen_the_route_least_moved_turned_and_deleted() {
     let mut s = route();
     // Near the line from the start (0, 0) to the first waypoint (400, 300): first in the route.
-    assert_eq!(ops::add_waypoint(&mut s, 0, Some(DVec2::new(200.0, 160.0))), Some(0));
+    assert_eq!(
+        ops::add_waypoint(&mut s, 0, Some(DVec2::new(200.0, 160.0))),
+        Some(0)
+    );
     let w = &s.vehicles[0].waypoints;
-    assert_eq!((w.len(), w[0].x, w[0].y, w[0].heading), (3, 200.0, 160.0, None));
+    assert_eq!(
+        (w.len(), w[0].x, w[0].y, w[0].heading),
+        (3, 200.0, 160.0, None)
+    );
     // Near the goal (1200, 0): between the last waypoint and the goal.
-    assert_eq!(ops::add_waypoint(&mut s, 0, Some(DVec2::new(1000.0, -100.0))), Some(3));
+    assert_eq!(
+        ops::add_waypoint(&mut s, 0, Some(DVec2::new(1000.0, -100.0))),
+        Some(3)
+    );
     // Without a place: halfway along the longest straight line whose middle is clear. That of
     // (400, 300)–(800, −300), (600, 0), is inside o1; the next, (800, −300)–(1000, −100), is not.
     assert_eq!(ops::add_waypoint(&mut s, 0, None), Some(3));
@@ -496,8 +521,14 @@ fn waypoints_are_added_where_they_lengthen_the_route_least_moved_turned_and_dele
     // The keyboard: move it, give it a heading, turn it, free it, delete it.
     let t = Target::Waypoint(0, 3);
     assert!(ops::move_by(&mut s, t, DVec2::new(5.0, -5.0)));
-    assert_eq!((s.vehicles[0].waypoints[3].x, s.vehicles[0].waypoints[3].y), (905.0, -205.0));
-    assert!(!ops::rotate(&mut s, t, 5.0), "a free heading has nothing to turn");
+    assert_eq!(
+        (s.vehicles[0].waypoints[3].x, s.vehicles[0].waypoints[3].y),
+        (905.0, -205.0)
+    );
+    assert!(
+        !ops::rotate(&mut s, t, 5.0),
+        "a free heading has nothing to turn"
+    );
     assert!(ops::set_waypoint_heading(&mut s, 0, 3, Some(-30.04)));
     assert_eq!(s.vehicles[0].waypoints[3].heading, Some(330.0));
     assert!(ops::rotate(&mut s, Target::WaypointHeading(0, 3), 45.0));
@@ -537,9 +568,18 @@ fn tab_order_visits_a_routes_waypoints_between_its_start_and_goal() {
     use Target::*;
     assert_eq!(
         order,
-        [Start(0), Waypoint(0, 0), Waypoint(0, 1), Goal(0), Obstacle(0)]
+        [
+            Start(0),
+            Waypoint(0, 0),
+            Waypoint(0, 1),
+            Goal(0),
+            Obstacle(0)
+        ]
     );
-    assert_eq!(ops::cycle(&s, Some(WaypointHeading(0, 1)), true), Some(Waypoint(0, 0)));
+    assert_eq!(
+        ops::cycle(&s, Some(WaypointHeading(0, 1)), true),
+        Some(Waypoint(0, 0))
+    );
     assert_eq!(Target::WaypointHeading(0, 1).kind(), "waypoint-heading");
     assert_eq!(Target::WaypointHeading(0, 1).index(), 0);
     assert_eq!(Target::WaypointHeading(0, 1).waypoint(), Some(1));

@@ -933,7 +933,7 @@ fn a_team_arriving_together_is_explained_to_its_stretches() {
         );
         check_numbers(name, last[0], &sentence, &facts);
         for (v, st) in s.vehicles.iter().zip(&together.stretches) {
-            let how = veer::summary::stretch_how(st, v.turn_radius);
+            let how = veer::summary::stretch_how(st, v);
             assert!(sentence.contains(&format!("{}: {how}", v.id)), "{sentence}");
             assert!(
                 last.iter().any(|step| step.caption.contains(&how)),

@@ -515,12 +515,51 @@ fn survey_passes_six_waypoints_at_headings_chosen_shorter_than_pointing_at_the_n
     let p = plan_of(&pointed);
     let pointed_length = match p.chosen {
         Some(Chosen::Direct) => p.direct.as_ref().unwrap().length,
-        _ => p
-            .candidates
-            .iter()
-            .find(|c| Some(Chosen::from(c.side)) == p.chosen)
-            .unwrap()
-            .length,
+        _ => {
+            p.candidates
+                .iter()
+                .find(|c| Some(Chosen::from(c.side)) == p.chosen)
+                .unwrap()
+                .length
+        }
     };
-    assert!(flown.length < pointed_length - 10.0, "{} against {pointed_length}", flown.length);
+    assert!(
+        flown.length < pointed_length - 10.0,
+        "{} against {pointed_length}",
+        flown.length
+    );
+}
+
+#[test]
+fn busy_route_is_a_free_route_of_whole_metres_the_same_for_a_seed() {
+    use veer::presets::{busy_route, ROUTE_RHO};
+    let s = busy_route(3, 20);
+    s.validate().unwrap();
+    assert_eq!(s, busy_route(3, 20));
+    assert_ne!(s, busy_route(4, 20));
+    assert_eq!(Scenario::from_json(&s.to_json()).unwrap(), s);
+    let v = &s.vehicles[0];
+    assert_eq!(
+        (v.turn_radius, v.speed, s.obstacles.len()),
+        (ROUTE_RHO, None, 0)
+    );
+    assert_eq!(v.waypoints.len(), 20);
+    let mut last = DVec2::new(v.start.x, v.start.y);
+    let stops = v
+        .waypoints
+        .iter()
+        .map(|w| (w.x, w.y, w.heading))
+        .chain([(v.goal.x, v.goal.y, None)]);
+    for (x, y, heading) in stops {
+        assert_eq!((x.fract(), y.fract(), heading), (0.0, 0.0, None));
+        let d = DVec2::new(x, y).distance(last);
+        assert!((149.0..=401.0).contains(&d), "{d} m from the stop before");
+        last = DVec2::new(x, y);
+    }
+    assert_eq!(
+        busy_route(3, 5000).vehicles[0].waypoints.len(),
+        veer::scenario::MAX_WAYPOINTS
+    );
+    // It plans, through every waypoint.
+    assert_eq!(plan_of(&s).waypoints.len(), 20);
 }

@@ -575,17 +575,18 @@ fn a_routes_figure_draws_the_route_veer_plan_reports_and_marks_its_waypoints() {
 }
 
 /// `scenario`'s figure (`veer svg`) draws, for each vehicle, the chosen path `veer plan`
-/// reports, with its length; none for a vehicle without a plan.
+/// reports, with its length (arriving together: the path it flies stretched); none for a
+/// vehicle without a plan.
 fn draws_what_veer_plan_reports(id: &str, scenario: &Scenario) {
     let text = svg::figure_for(scenario, &SvgOptions::default()).unwrap();
     let doc = parse(&text);
     let planned = veer::plan::plan(scenario).unwrap();
     let json: serde_json::Value = serde_json::from_str(&planned.to_json()).unwrap();
-    let drawn = veer::plan::drawn_plans(scenario).unwrap();
-    let best = veer::plan::best_plans(scenario).unwrap();
+    let d = veer::plan::drawn(scenario).unwrap();
+    assert_eq!(d.flown.is_empty(), !scenario.together(), "{id}");
     for (i, v) in scenario.vehicles.iter().enumerate() {
         let entry = &json["vehicles"][i];
-        let shown = veer::scene::shown_chosen(&best, i, &drawn[i]);
+        let shown = veer::scene::flown_chosen(&d.best, &d.flown, i, &d.plans[i]);
         let ds = path_ds(&doc, &v.id, "chosen");
         let Some((_, path)) = shown else {
             assert!(
@@ -599,6 +600,7 @@ fn draws_what_veer_plan_reports(id: &str, scenario: &Scenario) {
         };
         assert_matches(&format!("{}/{}", id, v.id), &drawn_segments(ds), path);
         let length = match entry["chosen"].as_str().unwrap() {
+            _ if !entry["stretch"].is_null() => entry["stretch"]["path"]["length"].as_f64(),
             "direct" => entry["direct"]["length"].as_f64(),
             side => entry["candidates"]
                 .as_array()
@@ -1452,4 +1454,46 @@ fn each_uav_of_a_fleet_is_drawn_in_its_own_colour_as_on_the_canvas() {
     // The first keeps the theme's side colours.
     let first = paint("data-vehicle=\"uav1\" data-pose=\"start\"", "fill");
     assert_eq!(first, vec![theme.start.css()]);
+}
+
+/// A team arriving together is drawn flying its stretched paths, what each stretch adds in the
+/// construction in the highlight colour, and `<desc>` says T and how each path lasts it.
+#[test]
+fn a_team_arriving_together_is_drawn_along_its_stretched_paths() {
+    let path = format!(
+        "{}/tests/fixtures/arrival/loiter.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let scenario = Scenario::from_json(&std::fs::read_to_string(path).unwrap()).unwrap();
+    draws_what_veer_plan_reports("loiter", &scenario);
+    let options = SvgOptions {
+        shown: veer::scene::Shown {
+            construction: true,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let text = svg::figure_for(&scenario, &options).unwrap();
+    let doc = parse(&text);
+    let together = veer::plan::together(&scenario).unwrap();
+    // uav1 loiters: its loiter circle is drawn in the highlight colour; uav2 sets T.
+    let stretch = elements(&doc, "circle", "class", "stretch");
+    assert_eq!(stretch.len(), 1, "{text}");
+    let s = &together.stretches[0];
+    let r = s.radius.unwrap();
+    assert!((num(stretch[0], "r") - r).abs() <= TOL);
+    let desc = doc
+        .descendants()
+        .find(|n| n.has_tag_name("desc"))
+        .and_then(|n| n.text())
+        .unwrap();
+    assert!(
+        desc.ends_with(&veer::summary::arrival(&scenario, &together)),
+        "{desc}"
+    );
+    assert!(desc.contains("uav1 plans the direct path"), "{desc}");
+    assert!(
+        desc.contains("uav2: it flies its path unchanged, at its top speed"),
+        "{desc}"
+    );
 }

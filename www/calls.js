@@ -33,6 +33,8 @@ export const CALLS = {
   busySky: (m, seed, count) => [m.busySky(seed, count), []],
   /** @param {Extras} m @param {number} seed @param {number} movers @param {number} uavs @returns {[string, Transferable[]]} */
   busyTraffic: (m, seed, movers, uavs) => [m.busyTraffic(seed, movers, uavs), []],
+  /** @param {Extras} m @param {number} seed @param {number} waypoints @returns {[string, Transferable[]]} */
+  busyRoute: (m, seed, waypoints) => [m.busyRoute(seed, waypoints), []],
 };
 
 /** The name of one of the calls.

@@ -164,7 +164,7 @@ export function createPlanner() {
         pump();
       });
     },
-    /** Another of the extras' calls (`presets`, `preset`, `busySky`, `busyTraffic`): a promise
+    /** Another of the extras' calls (`presets`, `preset`, `busySky`, `busyTraffic`, `busyRoute`): a promise
      * of its answer (each of them a string).
      * @param {Exclude<Call, 'plan'>} name
      * @param {...(string | number)} args

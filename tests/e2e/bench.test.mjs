@@ -8,6 +8,9 @@
 //    on every change (scenario JSON in, the app's numbers and the plan JSON out): every preset in
 //    time, 10 moving obstacles and 4 UAVs, and 100 and 10, the scenes of benches/dynamic.rs
 //    (presets::busy_traffic, seeds 1–8). The time in the worker, and the round trip.
+// 4. Cooperative missions (issue 17) in the planning worker: the 10-mover, 4-UAV scenes arriving
+//    together (benches/arrival.rs's), and a route through 20 waypoints with free headings
+//    (presets::busy_route, seeds 1–8, benches/route.rs's).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { open, firstFrame, nextFrame, contentBox } from './support.mjs';
@@ -94,7 +97,7 @@ test('frame time and draw calls at 10, 1,000 and 10,000 obstacles', async () => 
   await context.close();
 });
 
-test('planning in time, in the planning worker: every preset in time, 10 moving obstacles and 4 UAVs, 100 and 10', async () => {
+test('planning in the planning worker: every preset in time, 10 moving obstacles and 4 UAVs, 100 and 10, arriving together, a 20-waypoint route', async () => {
   const { page, context, errors } = await open();
   await firstFrame(page);
   const rows = await page.evaluate(async () => {
@@ -108,24 +111,35 @@ test('planning in time, in the planning worker: every preset in time, 10 moving 
     const all = await Promise.all(JSON.parse(await planner.call('presets')).map((p) => planner.call('preset', p.id, 1)));
     const presets = all.filter(timed);
     const traffic = (movers, uavs) => Promise.all(Array.from({ length: 8 }, (_, k) => planner.call('busyTraffic', k + 1, movers, uavs)));
+    const together = (await traffic(10, 4)).map((json) => JSON.stringify({ ...JSON.parse(json), arrive_together: true }));
+    const routes = await Promise.all(Array.from({ length: 8 }, (_, k) => planner.call('busyRoute', k + 1, 20)));
     const out = [];
-    for (const [name, scenes, rounds] of [
-      [`${presets.length} presets in time`, presets, 8],
-      ['10 moving obstacles, 4 UAVs', await traffic(10, 4), 8],
-      ['100 moving obstacles, 10 UAVs', await traffic(100, 10), 2],
+    for (const [name, scenes, rounds, target] of [
+      [`${presets.length} presets in time`, presets, 8, 8],
+      ['10 moving obstacles, 4 UAVs', await traffic(10, 4), 8, 4],
+      ['100 moving obstacles, 10 UAVs', await traffic(100, 10), 2, 16],
+      ['10 moving obstacles, 4 UAVs arriving together', together, 8, 16],
+      ['a route through 20 waypoints, free headings', routes, 8, 16],
     ]) {
       // Warmed up on the last scene: the worker reuses the plans of a scene planned just before
       // (fleet::FleetMemo), and no scene follows itself here.
-      await planner.plan(scenes.at(-1));
+      await planner.plan(scenes.at(-1)).catch(() => null);
       const worker = [];
       const trip = [];
       let planned = 0;
       let uavs = 0;
+      let refused = 0;
       for (let r = 0; r < rounds; r += 1) {
         for (const json of scenes) {
           const t0 = performance.now();
-          const p = await planner.plan(json);
+          // A team refused as a whole (no stretch safe: 1 of the 8, as benches/arrival.rs
+          // reports natively) comes back as an error, timed by its round trip only.
+          const p = await planner.plan(json).catch(() => null);
           trip.push(performance.now() - t0);
+          if (!p) {
+            refused += r === 0 ? 1 : 0;
+            continue;
+          }
           worker.push(p.ms);
           if (r === 0) {
             const vehicles = JSON.parse(p.json).vehicles;
@@ -134,14 +148,12 @@ test('planning in time, in the planning worker: every preset in time, 10 moving 
           }
         }
       }
-      out.push({ name, worker, trip, planned, uavs, onMain: planner.onMainThread() });
+      out.push({ name, target, worker, trip, planned, uavs, refused, scenes: scenes.length, onMain: planner.onMainThread() });
     }
     return out;
   });
-  const targets = { presets: 8, '10 moving obstacles, 4 UAVs': 4, '100 moving obstacles, 10 UAVs': 16 };
   for (const r of rows) {
-    const target = targets[r.name.includes('presets') ? 'presets' : r.name];
-    console.log(`planning in time, ${r.name}: in the worker p50 ${ms(percentile(r.worker, 50))} p95 ${ms(percentile(r.worker, 95))} (target p95 ≤ ${target} ms); round trip p50 ${ms(percentile(r.trip, 50))} p95 ${ms(percentile(r.trip, 95))}; over ${r.worker.length} plans; ${r.planned}/${r.uavs} UAVs planned`);
+    console.log(`planning, ${r.name}: in the worker p50 ${ms(percentile(r.worker, 50))} p95 ${ms(percentile(r.worker, 95))} (target p95 ≤ ${r.target} ms); round trip p50 ${ms(percentile(r.trip, 50))} p95 ${ms(percentile(r.trip, 95))}; over ${r.worker.length} plans; ${r.planned}/${r.uavs} UAVs planned${r.refused ? `; ${r.refused} of ${r.scenes} scenes refused whole` : ''}`);
   }
   assert.ok(rows.every((r) => r.onMain === null), 'planned in the worker');
   assert.ok(rows.every((r) => r.planned > 0), JSON.stringify(rows.map((r) => r.planned)));

@@ -417,9 +417,7 @@ impl AppState {
             .enumerate()
             .map(|(i, (v, plan))| {
                 // A team arriving together flies its stretched paths at their own speeds.
-                let flown = self
-                    .timeline()
-                    .and_then(|tl| tl.flown.get(i)?.as_ref());
+                let flown = self.timeline().and_then(|tl| tl.flown.get(i)?.as_ref());
                 let (path, speed) = match flown {
                     Some(f) => (&f.path, f.speed),
                     None => (plan.as_ref()?.chosen_path()?, v.speed?),

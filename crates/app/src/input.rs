@@ -84,9 +84,9 @@ fn cursor(target: Option<Target>, dragging: bool) -> &'static str {
         None => "default",
         Some(_) if dragging => "grabbing",
         Some(Target::ObstacleEdge(_)) => "ew-resize",
-        Some(
-            Target::StartHeading(_) | Target::GoalHeading(_) | Target::WaypointHeading(..),
-        ) => "crosshair",
+        Some(Target::StartHeading(_) | Target::GoalHeading(_) | Target::WaypointHeading(..)) => {
+            "crosshair"
+        }
         Some(_) => "grab",
     }
 }

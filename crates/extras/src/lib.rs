@@ -184,6 +184,13 @@ pub fn busy_sky(seed: u32, count: u32) -> String {
     presets::busy_sky(u64::from(seed), count as usize).to_json()
 }
 
+/// A route through `waypoints` waypoints with free headings from `seed`, as scenario JSON (the
+/// browser's benchmark of routes; see `presets::busy_route`).
+#[wasm_bindgen(js_name = busyRoute)]
+pub fn busy_route(seed: u32, waypoints: u32) -> String {
+    presets::busy_route(u64::from(seed), waypoints as usize).to_json()
+}
+
 /// Busy traffic of `movers` moving obstacles and `uavs` UAVs from `seed`, as scenario JSON
 /// (the browser's benchmark of planning in time; see `presets::busy_traffic`).
 #[wasm_bindgen(js_name = busyTraffic)]

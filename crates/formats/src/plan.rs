@@ -408,6 +408,44 @@ pub fn drawn_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>,
         .collect())
 }
 
+/// What the figures draw of `scenario`, as the page shows it once planned ([`drawn`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Drawn {
+    /// Each vehicle's plan ([`drawn_plans`]).
+    pub plans: Vec<Option<VehicleAvoidance>>,
+    /// A static scene's shortest paths, drawn as the chosen ones ([`best_plans`]).
+    pub best: Vec<Option<VehicleAvoidance>>,
+    /// Where the team arrives together, each vehicle's stretched flight, drawn as its chosen
+    /// path (empty otherwise).
+    pub flown: Vec<Option<crate::timeline::Flown>>,
+    /// Where the team arrives together, how it was planned (T, what set it, each stretch).
+    pub together: Option<veer_core::arrival::Together>,
+}
+
+/// What the figures draw of valid `scenario`: [`drawn_plans`] and [`best_plans`]; for a team
+/// arriving together, its plan ([`together`]) with each vehicle's stretched flight
+/// ([`crate::timeline::Timeline::of_together`]), as the page draws it. A team refused as a
+/// whole (`veer plan` says why) is drawn as planned before any stretch.
+pub fn drawn(scenario: &Scenario) -> Result<Drawn, ScenarioError> {
+    if scenario.together() {
+        if let Ok(t) = together(scenario) {
+            let timeline = crate::timeline::Timeline::of_together(scenario, &t);
+            return Ok(Drawn {
+                plans: timeline.plans.into_iter().map(Result::ok).collect(),
+                best: Vec::new(),
+                flown: timeline.flights.into_iter().map(|f| f.flown).collect(),
+                together: Some(t),
+            });
+        }
+    }
+    Ok(Drawn {
+        plans: drawn_plans(scenario)?,
+        best: best_plans(scenario)?,
+        flown: Vec::new(),
+        together: None,
+    })
+}
+
 /// Every vehicle of static `scenario` as [`plan`] plans it (the shortest paths,
 /// [`Planner::plan`]; `None` where planning failed), which the figures draw as the chosen paths
 /// over [`drawn_plans`]' construction, as the page does once it has planned; empty for a scene

@@ -4,6 +4,7 @@
 
 use std::f64::consts::TAU;
 
+use glam::DVec2;
 use thiserror::Error;
 
 use crate::scenario::{Obstacle, Scenario, ScenarioPose, ScenarioWaypoint, Vehicle, Velocity};
@@ -223,7 +224,11 @@ pub fn preset(id: &str, seed: u64) -> Result<Scenario, PresetError> {
                 (200.0, 650.0),
                 (600.0, 850.0),
             ]
-            .map(|(x, y)| ScenarioWaypoint { x, y, heading: None })
+            .map(|(x, y)| ScenarioWaypoint {
+                x,
+                y,
+                heading: None,
+            })
             .to_vec();
             s
         }
@@ -293,6 +298,48 @@ pub fn busy_sky(seed: u64, count: usize) -> Scenario {
         arrive_together: false,
         arrival_time: None,
     }
+}
+
+/// Turn radius (m) of [`busy_route`]'s UAV.
+pub const ROUTE_RHO: f64 = 30.0;
+
+/// A long route, the benchmark of routes through waypoints (`benches/route.rs` and the browser's
+/// `tests/e2e/bench.test.mjs`): UAV `uav1` (ρ = [`ROUTE_RHO`], no speed, no obstacles) from
+/// the origin through `count` waypoints (at most [`crate::scenario::MAX_WAYPOINTS`]) with free
+/// headings to a goal, each stop 150–400 m after the last along a line that turns by up to
+/// ±1.5 rad at every stop, the start's and goal's headings random. Positions are whole metres
+/// and headings whole degrees, so the scene reads the same in JSON and (its directions come
+/// from the platform's `sin`/`cos`, then rounding) on every platform but for a rounding tie.
+pub fn busy_route(seed: u64, count: usize) -> Scenario {
+    let mut rng = SplitMix64::new(seed);
+    let start_heading = rng.range(0.0, 360.0).round();
+    let mut dir = rng.range(0.0, TAU);
+    let mut at = DVec2::ZERO;
+    let mut stops = Vec::new();
+    for _ in 0..=count.min(crate::scenario::MAX_WAYPOINTS) {
+        dir += rng.range(-1.5, 1.5);
+        at += DVec2::from_angle(dir) * rng.range(150.0, 400.0);
+        at = at.round();
+        stops.push(at);
+    }
+    let goal = stops.pop().unwrap_or_default();
+    let goal_heading = rng.range(0.0, 360.0).round();
+    let mut s = scene(
+        (0.0, 0.0, start_heading),
+        (goal.x, goal.y, goal_heading),
+        &[],
+    );
+    let v = &mut s.vehicles[0];
+    (v.turn_radius, v.speed) = (ROUTE_RHO, None);
+    v.waypoints = stops
+        .into_iter()
+        .map(|p| ScenarioWaypoint {
+            x: p.x,
+            y: p.y,
+            heading: None,
+        })
+        .collect();
+    s
 }
 
 /// Turn radius (m), speed (m/s) and separation (m) of [`busy_traffic`]'s UAVs.

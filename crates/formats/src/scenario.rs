@@ -484,11 +484,7 @@ fn positive(value: f64, field: &str) -> Result<(), ScenarioError> {
     }
 }
 
-fn check_id<'a>(
-    id: &'a str,
-    seen: &mut Ids<'a>,
-    field: &str,
-) -> Result<(), ScenarioError> {
+fn check_id<'a>(id: &'a str, seen: &mut Ids<'a>, field: &str) -> Result<(), ScenarioError> {
     if id.is_empty() {
         return Err(invalid(field, "must not be empty".into()));
     }

@@ -785,7 +785,7 @@ fn together_steps(scenario: &Scenario, timeline: &Timeline) -> Vec<Step> {
         formula,
     )];
     for (v, s) in team.iter().zip(&together.stretches) {
-        let how = summary::stretch_how(s, v.turn_radius);
+        let how = summary::stretch_how(s, v);
         let flown = s.path.length();
         steps.push(step(
             format!("Arriving together: {}", v.id),

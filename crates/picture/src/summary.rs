@@ -494,12 +494,19 @@ pub fn shorter(
 }
 
 /// "a", "a and b", "a, b and c" (the panel's and Explain's lists).
-/// How `stretch` lengthens a path of turn radius `rho` to last the team's T, as a clause ("it
-/// flies the same path slower", "it first flies 1 whole loiter turn of 50.0 m radius (314.2 m
-/// each)", …): the one wording of the panel's sentence ([`arrival`]) and of Explain's steps.
-pub fn stretch_how(stretch: &Stretch, rho: f64) -> String {
+/// How `stretch` lengthens vehicle `v`'s path to last the team's T, as a clause ("it flies the
+/// same path slower", "it first flies 1 whole loiter turn of 50.0 m radius (314.2 m each)",
+/// …; the vehicle that sets T "flies its path unchanged, at its top speed"): the one wording
+/// of the panel's sentence ([`arrival`]) and of Explain's steps.
+pub fn stretch_how(stretch: &Stretch, v: &Vehicle) -> String {
+    let rho = v.turn_radius;
     let r = stretch.radius.unwrap_or(rho);
+    let top = v.speeds().map_or(f64::INFINITY, |(_, top)| top);
     match stretch.method {
+        // T = L / top for the vehicle that sets it: its speed is its top speed, to rounding.
+        Method::Speed if stretch.speed >= top * (1.0 - 1e-9) => {
+            "it flies its path unchanged, at its top speed".to_owned()
+        }
         Method::Speed => "it flies the same path slower".to_owned(),
         Method::Radius => format!(
             "it flies a leg with its turns grown from ρ = {rho:.1} m to {r:.1} m (the length of a Dubins leg grows with its turn radius)"
@@ -535,7 +542,7 @@ pub fn arrival(scenario: &Scenario, together: &Together) -> String {
             format!(
                 "{}: {}, {:.1} m ({:.1} m unstretched) at {:.2} m/s",
                 v.id,
-                stretch_how(s, v.turn_radius),
+                stretch_how(s, v),
                 s.path.length(),
                 s.unstretched_length,
                 s.speed

@@ -35,6 +35,7 @@ use veer_core::geom::{Circle, Turn};
 use veer_core::path::{Arc, Path, Segment};
 use veer_formats::scenario::ScenarioError;
 use veer_formats::scenario::{Scenario, Vehicle};
+use veer_formats::timeline::Flown;
 
 /// Margin round the scene when the figure fits it (px), as the app's camera fit leaves.
 pub const FIT_MARGIN_PX: f64 = 40.0;
@@ -111,11 +112,39 @@ impl Default for SvgOptions {
 /// draws the figure: what `veer svg` writes. As the page, it draws the planner's first answer
 /// ([`veer_formats::plan::drawn_plans`]: the book's construction) and over it, as the chosen path, the
 /// shortest path `veer plan` reports ([`veer_formats::plan::best_plans`]).
+/// A team arriving together is drawn flying its stretched paths ([`veer_formats::plan::drawn`]).
 pub fn figure_for(scenario: &Scenario, options: &SvgOptions) -> Result<String, ScenarioError> {
     scenario.validate()?;
-    let plans = veer_formats::plan::drawn_plans(scenario)?;
-    let best = veer_formats::plan::best_plans(scenario)?;
-    Ok(figure_with_best(scenario, &plans, &best, options))
+    Ok(figure_drawn(
+        scenario,
+        &veer_formats::plan::drawn(scenario)?,
+        options,
+    ))
+}
+
+/// The figure of what [`veer_formats::plan::drawn`] gives: [`figure_with_best`], each vehicle
+/// of a team arriving together drawn along its stretched flight, what the stretch adds (a
+/// loiter turn's circle, a leg's grown turns) round its circles dashed in the highlight colour,
+/// as the canvas draws it ([`crate::scene::build_flown`]).
+pub fn figure_drawn(
+    scenario: &Scenario,
+    drawn: &veer_formats::plan::Drawn,
+    options: &SvgOptions,
+) -> String {
+    let (plans, best, flown) = (&drawn.plans, &drawn.best, &drawn.flown);
+    let camera = camera_flown(scenario, plans, best, flown, options);
+    let fig = Figure {
+        scenario,
+        plans,
+        best,
+        flown,
+        together: drawn.together.as_ref(),
+        options,
+        theme: &options.theme,
+        camera,
+        metres_per_px: 1.0 / camera.pixels_per_metre,
+    };
+    fig.document()
 }
 
 /// The figure of `scenario` with one plan per vehicle (`None` where planning failed outright,
@@ -143,6 +172,8 @@ pub fn figure_with_best(
         scenario,
         plans,
         best,
+        flown: &[],
+        together: None,
         options,
         theme: &options.theme,
         camera,
@@ -159,13 +190,28 @@ pub fn camera(
     best: &[Option<VehicleAvoidance>],
     options: &SvgOptions,
 ) -> Camera {
+    camera_flown(scenario, plans, best, &[], options)
+}
+
+/// [`camera`], the fitted scene holding the stretched flights `flown` too.
+pub fn camera_flown(
+    scenario: &Scenario,
+    plans: &[Option<VehicleAvoidance>],
+    best: &[Option<VehicleAvoidance>],
+    flown: &[Option<Flown>],
+    options: &SvgOptions,
+) -> Camera {
     let size = options.size_px.map(|v| v.max(1));
     match options.view {
         Some(v) if v.lo.is_finite() && v.hi.is_finite() => {
             Camera::fit(v.lo.min(v.hi), v.lo.max(v.hi), size, 0.0)
         }
         _ => {
-            let (lo, hi) = scene::bounds(scenario, plans, best);
+            let (mut lo, mut hi) = scene::bounds(scenario, plans, best);
+            for seg in flown.iter().flatten().flat_map(|f| f.path.segments()) {
+                let (a, b) = seg.bounds();
+                (lo, hi) = (lo.min(a), hi.max(b));
+            }
             Camera::fit(lo, hi, size, FIT_MARGIN_PX)
         }
     }
@@ -329,6 +375,10 @@ struct Figure<'a> {
     plans: &'a [Option<VehicleAvoidance>],
     /// Shortest plans whose chosen paths are drawn instead (see [`figure_with_best`]).
     best: &'a [Option<VehicleAvoidance>],
+    /// A team arriving together: each vehicle's stretched flight, drawn as its chosen path.
+    flown: &'a [Option<Flown>],
+    /// A team arriving together: how (said in `<desc>`).
+    together: Option<&'a veer_core::arrival::Together>,
     options: &'a SvgOptions,
     theme: &'a Theme,
     camera: Camera,
@@ -537,6 +587,11 @@ impl Figure<'_> {
             }
         }
         let dot = paint("fill", self.theme.construction);
+        let stretch = self.stroke(Stroke {
+            color: self.theme.highlight,
+            width_px: 1.5,
+            dash_px: Some(CONSTRUCTION_DASH_PX),
+        });
         for (i, v) in self.scenario.vehicles.iter().enumerate() {
             let chosen = self.shown(i).map(|(_, p)| p);
             for seg in chosen.into_iter().flat_map(Path::segments) {
@@ -546,14 +601,22 @@ impl Figure<'_> {
             let plan = self.plans.get(i).unwrap_or(&None);
             let shorter = scene::shorter_chosen(self.best, i, plan);
             out.extend(self.avoidance(v, plan.as_ref(), shorter));
+            // What a stretch adds, round its circles in the highlight colour.
+            if let Some(Some(f)) = self.flown.get(i) {
+                let unstretched = plan.as_ref().and_then(VehicleAvoidance::chosen_path);
+                let attrs = format!(" class=\"stretch\" data-vehicle=\"{}\"", escape(&v.id));
+                for c in scene::stretched_circles(&f.path, unstretched) {
+                    out.extend(self.circle(c.center, c.radius, &attrs, &stretch));
+                }
+            }
             out.extend(chosen.map(|p| self.notes(p)).unwrap_or_default());
         }
         out
     }
 
-    /// Vehicle `i`'s path drawn as the chosen one, and which it is ([`scene::shown_chosen`]).
+    /// Vehicle `i`'s path drawn as the chosen one, and which it is ([`scene::flown_chosen`]).
     fn shown(&self, i: usize) -> Option<(Chosen, &Path)> {
-        scene::shown_chosen(self.best, i, self.plans.get(i)?)
+        scene::flown_chosen(self.best, self.flown, i, self.plans.get(i)?)
     }
 
     /// As on the canvas: each candidate's avoidance circles (the arcs between its first and
@@ -859,12 +922,20 @@ impl Figure<'_> {
                      flies that path.",
                     s.id, p.name, p.word, p.length, s.reason, shorter.sentence, s.id
                 ),
+                // Arriving together, it flies that path stretched (said below).
+                (Some(p), None) if self.together.is_some() => format!(
+                    "{} plans the {} path ({}, {:.1} m). {}",
+                    s.id, p.name, p.word, p.length, s.reason
+                ),
                 (Some(p), None) => format!(
                     "{} flies the {} path ({}, {:.1} m). {}",
                     s.id, p.name, p.word, p.length, s.reason
                 ),
                 (None, _) => s.reason,
             });
+        }
+        if let Some(t) = self.together {
+            lines.push(summary::arrival(self.scenario, t));
         }
         if lines.is_empty() {
             lines.push("No vehicles.".into());

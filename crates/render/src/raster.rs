@@ -57,8 +57,8 @@ pub fn png_for(
         return Err(RasterError::Scale(scale));
     }
     scenario.validate()?;
-    let plans = veer_formats::plan::drawn_plans(scenario)?;
-    let best = veer_formats::plan::best_plans(scenario)?;
+    let drawn = veer_formats::plan::drawn(scenario)?;
+    let (plans, best, flown) = (&drawn.plans, &drawn.best, &drawn.flown);
     let [width, height] = options.size_px.map(|v| v.max(1) * scale);
     let gpu = pollster::block_on(headless::open())?;
     let max = gpu.device.limits().max_texture_dimension_2d;
@@ -66,7 +66,7 @@ pub fn png_for(
         return Err(RasterError::TooLarge { width, height, max });
     }
     // The figure's camera, with `scale` times the pixels.
-    let mut camera = svg::camera(scenario, &plans, &best, options);
+    let mut camera = svg::camera_flown(scenario, plans, best, flown, options);
     camera.resize([width, height]);
     camera.pixels_per_metre *= f64::from(scale);
     let mut scene = Scene::default();
@@ -75,15 +75,27 @@ pub fn png_for(
         pixel_ratio: scale as f32,
         ..Options::default()
     };
-    scene::build_with_best(
-        &mut scene,
-        scenario,
-        &plans,
-        &best,
-        &camera,
-        &options.theme,
-        &view,
-    );
+    if flown.is_empty() {
+        scene::build_with_best(
+            &mut scene,
+            scenario,
+            plans,
+            best,
+            &camera,
+            &options.theme,
+            &view,
+        );
+    } else {
+        scene::build_flown(
+            &mut scene,
+            scenario,
+            plans,
+            flown,
+            &camera,
+            &options.theme,
+            &view,
+        );
+    }
     let target = OffscreenTarget::new(&gpu.device, width, height);
     let mut renderer = Renderer::new(&gpu.device, OffscreenTarget::FORMAT);
     let commands = renderer.render(

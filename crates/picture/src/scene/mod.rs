@@ -475,17 +475,28 @@ pub fn shown_chosen<'a>(
 }
 
 /// Vehicle `i`'s path drawn as the chosen one: the path it flies to arrive with the team
-/// (`options.flown`, on the side its plan chose) where it is stretched, else [`shown_chosen`].
+/// (`flown[i]`, on the side its plan chose) where it is stretched, else [`shown_chosen`]; the
+/// canvas's and the figure's.
+pub fn flown_chosen<'a>(
+    best: &'a [Option<VehicleAvoidance>],
+    flown: &'a [Option<Flown>],
+    i: usize,
+    plan: &'a Option<VehicleAvoidance>,
+) -> Option<(Chosen, &'a Path)> {
+    let (chosen, path) = shown_chosen(best, i, plan)?;
+    match flown.get(i) {
+        Some(Some(f)) => Some((chosen, &f.path)),
+        _ => Some((chosen, path)),
+    }
+}
+
+/// [`flown_chosen`] of the scene `cx` draws.
 fn drawn_chosen<'a>(
     cx: &Ctx<'a>,
     i: usize,
     plan: &'a Option<VehicleAvoidance>,
 ) -> Option<(Chosen, &'a Path)> {
-    let (chosen, path) = shown_chosen(cx.best, i, plan)?;
-    match cx.flown.get(i) {
-        Some(Some(f)) => Some((chosen, &f.path)),
-        _ => Some((chosen, path)),
-    }
+    flown_chosen(cx.best, cx.flown, i, plan)
 }
 
 /// Vehicle `i`'s path from `best[i]` where it is shorter than its plan's chosen path (or its
