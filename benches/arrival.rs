@@ -10,9 +10,10 @@
 //! Run: `CARGO_BUILD_JOBS=1 cargo bench --bench arrival`. After criterion's report it prints
 //! the time per plan of one scene, the ratio to the plan on own clocks, and the methods used.
 //!
-//! Figures (dev container, 2 shared cores, release profile, seeds 1–8; 2026-12-17): 2.33 ms
-//! per scene arriving together against 1.51 ms on own clocks (1.5×); 7 of 8 scenes planned
-//! (one refused: no stretch safe), stretches by speed 13, waypoint 15.
+//! Figures (dev container, 2 shared cores, release profile, seeds 1–8; 2026-12-18): 1.69 ms
+//! per scene arriving together against 0.97 ms on own clocks (1.7×; 2026-12-17: 2.33 against
+//! 1.51 ms); 7 of 8 scenes planned (one refused: no stretch safe), stretches by speed 13,
+//! waypoint 15. In the browser's planning worker (`tests/e2e/bench.test.mjs`) p95 2.1 ms.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};

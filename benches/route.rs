@@ -10,12 +10,13 @@
 //! Run: `CARGO_BUILD_JOBS=1 cargo bench --bench route`. After criterion's report it prints the
 //! time per route and the length saved against pointing at the next waypoint.
 //!
-//! Figures (dev container, 2 shared cores, 2026-12-17): 2.8 ms per 20-waypoint route (target
-//! ≤ 5 ms native); 1.1 % shorter than pointing at the next waypoint (540.7 m over the 8
-//! routes). With 72 headings (5°) the same lengths in 9.5 ms; without the lower-bound cut of
-//! the dynamic programme 37 ms. Round obstacles (7 circles per route): 120 ms per route, 38×
-//! the free route in the same run (3.15 ms then), 191.5 m longer over the 8 routes; the search
-//! prices each blocked leg by the planner's first answer, which dominates.
+//! Figures (dev container, 2 shared cores, 2026-12-18, the `busy_route` scenes): 2.9 ms per
+//! 20-waypoint route (target ≤ 5 ms native); 1.16 % shorter than pointing at the next
+//! waypoint (547.2 m over the 8 routes). Round obstacles (7 circles per route): 58 ms per
+//! route, 20× the free route in the same run, 257.5 m longer over the 8 routes; the search
+//! prices each blocked leg by the planner's first answer, which dominates. (On the earlier
+//! scenes, 2026-12-17: 2.8 ms; with 72 headings (5°) the same lengths in 9.5 ms; without the
+//! lower-bound cut of the dynamic programme 37 ms.)
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};

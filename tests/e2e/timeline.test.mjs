@@ -171,8 +171,35 @@ test('"Arrive together" on the three-UAV preset: toggled, timed and undone, each
   const arrival = async () => (await page.evaluate(() => window.veerTimeline.plan())).arrival;
   const T = (await arrival()).time;
   assert.equal((await panel(page)).timeline.duration.toFixed(6), T.toFixed(6));
+  // Pixels: each UAV's glyph (filled, in its ink: the first's the theme's UAV colour, the
+  // others' their own) covers more of the disc of 11 CSS px round its goal at T than at 0.95 T,
+  // when only the goal's outline, its path and the closest-approach marks are there. The ids
+  // the page writes beside each UAV are hidden for the screenshot.
+  const at = await Promise.all(goals.map(([x, y]) => page.evaluate(([a, b]) => window.veer.worldToCss(a, b), [x, y])));
+  const theme = await page.evaluate(async () => {
+    const { createPlanner } = await import('./planner.js');
+    return JSON.parse(await createPlanner().call('themeColors'));
+  });
+  const inks = goals.map((_, k) => hex(k === 0 ? theme.uav : theme.fleet[(k - 1) % theme.fleet.length]));
+  const inked = async () => {
+    await page.evaluate(() => { document.getElementById('ids').style.visibility = 'hidden'; });
+    const png = await canvasPixels(page);
+    await page.evaluate(() => { document.getElementById('ids').style.visibility = ''; });
+    return at.map(([x, y], k) => {
+      let n = 0;
+      for (let dy = -11; dy <= 11; dy += 1) {
+        for (let dx = -11; dx <= 11; dx += 1) {
+          if (dx * dx + dy * dy <= 121 && pixel(png, x + dx, y + dy).every((c, i) => Math.abs(c - inks[k][i]) <= 3)) n += 1;
+        }
+      }
+      return n;
+    });
+  };
   assert.deepEqual(await home(0.95 * T), [false, false, false]);
+  const before = await inked();
   assert.deepEqual(await home(T), [true, true, true], 'every UAV at its goal at T');
+  const after = await inked();
+  assert.ok(after.every((n, k) => n >= before[k] + 10), `each UAV drawn at its goal at T: ${before} → ${after} pixels of its ink`);
   assert.match(await page.locator('#clock').textContent(), new RegExp(`of ${T.toFixed(1)} s`));
   // Off: each on its own clock, no common arrival.
   await box.uncheck();
