@@ -91,14 +91,16 @@ fn links_of_edited_scenes_come_back_bit_for_bit_in_wasm() {
     }
 }
 
-/// Routes are native only for now (the page cannot show them): the wasm builds refuse a
-/// scenario with waypoints, naming the field, rather than plan it without them.
+/// Routes are read and planned in wasm as natively (the page edits them; its extras plan them):
+/// the plan passes every waypoint exactly.
 #[wasm_bindgen_test]
-fn a_scenario_with_waypoints_is_refused_naming_the_field() {
-    let e = Scenario::from_json(include_str!("fixtures/route/static.json")).unwrap_err();
-    let text = e.to_string();
-    assert!(
-        text.contains("vehicles[0].waypoints") && text.contains("unknown field `waypoints`"),
-        "{text}"
-    );
+fn a_route_is_read_and_planned_through_every_waypoint() {
+    let s = Scenario::from_json(include_str!("fixtures/route/static.json")).unwrap();
+    assert_eq!(s.vehicles[0].waypoints.len(), 2);
+    let planned = plan(&s).unwrap();
+    let passed = &planned.vehicles[0].waypoints;
+    assert_eq!(passed.len(), 2);
+    for (p, w) in passed.iter().zip(&s.vehicles[0].waypoints) {
+        assert_eq!((p.x, p.y), (w.x, w.y));
+    }
 }

@@ -87,8 +87,10 @@ impl Variant {
             Variant::WebGl2Only => 800_000,
             Variant::WebGpuOnly => 150_000,
             // Loaded on demand or after the start; ceilings against growth. It plans as
-            // `veer plan` does, with the proofs of "no path" (`avoid::enclosure`, ~3 KB of it).
-            Variant::Figure => 124_000,
+            // `veer plan` does, with the proofs of "no path" (`avoid::enclosure`, ~3 KB of it),
+            // routes (~2 KB) and a team's arrival together (`veer_core::arrival`, ~10 KB: the
+            // export draws the stretched paths the page shows).
+            Variant::Figure => 137_000,
             // Built for speed (see `cargo_config`), fetched by the planning worker after the
             // first frame; Explain's captions (`crates/picture/src/explain.rs`, ~15 KB of it) live here, out
             // of the app's first download, as issue 14 asks; as in the figure, the proofs; and

@@ -394,7 +394,7 @@ pub fn planned_whole(scenario: &Scenario) -> bool {
 /// failed outright: of a static scene, the first answer ([`static_obstacles`],
 /// [`static_plans`]; [`best_plans`] gives the chosen paths drawn over it); of a scene planned
 /// whole ([`planned_whole`]), its plan, in input obstacle indices, as the page shows it once
-/// planned.
+/// planned (a team arriving together on its own clocks: the figures draw [`drawn`]'s).
 pub fn drawn_plans(scenario: &Scenario) -> Result<Vec<Option<VehicleAvoidance>>, ScenarioError> {
     if planned_whole(scenario) {
         let timeline =

@@ -110,7 +110,8 @@ impl Target {
 
 /// The heading (degrees) of waypoint `k` of `vehicle`, where its knob is drawn and grabbed:
 /// the one given, else the one its route `plan` passes it at (its chosen path's, else the
-/// direct route's, which passes every waypoint); `None` for a free waypoint without a plan.
+/// direct route's, which passes every waypoint), rounded to 0.1° as edits round it; `None`
+/// for a free waypoint without a plan.
 pub fn waypoint_heading(
     vehicle: &Vehicle,
     plan: Option<&VehicleAvoidance>,
