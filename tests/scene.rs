@@ -833,3 +833,56 @@ fn a_team_arriving_together_flies_its_stretched_paths() {
     // A path flown as it is adds none.
     assert!(scene::stretched_circles(unstretched.unwrap(), unstretched).is_empty());
 }
+
+/// A route's waypoints: a ring each, and a heading knob 34 CSS px along the heading it is
+/// given (a solid stem) or the one its plan passes it at (a dashed stem), where the pointer
+/// grabs it (`edit::waypoint_handle`); selected, a ring round it.
+#[test]
+fn a_routes_waypoints_have_rings_and_knobs_along_their_headings() {
+    let s = Scenario::from_json(include_str!("fixtures/route/static.json")).unwrap();
+    let plans = plans(&s);
+    let camera = Camera::fit(
+        DVec2::new(-100.0, -400.0),
+        DVec2::new(1300.0, 400.0),
+        [900, 600],
+        20.0,
+    );
+    let m = 1.0 / camera.pixels_per_metre;
+    let options = Options {
+        selected: Some(Target::Waypoint(0, 0)),
+        ..Options::default()
+    };
+    let mut scene = Scene::default();
+    scene::build(&mut scene, &s, &plans, &camera, &Theme::default(), &options);
+    let discs = scene.discs(Layer::Poses);
+    let strokes = scene.strokes(Layer::Poses);
+    let near =
+        |c: [f32; 2], p: DVec2| DVec2::new(f64::from(c[0]), f64::from(c[1])).distance(p) < 1e-3;
+    for (k, w) in s.vehicles[0].waypoints.iter().enumerate() {
+        let at = DVec2::new(w.x, w.y);
+        assert!(
+            discs.iter().any(|d| near(d.center, at)),
+            "waypoint {k}'s ring"
+        );
+        let knob = veer::edit::waypoint_handle(&s.vehicles[0], plans[0].as_ref(), k, m).unwrap();
+        assert!((knob.distance(at) / m - 34.0).abs() < 1e-6);
+        assert!(
+            discs.iter().any(|d| near(d.center, knob)),
+            "waypoint {k}'s knob"
+        );
+        let stem = strokes
+            .iter()
+            .find(|st| matches!(st.shape, StrokeShape::Line { start, end } if near(start, at) && near(end, knob)))
+            .unwrap_or_else(|| panic!("waypoint {k}'s stem"));
+        // Dashed where veer chose the heading, solid where the scenario gives it.
+        assert_eq!(stem.dash_px > 0.0, w.heading.is_none(), "waypoint {k}");
+    }
+    // The given heading (0°): its knob due east of it.
+    let given = veer::edit::waypoint_handle(&s.vehicles[0], None, 1, m).unwrap();
+    assert!((given - DVec2::new(800.0 + 34.0 * m, -300.0)).length() < 1e-9);
+    // The selection ring round the first waypoint.
+    assert!(scene
+        .discs(Layer::Highlights)
+        .iter()
+        .any(|d| near(d.center, DVec2::new(400.0, 300.0))));
+}

@@ -61,7 +61,7 @@ export function attachKeys(app, canvas, { explain, timeline, attempt, editable =
       attempt(() => app.resizeSelected(key === '+' || key === '='));
     } else if ((key === 'Delete' || key === 'Backspace') && edits) {
       attempt(() => app.deleteSelected());
-    } else if ((key === 'w' || key === 'W') && editable) {
+    } else if ((key === 'w' || key === 'W') && edits) {
       attempt(() => app.addWaypoint());
     } else if ((key === 'h' || key === 'H') && edits) {
       attempt(() => toggleWaypointHeading(app));
