@@ -749,7 +749,16 @@ fn a_team_arriving_together_flies_its_stretched_paths() {
         ..Options::default()
     };
     let mut scene = Scene::default();
-    scene::build_flown(&mut scene, &s, &plans, &flown, &camera, &theme, &options);
+    scene::build_flown(
+        &mut scene,
+        &s,
+        &plans,
+        &[],
+        &flown,
+        &camera,
+        &theme,
+        &options,
+    );
     let mut own = Scene::default();
     scene::build(&mut own, &s, &plans, &camera, &theme, &options);
     for (k, f) in flown.iter().enumerate() {
@@ -807,6 +816,7 @@ fn a_team_arriving_together_flies_its_stretched_paths() {
         &mut with,
         &s,
         &plans,
+        &[],
         &flown,
         &camera,
         &theme,

@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { start, panel, scene, pageXY, open, firstFrame, nextFrame, contentBox, canvasPixels, countColor, pixel, hex } from './support.mjs';
+import { start, panel, scene, pageXY, open, firstFrame, nextFrame, contentBox, canvasPixels, countColor, pixel, hex, worldAt as at } from './support.mjs';
 
 /** The formats' example with its obstacle moved clear of the direct path (at y = 130). */
 const CLEAR = {
@@ -16,13 +16,6 @@ const CLEAR = {
 async function load(page, scenario) {
   await page.evaluate((s) => window.veer.loadScenario(JSON.stringify(s)), scenario);
   return nextFrame(page);
-}
-
-/** Page CSS position of world point (x, y). */
-async function at(page, x, y) {
-  const box = await contentBox(page);
-  const [cx, cy] = await page.evaluate(([a, b]) => window.veer.worldToCss(a, b), [x, y]);
-  return [box.x + cx, box.y + cy];
 }
 
 

@@ -5,7 +5,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { start, open, firstFrame, panel, scene, cliPlan, contentBox, nextFrame, canvasPixels } from './support.mjs';
+import { start, open, firstFrame, panel, scene, cliPlan, contentBox, nextFrame, canvasPixels, worldAt as at } from './support.mjs';
 
 /** tests/fixtures/route/static.json: a free waypoint, one with a heading, an obstacle between. */
 const ROUTE = JSON.parse(readFileSync(new URL('../fixtures/route/static.json', import.meta.url), 'utf8'));
@@ -24,13 +24,6 @@ async function planned(page) {
     return p.whole && p.whole.planned_revision === p.revision && window.veerPlanned.idle();
   }, null, { timeout: 60_000 });
   return nextFrame(page);
-}
-
-/** Page CSS position of world point (x, y). */
-async function at(page, x, y) {
-  const box = await contentBox(page);
-  const [cx, cy] = await page.evaluate(([a, b]) => window.veer.worldToCss(a, b), [x, y]);
-  return [box.x + cx, box.y + cy];
 }
 
 /** Page CSS position of waypoint `k`'s heading knob: 34 CSS px from it along `heading` (°). */

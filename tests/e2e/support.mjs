@@ -113,6 +113,13 @@ export async function pageXY(page, css) {
   return [box.x + css[0], box.y + css[1]];
 }
 
+/** Page CSS position of world point (x, y) (where the app draws it, in the canvas's box). */
+export async function worldAt(page, x, y) {
+  const box = await contentBox(page);
+  const [cx, cy] = await page.evaluate(([a, b]) => window.veer.worldToCss(a, b), [x, y]);
+  return [box.x + cx, box.y + cy];
+}
+
 /** Screenshot of the canvas's content box (no border), decoded: what the user sees. */
 export async function canvasPixels(page) {
   const clip = await contentBox(page);

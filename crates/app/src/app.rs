@@ -356,10 +356,7 @@ impl AppState {
     pub(crate) fn add_obstacle_at(&mut self, at: DVec2) -> Result<bool, String> {
         let m = self.metres_per_css_px();
         let q = veer_picture::edit::quantum(m);
-        let centre = DVec2::new(
-            veer_picture::edit::round_to(at.x, q),
-            veer_picture::edit::round_to(at.y, q),
-        );
+        let centre = at.map(|c| veer_picture::edit::round_to(c, q));
         let radius = veer_picture::edit::round_to(NEW_OBSTACLE_PX * m, q);
         let margin = self.default_margin;
         let mut added = None;
@@ -579,26 +576,16 @@ impl AppState {
 
     fn render_frame(&mut self) -> Result<(), String> {
         self.options.pixel_ratio = self.size.pixel_ratio as f32;
-        match self.whole.as_ref().filter(|tl| !tl.flown.is_empty()) {
-            Some(tl) => scene::build_flown(
-                &mut self.scene,
-                &self.scenario,
-                &self.plans,
-                &tl.flown,
-                &self.camera,
-                &self.theme,
-                &self.options,
-            ),
-            None => scene::build_with_best(
-                &mut self.scene,
-                &self.scenario,
-                &self.plans,
-                best_slice(&self.best),
-                &self.camera,
-                &self.theme,
-                &self.options,
-            ),
-        }
+        scene::build_flown(
+            &mut self.scene,
+            &self.scenario,
+            &self.plans,
+            best_slice(&self.best),
+            self.whole.as_ref().map_or(&[], |w| &w.flown),
+            &self.camera,
+            &self.theme,
+            &self.options,
+        );
         if let Some(tl) = &self.whole {
             scene::mark_approaches(
                 &mut self.scene,

@@ -131,20 +131,15 @@ pub fn figure_drawn(
     drawn: &veer_formats::plan::Drawn,
     options: &SvgOptions,
 ) -> String {
-    let (plans, best, flown) = (&drawn.plans, &drawn.best, &drawn.flown);
-    let camera = camera_flown(scenario, plans, best, flown, options);
-    let fig = Figure {
+    Figure::new(
         scenario,
-        plans,
-        best,
-        flown,
-        together: drawn.together.as_ref(),
+        &drawn.plans,
+        &drawn.best,
+        &drawn.flown,
+        drawn.together.as_ref(),
         options,
-        theme: &options.theme,
-        camera,
-        metres_per_px: 1.0 / camera.pixels_per_metre,
-    };
-    fig.document()
+    )
+    .document()
 }
 
 /// The figure of `scenario` with one plan per vehicle (`None` where planning failed outright,
@@ -167,19 +162,7 @@ pub fn figure_with_best(
     best: &[Option<VehicleAvoidance>],
     options: &SvgOptions,
 ) -> String {
-    let camera = camera(scenario, plans, best, options);
-    let fig = Figure {
-        scenario,
-        plans,
-        best,
-        flown: &[],
-        together: None,
-        options,
-        theme: &options.theme,
-        camera,
-        metres_per_px: 1.0 / camera.pixels_per_metre,
-    };
-    fig.document()
+    Figure::new(scenario, plans, best, &[], None, options).document()
 }
 
 /// The camera the figure is seen through: the options' view box, or the scene fitted (the PNG
@@ -384,6 +367,31 @@ struct Figure<'a> {
     camera: Camera,
     /// World metres per px: px widths × this are world widths.
     metres_per_px: f64,
+}
+
+impl<'a> Figure<'a> {
+    /// The figure of these plans, seen through [`camera_flown`]'s camera.
+    fn new(
+        scenario: &'a Scenario,
+        plans: &'a [Option<VehicleAvoidance>],
+        best: &'a [Option<VehicleAvoidance>],
+        flown: &'a [Option<Flown>],
+        together: Option<&'a veer_core::arrival::Together>,
+        options: &'a SvgOptions,
+    ) -> Self {
+        let camera = camera_flown(scenario, plans, best, flown, options);
+        Figure {
+            scenario,
+            plans,
+            best,
+            flown,
+            together,
+            options,
+            theme: &options.theme,
+            camera,
+            metres_per_px: 1.0 / camera.pixels_per_metre,
+        }
+    }
 }
 
 /// `fill` and `fill-opacity` of a colour (SVG 1.1 has no `#rrggbbaa`).

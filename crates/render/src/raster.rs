@@ -75,27 +75,16 @@ pub fn png_for(
         pixel_ratio: scale as f32,
         ..Options::default()
     };
-    if flown.is_empty() {
-        scene::build_with_best(
-            &mut scene,
-            scenario,
-            plans,
-            best,
-            &camera,
-            &options.theme,
-            &view,
-        );
-    } else {
-        scene::build_flown(
-            &mut scene,
-            scenario,
-            plans,
-            flown,
-            &camera,
-            &options.theme,
-            &view,
-        );
-    }
+    scene::build_flown(
+        &mut scene,
+        scenario,
+        plans,
+        best,
+        flown,
+        &camera,
+        &options.theme,
+        &view,
+    );
     let target = OffscreenTarget::new(&gpu.device, width, height);
     let mut renderer = Renderer::new(&gpu.device, OffscreenTarget::FORMAT);
     let commands = renderer.render(

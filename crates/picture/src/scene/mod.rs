@@ -539,19 +539,19 @@ pub fn build_with_best(
     theme: &Theme,
     options: &Options,
 ) {
-    build_from(
-        scene,
-        &Ctx::new(scenario, plans, best, &[], camera, theme, options),
-    );
+    build_flown(scene, scenario, plans, best, &[], camera, theme, options);
 }
 
-/// [`build`] of a team arriving together: vehicle `i`'s chosen path drawn as `flown[i]`, the
-/// path it flies stretched to arrive at the team's time, and the UAV along it at that speed,
-/// while `plans` keep their candidates and their unstretched choice.
+/// [`build_with_best`], and for a team arriving together vehicle `i`'s chosen path drawn as
+/// `flown[i]` where that is given ([`flown_chosen`]): the path it flies stretched to arrive at
+/// the team's time, and the UAV along it at that speed, while `plans` keep their candidates
+/// and their unstretched choice. What the canvas and `veer png` draw.
+#[allow(clippy::too_many_arguments)]
 pub fn build_flown(
     scene: &mut Scene,
     scenario: &Scenario,
     plans: &[Option<VehicleAvoidance>],
+    best: &[Option<VehicleAvoidance>],
     flown: &[Option<Flown>],
     camera: &Camera,
     theme: &Theme,
@@ -559,7 +559,7 @@ pub fn build_flown(
 ) {
     build_from(
         scene,
-        &Ctx::new(scenario, plans, &[], flown, camera, theme, options),
+        &Ctx::new(scenario, plans, best, flown, camera, theme, options),
     );
 }
 
