@@ -20,11 +20,14 @@
 //!    on the safety circles of the obstacles that matter ([`Ctx::relevant`]: those a path no
 //!    longer than the best so far can touch, all up to [`MAX_RELEVANT`]; else the conflicts and
 //!    those the other candidates go round, those near the start and goal, and in the static plan
-//!    those deepest inside the ellipse of such paths) — whose
+//!    those deepest inside the ellipse of such paths; a contact inside another safety circle
+//!    is left out, as no safe path passes there) — whose
 //!    edges are the best safe Dubins leg between any two poses and, on a circle no tighter
 //!    than ρ, the arc to the next sample. Lazy A*: an edge is computed only when its lower
 //!    bound (the straight distance) reaches the front of the queue; what is left is estimated
-//!    by the obstacle-free Dubins length to the goal. States carry the winding
+//!    by the obstacle-free Dubins length to the goal; what one leg learns of the arcs from and
+//!    into a pose (an arc holds every shorter one on the same circle from the same point)
+//!    answers the others' safety tests there. States carry the winding
 //!    class about the pivot, as in [`super::graph`], so that one search gives the best path on
 //!    each side.
 //! 2. [`Ctx::refine`]: the contact angles of a route are moved continuously, one at a time, by
@@ -37,7 +40,7 @@
 //! the length. Searched: which obstacles are touched, in which order, and at which angles (a
 //! local optimum from the best sampled route).
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::collections::{BinaryHeap, HashMap};
 use std::f64::consts::{FRAC_PI_2, TAU};
 use std::hash::{BuildHasherDefault, Hash, Hasher};
@@ -214,39 +217,38 @@ impl Item {
     }
 }
 
-/// Of the words of one leg tried so far, the shortest first and last arcs found unsafe (their
-/// parameters, radians at ρ), by turn: [left, right].
-#[derive(Default)]
-struct BlockedEnds {
-    first: [Option<f64>; 2],
-    last: [Option<f64>; 2],
+/// What is known of the arcs flown from (or into) one pose on one of its two turn circles:
+/// an arc from the same pose on the same circle holds every shorter one, so every arc of
+/// sweep ≤ `safe` is safe and every arc of sweep ≥ `unsafe_from` is not (radians at ρ).
+#[derive(Clone, Copy, Debug)]
+struct Known {
+    safe: f64,
+    unsafe_from: f64,
 }
 
-impl BlockedEnds {
-    fn side(t: Turn) -> usize {
-        usize::from(t == Turn::Right)
+impl Default for Known {
+    fn default() -> Self {
+        Known {
+            safe: f64::NEG_INFINITY,
+            unsafe_from: f64::INFINITY,
+        }
     }
+}
 
-    /// `path`'s segment `unsafe_at` enters a safety circle.
-    fn note(&mut self, path: &DubinsPath, unsafe_at: usize) {
-        let (first, last) = path.word().ends();
-        let [t, _, q] = path.params();
-        let (slot, x) = match unsafe_at {
-            0 => (&mut self.first[Self::side(first)], t),
-            2 => (&mut self.last[Self::side(last)], q),
-            _ => return,
-        };
-        *slot = Some(slot.map_or(x, |y| y.min(x)));
-    }
+/// [`Known`] for one pose's two turn circles: [left, right].
+type Ends = [Known; 2];
 
-    /// Whether `path`'s first or last arc holds one found unsafe (it starts, or ends, on the
-    /// same circle at the same point, and is no shorter).
-    fn blocks(&self, path: &DubinsPath) -> bool {
-        let (first, last) = path.word().ends();
-        let [t, _, q] = path.params();
-        self.first[Self::side(first)].is_some_and(|x| t >= x)
-            || self.last[Self::side(last)].is_some_and(|x| q >= x)
-    }
+/// The slot of `Ends` for turn `t`.
+fn side(t: Turn) -> usize {
+    usize::from(t == Turn::Right)
+}
+
+/// Whether `path`'s first arc (from the pose `from` knows) or its last (into the pose of
+/// `into`) holds one found unsafe: the word is unsafe, without building it.
+fn known_unsafe(path: &DubinsPath, from: &Ends, into: &Ends) -> bool {
+    let (first, last) = path.word().ends();
+    let [t, _, q] = path.params();
+    t >= from[side(first)].unsafe_from || q >= into[side(last)].unsafe_from
 }
 
 /// The winding about `c` of some segments.
@@ -268,6 +270,17 @@ impl Ctx<'_> {
     /// Whether the contact circle of obstacle `k` can be followed (it is no tighter than ρ).
     pub fn followable(&self, k: usize) -> bool {
         self.circle(k).radius >= self.rho
+    }
+
+    /// Whether `p` lies inside a safety circle, by more than rounding: every path through it
+    /// enters that circle (the search's contacts there are left out).
+    fn inside_other(&self, p: DVec2) -> bool {
+        let circles = self.obstacles.circles();
+        self.obstacles.grid().any_in_box(p, p, |i| {
+            let c = &circles[i as usize];
+            let margin = 1e-9 * (1.0 + c.radius + c.center.abs().max_element());
+            (p - c.center).length() < c.radius - margin
+        })
     }
 
     /// The pose of a contact at travel angle `u` on obstacle `k`'s safety circle flown `turn`.
@@ -292,25 +305,21 @@ impl Ctx<'_> {
     /// The shortest safe Dubins path from `a` to `b` (every word tried, shortest first): its
     /// length and segments.
     fn leg(&self, a: Pose, b: Pose) -> Option<(f64, [Segment; 3])> {
-        self.new_leg(a, b).map(|(p, s)| (p.length(), s))
+        self.leg_path(a, b).map(|(p, s)| (p.length(), s))
     }
 
-    /// [`Ctx::leg`] as a Dubins path.
-    fn leg_path(&self, a: Pose, b: Pose) -> Option<DubinsPath> {
-        self.new_leg(a, b).map(|(p, _)| p)
+    /// [`Ctx::leg`] as a Dubins path and its segments, from what is known of no other leg.
+    fn leg_path(&self, a: Pose, b: Pose) -> Option<Leg> {
+        self.new_leg(a, b, &mut Ends::default(), &mut Ends::default())
     }
 
-    /// [`Ctx::leg`] between two sampled poses of the search, from the memo where an earlier
-    /// search has it (only the search's: refinement's poses are new each time, and keeping
-    /// them cost more than the memo saved).
-    fn searched_leg(&self, a: Pose, b: Pose) -> Option<(f64, [Segment; 3])> {
-        self.memo_leg(a, b).map(|(p, s)| (p.length(), s))
-    }
-
-    /// [`Ctx::searched_leg`] as a Dubins path and its segments.
-    fn memo_leg(&self, a: Pose, b: Pose) -> Option<Leg> {
+    /// [`Ctx::leg`] between two sampled poses of the search, what is known of their end arcs
+    /// (`from`: arcs from `a`, `into`: arcs into `b`) used and kept, and from the memo where an
+    /// earlier search has it (only the search's: refinement's poses are new each time, and
+    /// keeping them cost more than the memo saved).
+    fn searched_leg(&self, a: Pose, b: Pose, from: &mut Ends, into: &mut Ends) -> Option<Leg> {
         let Some(memo) = self.memo else {
-            return self.new_leg(a, b);
+            return self.new_leg(a, b, from, into);
         };
         let key = LegKey(
             [
@@ -329,34 +338,34 @@ impl Ctx<'_> {
             Some(Some((word, params))) => {
                 let path = DubinsPath::from_parts(a, self.rho, word, params);
                 let segments = path.segments();
-                if self.safe(&segments) {
+                if self.safe_word(&path, &segments, from, into) {
                     return Some((path, segments));
                 }
             }
             None => {}
         }
-        let leg = self.new_leg(a, b);
+        let leg = self.new_leg(a, b, from, into);
         let kept = leg.map(|(p, _)| (p.word(), p.params()));
         memo.borrow_mut().legs.insert(key, kept);
         leg
     }
 
-    /// [`Ctx::leg_path`] with its segments (made once, to test its safety), computed: the
-    /// shortest of the six words that is safe.
+    /// [`Ctx::leg_path`], computed: the shortest of the six words that is safe.
     ///
     /// Words are tried shortest first. One whose first arc is found unsafe blocks every longer
     /// first arc on the same turn circle from `a` (it contains that arc), and one whose last
     /// arc is unsafe every longer last arc into `b` on the same circle: those words are passed
-    /// over without being built.
-    fn new_leg(&self, a: Pose, b: Pose) -> Option<Leg> {
+    /// over without being built. `from` and `into` keep what is learnt of the arcs from `a`
+    /// and into `b`, for every leg of the search from or to the same pose.
+    fn new_leg(&self, a: Pose, b: Pose, from: &mut Ends, into: &mut Ends) -> Option<Leg> {
         let dubins = Dubins::new(a, b, self.rho).ok()?;
         // Usually the shortest word is safe: found without computing the others.
         let shortest = dubins.shortest();
-        let segments = shortest.segments();
-        let mut blocked = BlockedEnds::default();
-        match self.unsafe_segment(&segments) {
-            None => return Some((shortest, segments)),
-            Some(i) => blocked.note(&shortest, i),
+        if !known_unsafe(&shortest, from, into) {
+            let segments = shortest.segments();
+            if self.safe_word(&shortest, &segments, from, into) {
+                return Some((shortest, segments));
+            }
         }
         let mut words = dubins.all();
         if let Some(i) = Word::ALL.iter().position(|&w| w == shortest.word()) {
@@ -374,27 +383,58 @@ impl Ctx<'_> {
             }
             let (i, _) = best?;
             let path = words[i].take()?;
-            if blocked.blocks(&path) {
+            if known_unsafe(&path, from, into) {
                 continue;
             }
             let segments = path.segments();
-            match self.unsafe_segment(&segments) {
-                None => return Some((path, segments)),
-                Some(i) => blocked.note(&path, i),
+            if self.safe_word(&path, &segments, from, into) {
+                return Some((path, segments));
             }
         }
     }
 
-    /// Whether the segments of positive length enter no safety circle (no tolerance).
-    fn safe(&self, segments: &[Segment]) -> bool {
-        self.unsafe_segment(segments).is_none()
+    /// Whether `path` (its `segments`) enters no safety circle, in order, its first and last
+    /// arcs answered from `from` and `into` where they know them, and what is found kept there.
+    fn safe_word(
+        &self,
+        path: &DubinsPath,
+        segments: &[Segment; 3],
+        from: &mut Ends,
+        into: &mut Ends,
+    ) -> bool {
+        let (first, last) = path.word().ends();
+        let [t, _, q] = path.params();
+        for (i, seg) in segments.iter().enumerate() {
+            if !(seg.length() > 0.0) {
+                continue;
+            }
+            let end = match i {
+                0 => Some((&mut from[side(first)], t)),
+                2 => Some((&mut into[side(last)], q)),
+                _ => None,
+            };
+            match end {
+                Some((k, x)) if x <= k.safe => {}
+                Some((k, x)) => {
+                    if self.obstacles.segments_safe(&[*seg], 0.0) {
+                        k.safe = k.safe.max(x);
+                    } else {
+                        k.unsafe_from = k.unsafe_from.min(x);
+                        return false;
+                    }
+                }
+                None if self.obstacles.segments_safe(&[*seg], 0.0) => {}
+                None => return false,
+            }
+        }
+        true
     }
 
-    /// The first segment of positive length that enters a safety circle (no tolerance).
-    fn unsafe_segment(&self, segments: &[Segment]) -> Option<usize> {
+    /// Whether the segments of positive length enter no safety circle (no tolerance).
+    fn safe(&self, segments: &[Segment]) -> bool {
         segments
             .iter()
-            .position(|s| s.length() > 0.0 && !self.obstacles.segments_safe(&[*s], 0.0))
+            .all(|s| !(s.length() > 0.0) || self.obstacles.segments_safe(&[*s], 0.0))
     }
 
     /// The poses a route passes through: start, each contact's entry and exit, goal.
@@ -414,7 +454,7 @@ impl Ctx<'_> {
     pub fn path(&self, route: &[Contact]) -> Option<Path> {
         let legs: Vec<DubinsPath> = self
             .poses(route)
-            .map(|(a, b)| self.leg_path(a, b))
+            .map(|(a, b)| self.leg_path(a, b).map(|(p, _)| p))
             .collect::<Option<_>>()?;
         let flown = self.legs(route, &legs)?;
         let chained = super::single::chain(self.start, self.goal, &self.chain(route, &legs))
@@ -653,10 +693,16 @@ impl Ctx<'_> {
         let step = TAU / SAMPLES as f64;
         for &k in relevant {
             for turn in [Turn::Right, Turn::Left] {
-                let first = nodes.len();
-                for j in 0..SAMPLES {
+                // The node of each sample, NONE where the contact lies inside another circle:
+                // no safe path passes there, so neither a leg nor an arc to it is built.
+                let mut index = [NONE; SAMPLES];
+                for (j, slot) in index.iter_mut().enumerate() {
                     let u = j as f64 * step;
                     let pose = self.contact_pose(k, turn, u);
+                    if self.inside_other(pose.position) {
+                        continue;
+                    }
+                    *slot = nodes.len() as u32;
                     nodes.push(Node {
                         pose,
                         obstacle: k as u32,
@@ -667,7 +713,10 @@ impl Ctx<'_> {
                 }
                 if self.followable(k) {
                     for j in 0..SAMPLES {
-                        nodes[first + j].next = (first + (j + 1) % SAMPLES) as u32;
+                        let (here, next) = (index[j], index[(j + 1) % SAMPLES]);
+                        if here != NONE && next != NONE {
+                            nodes[here as usize].next = next;
+                        }
                     }
                 }
             }
@@ -687,6 +736,9 @@ impl Ctx<'_> {
         let positions: Vec<DVec2> = nodes.iter().map(|n| n.pose.position).collect();
         let to_goal: Vec<f64> = nodes.iter().map(|n| h(n.pose)).collect();
         let mut settled = vec![0u8; nodes.len()];
+        // What is known of the arcs from and into each node's pose.
+        let mut from_ends = vec![Ends::default(); nodes.len()];
+        let mut into_ends = vec![Ends::default(); nodes.len()];
         let mut labels: Vec<Label> = vec![Label {
             node: 0,
             parent: NONE,
@@ -726,10 +778,15 @@ impl Ctx<'_> {
                 }
                 let from = labels[label as usize];
                 let to = nodes[node as usize];
-                let Some((len, segs)) = self.searched_leg(nodes[from.node as usize].pose, to.pose)
-                else {
+                let Some((path, segs)) = self.searched_leg(
+                    nodes[from.node as usize].pose,
+                    to.pose,
+                    &mut from_ends[from.node as usize],
+                    &mut into_ends[node as usize],
+                ) else {
                     continue;
                 };
+                let len = path.length();
                 labels.push(Label {
                     node,
                     parent: label,
@@ -887,19 +944,39 @@ impl Ctx<'_> {
                 }
                 let before = route.get(i.wrapping_sub(1)).copied();
                 let after = route.get(i + 1).copied();
-                // The length with contact i moved: its legs and its arc recomputed.
+                // The length with contact i moved: its legs and its arc recomputed. Moving a
+                // followed arc's exit keeps the leg into it, moving its entry the leg out; the
+                // legs' other ends stay put, and what is learnt of their arcs is kept.
+                let from = before.map_or(self.start, |b| self.exit(&b));
+                let to = after.map_or(self.goal, |a| self.entry(&a));
+                let (from_known, into_known) =
+                    (Cell::new(Ends::default()), Cell::new(Ends::default()));
+                let (into, out) = (legs[i], legs[i + 1]);
                 let parts = |x: f64| -> (Contact, f64, f64, f64) {
                     let m = moved(c, which, x);
-                    let from = before.map_or(self.start, |b| self.exit(&b));
-                    let to = after.map_or(self.goal, |a| self.entry(&a));
-                    let inf = f64::INFINITY;
-                    let l0 = self.leg(from, self.entry(&m)).map_or(inf, |(l, _)| l);
-                    let l1 = self.leg(self.exit(&m), to).map_or(inf, |(l, _)| l);
+                    let length = |leg: Option<Leg>| leg.map_or(f64::INFINITY, |(p, _)| p.length());
+                    let l0 = if which == 2 {
+                        into
+                    } else {
+                        let mut known = from_known.get();
+                        let l =
+                            self.new_leg(from, self.entry(&m), &mut known, &mut Ends::default());
+                        from_known.set(known);
+                        length(l)
+                    };
+                    let l1 = if which == 1 {
+                        out
+                    } else {
+                        let mut known = into_known.get();
+                        let l = self.new_leg(self.exit(&m), to, &mut Ends::default(), &mut known);
+                        into_known.set(known);
+                        length(l)
+                    };
                     (m, l0, l1, self.follow_length(&m))
                 };
                 let rest = best - legs[i] - legs[i + 1] - follows[i];
                 // The parts of the best point so far, kept: Brent's answer is that point.
-                let kept = std::cell::Cell::new((f64::NAN, best, None));
+                let kept = Cell::new((f64::NAN, best, None));
                 let f = |x: f64| {
                     let part = parts(x);
                     let fx = rest + part.1 + part.2 + part.3;
