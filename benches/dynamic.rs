@@ -17,6 +17,13 @@
 //! (2.4×); every UAV planned, no residual conflicts. In the browser's planning worker (extras
 //! wasm, veer at opt-level 3, scenario JSON in and out; `tests/e2e/bench.test.mjs`): p50 1.1 ms
 //! and 30 ms, p95 14–16 ms and 54 ms.
+//!
+//! 2026-12-18, side by side in one run (this bench built at 53a4fe9 and at fc802b3, run in
+//! turn, twice): the shortest search's exact savings (contacts inside other circles left out,
+//! what is learnt of a pose's arcs kept for all its legs) take 10 moving / 4 UAVs to 0.50–0.51×
+//! the time and 100 moving / 10 UAVs to 0.73–0.75× (static plans 0.83×), the plans bit for bit
+//! the same; in Node, `benches/wasm_plan.mjs`: presets in time 0.46×, (10, 4) 0.61×,
+//! (100, 10) 0.80× in total.
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
