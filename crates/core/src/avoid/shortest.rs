@@ -219,7 +219,10 @@ impl Item {
 
 /// What is known of the arcs flown from (or into) one pose on one of its two turn circles:
 /// an arc from the same pose on the same circle holds every shorter one, so every arc of
-/// sweep ≤ `safe` is safe and every arc of sweep ≥ `unsafe_from` is not (radians at ρ).
+/// sweep ≤ `safe` is safe and every arc of sweep ≥ `unsafe_from` is not (radians at ρ). Exact
+/// for arcs from a pose (each word builds its first arc from that pose); for arcs into one, up
+/// to the rounding of where each word's last arc begins, as every path kept is checked whole
+/// again ([`Ctx::path`], and the planner's own checks).
 #[derive(Clone, Copy, Debug)]
 struct Known {
     safe: f64,
