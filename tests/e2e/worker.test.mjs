@@ -101,18 +101,23 @@ test('dragging an obstacle while the timeline plays: plans land in order, never 
   await context.close();
 });
 
-// A frame alone takes up to ~70 ms here (headless Chromium drawing WebGPU in software), so a
-// fixed 50 ms bound on long tasks measures the renderer. Instead the scene is one whose plan
-// takes longer than any frame: planned on the main thread, some task would last as long.
+// A frame alone takes up to ~70 ms here (headless Chromium drawing WebGPU in software), and up
+// to ~180 ms while the worker plans beside it on two cores, so a fixed 50 ms bound on long tasks
+// measures the renderer. Instead the scene is one whose plan takes longer than any frame:
+// planned on the main thread, some task would last as long.
 test('a plan slower than a frame never blocks the page: no long task lasts as long as a plan', async () => {
   const { page, context, errors } = await start({ init: watchLongTasks });
   await page.evaluate(async () => {
-    // A busy sky of 400 obstacles, three of them moving, crossed both ways by two UAVs.
+    // A busy sky of 400 obstacles, three of them moving, crossed both ways by three pairs of
+    // UAVs 40 m apart: a plan several times as long as the slowest frame.
     const { createPlanner } = await import('./planner.js');
     const s = JSON.parse(await createPlanner().call('busySky', 1, 400));
-    const v = s.vehicles[0];
-    v.speed = 20;
-    s.vehicles.push({ ...v, id: 'uav2', start: v.goal, goal: v.start });
+    const v = { ...s.vehicles[0], speed: 20 };
+    const at = (p, dy) => ({ ...p, y: p.y + dy });
+    s.vehicles = [0, 1, 2].flatMap((k) => [
+      { ...v, id: `uav${2 * k + 1}`, start: at(v.start, 40 * k), goal: at(v.goal, 40 * k) },
+      { ...v, id: `uav${2 * k + 2}`, start: at(v.goal, 40 * k), goal: at(v.start, 40 * k) },
+    ]);
     for (const o of s.obstacles.slice(0, 3)) o.velocity = { x: 5, y: 3 };
     window.veer.loadScenario(JSON.stringify(s));
   });
