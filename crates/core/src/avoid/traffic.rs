@@ -4,8 +4,9 @@
 //! obstacle's safety radius, or the minimum separation between two UAVs.
 //!
 //! Checks are per segment over the time interval the UAV spends on it ([`crate::timed`]):
-//! a disc bound rejects far pairs, then the closed form (line against a moving point or a
-//! line) or the proven branch and bound (an arc involved) decides.
+//! each mover's [`Reach`] (one disc per time interval, kept beside the movers) rejects most
+//! of them, a disc bound per piece far pairs, then the closed form (line against a moving
+//! point or a line) or the proven branch and bound (an arc involved) decides.
 
 use glam::DVec2;
 
@@ -51,10 +52,101 @@ pub struct TimedHit {
     pub time: f64,
 }
 
+/// Where a mover can be during any time interval, in a few numbers: within `extent` of
+/// p + v·(t − t0) while t0 ≤ t ≤ t1 (an obstacle: its one linear piece, `extent` 0; a UAV:
+/// a disc holding its whole flight, v = 0). Over [a, b] that is a disc about the position at
+/// (a + b)/2 of radius `extent` + |v|·(b − a)/2, so a piece whose own disc is farther than the
+/// mover's radius from it is rejected without reading the mover's pieces: the check of a
+/// segment against a hundred movers is mostly these rejections.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Reach {
+    p: DVec2,
+    v: DVec2,
+    speed: f64,
+    extent: f64,
+    t0: f64,
+    t1: f64,
+    /// The mover's radius.
+    radius: f64,
+}
+
+impl Reach {
+    /// The reach of `mover` (its pieces in time order, each within its interval).
+    fn of(mover: &Mover) -> Reach {
+        let pieces = &mover.pieces[..];
+        let still = |p: DVec2, extent: f64, (t0, t1): (f64, f64)| Reach {
+            p,
+            v: DVec2::ZERO,
+            speed: 0.0,
+            extent,
+            t0,
+            t1,
+            radius: mover.radius,
+        };
+        let (Some(first), Some(last)) = (pieces.first(), pieces.last()) else {
+            // Never there: no interval meets [+∞, −∞].
+            return still(DVec2::ZERO, 0.0, (f64::INFINITY, f64::NEG_INFINITY));
+        };
+        let span = (first.t0, last.t1);
+        if let [piece] = pieces {
+            if let timed::Motion::Linear { p0, v } = piece.motion {
+                return Reach {
+                    p: p0,
+                    v,
+                    speed: v.length(),
+                    ..still(DVec2::ZERO, 0.0, span)
+                };
+            }
+        }
+        if !pieces.iter().all(|p| p.t0.is_finite() && p.t1.is_finite()) {
+            // Not a flight made by this module: no quick answer.
+            return still(DVec2::ZERO, f64::INFINITY, span);
+        }
+        // A flight: the disc about the middle of its pieces' discs that holds them all.
+        let (lo, hi) = pieces.iter().fold(
+            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+            |(lo, hi), p| {
+                let (c, r) = p.bounds(p.t0, p.t1);
+                (lo.min(c - r), hi.max(c + r))
+            },
+        );
+        let p = (lo + hi) * 0.5;
+        let extent = pieces
+            .iter()
+            .map(|piece| {
+                let (c, r) = piece.bounds(piece.t0, piece.t1);
+                (c - p).length() + r
+            })
+            .fold(0.0, f64::max);
+        still(p, extent, span)
+    }
+
+    /// Whether a point that stays in the disc `own` during [a, b] (finite) stays out of the
+    /// mover's radius less `tol` (> 0 left) by more than rounding, or they never exist at once:
+    /// then none of the mover's pieces comes inside. A margin far above the rounding of both
+    /// discs keeps this to what the pieces' own bounds would have decided.
+    #[inline(always)]
+    fn clear(&self, a: f64, b: f64, (center, radius): (DVec2, f64), tol: f64) -> bool {
+        let r = self.radius - tol;
+        let s0 = if a > self.t0 { a } else { self.t0 };
+        let s1 = if b < self.t1 { b } else { self.t1 };
+        if !(r > 0.0) || !(s0 <= s1) {
+            return true;
+        }
+        let at = self.p + self.v * (0.5 * (s0 + s1) - self.t0);
+        let reach = self.extent + self.speed * (0.5 * (s1 - s0));
+        let scale = at.abs().max_element() + center.abs().max_element() + radius + reach + r;
+        let need = radius + reach + r + 1e-9 * (1.0 + scale);
+        (center - at).length_squared() > need * need
+    }
+}
+
 /// The movers.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Traffic {
     movers: Vec<Mover>,
+    /// `reach[m]`: [`Reach::of`] mover `m`.
+    reach: Vec<Reach>,
 }
 
 impl Traffic {
@@ -66,7 +158,7 @@ impl Traffic {
     /// Adds an obstacle at `center` at time 0 moving with `velocity`, of safety radius
     /// `radius`.
     pub fn add_obstacle(&mut self, who: Who, center: DVec2, velocity: DVec2, radius: f64) {
-        self.movers.push(Mover {
+        self.push(Mover {
             who,
             radius,
             pieces: vec![Piece::linear_from_zero(center, velocity)],
@@ -75,35 +167,41 @@ impl Traffic {
 
     /// Adds a UAV flying `path` at `speed` from time 0, to be kept `separation` away from.
     pub fn add_flight(&mut self, who: Who, path: &Path, speed: f64, separation: f64) {
-        self.movers.push(Mover {
+        self.push(Mover {
             who,
             radius: separation,
             pieces: timed::pieces(path, speed, 0.0),
         });
     }
 
+    /// Adds `mover`, with its reach.
+    fn push(&mut self, mover: Mover) {
+        self.reach.push(Reach::of(&mover));
+        self.movers.push(mover);
+    }
+
     /// The same traffic seen from time `dt` (s): every mover where it is at `dt` at the new
     /// time 0 (each piece's interval moved back by `dt`; pieces over by then dropped), for a
     /// flight that starts at `dt`, such as a later leg of a route. Mover indices are kept.
     pub fn shifted(&self, dt: f64) -> Traffic {
-        let movers = self
-            .movers
-            .iter()
-            .map(|m| Mover {
-                pieces: m
-                    .pieces
-                    .iter()
-                    .filter(|p| p.t1 >= dt)
-                    .map(|p| Piece {
-                        t0: p.t0 - dt,
-                        t1: p.t1 - dt,
-                        ..*p
-                    })
-                    .collect(),
-                ..m.clone()
-            })
-            .collect();
-        Traffic { movers }
+        let mut out = Traffic::new();
+        let movers = self.movers.iter().map(|m| Mover {
+            pieces: m
+                .pieces
+                .iter()
+                .filter(|p| p.t1 >= dt)
+                .map(|p| Piece {
+                    t0: p.t0 - dt,
+                    t1: p.t1 - dt,
+                    ..*p
+                })
+                .collect(),
+            ..m.clone()
+        });
+        for m in movers {
+            out.push(m);
+        }
+        out
     }
 
     /// The movers.
@@ -118,8 +216,25 @@ impl Traffic {
 
     /// The first time the UAV on `piece` comes strictly inside mover `m`'s radius shrunk by
     /// `tol` (see [`timed::first_inside`]); `own` is [`timed::own_disc`]`(piece)`, made once
-    /// for all movers.
+    /// for all movers. Most movers are far: their [`Reach`] answers, inline, in a few
+    /// operations.
+    #[inline(always)]
     fn piece_first_inside(
+        &self,
+        m: usize,
+        piece: &Piece,
+        own: Option<(DVec2, f64)>,
+        tol: f64,
+    ) -> Option<f64> {
+        match own {
+            Some(disc) if self.reach[m].clear(piece.t0, piece.t1, disc, tol) => None,
+            _ => self.pieces_first_inside(m, piece, own, tol),
+        }
+    }
+
+    /// [`Traffic::piece_first_inside`] from mover `m`'s pieces.
+    #[inline(never)]
+    fn pieces_first_inside(
         &self,
         m: usize,
         piece: &Piece,
@@ -320,4 +435,137 @@ pub(crate) fn closest_pieces(flown: &[Piece], pieces: &[Piece], tol: f64) -> Opt
         }
     }
     best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::{Pose, Turn};
+    use crate::path::{Arc, Line};
+    use crate::random::SplitMix64;
+
+    /// A random line or arc from `pose`.
+    fn segment_from(s: &mut SplitMix64, pose: Pose) -> Segment {
+        if s.below(2) == 0 {
+            Line::from_pose(&pose, s.range(0.0, 200.0)).into()
+        } else {
+            let turn = if s.below(2) == 0 {
+                Turn::Left
+            } else {
+                Turn::Right
+            };
+            Arc::from_pose(&pose, s.range(5.0, 80.0), turn, s.range(0.0, 6.0)).into()
+        }
+    }
+
+    fn pose(s: &mut SplitMix64) -> Pose {
+        Pose::from_xy(
+            s.range(-300.0, 300.0),
+            s.range(-300.0, 300.0),
+            s.range(-7.0, 7.0),
+        )
+    }
+
+    /// Random traffic: obstacles moving from anywhere, and flights of four segments.
+    fn traffic(s: &mut SplitMix64) -> Traffic {
+        let mut t = Traffic::new();
+        for k in 0..40 {
+            let p = DVec2::new(s.range(-600.0, 600.0), s.range(-600.0, 600.0));
+            let v = DVec2::new(s.range(-30.0, 30.0), s.range(-30.0, 30.0));
+            t.add_obstacle(Who::Obstacle(k), p, v, s.range(5.0, 60.0));
+        }
+        for k in 0..4 {
+            let start = pose(s);
+            let mut path = Path::new(start, Vec::new());
+            for _ in 0..4 {
+                let next = segment_from(s, path.end_pose());
+                let mut segments = path.segments().to_vec();
+                segments.push(next);
+                path = Path::new(start, segments);
+            }
+            t.add_flight(
+                Who::Vehicle(k),
+                &path,
+                s.range(5.0, 30.0),
+                s.range(10.0, 40.0),
+            );
+        }
+        t
+    }
+
+    /// Every mover checked from its pieces alone, without its reach.
+    fn first_hit_from_pieces(
+        t: &Traffic,
+        seg: &Segment,
+        t0: f64,
+        speed: f64,
+        tol: f64,
+    ) -> Option<TimedHit> {
+        let piece = Piece::of_segment(seg, t0, speed);
+        let own = timed::own_disc(&piece);
+        let mut best: Option<TimedHit> = None;
+        for m in 0..t.movers().len() {
+            if let Some(time) = t.pieces_first_inside(m, &piece, own, tol) {
+                if best.is_none_or(|b| time < b.time) {
+                    best = Some(TimedHit { mover: m, time });
+                }
+            }
+        }
+        best
+    }
+
+    #[test]
+    fn the_reach_never_changes_an_answer() {
+        let mut s = SplitMix64::new(16);
+        let mut hits = 0;
+        for _ in 0..200 {
+            let whole = traffic(&mut s);
+            let dt = s.range(0.0, 20.0);
+            for t in [whole.clone(), whole.shifted(dt)] {
+                for _ in 0..20 {
+                    let from = pose(&mut s);
+                    let seg = segment_from(&mut s, from);
+                    let (t0, speed, tol) =
+                        (s.range(0.0, 30.0), s.range(5.0, 40.0), s.range(0.0, 1.0));
+                    let hit = t.segment_first_hit(&seg, t0, speed, tol);
+                    assert_eq!(hit, first_hit_from_pieces(&t, &seg, t0, speed, tol));
+                    hits += usize::from(hit.is_some());
+                    let first_bad = first_hit_from_pieces(&t, &seg, t0, speed, tol).is_some();
+                    assert_eq!(t.segment_clear(&seg, t0, speed, tol).is_err(), first_bad);
+                }
+            }
+        }
+        // Both answers are common among these scenes.
+        assert!((1_000..7_000).contains(&hits), "{hits} hits of 8000");
+    }
+
+    #[test]
+    fn a_reach_holds_its_mover_at_every_time() {
+        let mut s = SplitMix64::new(17);
+        for _ in 0..100 {
+            let t = traffic(&mut s);
+            for (mover, reach) in t.movers.iter().zip(&t.reach) {
+                for piece in &mover.pieces {
+                    let end = if piece.t1.is_finite() {
+                        piece.t1
+                    } else {
+                        piece.t0 + 100.0
+                    };
+                    for k in 0..=20 {
+                        let a = piece.t0 + (end - piece.t0) * f64::from(k) / 20.0;
+                        let b = a + s.range(0.0, 5.0);
+                        // The mover's position at a lies in the reach's disc over [a, b].
+                        let mid = reach.p
+                            + reach.v * (0.5 * (a.max(reach.t0) + b.min(reach.t1)) - reach.t0);
+                        let r =
+                            reach.extent + reach.speed * 0.5 * (b.min(reach.t1) - a.max(reach.t0));
+                        assert!(
+                            (piece.at(a) - mid).length()
+                                <= r + 1e-9 * (1.0 + r + mid.abs().max_element())
+                        );
+                    }
+                }
+            }
+        }
+    }
 }
