@@ -4,9 +4,10 @@
 // one). The scenes are bench.test.mjs's: every preset in time, busy_traffic(10, 4) and
 // (100, 10), seeds 1–8. Every build plans every scene in turn, round after round, so that the
 // machine's noise falls on all of them alike; the builds' modules are warmed up first (V8
-// compiles wasm in tiers). Prints p50 and p95 per build and scene set, and each build's ratio
-// to the first. What it measures is `plan()` in the extras (scenario JSON in, the app's numbers
-// and the plan JSON out), without the worker's messages.
+// compiles wasm in tiers). Prints whether every build plans every scene as the first does (the
+// plan JSON and the app's numbers, bit for bit), then p50 and p95 per build and scene set, and
+// each build's ratio to the first. What it measures is `plan()` in the extras (scenario JSON
+// in, the app's numbers and the plan JSON out), without the worker's messages.
 import { readFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
@@ -49,6 +50,28 @@ const plan = (m, json) => {
   }
   return performance.now() - t0;
 };
+
+// What each build plans, the plan JSON and the app's numbers (or the refusal), compared with the
+// first build's: a build meant to be faster only must plan the same, bit for bit.
+const answer = (m, json) => {
+  try {
+    const p = m.plan(json);
+    const out = `${p.json}\n${p.wire.join(',')}`;
+    p.free();
+    return out;
+  } catch (e) {
+    return `refused: ${e}`;
+  }
+};
+const firstAnswers = sets.map(([, scenes]) => scenes.map((s) => answer(first, s)));
+for (const b of builds.slice(1)) {
+  const differ = sets.flatMap(([name, scenes], k) =>
+    scenes.filter((s, j) => answer(b.m, s) !== firstAnswers[k][j]).map((_, j) => `${name} #${j + 1}`));
+  const total = sets.reduce((n, [, scenes]) => n + scenes.length, 0);
+  console.log(differ.length === 0
+    ? `${b.dir}: the same plans as the first build in all ${total} scenes`
+    : `${b.dir}: plans differ from the first build's in ${differ.length} of ${total} scenes: ${differ.join(', ')}`);
+}
 
 // Warm-up: every build plans every scene twice.
 for (const b of builds) for (const [, scenes] of sets) for (let r = 0; r < 2; r += 1) for (const s of scenes) plan(b.m, s);

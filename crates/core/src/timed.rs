@@ -34,6 +34,7 @@ use std::collections::BinaryHeap;
 
 use glam::DVec2;
 
+use crate::geom::angle::sin_cos;
 use crate::path::{Path, Segment};
 
 /// The most intervals a branch-and-bound search splits; past it the result is still proven
@@ -120,7 +121,7 @@ impl Piece {
                 angle0,
                 omega,
             } => {
-                let (s, c) = (angle0 + omega * tau).sin_cos();
+                let (s, c) = sin_cos(angle0 + omega * tau);
                 center + radius * DVec2::new(c, s)
             }
         }
@@ -173,8 +174,9 @@ impl Piece {
                     // An arc of less than π projects onto its chord and lies within the sagitta
                     // of it: every point is within √(half² + sag²) ≤ half + sag of the chord's
                     // midpoint.
-                    let half = radius * (0.5 * sweep).sin();
-                    let sag = radius * (1.0 - (0.5 * sweep).cos());
+                    let (s, c) = sin_cos(0.5 * sweep);
+                    let half = radius * s;
+                    let sag = radius * (1.0 - c);
                     let (p, q) = (self.at(a), self.at(b));
                     ((p + q) * 0.5, half + sag)
                 }

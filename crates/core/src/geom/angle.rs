@@ -10,6 +10,21 @@ use std::f64::consts::{PI, TAU};
 /// point by at most 1e-10·ρ.
 pub const LOOP_EPS: f64 = 1e-10;
 
+/// (sin x, cos x), bit for bit `f64::sin_cos`'s: in wasm with feature `wasm-sincos`, libm's
+/// `sincos`, whose one argument reduction and kernels are those of the `sin` and `cos` that
+/// std calls there one after the other (FreeBSD msun, as in musl); elsewhere std's.
+#[inline]
+pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
+    #[cfg(all(target_arch = "wasm32", feature = "wasm-sincos"))]
+    {
+        libm::sincos(x)
+    }
+    #[cfg(not(all(target_arch = "wasm32", feature = "wasm-sincos")))]
+    {
+        x.sin_cos()
+    }
+}
+
 /// Whether [`wrap_2pi`] reduces small angles without `fmod` (feature `fast-wrap`, on but in
 /// the app's own wasm, whose bytes go to the first frame: the 32 bytes this takes).
 const WRAP_FAST: bool = cfg!(feature = "fast-wrap");

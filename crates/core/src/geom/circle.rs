@@ -62,7 +62,7 @@ impl Circle {
     /// The point at polar angle `angle` (radians from +x about the centre).
     #[inline]
     pub fn point_at(&self, angle: f64) -> DVec2 {
-        let (s, c) = angle.sin_cos();
+        let (s, c) = super::angle::sin_cos(angle);
         self.center + self.radius * DVec2::new(c, s)
     }
 

@@ -34,7 +34,7 @@ impl Pose {
     /// The unit vector of the heading, (cos ψ, sin ψ).
     #[inline]
     pub fn direction(&self) -> DVec2 {
-        let (s, c) = self.heading.sin_cos();
+        let (s, c) = super::angle::sin_cos(self.heading);
         DVec2::new(c, s)
     }
 
