@@ -33,7 +33,20 @@ pub struct Arc {
 impl Arc {
     /// The arc a vehicle at `start` flies turning `turn` on radius `radius` through `sweep`.
     pub fn from_pose(start: &Pose, radius: f64, turn: Turn, sweep: f64) -> Self {
-        let center = start.position + turn.sign() * radius * start.left();
+        Self::from_pose_along(start, start.direction(), radius, turn, sweep)
+    }
+
+    /// [`Arc::from_pose`] given `start`'s [`Pose::direction`], `dir` (made once where a line
+    /// ends and an arc begins at the same pose: the same bits, one sine and cosine fewer).
+    #[inline]
+    pub(crate) fn from_pose_along(
+        start: &Pose,
+        dir: DVec2,
+        radius: f64,
+        turn: Turn,
+        sweep: f64,
+    ) -> Self {
+        let center = start.position + turn.sign() * radius * dir.perp();
         Arc {
             center,
             radius,
@@ -109,9 +122,15 @@ pub struct Line {
 impl Line {
     /// The line a vehicle at `start` flies straight ahead for `length`.
     pub fn from_pose(start: &Pose, length: f64) -> Self {
+        Self::from_pose_along(start, start.direction(), length)
+    }
+
+    /// [`Line::from_pose`] given `start`'s [`Pose::direction`], `dir`.
+    #[inline]
+    pub(crate) fn from_pose_along(start: &Pose, dir: DVec2, length: f64) -> Self {
         Line {
             start: start.position,
-            end: start.position + length * start.direction(),
+            end: start.position + length * dir,
         }
     }
 

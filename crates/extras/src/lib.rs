@@ -40,7 +40,8 @@ impl Planned {
         self.wire.clone()
     }
 
-    /// The plan JSON, as `veer plan` prints it.
+    /// The plan JSON, as `veer plan` prints it but without the indentation (the page parses it:
+    /// in a busy sky the indentation is half its bytes).
     #[wasm_bindgen(getter)]
     pub fn json(&self) -> String {
         self.json.clone()
@@ -113,7 +114,7 @@ pub fn plan(scenario: &str) -> Result<Planned, JsError> {
     .collect();
     Ok(Planned {
         wire: wire::encode(&timeline, &marks),
-        json: json.to_json(),
+        json: serde_json::to_string(&json).map_err(|e| JsError::new(&e.to_string()))?,
         shorter: serde_json::Value::Array(shorter).to_string(),
         arrival: timeline
             .together

@@ -172,14 +172,17 @@ impl DubinsPath {
         let (first, last) = self.word.ends();
         let a = Arc::from_pose(&self.start, rho, first, t);
         let pose1 = a.end_pose();
-        let (middle, pose2): (Segment, Pose) = if self.word.is_ccc() {
+        // A CSC word's line and last arc share their pose's direction: made once.
+        let (middle, pose2, dir2): (Segment, Pose, DVec2) = if self.word.is_ccc() {
             let m = Arc::from_pose(&pose1, rho, first.opposite(), p);
-            (m.into(), m.end_pose())
+            let pose2 = m.end_pose();
+            (m.into(), pose2, pose2.direction())
         } else {
-            let m = Line::from_pose(&pose1, p * rho);
-            (m.into(), Pose::new(m.end, pose1.heading))
+            let dir = pose1.direction();
+            let m = Line::from_pose_along(&pose1, dir, p * rho);
+            (m.into(), Pose::new(m.end, pose1.heading), dir)
         };
-        let c = Arc::from_pose(&pose2, rho, last, q);
+        let c = Arc::from_pose_along(&pose2, dir2, rho, last, q);
         [a.into(), middle, c.into()]
     }
 
