@@ -56,7 +56,8 @@ const plan = (m, json) => {
 const answer = (m, json) => {
   try {
     const p = m.plan(json);
-    const out = `${p.json}\n${p.wire.join(',')}`;
+    // Parsed and written again: the same numbers read the same, however the build spaced them.
+    const out = `${JSON.stringify(JSON.parse(p.json))}\n${p.wire.join(',')}`;
     p.free();
     return out;
   } catch (e) {

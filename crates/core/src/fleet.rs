@@ -18,7 +18,7 @@
 
 use glam::DVec2;
 
-use crate::avoid::traffic::{closest_pieces, Traffic, Who};
+use crate::avoid::traffic::{closest_pieces, Flown, Traffic, Who};
 use crate::avoid::{collide, AvoidError, Obstacles, Planner, VehicleAvoidance};
 use crate::geom::{Circle, Pose};
 use crate::path::Path;
@@ -512,13 +512,13 @@ pub(crate) fn approaches(
     rhos: &[f64],
     separation: f64,
 ) -> Vec<(Vec<Closest>, Vec<Closest>)> {
-    let pieces: Vec<Option<Vec<Piece>>> = flights
+    let pieces: Vec<Option<Flown>> = flights
         .iter()
-        .map(|f| f.map(|(p, s)| timed::pieces(p, s, 0.0)))
+        .map(|f| f.map(|(p, s)| Flown::new(timed::pieces(p, s, 0.0))))
         .collect();
     let mut out = vec![(Vec::new(), Vec::new()); flights.len()];
     for k in 0..flights.len() {
-        let (Some((path, _)), Some(flown)) = (flights[k], pieces[k].as_deref()) else {
+        let (Some((path, _)), Some(flown)) = (flights[k], pieces[k].as_ref()) else {
             continue;
         };
         let mut list = Vec::new();
@@ -547,7 +547,7 @@ pub(crate) fn approaches(
             let Some(other) = f.as_ref().filter(|_| i != k) else {
                 continue;
             };
-            if let Some(a) = closest_pieces(flown, other, APPROACH_TOL) {
+            if let Some(a) = closest_pieces(flown, &other.pieces, APPROACH_TOL) {
                 let c = Closest {
                     who: Who::Vehicle(i),
                     approach: a,

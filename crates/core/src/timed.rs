@@ -41,6 +41,9 @@ use crate::path::{Path, Segment};
 /// (`lower` is a true lower bound) but looser than asked.
 pub const MAX_SPLITS: usize = 20_000;
 
+/// The least tolerance (m) a branch-and-bound search takes: a smaller one asked is raised to it.
+pub(crate) const MIN_TOL: f64 = 1e-12;
+
 /// How a point moves during a [`Piece`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Motion {
@@ -387,7 +390,7 @@ pub fn closest(a: &Piece, b: &Piece, tol: f64) -> Option<Approach> {
         l: a.speed() + b.speed(),
         acc: a.accel() + b.accel(),
     };
-    let tol = tol.max(1e-12);
+    let tol = tol.max(MIN_TOL);
     let (d0, d1) = (bb.d(t0), bb.d(t1));
     let (mut best_t, mut best) = if d1 < d0 { (t1, d1) } else { (t0, d0) };
     let mut heap = BinaryHeap::new();
@@ -469,7 +472,7 @@ pub fn first_inside(a: &Piece, b: &Piece, radius: f64, tol: f64) -> Option<f64> 
         l: a.speed() + b.speed(),
         acc: a.accel() + b.accel(),
     };
-    let tol = tol.max(1e-12);
+    let tol = tol.max(MIN_TOL);
     // Depth first, earliest half first: the first interval with a point inside gives the
     // first time (to the resolution at which its left neighbours were proven clear).
     let mut stack = vec![bb.interval(t0, t1, bb.d(t0), bb.d(t1))];

@@ -356,7 +356,8 @@ impl Traffic {
     /// bounded (by discs, [`timed::quick_lower`]) above the least clearance so far is not
     /// measured.
     pub fn least_clearance(&self, path: &Path, speed: f64, tol: f64, clearance: f64) -> f64 {
-        let ps = timed::pieces(path, speed, 0.0);
+        let flown = Flown::new(timed::pieces(path, speed, 0.0));
+        let ps = &flown.pieces;
         let owns: Vec<_> = ps.iter().map(timed::own_disc).collect();
         // Each mover's lower bound of its clearance, least first.
         let mut order: Vec<(f64, usize)> = self
@@ -383,10 +384,10 @@ impl Traffic {
             }
             // A proven bound to a metre first: most movers near the path are still farther.
             let pieces = &self.movers[m].pieces;
-            if clear(lower_bound(&ps, pieces, COARSE_TOL) - self.movers[m].radius) {
+            if clear(lower_bound(ps, pieces, COARSE_TOL) - self.movers[m].radius) {
                 continue;
             }
-            if let Some(a) = closest_pieces(&ps, pieces, tol) {
+            if let Some(a) = closest_pieces(&flown, pieces, tol) {
                 clearance = clearance.min(a.distance - self.movers[m].radius);
             }
         }
@@ -397,7 +398,7 @@ impl Traffic {
 /// The closest approach of `path` flown at `speed` from time 0 to a point moving by `pieces`,
 /// to `tol`: the least over every pair of pieces overlapping in time.
 pub fn closest_to(pieces: &[Piece], path: &Path, speed: f64, tol: f64) -> Option<Approach> {
-    closest_pieces(&timed::pieces(path, speed, 0.0), pieces, tol)
+    closest_pieces(&Flown::new(timed::pieces(path, speed, 0.0)), pieces, tol)
 }
 
 /// The tolerance (m) of [`Traffic::least_clearance`]'s first, coarse bound of a mover.
@@ -417,24 +418,80 @@ fn lower_bound(flown: &[Piece], pieces: &[Piece], tol: f64) -> f64 {
     lower
 }
 
-/// [`closest_to`] of the path's pieces `flown` ([`timed::pieces`] from time 0).
-pub(crate) fn closest_pieces(flown: &[Piece], pieces: &[Piece], tol: f64) -> Option<Approach> {
+/// [`closest_to`] of the path's pieces `flown` ([`timed::pieces`] from time 0): the earliest
+/// least [`timed::closest`] over the pairs of pieces in order, a pair not measured where its
+/// disc bound ([`timed::quick_lower`]) exceeds the best so far.
+///
+/// Nor, even before there is a best, where its bound exceeds by more than the tolerance a
+/// distance the two motions attain ([`Flown::attained`]): such a pair
+/// cannot be the answer, and a pair measured only for want of it is farther than the answer.
+/// That argument needs every pair measured to come within the tolerance of its minimum; where
+/// one does not (its splits ran out), every pair is measured as before. So the answer is the
+/// same, bit for bit, with far fewer branch-and-bound searches of far movers.
+pub(crate) fn closest_pieces(flown: &Flown, pieces: &[Piece], tol: f64) -> Option<Approach> {
+    let tol = tol.max(timed::MIN_TOL);
+    let attained = flown.attained(pieces);
+    let beyond = attained + tol + 1e-9 * (1.0 + attained);
+    match closest_in_order(&flown.pieces, pieces, tol, beyond) {
+        (best, true) => best,
+        _ => closest_in_order(&flown.pieces, pieces, tol, f64::INFINITY).0,
+    }
+}
+
+/// A path's pieces flown from time 0 ([`timed::pieces`]), with where each begins: what
+/// [`closest_pieces`] measures movers against, made once for them all.
+pub(crate) struct Flown {
+    pub(crate) pieces: Vec<Piece>,
+    starts: Vec<DVec2>,
+}
+
+impl Flown {
+    pub(crate) fn new(pieces: Vec<Piece>) -> Self {
+        let starts = pieces.iter().map(|p| p.at(p.t0)).collect();
+        Flown { pieces, starts }
+    }
+
+    /// A distance to a point moving by `pieces` that is attained (so no less than the least):
+    /// the least where each of the path's pieces begins, +∞ if it is never there then.
+    fn attained(&self, pieces: &[Piece]) -> f64 {
+        let mut least = f64::INFINITY;
+        for (p, &at) in self.pieces.iter().zip(&self.starts) {
+            let t = p.t0;
+            if let Some(q) = pieces.iter().find(|q| q.t0 <= t && t <= q.t1) {
+                least = least.min((at - q.at(t)).length());
+            }
+        }
+        least
+    }
+}
+
+/// The earliest least [`timed::closest`] over the pairs of pieces in order, a pair skipped
+/// where its disc bound exceeds the best so far or `beyond`; and whether every pair measured
+/// came within `tol` of its minimum.
+fn closest_in_order(
+    flown: &[Piece],
+    pieces: &[Piece],
+    tol: f64,
+    beyond: f64,
+) -> (Option<Approach>, bool) {
     let mut best: Option<Approach> = None;
+    let mut converged = true;
     for p in flown {
         for q in pieces {
-            if let (Some(b), Some(lo)) = (best, timed::quick_lower(p, q)) {
-                if lo > b.distance {
+            if let Some(lo) = timed::quick_lower(p, q) {
+                if lo > beyond || best.is_some_and(|b| lo > b.distance) {
                     continue;
                 }
             }
             if let Some(a) = timed::closest(p, q, tol) {
+                converged &= a.distance - a.lower <= tol;
                 if best.is_none_or(|b| a.distance < b.distance) {
                     best = Some(a);
                 }
             }
         }
     }
-    best
+    (best, converged)
 }
 
 #[cfg(test)]
@@ -567,5 +624,36 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn closest_pieces_is_every_pair_measured_in_order() {
+        let mut s = SplitMix64::new(18);
+        let mut seen = 0;
+        for _ in 0..300 {
+            let t = traffic(&mut s);
+            let start = pose(&mut s);
+            let mut path = Path::new(start, Vec::new());
+            for _ in 0..5 {
+                let next = segment_from(&mut s, path.end_pose());
+                let mut segments = path.segments().to_vec();
+                segments.push(next);
+                path = Path::new(start, segments);
+            }
+            let flown = Flown::new(timed::pieces(&path, s.range(5.0, 40.0), 0.0));
+            for mover in t.movers() {
+                for tol in [1e-6, 1e-3] {
+                    let fast = closest_pieces(&flown, &mover.pieces, tol);
+                    let all = closest_in_order(&flown.pieces, &mover.pieces, tol, f64::INFINITY).0;
+                    assert_eq!(
+                        fast.map(|a| a.time.to_bits()),
+                        all.map(|a| a.time.to_bits())
+                    );
+                    assert_eq!(fast, all);
+                    seen += usize::from(fast.is_some());
+                }
+            }
+        }
+        assert!(seen > 20_000, "{seen}");
     }
 }
