@@ -4,7 +4,7 @@
 //! obstacle's safety radius, or the minimum separation between two UAVs.
 //!
 //! Checks are per segment over the time interval the UAV spends on it ([`crate::timed`]):
-//! each mover's [`Reach`] (one disc per time interval, kept beside the movers) rejects most
+//! each mover's reach (`Reach`: one disc per time interval, kept beside the movers) rejects most
 //! of them, a disc bound per piece far pairs, then the closed form (line against a moving
 //! point or a line) or the proven branch and bound (an arc involved) decides.
 
