@@ -24,6 +24,15 @@
 //! the time and 100 moving / 10 UAVs to 0.73–0.75× (static plans 0.83×), the plans bit for bit
 //! the same; in Node, `benches/wasm_plan.mjs`: presets in time 0.46×, (10, 4) 0.61×,
 //! (100, 10) 0.80× in total.
+//!
+//! 2026-12-18, issue 16's ratio: this bench built at 383767e (the code when the issue was filed;
+//! the 6.7 ms it quotes is this doc's figure of 2026-12-13, before the shortest paths), at
+//! b374f53 and at 8e77b64, run in turn five times, `--bench 100_moving_10_uavs_timed`: 100
+//! moving / 10 UAVs per replan (the summary's figure) 32.5–36.8, 28.5–32.5 and 13.4–19.8 ms, so
+//! 0.41× the code of the issue (0.406–0.418 in four runs, 0.54 in one) and 0.47× b374f53;
+//! criterion's means gave 0.32–0.50×. The plans are not 383767e's where the shortest paths in
+//! time (b374f53's step) found shorter ones; since f408d5c they are pinned bit for bit
+//! (`tests/plan_identity.rs`).
 
 use std::hint::black_box;
 use std::time::{Duration, Instant};
