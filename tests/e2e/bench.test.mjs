@@ -11,9 +11,16 @@
 // 4. Cooperative missions (issue 17) in the planning worker: the 10-mover, 4-UAV scenes arriving
 //    together (benches/arrival.rs's), and a route through 20 waypoints with free headings
 //    (presets::busy_route, seeds 1–8, benches/route.rs's).
+// 5. The main thread during a drag (issue 16): 100 pointer moves, one per 16 ms, dragging an
+//    obstacle of "four UAVs through one gap" while the timeline plays, planned in the worker and,
+//    side by side in the same run, on the main thread (the worker blocked, as where it cannot
+//    start): frames drawn per second (and while it plays undragged: the rate headless Chromium
+//    draws at in software), the intervals between animation frames (the longest is the longest
+//    the page was blocked, a frame's own work included), and long tasks (the longtask API
+//    reports those of 50 ms or more).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { open, firstFrame, nextFrame, contentBox } from './support.mjs';
+import { open, firstFrame, nextFrame, contentBox, loadPreset, plannedInTime, pageXY } from './support.mjs';
 
 function percentile(values, p) {
   const v = [...values].sort((a, b) => a - b);
@@ -159,4 +166,72 @@ test('planning in the planning worker: every preset in time, 10 moving obstacles
   assert.ok(rows.every((r) => r.planned > 0), JSON.stringify(rows.map((r) => r.planned)));
   assert.deepEqual(errors, []);
   await context.close();
+});
+
+// (Init script, run in the page before its scripts: long tasks, and every animation frame's
+// time while `window.__watch` is set.)
+const watchMainThread = () => {
+  window.__long = [];
+  window.__raf = [];
+  window.__watch = false;
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries()) if (window.__watch) window.__long.push(e.duration);
+  }).observe({ type: 'longtask' });
+  const tick = (t) => {
+    if (window.__watch) window.__raf.push(t);
+    requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
+};
+
+test('the main thread during a 100-move drag over the gap preset while it plays: planning in the worker, and on the main thread', async () => {
+  const rows = [];
+  for (const [where, routes] of [
+    ['in the worker', []],
+    ["on the page's main thread (worker blocked)", [['**/plan-worker*.js', (r) => r.abort()]]],
+  ]) {
+    const { page, context, errors } = await open({ init: watchMainThread, routes });
+    await firstFrame(page);
+    const onMain = await page.evaluate(() => window.veerPlanned.onMainThread());
+    assert.equal(onMain === null, routes.length === 0, `${where}: ${onMain}`);
+    const state = await loadPreset(page, 'gap');
+    await page.click('#play');
+    // The same page playing for 1.6 s without a drag: the rate headless Chromium draws at.
+    const playing = await page.evaluate(async () => {
+      const [f0, t0] = [window.veer.frames(), performance.now()];
+      await new Promise((r) => setTimeout(r, 1600));
+      return (1000 * (window.veer.frames() - f0)) / (performance.now() - t0);
+    });
+    const [x, y] = await pageXY(page, state.obstacles[0].css);
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    const [frames0, t0] = await page.evaluate(() => {
+      window.__watch = true;
+      return [window.veer.frames(), performance.now()];
+    });
+    for (let i = 1; i <= 100; i += 1) {
+      await page.mouse.move(x + 0.5 * i, y + i);
+      await page.waitForTimeout(16);
+    }
+    const [frames1, t1, raf, long] = await page.evaluate(() => {
+      window.__watch = false;
+      return [window.veer.frames(), performance.now(), window.__raf, window.__long];
+    });
+    await page.mouse.up();
+    await plannedInTime(page);
+    const gaps = raf.slice(1).map((t, i) => t - raf[i]);
+    rows.push({ where, playing, fps: (1000 * (frames1 - frames0)) / (t1 - t0), frames: frames1 - frames0, gaps, long });
+    assert.ok(frames1 - frames0 >= 10, `${where}: ${frames1 - frames0} frames during the drag`);
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+  for (const r of rows) {
+    console.log(
+      `main thread, 100-move drag over "four UAVs through one gap" while playing, planned ${r.where}: ` +
+        `${r.fps.toFixed(1)} frames/s (${r.frames} frames; target ≥ 50; ${r.playing.toFixed(1)} while playing undragged); ` +
+        `between animation frames p50 ${ms(percentile(r.gaps, 50))} ` +
+        `p95 ${ms(percentile(r.gaps, 95))} longest ${ms(Math.max(0, ...r.gaps))} (target: no task over 16 ms); ` +
+        `${r.long.length} long tasks (≥ 50 ms), the longest ${ms(Math.max(0, ...r.long))}`,
+    );
+  }
 });
