@@ -68,6 +68,13 @@ impl Variant {
     /// extras crate itself (the exports' glue: reading the scenario, choosing how to plan it,
     /// the JSON handed back) stays "z" too: with a team's arrival planned there, at 3 its
     /// `planned` inlined the whole of it, 189.7 against 179.3 KB gzipped, no faster in Node.
+    /// Four dependencies on the planning path are at 3 as well: `libm` (sine and cosine, feature
+    /// `wasm-sincos`), `compiler_builtins` (std's other maths in wasm, e.g. `atan2`), `talc`
+    /// (the allocator) and `zmij` (serde_json's float printing, the plan JSON): 0.91–0.94× the
+    /// planning time in Node (`benches/wasm_plan.mjs`, the same plans) for 2.7 KB more gzipped
+    /// (199.9 → 202.7 KB as `cargo xtask build` counts).
+    /// `serde_json` and `itoa` at 3 as well were no faster, 1 KB larger; `+simd128` was no
+    /// faster (0.98–1.0×: LLVM vectorised only copies).
     pub fn cargo_config(self) -> &'static [&'static str] {
         match self {
             Variant::Extras => &[
@@ -75,6 +82,10 @@ impl Variant {
                 "profile.release.package.\"*\".opt-level=\"z\"",
                 "profile.release.package.veer-picture.opt-level=\"z\"",
                 "profile.release.package.veer-extras.opt-level=\"z\"",
+                "profile.release.package.libm.opt-level=3",
+                "profile.release.package.compiler_builtins.opt-level=3",
+                "profile.release.package.talc.opt-level=3",
+                "profile.release.package.zmij.opt-level=3",
             ],
             _ => &[],
         }
