@@ -270,3 +270,14 @@ fn a_path_made_in_code_with_a_non_finite_number_is_refused() {
         "segments[0].end: must be a finite number, got NaN"
     );
 }
+
+#[test]
+fn the_compact_plan_json_is_the_plan_json_without_its_spacing() {
+    for (f, _, plan) in planned_fixtures() {
+        let (pretty, compact) = (plan.to_json(), plan.to_json_compact());
+        assert!(!compact.contains('\n'), "{f}: one line");
+        assert!(compact.len() < pretty.len(), "{f}");
+        let parse = |s: &str| serde_json::from_str::<serde_json::Value>(s).unwrap();
+        assert_eq!(parse(&compact), parse(&pretty), "{f}: the same JSON");
+    }
+}

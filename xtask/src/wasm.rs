@@ -68,6 +68,9 @@ impl Variant {
     /// extras crate itself (the exports' glue: reading the scenario, choosing how to plan it,
     /// the JSON handed back) stays "z" too: with a team's arrival planned there, at 3 its
     /// `planned` inlined the whole of it, 189.7 against 179.3 KB gzipped, no faster in Node.
+    /// So the plan JSON it hands back is written in `veer-formats` (`Plan::to_json_compact`),
+    /// where the serialiser is built at 3: 0.91–0.95× the planning time for 1.5 KB (202.7 →
+    /// 204.2 KB).
     /// Four dependencies on the planning path are at 3 as well: `libm` (sine and cosine, feature
     /// `wasm-sincos`), `compiler_builtins` (std's other maths in wasm, e.g. `atan2`), `talc`
     /// (the allocator) and `zmij` (serde_json's float printing, the plan JSON): 0.91–0.94× the

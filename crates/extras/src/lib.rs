@@ -114,7 +114,7 @@ pub fn plan(scenario: &str) -> Result<Planned, JsError> {
     .collect();
     Ok(Planned {
         wire: wire::encode(&timeline, &marks),
-        json: serde_json::to_string(&json).map_err(|e| JsError::new(&e.to_string()))?,
+        json: json.to_json_compact(),
         shorter: serde_json::Value::Array(shorter).to_string(),
         arrival: timeline
             .together

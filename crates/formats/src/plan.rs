@@ -882,4 +882,11 @@ impl Plan {
         // non-finite number as null).
         serde_json::to_string_pretty(self).expect("a plan serialises")
     }
+
+    /// The plan as JSON without indentation (what the planning worker hands the page, which
+    /// only parses it), the same numbers as [`Plan::to_json`]. Written here, where the
+    /// serialiser is built for speed, not in the extras' glue.
+    pub fn to_json_compact(&self) -> String {
+        serde_json::to_string(self).expect("a plan serialises")
+    }
 }
