@@ -67,7 +67,7 @@ const answer = (m, json) => {
 const firstAnswers = sets.map(([, scenes]) => scenes.map((s) => answer(first, s)));
 for (const b of builds.slice(1)) {
   const differ = sets.flatMap(([name, scenes], k) =>
-    scenes.filter((s, j) => answer(b.m, s) !== firstAnswers[k][j]).map((_, j) => `${name} #${j + 1}`));
+    scenes.flatMap((s, j) => (answer(b.m, s) === firstAnswers[k][j] ? [] : [`${name} #${j + 1}`])));
   const total = sets.reduce((n, [, scenes]) => n + scenes.length, 0);
   console.log(differ.length === 0
     ? `${b.dir}: the same plans as the first build in all ${total} scenes`

@@ -103,20 +103,15 @@ impl Reach {
             return still(DVec2::ZERO, f64::INFINITY, span);
         }
         // A flight: the disc about the middle of its pieces' discs that holds them all.
-        let (lo, hi) = pieces.iter().fold(
+        let discs: Vec<(DVec2, f64)> = pieces.iter().map(|p| p.bounds(p.t0, p.t1)).collect();
+        let (lo, hi) = discs.iter().fold(
             (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
-            |(lo, hi), p| {
-                let (c, r) = p.bounds(p.t0, p.t1);
-                (lo.min(c - r), hi.max(c + r))
-            },
+            |(lo, hi), &(c, r)| (lo.min(c - r), hi.max(c + r)),
         );
         let p = (lo + hi) * 0.5;
-        let extent = pieces
+        let extent = discs
             .iter()
-            .map(|piece| {
-                let (c, r) = piece.bounds(piece.t0, piece.t1);
-                (c - p).length() + r
-            })
+            .map(|&(c, r)| (c - p).length() + r)
             .fold(0.0, f64::max);
         still(p, extent, span)
     }
